@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+project(sdafarm VERSION 0.1.0 DESCRIPTION "Damage-aware removal-order planning on a simulation farm" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Physics is the hot path: optimise by default, keep symbols for the profiler.
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SdaOptions)   # sda_options: warnings, -Werror, sanitizers (linked PRIVATE)
+include(CTest)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(cppzmq REQUIRED)
+find_package(LCM REQUIRED)        # cmake/FindLCM.cmake: Debian ships no config file
+find_package(Threads REQUIRED)
+
+add_subdirectory(lcmtypes)
+add_subdirectory(common)
+add_subdirectory(apps)
+
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+option(SDA_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+if(SDA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

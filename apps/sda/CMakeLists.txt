@@ -1,0 +1,6 @@
+# `sda`, the user's tool: one thin main dispatching to one file per command.
+add_executable(sda
+  main.cc
+  scene_command.cc
+)
+target_link_libraries(sda PRIVATE sda::options sda::common Boost::program_options)

@@ -1,0 +1,16 @@
+// The `sda` subcommands. Each takes the arguments after its name and returns the exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sda::cli {
+
+// Exit codes shared by every command.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;  // bad flags or arguments
+
+// sda scene check FILE...: 0 all valid, 1 a scene has problems, 2 usage.
+int scene_command(const std::vector<std::string>& args);
+
+}  // namespace sda::cli

@@ -1,0 +1,30 @@
+// sda: plan the order in which to take objects out of a pile so that the rest is disturbed least.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/sda/commands.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: sda COMMAND [ARGS...]
+
+commands:
+  scene check FILE...   validate scene files and print a summary of each
+
+Run `sda COMMAND --help` for a command's options.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? sda::cli::kExitUsage : sda::cli::kExitOk;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (args[0] == "scene") return sda::cli::scene_command(rest);
+  std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
+  return sda::cli::kExitUsage;
+}

@@ -1,0 +1,3 @@
+# Google Benchmark targets: built, never run as tests. Figures go to the README.
+add_executable(swept_volume_benchmark swept_volume_benchmark.cc)
+target_link_libraries(swept_volume_benchmark PRIVATE sda::options sda::common benchmark::benchmark)

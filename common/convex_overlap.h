@@ -1,0 +1,27 @@
+// How deeply two convex polytopes overlap, by the separating-axis theorem.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace sda {
+
+// A convex polytope in the form the separating-axis test wants.
+struct ConvexPolytope {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3d> face_normals;     // unit, one per distinct face direction
+  std::vector<Eigen::Vector3d> edge_directions;  // unit, one per distinct edge direction
+  Eigen::AlignedBox3d bounds;
+};
+
+// The hull of `points`; empty (no vertices) when they span no volume.
+ConvexPolytope convex_polytope(const std::vector<Eigen::Vector3d>& points);
+// A single triangle (a face of an environment mesh).
+ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+// Penetration depth [m]: the shortest translation that separates them. ≤ 0 when they do not
+// overlap (touching gives 0). Exact for polytopes: the minimum over face normals and edge-pair
+// cross products is the minimum over all directions.
+double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b);
+
+}  // namespace sda

@@ -1,0 +1,117 @@
+#include "common/scene_checks.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/convex_overlap.h"
+
+namespace sda {
+namespace {
+
+std::string mm(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f mm", metres * 1000);
+  return buf;
+}
+
+std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points, const Pose& pose) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(pose * p);
+  return out;
+}
+
+// Generalised winding number of `p` w.r.t. a closed outward surface: 1 inside, 0 outside.
+double winding_number(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles,
+                      const Eigen::Vector3d& p) {
+  double solid_angle = 0;
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d a = vertices[t[0]] - p, b = vertices[t[1]] - p, c = vertices[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double numerator = a.dot(b.cross(c));
+    const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    solid_angle += 2 * std::atan2(numerator, denominator);  // Van Oosterom & Strackee
+  }
+  return solid_angle / (4 * M_PI);
+}
+
+class Checker {
+ public:
+  Checker(const Scene& scene, const std::vector<int>& lines) : scene_(scene), lines_(lines) {
+    for (const auto& o : scene.objects) hulls_.push_back(convex_polytope(world_hull_points(o)));
+  }
+
+  std::vector<SceneProblem> run() {
+    for (std::size_t i = 0; i < hulls_.size(); ++i) {
+      workspace(i);
+      for (std::size_t j = i + 1; j < hulls_.size(); ++j) pair(i, j);
+      for (const auto& part : scene_.environment) environment(i, part);
+    }
+    return std::move(problems_);
+  }
+
+ private:
+  void report(std::size_t i, const std::string& message) {
+    const int line = i < lines_.size() ? lines_[i] : 0;
+    problems_.push_back(
+        {scene_.source, line, "objects[" + std::to_string(i) + "]", "'" + scene_.objects[i].name + "' " + message});
+  }
+
+  void workspace(std::size_t i) {
+    double outside = 0;
+    const Workspace& w = scene_.workspace;
+    for (const auto& v : hulls_[i].vertices)
+      outside = std::max({outside, (w.min - v).maxCoeff(), (v - w.max).maxCoeff()});
+    if (outside > kStartOverlapTolerance) report(i, "reaches " + mm(outside) + " outside the workspace");
+  }
+
+  void overlap(std::size_t i, double depth, const std::string& other) {
+    if (depth > kStartOverlapTolerance)
+      report(i,
+             "overlaps " + other + " by " + mm(depth) + " at the start (tolerance " + mm(kStartOverlapTolerance) + ")");
+  }
+
+  void pair(std::size_t i, std::size_t j) {
+    if (!hulls_[i].bounds.intersects(hulls_[j].bounds)) return;
+    overlap(i, penetration_depth(hulls_[i], hulls_[j]), "object '" + scene_.objects[j].name + "'");
+  }
+
+  void environment(std::size_t i, const EnvironmentPart& part) {
+    const ConvexPolytope& hull = hulls_[i];
+    const std::string other = "environment part '" + part.name + "'";
+    if (const auto* plane = std::get_if<PlaneShape>(&part.geometry)) {
+      double depth = -INFINITY;
+      for (const auto& v : hull.vertices) depth = std::max(depth, plane->offset - plane->normal.dot(v));
+      overlap(i, depth, other);
+    } else if (const auto* box = std::get_if<BoxShape>(&part.geometry)) {
+      overlap(i, penetration_depth(hull, convex_polytope(transformed(hull_points(*box), part.pose))), other);
+    } else if (const auto* mesh = std::get_if<MeshShape>(&part.geometry)) {
+      const std::vector<Eigen::Vector3d> v = transformed(mesh->mesh.vertices, part.pose);
+      double depth = -INFINITY;
+      for (const auto& t : mesh->mesh.triangles) {
+        const ConvexPolytope tri = triangle_polytope(v[t[0]], v[t[1]], v[t[2]]);
+        if (tri.bounds.intersects(hull.bounds)) depth = std::max(depth, penetration_depth(hull, tri));
+      }
+      overlap(i, depth, other);
+      if (winding_number(v, mesh->mesh.triangles, scene_.objects[i].pose.position) > 0.5)
+        report(i, "lies inside " + other);
+    }
+  }
+
+  const Scene& scene_;
+  const std::vector<int>& lines_;
+  std::vector<ConvexPolytope> hulls_;
+  std::vector<SceneProblem> problems_;
+};
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> world_hull_points(const SceneObject& object) {
+  return transformed(hull_points(object.shape), object.pose);
+}
+
+std::vector<SceneProblem> geometric_problems(const Scene& scene, const std::vector<int>& object_lines) {
+  return Checker(scene, object_lines).run();
+}
+
+}  // namespace sda

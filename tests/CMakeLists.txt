@@ -1,0 +1,19 @@
+# GoogleTest suites mirroring the source folders. Every test runs with LCM_DEFAULT_URL=memq://
+# so that nothing can fall back to LCM's multicast default.
+function(sda_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE sda::options GTest::gtest_main GTest::gmock ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE SDA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+                                             SDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES ENVIRONMENT "LCM_DEFAULT_URL=memq://" LABELS "${ARG_LABELS}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(smoke)
+add_subdirectory(common)
+
+add_test(NAME sda_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sda_cli_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
+set_tests_properties(sda_cli PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL=memq://")
