@@ -27,6 +27,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
+add_subdirectory(worker)
 add_subdirectory(apps)
 
 if(BUILD_TESTING)

@@ -4,7 +4,11 @@ add_library(sda_common
   convex_hull.cc
   convex_overlap.cc
   cost_kind.cc
+  cost_tracker.cc
   costs.cc
+  environment_overlap.cc
+  job.cc
+  mass_properties.cc
   mesh_file.cc
   pose.cc
   scene.cc

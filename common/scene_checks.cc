@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/convex_overlap.h"
+#include "common/environment_overlap.h"
 
 namespace sda {
 namespace {
@@ -37,7 +37,8 @@ double winding_number(const std::vector<Eigen::Vector3d>& vertices, const std::v
 
 class Checker {
  public:
-  Checker(const Scene& scene, const std::vector<int>& lines) : scene_(scene), lines_(lines) {
+  Checker(const Scene& scene, const std::vector<int>& lines)
+      : scene_(scene), lines_(lines), environment_(scene.environment) {
     for (const auto& o : scene.objects) hulls_.push_back(convex_polytope(world_hull_points(o)));
   }
 
@@ -45,7 +46,7 @@ class Checker {
     for (std::size_t i = 0; i < hulls_.size(); ++i) {
       workspace(i);
       for (std::size_t j = i + 1; j < hulls_.size(); ++j) pair(i, j);
-      for (const auto& part : scene_.environment) environment(i, part);
+      for (std::size_t p = 0; p < scene_.environment.size(); ++p) environment(i, p);
     }
     return std::move(problems_);
   }
@@ -76,30 +77,19 @@ class Checker {
     overlap(i, penetration_depth(hulls_[i], hulls_[j]), "object '" + scene_.objects[j].name + "'");
   }
 
-  void environment(std::size_t i, const EnvironmentPart& part) {
-    const ConvexPolytope& hull = hulls_[i];
-    const std::string other = "environment part '" + part.name + "'";
-    if (const auto* plane = std::get_if<PlaneShape>(&part.geometry)) {
-      double depth = -INFINITY;
-      for (const auto& v : hull.vertices) depth = std::max(depth, plane->offset - plane->normal.dot(v));
-      overlap(i, depth, other);
-    } else if (const auto* box = std::get_if<BoxShape>(&part.geometry)) {
-      overlap(i, penetration_depth(hull, convex_polytope(transformed(hull_points(*box), part.pose))), other);
-    } else if (const auto* mesh = std::get_if<MeshShape>(&part.geometry)) {
-      const std::vector<Eigen::Vector3d> v = transformed(mesh->mesh.vertices, part.pose);
-      double depth = -INFINITY;
-      for (const auto& t : mesh->mesh.triangles) {
-        const ConvexPolytope tri = triangle_polytope(v[t[0]], v[t[1]], v[t[2]]);
-        if (tri.bounds.intersects(hull.bounds)) depth = std::max(depth, penetration_depth(hull, tri));
-      }
-      overlap(i, depth, other);
+  void environment(std::size_t i, std::size_t part_index) {
+    const EnvironmentPart& part = scene_.environment[part_index];
+    overlap(i, environment_.depth(hulls_[i], part_index), "environment part '" + part.name + "'");
+    if (const auto* mesh = std::get_if<MeshShape>(&part.geometry)) {
+      std::vector<Eigen::Vector3d> v = transformed(mesh->mesh.vertices, part.pose);
       if (winding_number(v, mesh->mesh.triangles, scene_.objects[i].pose.position) > 0.5)
-        report(i, "lies inside " + other);
+        report(i, "lies inside environment part '" + part.name + "'");
     }
   }
 
   const Scene& scene_;
   const std::vector<int>& lines_;
+  EnvironmentOverlap environment_;
   std::vector<ConvexPolytope> hulls_;
   std::vector<SceneProblem> problems_;
 };

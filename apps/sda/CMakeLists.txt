@@ -1,6 +1,7 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
   main.cc
+  predict_command.cc
   scene_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::common Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::common sda::worker Boost::program_options)

@@ -12,5 +12,7 @@ inline constexpr int kExitUsage = 2;  // bad flags or arguments
 
 // sda scene check FILE...: 0 all valid, 1 a scene has problems, 2 usage.
 int scene_command(const std::vector<std::string>& args);
+// sda predict SCENE --active NAME: 0 accepted, 1 rejected, 2 error.
+int predict_command(const std::vector<std::string>& args);
 
 }  // namespace sda::cli

@@ -28,4 +28,8 @@ expect no-command 2 "usage: sda COMMAND" -- "$sda"
 expect unknown-command 2 "unknown command 'fly'" -- "$sda" fly
 expect unknown-flag 2 "unrecognised option|unrecognized option" -- "$sda" scene check --frobnicate x.yaml
 expect help 0 "validate scene files" -- "$sda" scene --help
+expect predict-top-accepted 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top
+expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
+expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active lid
+expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
 [ "$failures" -eq 0 ] || exit 1

@@ -83,9 +83,10 @@ TEST(Costs, CylinderHullIsWithinOnePercentOfItsVolume) {
   const CylinderShape can{0.04, 0.12};
   const SweepGenerator generator(hull_points(can));
   const double exact = M_PI * can.radius * can.radius * can.length;
+  // Volumes are summed exactly on a 1 nm grid: on a 4 cm can that moves the ratio by ~4e-9.
   EXPECT_NEAR(generator.hull_volume() / exact, 1.0, 0.01);
   EXPECT_NEAR(generator.hull_volume() / exact,
-              kCylinderRimPoints / (2 * M_PI) * std::sin(2 * M_PI / kCylinderRimPoints), 1e-9);
+              kCylinderRimPoints / (2 * M_PI) * std::sin(2 * M_PI / kCylinderRimPoints), 1e-8);
 }
 
 TEST(Costs, PassiveCostsTakeTheMaximumOverObjects) {

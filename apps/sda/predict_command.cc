@@ -1,0 +1,146 @@
+// sda predict SCENE --active NAME: simulate one removal and judge it (paper §V).
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "apps/sda/commands.h"
+#include "common/scene_error.h"
+#include "common/scene_loader.h"
+#include "worker/simbody_simulator.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+namespace {
+
+void write_trajectory_csv(const Scene& scene, const Outcome& out, const std::string& file) {
+  std::ofstream csv(file);
+  if (!csv) throw std::runtime_error("cannot write trajectory file " + file);
+  csv << "t,object,x,y,z,qw,qx,qy,qz\n";
+  auto row = [&](double t, const std::string& name, const Pose& p) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%.3f,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", t, name.c_str(), p.position.x(),
+                  p.position.y(), p.position.z(), p.orientation.w(), p.orientation.x(), p.orientation.y(),
+                  p.orientation.z());
+    csv << line;
+  };
+  for (const auto& traj : out.trajectories)
+    for (std::size_t i = 0; i < traj.poses.size(); ++i)
+      row(i * out.record_interval, scene.objects[traj.object].name, traj.poses[i]);
+  for (std::size_t i = 0; i < out.gripper_trajectory.size(); ++i)
+    row(i * out.record_interval, "gripper", out.gripper_trajectory[i]);
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+int predict_command(const std::vector<std::string>& args) {
+  po::options_description options("sda predict SCENE --active NAME — simulate one removal and judge it");
+  std::string cost_name, trajectory;
+  double threshold = 0;
+  options.add_options()("help,h", "print this help")("active", po::value<std::string>(), "the object to remove (required)")(
+      "cost", po::value(&cost_name), "cost to judge by (default: the scene's planner.cost)")(
+      "threshold", po::value(&threshold), "accept at or below this cost (default: the scene's planner.threshold)")(
+      "trajectory", po::value(&trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
+      "json", "print the result as JSON");
+  po::options_description hidden;
+  hidden.add_options()("scene", po::value<std::string>(), "");
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scene", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "sda predict: " << e.what() << "\n" << options;
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << options << "\nexit codes: 0 accepted, 1 rejected, 2 error\n";
+    return kExitOk;
+  }
+  if (!vm.count("scene") || !vm.count("active")) {
+    std::cerr << "sda predict: expected `sda predict SCENE --active NAME`\n" << options;
+    return kExitUsage;
+  }
+  try {
+    const Scene scene = load_scene(vm["scene"].as<std::string>());
+    const std::string active = vm["active"].as<std::string>();
+    const int index = scene.object_index(active);
+    if (index < 0) {
+      std::cerr << "sda predict: the scene has no object '" << active << "'\n";
+      return kExitUsage;
+    }
+    CostKind cost = scene.planner.cost;
+    if (vm.count("cost")) {
+      auto parsed = parse_cost_kind(cost_name);
+      if (!parsed) {
+        std::cerr << "sda predict: --cost: unknown cost '" << cost_name << "'\n";
+        return kExitUsage;
+      }
+      cost = *parsed;
+    }
+    if (!vm.count("threshold")) threshold = scene.planner.threshold;
+
+    const SimbodySimulator simulator(scene);
+    const Outcome settled = simulator.settle(perceived_configuration(scene));
+    if (settled.status != OutcomeStatus::ok) {
+      std::cerr << "sda predict: the scene does not come to rest: " << settled.message << "\n";
+      return kExitUsage;
+    }
+    Job job;
+    job.configuration = settled.child;
+    job.active = index;
+    job.cost = cost;
+    job.weights = scene.planner.weights;
+    job.record_trajectories = !trajectory.empty();
+    const Outcome out = simulator.simulate(job);
+    if (!trajectory.empty()) write_trajectory_csv(scene, out, trajectory);
+    const double value = out.cost(cost);
+    const bool accepted = out.status == OutcomeStatus::ok && value <= threshold;
+    const auto& c = out.costs;
+    if (vm.count("json")) {
+      std::cout << "{\"scene\": \"" << scene.name << "\", \"active\": \"" << active << "\", \"status\": \""
+                << to_string(out.status) << "\", \"grasp\": \"" << out.grasp << "\", \"message\": \"" << out.message
+                << "\", \"cost\": \"" << to_string(cost) << "\", \"value\": " << json_number(value)
+                << ", \"threshold\": " << json_number(threshold) << ", \"accepted\": " << (accepted ? "true" : "false")
+                << ", \"costs\": {\"pose_shift\": " << json_number(c.pose_shift)
+                << ", \"path_length\": " << json_number(c.path_length)
+                << ", \"swept_volume\": " << json_number(c.swept_volume)
+                << ", \"weighted_swept_volume\": " << json_number(c.weighted_swept_volume)
+                << "}, \"stats\": {\"simulated_time\": " << json_number(out.stats.simulated_time)
+                << ", \"wall_time\": " << json_number(out.stats.wall_time) << ", \"steps\": " << out.stats.steps
+                << ", \"settle_wall_time\": " << json_number(settled.stats.wall_time) << "}}\n";
+    } else {
+      std::printf("remove '%s' from %s: %s%s%s\n", active.c_str(), scene.name.c_str(),
+                  std::string(to_string(out.status)).c_str(), out.message.empty() ? "" : " — ", out.message.c_str());
+      if (!out.grasp.empty()) std::printf("  grasp             %s\n", out.grasp.c_str());
+      std::printf("  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
+                  "  weighted_swept    %.4f\n",
+                  c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
+      std::printf("  verdict           %s (%s %s threshold %g)\n", accepted ? "accepted" : "rejected",
+                  std::string(to_string(cost)).c_str(), json_number(value).c_str(), threshold);
+      std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
+                  out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
+                  static_cast<long long>(out.stats.steps), settled.stats.wall_time);
+    }
+    return accepted ? kExitOk : 1;
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "sda predict: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace sda::cli

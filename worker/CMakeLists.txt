@@ -1,0 +1,12 @@
+# The Simbody simulator (scene → MultibodySystem, gripper, grasp, trajectories, recording).
+# Simbody stays inside this folder: other code sees common/simulator.h.
+add_library(sda_worker
+  grasp_planner.cc
+  gripper_path.cc
+  simbody_simulator.cc
+  simbody_world.cc
+)
+add_library(sda::worker ALIAS sda_worker)
+target_link_libraries(sda_worker
+  PUBLIC sda::common
+  PRIVATE sda::options SimTKsimbody SimTKmath SimTKcommon)

@@ -1,0 +1,143 @@
+#include "worker/grasp_planner.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "common/convex_overlap.h"
+#include "common/environment_overlap.h"
+
+namespace sda {
+namespace {
+
+constexpr double kPathSampleSpacing = 0.01;  // [m] between collision checks along a path
+
+std::vector<Eigen::Vector3d> placed(const std::vector<Eigen::Vector3d>& local, const Eigen::Quaterniond& q,
+                                    const Eigen::Vector3d& at) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& p : local) out.push_back(q * p + at);
+  return out;
+}
+
+// Half-extents of the shape's bounding box in its own frame.
+Eigen::Vector3d half_extents(const Shape& shape) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : hull_points(shape)) box.extend(p);
+  return box.sizes() / 2;
+}
+
+class Planner {
+ public:
+  Planner(const Scene& scene, const Configuration& configuration, int active, const SimulationSettings& settings)
+      : scene_(scene), config_(configuration), active_(active), settings_(settings), environment_(scene.environment) {
+    for (std::size_t i = 0; i < config_.objects.size(); ++i)
+      if (config_.objects[i] == active_) active_pose_ = config_.poses[i];
+  }
+
+  GraspPlan candidate(const std::string& name, const Eigen::Vector3d& approach) {
+    GraspPlan plan;
+    plan.name = name;
+    const Eigen::Vector3d& out = scene_.access.direction;
+    const Shape& shape = scene_.objects[active_].shape;
+    const Eigen::Vector3d half = half_extents(shape);
+
+    // The object face that looks most along the approach.
+    const Eigen::Matrix3d r = active_pose_.orientation.toRotationMatrix();
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(r.col(k).dot(approach)) > std::abs(r.col(axis).dot(approach))) axis = k;
+    const Eigen::Vector3d normal = r.col(axis) * (r.col(axis).dot(approach) >= 0 ? 1.0 : -1.0);
+    const Eigen::Vector3d face = active_pose_.position + normal * half[axis];
+
+    const BoxShape& paddle = scene_.gripper.box;
+    plan.paddle_orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), approach);
+    plan.grasp_position = face + approach * paddle.size.x() / 2;
+
+    // Start clear of every object along the approach.
+    double clear = 0;
+    for (std::size_t i = 0; i < config_.objects.size(); ++i) {
+      double reach = -INFINITY;
+      for (const auto& p : placed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i].orientation,
+                                  config_.poses[i].position))
+        reach = std::max(reach, (p - plan.grasp_position).dot(approach));
+      clear = std::max(clear, reach);
+    }
+    const Eigen::Vector3d start = plan.grasp_position + approach * (clear + paddle.size.x() / 2 + settings_.standoff);
+    const Eigen::Vector3d lifted = plan.grasp_position + Eigen::Vector3d::UnitZ() * settings_.lift;
+    const Eigen::Vector3d released = lifted + out * exit_distance(lifted - plan.grasp_position, out);
+
+    plan.path = GripperPath(start);
+    const double speed = scene_.gripper.speed, min_time = settings_.min_segment_time;
+    plan.grasp_time = plan.path.move_to(plan.grasp_position, speed, min_time);
+    plan.path.move_to(lifted, speed, min_time);
+    plan.release_time = plan.path.move_to(released, speed, min_time);
+
+    plan.rejection = collision(plan, start);
+    plan.feasible = plan.rejection.empty();
+    return plan;
+  }
+
+ private:
+  // How far along `out` the active object, already shifted by `offset`, must travel to be
+  // exit_margin beyond the workspace through some face of it.
+  double exit_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
+    const auto points = placed(hull_points(scene_.objects[active_].shape), active_pose_.orientation,
+                               active_pose_.position + offset);
+    double best = INFINITY;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(out[k]) < 1e-9) continue;
+      double need = 0;
+      for (const auto& p : points) {
+        const double s = out[k] < 0 ? (p[k] - scene_.workspace.min[k] + settings_.exit_margin) / -out[k]
+                                    : (scene_.workspace.max[k] - p[k] + settings_.exit_margin) / out[k];
+        need = std::max(need, s);
+      }
+      best = std::min(best, need);
+    }
+    return best;
+  }
+
+  std::string collision(const GraspPlan& plan, const Eigen::Vector3d& start) const {
+    const auto paddle = hull_points(scene_.gripper.box);
+    const auto carried = hull_points(scene_.objects[active_].shape);
+    const double end = plan.release_time;
+    const double length = (plan.grasp_position - start).norm() + settings_.lift +
+                          (plan.path.position(end) - plan.grasp_position).norm();
+    const int samples = std::max(2, static_cast<int>(length / kPathSampleSpacing));
+    for (int i = 0; i <= samples; ++i) {
+      // Sample by time; the quintic slows at waypoints, so samples crowd there, never thin out below spacing/2.
+      const double t = end * i / samples;
+      const Eigen::Vector3d at = plan.path.position(t);
+      const bool carrying = t > plan.grasp_time;
+      const EnvironmentContact hit = environment_.deepest(convex_polytope(placed(paddle, plan.paddle_orientation, at)));
+      if (hit.depth > settings_.path_clearance)
+        return "the gripper hits '" + scene_.environment[hit.part].name + "' " + (carrying ? "extracting" : "approaching");
+      if (carrying) {
+        const Eigen::Vector3d offset = at - plan.grasp_position;
+        const EnvironmentContact c = environment_.deepest(
+            convex_polytope(placed(carried, active_pose_.orientation, active_pose_.position + offset)));
+        if (c.depth > settings_.path_clearance)
+          return "the carried object hits '" + scene_.environment[c.part].name + "'";
+      }
+    }
+    return "";
+  }
+
+  const Scene& scene_;
+  const Configuration& config_;
+  int active_;
+  const SimulationSettings& settings_;
+  EnvironmentOverlap environment_;
+  Pose active_pose_;
+};
+
+}  // namespace
+
+std::vector<GraspPlan> plan_grasps(const Scene& scene, const Configuration& configuration, int active,
+                                   const SimulationSettings& settings) {
+  Planner planner(scene, configuration, active, settings);
+  // `approach` points from the object towards where the gripper comes from.
+  return {planner.candidate("access", scene.access.direction), planner.candidate("top", Eigen::Vector3d::UnitZ())};
+}
+
+}  // namespace sda
