@@ -38,9 +38,15 @@ double CostTracker::running(CostKind kind) const {
   double value = 0;
   for (std::size_t i = 0; i < volume_.size(); ++i) {
     switch (kind) {
-      case CostKind::swept_volume: value = std::max(value, volume_[i].ratio()); break;
-      case CostKind::weighted_swept_volume: value = std::max(value, weighted_volume_[i].ratio()); break;
-      case CostKind::path_length: value = std::max(value, path_[i]); break;
+      case CostKind::swept_volume:
+        value = std::max(value, volume_[i].ratio());
+        break;
+      case CostKind::weighted_swept_volume:
+        value = std::max(value, weighted_volume_[i].ratio());
+        break;
+      case CostKind::path_length:
+        value = std::max(value, path_[i]);
+        break;
       case CostKind::pose_shift:
         if (started_) value = std::max(value, (last_[i].position - first_[i].position).norm());
         break;

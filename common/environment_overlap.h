@@ -23,7 +23,7 @@ class EnvironmentOverlap {
   double depth(const ConvexPolytope& body, std::size_t part) const;
 
  private:
-  const std::vector<EnvironmentPart>* parts_;          // borrowed
+  const std::vector<EnvironmentPart>* parts_;        // borrowed
   std::vector<std::vector<ConvexPolytope>> pieces_;  // per part: its box, or its mesh's triangles, in world
 };
 

@@ -4,13 +4,20 @@ namespace sda {
 
 std::string_view to_string(OutcomeStatus status) {
   switch (status) {
-    case OutcomeStatus::ok: return "ok";
-    case OutcomeStatus::exceeds_budget: return "exceeds_budget";
-    case OutcomeStatus::active_moved: return "active_moved";
-    case OutcomeStatus::out_of_workspace: return "out_of_workspace";
-    case OutcomeStatus::planning_failure: return "planning_failure";
-    case OutcomeStatus::unstable_start: return "unstable_start";
-    case OutcomeStatus::simulation_failed: return "simulation_failed";
+    case OutcomeStatus::ok:
+      return "ok";
+    case OutcomeStatus::exceeds_budget:
+      return "exceeds_budget";
+    case OutcomeStatus::active_moved:
+      return "active_moved";
+    case OutcomeStatus::out_of_workspace:
+      return "out_of_workspace";
+    case OutcomeStatus::planning_failure:
+      return "planning_failure";
+    case OutcomeStatus::unstable_start:
+      return "unstable_start";
+    case OutcomeStatus::simulation_failed:
+      return "simulation_failed";
   }
   return "?";
 }

@@ -60,13 +60,13 @@ struct SimulationStats {
 struct Outcome {
   std::int64_t job_id = 0;
   OutcomeStatus status = OutcomeStatus::ok;
-  Costs costs;                // over the passive objects; meaningful for ok and exceeds_budget
-  Configuration child;        // the passive objects' final poses: the next configuration
-  std::string grasp;          // the grasp candidate used: "access" or "top"
-  double grasp_time = 0;      // [s] from the start of the action: end of T1
-  double release_time = 0;    // [s] end of T2
-  std::string message;        // a human-readable reason for a non-ok status
-  double record_interval = 0.01;           // [s]
+  Costs costs;                                 // over the passive objects; meaningful for ok and exceeds_budget
+  Configuration child;                         // the passive objects' final poses: the next configuration
+  std::string grasp;                           // the grasp candidate used: "access" or "top"
+  double grasp_time = 0;                       // [s] from the start of the action: end of T1
+  double release_time = 0;                     // [s] end of T2
+  std::string message;                         // a human-readable reason for a non-ok status
+  double record_interval = 0.01;               // [s]
   std::vector<ObjectTrajectory> trajectories;  // every object's, when the job asked for them
   std::vector<Pose> gripper_trajectory;        // likewise
   SimulationStats stats;

@@ -81,8 +81,8 @@ class Planner {
   // How far along `out` the active object, already shifted by `offset`, must travel to be
   // exit_margin beyond the workspace through some face of it.
   double exit_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
-    const auto points = placed(hull_points(scene_.objects[active_].shape), active_pose_.orientation,
-                               active_pose_.position + offset);
+    const auto points =
+        placed(hull_points(scene_.objects[active_].shape), active_pose_.orientation, active_pose_.position + offset);
     double best = INFINITY;
     for (int k = 0; k < 3; ++k) {
       if (std::abs(out[k]) < 1e-9) continue;
@@ -101,8 +101,8 @@ class Planner {
     const auto paddle = hull_points(scene_.gripper.box);
     const auto carried = hull_points(scene_.objects[active_].shape);
     const double end = plan.release_time;
-    const double length = (plan.grasp_position - start).norm() + settings_.lift +
-                          (plan.path.position(end) - plan.grasp_position).norm();
+    const double length =
+        (plan.grasp_position - start).norm() + settings_.lift + (plan.path.position(end) - plan.grasp_position).norm();
     const int samples = std::max(2, static_cast<int>(length / kPathSampleSpacing));
     for (int i = 0; i <= samples; ++i) {
       // Sample by time; the quintic slows at waypoints, so samples crowd there, never thin out below spacing/2.
@@ -111,7 +111,8 @@ class Planner {
       const bool carrying = t > plan.grasp_time;
       const EnvironmentContact hit = environment_.deepest(convex_polytope(placed(paddle, plan.paddle_orientation, at)));
       if (hit.depth > settings_.path_clearance)
-        return "the gripper hits '" + scene_.environment[hit.part].name + "' " + (carrying ? "extracting" : "approaching");
+        return "the gripper hits '" + scene_.environment[hit.part].name + "' " +
+               (carrying ? "extracting" : "approaching");
       if (carrying) {
         const Eigen::Vector3d offset = at - plan.grasp_position;
         const EnvironmentContact c = environment_.deepest(

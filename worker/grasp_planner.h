@@ -24,14 +24,14 @@
 namespace sda {
 
 struct GraspPlan {
-  std::string name;                         // "access" or "top"
-  Eigen::Quaterniond paddle_orientation;    // of the gripper's box (its x along the approach)
-  Eigen::Vector3d grasp_position;           // gripper centre at the grasp [m]
+  std::string name;                       // "access" or "top"
+  Eigen::Quaterniond paddle_orientation;  // of the gripper's box (its x along the approach)
+  Eigen::Vector3d grasp_position;         // gripper centre at the grasp [m]
   GripperPath path{Eigen::Vector3d::Zero()};
-  double grasp_time = 0;                    // end of T1 [s]
-  double release_time = 0;                  // end of T2 [s]
+  double grasp_time = 0;    // end of T1 [s]
+  double release_time = 0;  // end of T2 [s]
   bool feasible = false;
-  std::string rejection;                    // why not, when not feasible
+  std::string rejection;  // why not, when not feasible
 };
 
 // All candidates in order, feasible or not. `active` indexes Scene::objects and must be in

@@ -64,6 +64,13 @@ class Run {
   std::int64_t steps_before_ = 0;
 };
 
+// Index of the first pose whose centre is outside the workspace, or -1.
+int first_outside(const Scene& scene, const std::vector<Pose>& poses) {
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (!scene.workspace.contains(poses[i].position)) return static_cast<int>(i);
+  return -1;
+}
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
@@ -103,7 +110,8 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
       out.child.objects.push_back(config.objects[i]);
     }
   }
-  if (active_slot < 0) throw std::invalid_argument("job " + std::to_string(job.id) + ": the active object is not in the configuration");
+  if (active_slot < 0)
+    throw std::invalid_argument("job " + std::to_string(job.id) + ": the active object is not in the configuration");
 
   // Paper Alg. 2, line 3: plan T1 and T2. No reachable grasp ends the step here.
   const std::vector<GraspPlan> grasps = plan_grasps(*scene_, config, job.active, settings_);
@@ -221,6 +229,11 @@ Outcome SimbodySimulator::settle(const Configuration& configuration) const {
       const double t = k * dt;
       last = world.object_poses(run.step_to(t));
       out.stats.simulated_time = t;
+      if (const int gone = first_outside(*scene_, last); gone >= 0) {
+        out.status = OutcomeStatus::unstable_start;
+        out.message = "'" + scene_->objects[configuration.objects[gone]].name + "' left the workspace while settling";
+        break;
+      }
       window.push_back(last);
       if (static_cast<int>(window.size()) > rest_samples + 1) window.pop_front();
       if (static_cast<int>(window.size()) > rest_samples && at_rest(window, settings_)) break;

@@ -79,15 +79,15 @@ void SimbodyWorld::add_object(const SceneObject& object, const SimulationSetting
     body.addContactSurface(Transform(), ContactSurface(ContactGeometry::Brick(half),
                                                        material(settings.brick_stiffness, object.friction, settings)));
     const auto mesh = PolygonalMesh::createBrickMesh(half, settings.box_mesh_resolution);
-    body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation,
-                                                       settings.foundation_thickness)
-                                            .joinClique(clique));
+    body.addContactSurface(
+        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
+                         .joinClique(clique));
     box_cliques_.push_back(clique);
   } else if (const auto* can = std::get_if<CylinderShape>(&object.shape)) {
     const auto mesh = PolygonalMesh::createCylinderMesh(ZAxis, can->radius, can->length / 2, 2);
-    body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation,
-                                                       settings.foundation_thickness)
-                                            .joinClique(clique));
+    body.addContactSurface(
+        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
+                         .joinClique(clique));
   } else {
     const auto& mesh = std::get<MeshShape>(object.shape).mesh;
     body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(to_simtk(mesh)), foundation,
@@ -108,10 +108,10 @@ void SimbodyWorld::add_environment(const Scene& scene, const SimulationSettings&
       for (auto c : box_cliques_) surface.joinClique(c);  // boxes meet planes through their Brick only
       ground.addContactSurface(at, surface);
     } else {
-      const PolygonalMesh mesh = std::holds_alternative<BoxShape>(part.geometry)
-                                     ? brick_mesh(to_simtk(std::get<BoxShape>(part.geometry).size / 2),
-                                                  settings.environment_face_size)
-                                     : to_simtk(std::get<MeshShape>(part.geometry).mesh);
+      const PolygonalMesh mesh =
+          std::holds_alternative<BoxShape>(part.geometry)
+              ? brick_mesh(to_simtk(std::get<BoxShape>(part.geometry).size / 2), settings.environment_face_size)
+              : to_simtk(std::get<MeshShape>(part.geometry).mesh);
       ground.addContactSurface(to_simtk(part.pose),
                                ContactSurface(ContactGeometry::TriangleMesh(mesh),
                                               material(settings.foundation_stiffness, part.friction, settings),
@@ -129,7 +129,9 @@ class PathMotion : public Motion::Custom::Implementation {
   explicit PathMotion(GripperPath path) : path_(std::move(path)) {}
   Implementation* clone() const override { return new PathMotion(*this); }
   Motion::Level getLevel(const State&) const override { return Motion::Position; }
-  void calcPrescribedPosition(const State& s, int nq, Real* q) const override { copy(path_.position(s.getTime()), nq, q); }
+  void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
+    copy(path_.position(s.getTime()), nq, q);
+  }
   void calcPrescribedPositionDot(const State& s, int nq, Real* q) const override {
     copy(path_.velocity(s.getTime()), nq, q);
   }
@@ -152,7 +154,8 @@ void SimbodyWorld::add_gripper(const Scene& scene, const GraspPlan& grasp, int a
   Body::Rigid body(MassProperties(1.0, Vec3(0), UnitInertia::brick(half)));
   const Eigen::Quaterniond& q = grasp.paddle_orientation;
   ContactSurface paddle(ContactGeometry::TriangleMesh(PolygonalMesh::createBrickMesh(half, 2)),
-                        material(settings.foundation_stiffness, kDefaultFriction, settings), settings.foundation_thickness);
+                        material(settings.foundation_stiffness, kDefaultFriction, settings),
+                        settings.foundation_thickness);
   // Never the environment (the plan avoids it) nor the active object: that contact pushed the
   // object before the grasp and threw it at release (notes/simbody.md).
   paddle.joinClique(static_clique_).joinClique(object_cliques_[active_slot]);
@@ -161,7 +164,8 @@ void SimbodyWorld::add_gripper(const Scene& scene, const GraspPlan& grasp, int a
   Motion::Custom(*gripper_, new PathMotion(grasp.path));
   gripper_start_ = grasp.path.position(0);
   // The weld holds the object where it was planned to be grasped, relative to the gripper.
-  const Transform object_in_gripper = ~Transform(Vec3(to_simtk(grasp.grasp_position))) * to_simtk(start_poses_[active_slot]);
+  const Transform object_in_gripper =
+      ~Transform(Vec3(to_simtk(grasp.grasp_position))) * to_simtk(start_poses_[active_slot]);
   weld_ = std::make_unique<Constraint::Weld>(*gripper_, object_in_gripper, bodies_[active_slot], Transform());
   weld_->setDisabledByDefault(true);
 }

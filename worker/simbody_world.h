@@ -36,7 +36,7 @@ class SimbodyWorld {
   SimTK::GeneralForceSubsystem forces_;
   SimTK::ContactTrackerSubsystem tracker_;
   SimTK::CompliantContactSubsystem contact_;
-  SimTK::ContactCliqueId static_clique_;          // ground surfaces and the gripper: never touch
+  SimTK::ContactCliqueId static_clique_;             // ground surfaces and the gripper: never touch
   std::vector<SimTK::ContactCliqueId> box_cliques_;  // box meshes: half-spaces join these
   std::vector<SimTK::ContactCliqueId> object_cliques_;
   std::vector<SimTK::MobilizedBody::Free> bodies_;

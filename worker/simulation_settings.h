@@ -9,30 +9,30 @@ struct SimulationSettings {
   double accuracy = 1e-3;
   double record_interval = 0.01;  // [s]: 100 Hz pose recording
   // Contact.
-  double foundation_stiffness = 3e5;  // elastic foundation [Pa], meshes
-  double foundation_thickness = 0.01;  // [m]
-  double brick_stiffness = 3e5;        // box corners on planes [N/m]
-  double dissipation = 2.0;            // Hunt–Crossley [s/m]; the brick contact needs ≥ 2
+  double foundation_stiffness = 3e5;          // elastic foundation [Pa], meshes
+  double foundation_thickness = 0.01;         // [m]
+  double brick_stiffness = 3e5;               // box corners on planes [N/m]
+  double dissipation = 2.0;                   // Hunt–Crossley [s/m]; the brick contact needs ≥ 2
   double dynamic_friction_ratio = 5.0 / 6.0;  // μd = ratio · μs (0.6 → 0.5)
   double transition_velocity = 1e-2;          // friction regularisation [m/s]
   int box_mesh_resolution = 2;                // createBrickMesh resolution for objects
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
   // Gripper trajectories.
-  double standoff = 0.03;          // [m] the approach starts this far clear of every object
-  double lift = 0.03;              // [m] lifted straight up after the grasp, before extraction
-  double exit_margin = 0.05;       // [m] carried this far beyond the workspace before release
-  double min_segment_time = 0.3;   // [s] shortest segment, so that short moves stay gentle
+  double standoff = 0.03;         // [m] the approach starts this far clear of every object
+  double lift = 0.03;             // [m] lifted straight up after the grasp, before extraction
+  double exit_margin = 0.05;      // [m] carried this far beyond the workspace before release
+  double min_segment_time = 0.3;  // [s] shortest segment, so that short moves stay gentle
   // Tolerances.
   double active_moved_distance = 0.01;  // [m] active object displaced more before the grasp
   double active_moved_angle = 0.087;    // [rad] (5°)
   double path_clearance = 0.002;        // [m] gripper/carried object may touch the environment by this
   // Stopping.
-  double rest_window = 0.2;         // [s] at rest: no body moved more than below over this window
-  double rest_distance = 1e-3;      // [m]
-  double rest_angle = 0.01;         // [rad]
-  double max_settle_time = 3.0;     // [s] after the release (or for settling)
+  double rest_window = 0.2;            // [s] at rest: no body moved more than below over this window
+  double rest_distance = 1e-3;         // [m]
+  double rest_angle = 0.01;            // [rad]
+  double max_settle_time = 3.0;        // [s] after the release (or for settling)
   double budget_check_interval = 0.1;  // [s] how often the running cost is compared with the budget
-  double unstable_distance = 0.05;  // [m] settling that moves an object more than this: unstable_start
+  double unstable_distance = 0.05;     // [m] settling that moves an object more than this: unstable_start
 };
 
 }  // namespace sda

@@ -45,7 +45,8 @@ int predict_command(const std::vector<std::string>& args) {
   po::options_description options("sda predict SCENE --active NAME — simulate one removal and judge it");
   std::string cost_name, trajectory;
   double threshold = 0;
-  options.add_options()("help,h", "print this help")("active", po::value<std::string>(), "the object to remove (required)")(
+  options.add_options()("help,h", "print this help")("active", po::value<std::string>(),
+                                                     "the object to remove (required)")(
       "cost", po::value(&cost_name), "cost to judge by (default: the scene's planner.cost)")(
       "threshold", po::value(&threshold), "accept at or below this cost (default: the scene's planner.threshold)")(
       "trajectory", po::value(&trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
@@ -124,9 +125,10 @@ int predict_command(const std::vector<std::string>& args) {
       std::printf("remove '%s' from %s: %s%s%s\n", active.c_str(), scene.name.c_str(),
                   std::string(to_string(out.status)).c_str(), out.message.empty() ? "" : " — ", out.message.c_str());
       if (!out.grasp.empty()) std::printf("  grasp             %s\n", out.grasp.c_str());
-      std::printf("  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
-                  "  weighted_swept    %.4f\n",
-                  c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
+      std::printf(
+          "  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
+          "  weighted_swept    %.4f\n",
+          c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
       std::printf("  verdict           %s (%s %s threshold %g)\n", accepted ? "accepted" : "rejected",
                   std::string(to_string(cost)).c_str(), json_number(value).c_str(), threshold);
       std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",

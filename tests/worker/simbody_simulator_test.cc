@@ -135,3 +135,141 @@ TEST(SimbodySimulator, BudgetStopsTheSimulationEarlyWithALowerBound) {
 
 }  // namespace
 }  // namespace sda
+
+namespace sda {
+namespace {
+
+const std::string kFloorScene = R"(name: floor-scene
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
+workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+)";
+
+TEST(SimbodyPhysics, PyramidBridgeStaysWhenTakenFirstAndDropsWhenABaseGoes) {
+  // A 0.6 m beam bridges two cubes 0.3 m apart (centres 0.32 m apart). Taken first, nothing
+  // else is touched (c_w ≈ 1). Pulling a base out removes one of the beam's two supports; its
+  // centre of mass is then over empty space and it tips down by up to 0.3 m: with z weighted 2
+  // that is far above c_w 2 (or it leaves the workspace).
+  const Scene pyramid = scene_text(kFloorScene + R"(
+  - {name: left, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, -0.16, 0.15]}}
+  - {name: right, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.16, 0.15]}}
+  - {name: bridge, box: {size: [0.3, 0.62, 0.1]}, mass: 2, pose: {xyz: [0.6, 0, 0.35]}}
+)");
+  const Outcome bridge_first = remove(pyramid, "bridge");
+  ASSERT_EQ(bridge_first.status, OutcomeStatus::ok) << bridge_first.message;
+  EXPECT_LT(bridge_first.costs.weighted_swept_volume, 1.1);
+  const Outcome base_first = remove(pyramid, "left");
+  EXPECT_TRUE(base_first.status == OutcomeStatus::out_of_workspace || base_first.costs.weighted_swept_volume > 2)
+      << to_string(base_first.status) << " c_w " << base_first.costs.weighted_swept_volume;
+}
+
+const std::string kShelf = R"(name: shelf
+environment:
+  - {name: board, box: {size: [0.5, 1.0, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}
+workspace: {min: [-0.4, -0.6, 0.9], max: [0.8, 0.6, 1.6]}
+access: {direction: [-1, 0, 0]}
+objects:
+)";
+
+std::string box_on_shelf(double overhang) {
+  // The board's front edge is at x = 0.2; a 0.3 m long box whose front overhangs it by `overhang`.
+  return kShelf + "  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [" +
+         std::to_string(0.2 + 0.15 - overhang) + ", 0, 1.1]}}\n";
+}
+
+TEST(SimbodyPhysics, BoxOverhangingAShelfEdgeStaysBelowHalfAndFallsAbove) {
+  // A uniform box tips over an edge when its centre of mass passes it: at half its length
+  // (0.15 m here). Contact on a meshed board tips a little early (notes/simbody.md: 0.13–0.14 m
+  // at this resolution), so test well inside each side: 0.08 m stays, 0.22 m falls.
+  const Scene stays = scene_text(box_on_shelf(0.08));
+  const SimbodySimulator s1(stays);
+  const Outcome rest = s1.settle(perceived_configuration(stays));
+  EXPECT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
+  EXPECT_LT((rest.child.poses[0].position - stays.objects[0].pose.position).norm(), 0.005);
+  const Scene falls = scene_text(box_on_shelf(0.22));
+  const SimbodySimulator s2(falls);
+  const Outcome fall = s2.settle(perceived_configuration(falls));
+  EXPECT_EQ(fall.status, OutcomeStatus::unstable_start) << "moved only to " << fall.child.poses[0].position.transpose();
+  EXPECT_NE(fall.message.find("'box' left the workspace while settling"), std::string::npos) << fall.message;
+}
+
+TEST(SimbodyPhysics, CanInFrontOfTheBoxIsPushedIntoIt) {
+  // The paddle (z 1.05–1.15 at the box's mid-height) sweeps in from the open side towards the
+  // box; a 12 cm can standing squarely in that corridor is pushed ahead of it into the box,
+  // which it then shoves: the can moves, or the active object is pushed before the grasp.
+  const Scene scene = scene_text(kShelf + R"(
+  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.45, 0, 1.1]}}
+  - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.24, 0.03, 1.06]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.status == OutcomeStatus::active_moved ||
+              out.costs.pose_shift > 0.02)
+      << to_string(out.status) << " pose shift " << out.costs.pose_shift;
+}
+
+TEST(SimbodyPhysics, CanAtTheShelfsSideEdgeInTheApproachPathFallsOff) {
+  // The paddle spans y ±0.08; a can of radius 0.033 at y = 0.105 overlaps it by 8 mm, so the
+  // paddle's corner strikes it off-centre. The contact normal, from the corner towards the can's
+  // axis, points mostly sideways (+y), and the board's side edge is only 2.5 cm away (y = 0.13):
+  // the can is knocked off the shelf and leaves the workspace, whose floor is above the ground.
+  const Scene scene = scene_text(R"(name: shelf-side
+environment:
+  - {name: board, box: {size: [0.5, 0.26, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}
+workspace: {min: [-0.4, -0.6, 0.9], max: [0.8, 0.6, 1.6]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 1.1]}}
+  - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.25, 0.105, 1.06]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << out.message << " pose shift " << out.costs.pose_shift;
+  EXPECT_NE(out.message.find("'can'"), std::string::npos) << out.message;
+}
+
+TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
+  // A 10 cm cube stands between the open side and the active box's front face (x 0.2–0.3,
+  // face at x = 0.4). The paddle must end touching that face, so it sweeps through the cube's
+  // place: the cube is pushed at least 0.1 m, or jammed into the active box and pushes it.
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.25, 0, 0.05]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_TRUE(out.status == OutcomeStatus::active_moved || out.costs.pose_shift > 0.05)
+      << to_string(out.status) << " pose shift " << out.costs.pose_shift;
+}
+
+TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
+  // A 0.5 m panel leans at 15° on the box's top edge (its inner face through y = 0.15,
+  // z = 0.3). Without the box its weight's moment about the bottom edge is unbalanced: it falls
+  // flat, its top dropping ~0.45 m and turning 75°, far above c_w 2.
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.costs.weighted_swept_volume > 2)
+      << to_string(out.status) << " c_w " << out.costs.weighted_swept_volume;
+}
+
+TEST(SimbodyPhysics, MeshObjectsTouchAndRest) {
+  // A mesh carton (the unit cube file scaled to 0.2 m) on a box carton rests where it is put and
+  // leaves when taken: mesh–mesh and mesh–plane contact both carry load.
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: base, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: top, mesh: {file: unit_cube.stl, scale: 0.2}, mass: 1, pose: {xyz: [0.6, 0, 0.4]}}
+)");
+  const SimbodySimulator simulator(scene);
+  const Outcome rest = simulator.settle(perceived_configuration(scene));
+  ASSERT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
+  EXPECT_LT(std::abs(rest.child.poses[1].position.z() - 0.4), 0.005);  // held up by the base
+  const Outcome out = remove(scene, "top");
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  EXPECT_LT(out.costs.weighted_swept_volume, 1.1);
+}
+
+}  // namespace
+}  // namespace sda
