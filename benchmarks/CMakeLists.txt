@@ -1,3 +1,6 @@
 # Google Benchmark targets: built, never run as tests. Figures go to the README.
 add_executable(swept_volume_benchmark swept_volume_benchmark.cc)
 target_link_libraries(swept_volume_benchmark PRIVATE sda::options sda::common benchmark::benchmark)
+
+add_executable(simulation_benchmark simulation_benchmark.cc)
+target_link_libraries(simulation_benchmark PRIVATE sda::options sda::worker benchmark::benchmark)

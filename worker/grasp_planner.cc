@@ -64,13 +64,15 @@ class Planner {
     }
     const Eigen::Vector3d start = plan.grasp_position + approach * (clear + paddle.size.x() / 2 + settings_.standoff);
     const Eigen::Vector3d lifted = plan.grasp_position + Eigen::Vector3d::UnitZ() * settings_.lift;
-    const Eigen::Vector3d released = lifted + out * exit_distance(lifted - plan.grasp_position, out);
+    const double exit = exit_distance(lifted - plan.grasp_position, out);
+    const double slow = std::min(exit, clear_distance(lifted - plan.grasp_position, out));
 
     plan.path = GripperPath(start);
     const double speed = scene_.gripper.speed, min_time = settings_.min_segment_time;
     plan.grasp_time = plan.path.move_to(plan.grasp_position, speed, min_time);
     plan.path.move_to(lifted, speed, min_time);
-    plan.release_time = plan.path.move_to(released, speed, min_time);
+    plan.release_time = plan.path.move_to(lifted + out * slow, speed, min_time);
+    if (exit > slow) plan.release_time = plan.path.move_to(lifted + out * exit, settings_.free_space_speed, min_time);
 
     plan.rejection = collision(plan, start);
     plan.feasible = plan.rejection.empty();
@@ -95,6 +97,33 @@ class Planner {
       best = std::min(best, need);
     }
     return best;
+  }
+
+  // How far along `out` the active object, shifted by `offset`, must travel until it is
+  // clear_margin past every other object whose extent across `out` overlaps its own.
+  double clear_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
+    Eigen::AlignedBox3d carried;
+    for (const auto& p :
+         placed(hull_points(scene_.objects[active_].shape), active_pose_.orientation, active_pose_.position + offset))
+      carried.extend(p);
+    const double trailing = carried.min().dot(out.cwiseMax(0)) + carried.max().dot(out.cwiseMin(0));
+    double need = 0;
+    for (std::size_t i = 0; i < config_.objects.size(); ++i) {
+      if (config_.objects[i] == active_) continue;
+      Eigen::AlignedBox3d other;
+      for (const auto& p : placed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i].orientation,
+                                  config_.poses[i].position))
+        other.extend(p);
+      bool in_corridor = true;  // overlapping on every axis the motion does not run along
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(out[k]) < 0.5 && (other.min()[k] > carried.max()[k] + settings_.clear_margin ||
+                                       other.max()[k] < carried.min()[k] - settings_.clear_margin))
+          in_corridor = false;
+      if (!in_corridor) continue;
+      const double leading = other.max().dot(out.cwiseMax(0)) + other.min().dot(out.cwiseMin(0));
+      need = std::max(need, leading - trailing + settings_.clear_margin);
+    }
+    return need;
   }
 
   std::string collision(const GraspPlan& plan, const Eigen::Vector3d& start) const {

@@ -7,7 +7,9 @@
 // Each: T1 approaches in a straight line from clear of every object (settings.standoff beyond
 // the farthest one along the approach) to touching the face, the paddle's thin side along the
 // approach; the grasp welds; T2 lifts by settings.lift, then extracts along the access
-// direction until the object is settings.exit_margin beyond the workspace; then release.
+// direction at the gripper's speed until the object is settings.clear_margin past every other
+// object in its corridor, then at settings.free_space_speed until it is settings.exit_margin
+// beyond the workspace; then release.
 // A candidate whose paddle (on T1 and T2) or carried object (on T2) reaches more than
 // settings.path_clearance into the static environment is rejected, with the reason.
 #pragma once

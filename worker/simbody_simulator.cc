@@ -35,7 +35,9 @@ class Run {
  public:
   Run(SimbodyWorld& world, const SimulationSettings& settings) : world_(world), integrator_(world.system()) {
     integrator_.setAccuracy(settings.accuracy);
-    // Land exactly on every recording and event time, so that welds switch on a real state.
+    // Land exactly on every recording and event time, so that samples are integrated states
+    // and welds switch on one. Letting it step freely and interpolate saved 3.5 % of the steps
+    // at 6 objects and cost more at 2: not worth inexact samples.
     integrator_.setAllowInterpolation(false);
     integrator_.initialize(world.initial_state());
   }
@@ -138,6 +140,8 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
   if (job.record_trajectories)
     for (int object : config.objects) out.trajectories.push_back({object, {}});
 
+  // Only costs that never decrease can prove a budget exceeded before the end.
+  const bool has_budget = std::isfinite(job.budget) && is_monotone_cost(job.cost);
   std::deque<std::vector<Pose>> window;
   bool grasped = false, released = false;
   std::vector<Pose> last;
@@ -192,7 +196,7 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
         out.message = "'" + scene_->objects[config.objects[gone]].name + "' left the workspace";
         break;
       }
-      if (k % budget_every == 0 && is_monotone_cost(job.cost) && costs.running(job.cost) > job.budget) {
+      if (has_budget && k % budget_every == 0 && costs.running(job.cost) > job.budget) {
         out.status = OutcomeStatus::exceeds_budget;
         break;
       }

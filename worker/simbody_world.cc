@@ -84,6 +84,8 @@ void SimbodyWorld::add_object(const SceneObject& object, const SimulationSetting
                          .joinClique(clique));
     box_cliques_.push_back(clique);
   } else if (const auto* can = std::get_if<CylinderShape>(&object.shape)) {
+    // Resolution 2: a 24-gon that rolls like a can. Resolution 1 (a 12-gon) was 10 % faster at
+    // 6 objects but rolls like a polygon.
     const auto mesh = PolygonalMesh::createCylinderMesh(ZAxis, can->radius, can->length / 2, 2);
     body.addContactSurface(
         Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)

@@ -22,6 +22,10 @@ struct SimulationSettings {
   double lift = 0.03;             // [m] lifted straight up after the grasp, before extraction
   double exit_margin = 0.05;      // [m] carried this far beyond the workspace before release
   double min_segment_time = 0.3;  // [s] shortest segment, so that short moves stay gentle
+  // Once the carried object is clear_margin past every other object in its corridor, it moves
+  // through free space: a robot goes fast there, and nothing else can be touched.
+  double clear_margin = 0.05;     // [m]
+  double free_space_speed = 1.0;  // [m/s] peak; a quintic over 0.8 m then peaks at 2 m/s²
   // Tolerances.
   double active_moved_distance = 0.01;  // [m] active object displaced more before the grasp
   double active_moved_angle = 0.087;    // [rad] (5°)
