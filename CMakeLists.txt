@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
 add_subdirectory(worker)
+add_subdirectory(coordinator)
 add_subdirectory(apps)
 
 if(BUILD_TESTING)

@@ -24,8 +24,8 @@ std::string container_scene(int n) {
     << "workspace: {min: [-0.3, -1.5, -0.02], max: [0.9, 1.5, 1.5]}\naccess: {direction: [-1, 0, 0]}\nobjects:\n";
   for (int i = 0; i < cartons; ++i) {
     const double col = i / 2 - (columns - 1) / 2.0;
-    y << "  - {name: carton" << i << ", box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, " << col * 0.32
-      << ", " << 0.15 + 0.3 * (i % 2) << "]}}\n";
+    y << "  - {name: carton" << i << ", box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, " << col * 0.32 << ", "
+      << 0.15 + 0.3 * (i % 2) << "]}}\n";
   }
   for (int i = 0; i < cans; ++i)
     y << "  - {name: can" << i << ", cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.3, "
@@ -54,7 +54,16 @@ void BM_Removal(benchmark::State& state) {
   state.SetLabel(std::string(sda::to_string(out.status)));
 }
 
-BENCHMARK(BM_Removal)->Arg(2)->Arg(4)->Arg(6)->Arg(8)->Arg(12)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Removal)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(6)
+    ->Arg(8)
+    ->Arg(12)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

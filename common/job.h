@@ -29,6 +29,7 @@ struct Job {
   // A simulation whose running cost exceeds this may stop early (exceeds_budget).
   double budget = std::numeric_limits<double>::infinity();
   bool record_trajectories = false;
+  std::int64_t priority = 0;  // dispatch hint, higher first: the search waits on deep nodes first
 };
 
 // An expected result of the work, not an error: every status but ok and exceeds_budget makes

@@ -1,0 +1,9 @@
+# The planner: tree expansion, branch-and-bound, the similarity cache, dispatch.
+add_library(sda_coordinator
+  planner.cc
+  search_statistics.cc
+  similarity_cache.cc
+  thread_pool_dispatcher.cc
+)
+add_library(sda::coordinator ALIAS sda_coordinator)
+target_link_libraries(sda_coordinator PUBLIC sda::common Threads::Threads PRIVATE sda::options)

@@ -1,0 +1,296 @@
+#include "coordinator/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace sda {
+
+std::string_view to_string(SearchMode mode) { return mode == SearchMode::paper ? "paper" : "best"; }
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+
+// One node on the search path: the configuration before its children's removals.
+struct Node {
+  Configuration configuration;
+  double cost = 0;            // accumulated from the root
+  std::vector<int> removed;   // objects taken out so far, in order
+  std::vector<PlanStep> steps;
+  bool under_reused = false;  // below a node whose outcome came from the cache
+};
+
+// A child of the node being expanded: removing `active`, with its outcome once known.
+struct Child {
+  int active = -1;
+  std::int64_t job = -1;  // the simulation asked for it, or −1
+  bool have = false;
+  bool from_cache = false;
+  Outcome outcome;
+};
+
+class Search {
+ public:
+  Search(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings,
+         const std::function<void(const PlanProgress&)>& progress)
+      : scene_(scene), dispatcher_(dispatcher), settings_(settings), progress_(progress), cache_(settings.tolerance) {}
+
+  Plan run(const Configuration& root) {
+    start_ = Clock::now();
+    const int n = static_cast<int>(root.objects.size());
+    stats_.full_tree = full_tree_size(n);
+    stats_.root = 1;
+    Node node;
+    node.configuration = root;
+    if (n == 1) {
+      record({root.objects[0]}, 0, {last_step(root.objects[0])});
+    } else if (n > 1) {
+      expand(node);
+    }
+    drain();
+    Plan plan;
+    plan.ranked = ranked_;
+    stats_.cache_entries = static_cast<std::int64_t>(cache_.size());
+    plan.statistics = stats_;
+    plan.wall_time = elapsed();
+    plan.time_to_first_sequence = first_sequence_time_;
+    return plan;
+  }
+
+ private:
+  // Admissible cost-to-go from a configuration of k objects: each of the k − 1 simulated
+  // steps still to come has passive objects, so a volume cost of at least 1.
+  double lower_bound(std::size_t k) const {
+    return settings_.mode == SearchMode::best && is_volume_cost(settings_.cost) && k > 0 ? k - 1.0 : 0.0;
+  }
+  // The cost a sequence must beat to enter the top K.
+  double limit() const {
+    return static_cast<int>(ranked_.size()) < settings_.top_k ? kInfinity : ranked_.back().cost;
+  }
+  // Whether a branch whose completions cost at least `value` is cut. The paper stops at
+  // "reaches"; mode best keeps ties, so that the tie-break by order can decide them.
+  bool cut(double value) const {
+    return settings_.mode == SearchMode::paper ? value >= limit() : value > limit();
+  }
+
+  void expand(const Node& node) {
+    const std::size_t k = node.configuration.objects.size();
+    std::vector<Child> children;
+    for (int object : node.configuration.objects) {
+      Child c;
+      c.active = object;
+      children.push_back(std::move(c));
+    }
+    for (Child& c : children) request(node, c);
+
+    std::vector<Child*> order;
+    for (Child& c : children) order.push_back(&c);
+    if (settings_.mode == SearchMode::best) {
+      for (Child* c : order) obtain(node, *c);
+      std::stable_sort(order.begin(), order.end(), [&](const Child* a, const Child* b) {
+        return step_cost(a->outcome) < step_cost(b->outcome);  // equal costs keep object order
+      });
+    }
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (cut(node.cost + lower_bound(k))) {
+        // Everything left of this node is cut: each remaining child and its subtree.
+        for (std::size_t j = i; j < order.size(); ++j) {
+          if (order[j]->have && !order[j]->from_cache) ++stats_.simulated, prune(node, full_tree_size(k - 1) - 1, "bound");
+          else prune(node, full_tree_size(k - 1), "bound");
+        }
+        return;
+      }
+      Child& c = *order[i];
+      obtain(node, c);
+      visit(node, c);
+    }
+  }
+
+  double step_cost(const Outcome& o) const { return o.cost(settings_.cost); }
+
+  // Finds the child's outcome in the cache, or asks for its simulation.
+  void request(const Node& node, Child& c) {
+    if (take_from_cache(node, c)) return;
+    Job job;
+    job.id = next_job_++;
+    job.configuration = node.configuration;
+    job.active = c.active;
+    job.cost = settings_.cost;
+    job.weights = settings_.weights;
+    const std::size_t k = node.configuration.objects.size();
+    job.budget = limit() - node.cost - lower_bound(k - 1);
+    job.record_trajectories = settings_.record_trajectories;
+    job.priority = static_cast<std::int64_t>(node.removed.size());  // deeper first; siblings in order
+    dispatcher_.submit(job);
+    ++in_flight_;
+    c.job = job.id;
+  }
+
+  bool take_from_cache(const Node& node, Child& c) {
+    if (!settings_.use_cache) return false;
+    const Outcome* hit = cache_.find(node.configuration, c.active);
+    if (!hit) return false;
+    // A simulation stopped early only proves a lower bound: good enough only if it still cuts.
+    if (hit->status == OutcomeStatus::exceeds_budget &&
+        !cut(node.cost + step_cost(*hit) + lower_bound(node.configuration.objects.size() - 1)))
+      return false;
+    c.outcome = *hit;
+    c.have = c.from_cache = true;
+    return true;
+  }
+
+  void obtain(const Node& node, Child& c) {
+    if (c.have) return;
+    // Outcomes consumed since the request may now answer it: prefer them, as one simulator would.
+    if (take_from_cache(node, c)) {
+      unused_.insert(c.job);
+      return;
+    }
+    if (c.job < 0) request(node, c);
+    c.outcome = wait_for(c.job);
+    c.have = true;
+    if (c.outcome.status == OutcomeStatus::exceeds_budget &&
+        !cut(node.cost + step_cost(c.outcome) + lower_bound(node.configuration.objects.size() - 1))) {
+      // Cannot happen (budgets only shrink), but never act on a bound that does not cut.
+      c.have = false;
+      c.job = -1;
+      obtain(node, c);
+      return;
+    }
+    if (settings_.use_cache) cache_.store(node.configuration, c.active, c.outcome);
+  }
+
+  Outcome wait_for(std::int64_t job) {
+    while (!arrived_.count(job)) {
+      Outcome o = dispatcher_.wait_any();
+      --in_flight_;
+      ++stats_.simulations_run;
+      arrived_[o.job_id] = std::move(o);
+      report_progress();
+    }
+    Outcome o = std::move(arrived_[job]);
+    arrived_.erase(job);
+    ++used_;
+    return o;
+  }
+
+  void visit(const Node& node, const Child& c) {
+    const std::size_t k = node.configuration.objects.size();
+    const bool reused = node.under_reused || c.from_cache;
+    if (c.from_cache) {
+      ++stats_.known_subtree;
+    } else {
+      ++stats_.simulated;
+      if (step_cost(c.outcome) > settings_.threshold) ++stats_.significant;
+    }
+    const std::int64_t below = full_tree_size(k - 1) - 1;
+    Node child_node = node;
+    child_node.under_reused = reused;
+    if (has_infinite_cost(c.outcome.status)) {
+      prune(child_node, below, std::string(to_string(c.outcome.status)));
+      return;
+    }
+    const double step = step_cost(c.outcome);
+    if (cut(node.cost + step + lower_bound(k - 1))) {
+      prune(child_node, below, "bound");
+      return;
+    }
+    child_node.configuration = c.outcome.child;
+    child_node.cost = node.cost + step;
+    child_node.removed.push_back(c.active);
+    child_node.steps.push_back({c.active, step, true, c.outcome});
+    if (k - 1 == 1) {
+      const int last = child_node.configuration.objects.front();
+      child_node.removed.push_back(last);
+      child_node.steps.push_back(last_step(last));
+      record(child_node.removed, child_node.cost, child_node.steps);
+    } else {
+      expand(child_node);
+    }
+  }
+
+  PlanStep last_step(int object) const {
+    PlanStep s;
+    s.object = object;
+    s.simulated = false;  // nothing is left to disturb: cost 0 (DESIGN.md, "Costs")
+    return s;
+  }
+
+  void prune(const Node& under, std::int64_t nodes, const std::string& reason) {
+    if (nodes == 0) return;
+    if (under.under_reused) stats_.known_subtree += nodes;
+    else if (reason == "bound") stats_.bound += nodes;
+    else if (reason == "active_moved") stats_.active_moved += nodes;
+    else if (reason == "out_of_workspace") stats_.out_of_workspace += nodes;
+    else if (reason == "planning_failure") stats_.planning_failure += nodes;
+    else stats_.other_failure += nodes;
+  }
+
+  void record(const std::vector<int>& order, double cost, const std::vector<PlanStep>& steps) {
+    if (!std::isfinite(cost)) return;
+    if (first_sequence_time_ < 0) first_sequence_time_ = elapsed();
+    RankedSequence s{order, cost, steps};
+    auto before = [](const RankedSequence& a, const RankedSequence& b) {
+      return a.cost < b.cost || (a.cost == b.cost && a.order < b.order);
+    };
+    ranked_.insert(std::upper_bound(ranked_.begin(), ranked_.end(), s, before), s);
+    if (static_cast<int>(ranked_.size()) > settings_.top_k) ranked_.pop_back();
+    report_progress();
+  }
+
+  // Speculative simulations still out: drop the queued ones, wait for the running ones.
+  void drain() {
+    in_flight_ -= dispatcher_.cancel_queued();
+    while (in_flight_ > 0) {
+      dispatcher_.wait_any();
+      --in_flight_;
+      ++stats_.simulations_run;
+    }
+    stats_.simulations_unnecessary = stats_.simulations_run - used_;
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  void report_progress() {
+    if (!progress_) return;
+    PlanProgress p;
+    p.simulated = stats_.simulated;
+    p.pruned = stats_.pruned();
+    p.in_flight = in_flight_;
+    p.full_tree = stats_.full_tree;
+    p.best_cost = ranked_.empty() ? kInfinity : ranked_.front().cost;
+    p.elapsed = elapsed();
+    progress_(p);
+  }
+
+  const Scene& scene_;
+  JobDispatcher& dispatcher_;
+  const PlannerSettings& settings_;
+  const std::function<void(const PlanProgress&)>& progress_;
+  SimilarityCache cache_;
+  SearchStatistics stats_;
+  std::vector<RankedSequence> ranked_;
+  std::map<std::int64_t, Outcome> arrived_;  // outcomes received, not yet consumed
+  std::set<std::int64_t> unused_;
+  std::int64_t next_job_ = 1;
+  std::int64_t in_flight_ = 0;
+  std::int64_t used_ = 0;
+  double first_sequence_time_ = -1;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+Planner::Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings settings)
+    : scene_(&scene), dispatcher_(&dispatcher), settings_(std::move(settings)) {
+  if (settings_.top_k < 1) throw std::invalid_argument("top-k must be at least 1");
+}
+
+Plan Planner::plan(const Configuration& root) { return Search(*scene_, *dispatcher_, settings_, progress_).run(root); }
+
+}  // namespace sda

@@ -1,0 +1,83 @@
+// Manipulation sequence planning (paper Alg. 3–4): which object to take out first, then next,
+// so that the summed step costs are least. A depth-first branch-and-bound over the lazily
+// expanded tree of removal orders, with the similarity cache, implicit pruning of failed steps,
+// exact top-K, and (mode best) an admissible lower bound and cheapest-first children.
+//
+// Parallelism without nondeterminism: expanding a node submits every child's simulation at
+// once, so all simulators are busy, but the search consumes outcomes in its own fixed order and
+// only ever reuses outcomes it has consumed. The plan is the same for any number of simulators.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "common/job.h"
+#include "common/scene.h"
+#include "coordinator/job_dispatcher.h"
+#include "coordinator/search_statistics.h"
+#include "coordinator/similarity_cache.h"
+
+namespace sda {
+
+enum class SearchMode {
+  paper,  // as the paper: children in object order, prune when the cost so far reaches the K-th best, no bound
+  best,   // lower bound k − 1 for volume costs, cheapest child first, prune only above the K-th best
+};
+
+std::string_view to_string(SearchMode mode);
+
+struct PlannerSettings {
+  SearchMode mode = SearchMode::best;
+  CostKind cost = CostKind::weighted_swept_volume;
+  PoseWeights weights = kPaperPoseWeights;
+  int top_k = 2;           // 2 gives the paper's second-ranked sequence
+  double threshold = 2.0;  // for the "significant movement" statistic
+  bool use_cache = true;
+  SimilarityTolerance tolerance;
+  bool record_trajectories = false;
+};
+
+struct PlanStep {
+  int object = -1;     // index into Scene::objects
+  double cost = 0;     // this step's cost under the plan's cost kind
+  bool simulated = true;  // false for the last object, removed with nothing left to disturb
+  Outcome outcome;
+};
+
+// Ties are broken by the removal order's object indices, lexicographically.
+struct RankedSequence {
+  std::vector<int> order;  // object indices, first removed first
+  double cost = 0;         // Σ step costs
+  std::vector<PlanStep> steps;
+};
+
+struct PlanProgress {
+  std::int64_t simulated = 0, pruned = 0, in_flight = 0, full_tree = 0;
+  double best_cost = 0;  // infinity until a sequence is complete
+  double elapsed = 0;    // [s]
+};
+
+struct Plan {
+  std::vector<RankedSequence> ranked;  // finite sequences, best first, at most top_k
+  SearchStatistics statistics;
+  double wall_time = 0;               // [s]
+  double time_to_first_sequence = 0;  // [s], or −1 when none was found
+};
+
+class Planner {
+ public:
+  // Both references are borrowed for the planner's lifetime.
+  Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings settings);
+
+  void on_progress(std::function<void(const PlanProgress&)> callback) { progress_ = std::move(callback); }
+  // `root` is the settled configuration of every object to remove.
+  Plan plan(const Configuration& root);
+
+ private:
+  const Scene* scene_;
+  JobDispatcher* dispatcher_;
+  PlannerSettings settings_;
+  std::function<void(const PlanProgress&)> progress_;
+};
+
+}  // namespace sda

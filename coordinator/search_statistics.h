@@ -1,0 +1,35 @@
+// Table I of the paper: what happened to every node of the full removal-order tree.
+#pragma once
+
+#include <cstdint>
+
+namespace sda {
+
+// Nodes of the full tree over n objects: Σ_{i=1..n} n!/i! (the root has n objects, a leaf one).
+std::int64_t full_tree_size(int objects);
+
+struct SearchStatistics {
+  std::int64_t full_tree = 0;
+  // Every node of the full tree is exactly one of these (nodes_accounted() == full_tree).
+  std::int64_t root = 0;              // the perceived configuration, settled
+  std::int64_t simulated = 0;         // its outcome came from a simulation run for it
+  std::int64_t known_subtree = 0;     // reused from the similarity cache, or under such a node
+  std::int64_t bound = 0;             // cost exceeds existing sequence
+  std::int64_t active_moved = 0;      // under a node whose active object was pushed away
+  std::int64_t out_of_workspace = 0;  // under a node where an object left the workspace
+  std::int64_t planning_failure = 0;  // under a node with no reachable grasp
+  std::int64_t other_failure = 0;     // under a node that could not settle or diverged
+  // For reference: simulated nodes whose cost is above the threshold.
+  std::int64_t significant = 0;
+  // Work done, including speculation for parallel simulators.
+  std::int64_t simulations_run = 0;
+  std::int64_t simulations_unnecessary = 0;  // run, but their outcome was never used
+  std::int64_t cache_entries = 0;
+
+  std::int64_t pruned() const {
+    return known_subtree + bound + active_moved + out_of_workspace + planning_failure + other_failure;
+  }
+  std::int64_t nodes_accounted() const { return root + simulated + pruned(); }
+};
+
+}  // namespace sda

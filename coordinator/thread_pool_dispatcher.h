@@ -1,0 +1,43 @@
+// The embedded farm: N threads, each running one simulation at a time on a shared simulator.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "common/simulator.h"
+#include "coordinator/job_dispatcher.h"
+
+namespace sda {
+
+class ThreadPoolDispatcher final : public JobDispatcher {
+ public:
+  // `simulator` is borrowed; its simulate() must be safe to call from several threads.
+  ThreadPoolDispatcher(const Simulator& simulator, int threads);
+  ~ThreadPoolDispatcher() override;
+  ThreadPoolDispatcher(const ThreadPoolDispatcher&) = delete;
+  ThreadPoolDispatcher& operator=(const ThreadPoolDispatcher&) = delete;
+
+  void submit(const Job& job) override;
+  // Rethrows, on the caller's thread, an exception a simulation threw.
+  Outcome wait_any() override;
+  int cancel_queued() override;
+  int capacity() const override { return static_cast<int>(threads_.size()); }
+
+ private:
+  void work();
+
+  const Simulator* simulator_;
+  std::mutex mutex_;
+  std::condition_variable job_ready_, outcome_ready_;
+  std::deque<Job> queue_;
+  std::deque<Outcome> done_;
+  std::exception_ptr failure_;
+  bool stopping_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace sda
