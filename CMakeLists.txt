@@ -24,6 +24,14 @@ find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(cppzmq REQUIRED)
 find_package(LCM REQUIRED)        # cmake/FindLCM.cmake: Debian ships no config file
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE SDA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SDA_GIT_REVISION)
+  set(SDA_GIT_REVISION unknown)
+endif()
+configure_file(cmake/build_info.h.in ${PROJECT_BINARY_DIR}/generated/build_info.h @ONLY)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)

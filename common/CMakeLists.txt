@@ -22,7 +22,7 @@ add_library(sda_common
   yaml_reader.cc
 )
 add_library(sda::common ALIAS sda_common)
-target_include_directories(sda_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(sda_common PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(sda_common
   PUBLIC Eigen3::Eigen
   PRIVATE sda::options CGAL::CGAL assimp::assimp yaml-cpp)

@@ -1,9 +1,10 @@
 # The planner: tree expansion, branch-and-bound, the similarity cache, dispatch.
 add_library(sda_coordinator
+  plan_report.cc
   planner.cc
   search_statistics.cc
   similarity_cache.cc
   thread_pool_dispatcher.cc
 )
 add_library(sda::coordinator ALIAS sda_coordinator)
-target_link_libraries(sda_coordinator PUBLIC sda::common Threads::Threads PRIVATE sda::options)
+target_link_libraries(sda_coordinator PUBLIC sda::common Threads::Threads PRIVATE sda::options nlohmann_json::nlohmann_json)

@@ -19,8 +19,8 @@ using Clock = std::chrono::steady_clock;
 // One node on the search path: the configuration before its children's removals.
 struct Node {
   Configuration configuration;
-  double cost = 0;            // accumulated from the root
-  std::vector<int> removed;   // objects taken out so far, in order
+  double cost = 0;           // accumulated from the root
+  std::vector<int> removed;  // objects taken out so far, in order
   std::vector<PlanStep> steps;
   bool under_reused = false;  // below a node whose outcome came from the cache
 };
@@ -69,14 +69,10 @@ class Search {
     return settings_.mode == SearchMode::best && is_volume_cost(settings_.cost) && k > 0 ? k - 1.0 : 0.0;
   }
   // The cost a sequence must beat to enter the top K.
-  double limit() const {
-    return static_cast<int>(ranked_.size()) < settings_.top_k ? kInfinity : ranked_.back().cost;
-  }
+  double limit() const { return static_cast<int>(ranked_.size()) < settings_.top_k ? kInfinity : ranked_.back().cost; }
   // Whether a branch whose completions cost at least `value` is cut. The paper stops at
   // "reaches"; mode best keeps ties, so that the tie-break by order can decide them.
-  bool cut(double value) const {
-    return settings_.mode == SearchMode::paper ? value >= limit() : value > limit();
-  }
+  bool cut(double value) const { return settings_.mode == SearchMode::paper ? value >= limit() : value > limit(); }
 
   void expand(const Node& node) {
     const std::size_t k = node.configuration.objects.size();
@@ -100,8 +96,10 @@ class Search {
       if (cut(node.cost + lower_bound(k))) {
         // Everything left of this node is cut: each remaining child and its subtree.
         for (std::size_t j = i; j < order.size(); ++j) {
-          if (order[j]->have && !order[j]->from_cache) ++stats_.simulated, prune(node, full_tree_size(k - 1) - 1, "bound");
-          else prune(node, full_tree_size(k - 1), "bound");
+          if (order[j]->have && !order[j]->from_cache)
+            ++stats_.simulated, prune(node, full_tree_size(k - 1) - 1, "bound");
+          else
+            prune(node, full_tree_size(k - 1), "bound");
         }
         return;
       }
@@ -186,7 +184,8 @@ class Search {
       ++stats_.known_subtree;
     } else {
       ++stats_.simulated;
-      if (step_cost(c.outcome) > settings_.threshold) ++stats_.significant;
+      const double cost = step_cost(c.outcome);
+      if (std::isfinite(cost) && cost > settings_.threshold) ++stats_.significant;
     }
     const std::int64_t below = full_tree_size(k - 1) - 1;
     Node child_node = node;
@@ -223,12 +222,18 @@ class Search {
 
   void prune(const Node& under, std::int64_t nodes, const std::string& reason) {
     if (nodes == 0) return;
-    if (under.under_reused) stats_.known_subtree += nodes;
-    else if (reason == "bound") stats_.bound += nodes;
-    else if (reason == "active_moved") stats_.active_moved += nodes;
-    else if (reason == "out_of_workspace") stats_.out_of_workspace += nodes;
-    else if (reason == "planning_failure") stats_.planning_failure += nodes;
-    else stats_.other_failure += nodes;
+    if (under.under_reused)
+      stats_.known_subtree += nodes;
+    else if (reason == "bound")
+      stats_.bound += nodes;
+    else if (reason == "active_moved")
+      stats_.active_moved += nodes;
+    else if (reason == "out_of_workspace")
+      stats_.out_of_workspace += nodes;
+    else if (reason == "planning_failure")
+      stats_.planning_failure += nodes;
+    else
+      stats_.other_failure += nodes;
   }
 
   void record(const std::vector<int>& order, double cost, const std::vector<PlanStep>& steps) {

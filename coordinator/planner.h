@@ -38,8 +38,8 @@ struct PlannerSettings {
 };
 
 struct PlanStep {
-  int object = -1;     // index into Scene::objects
-  double cost = 0;     // this step's cost under the plan's cost kind
+  int object = -1;        // index into Scene::objects
+  double cost = 0;        // this step's cost under the plan's cost kind
   bool simulated = true;  // false for the last object, removed with nothing left to disturb
   Outcome outcome;
 };

@@ -19,7 +19,7 @@ struct SearchStatistics {
   std::int64_t out_of_workspace = 0;  // under a node where an object left the workspace
   std::int64_t planning_failure = 0;  // under a node with no reachable grasp
   std::int64_t other_failure = 0;     // under a node that could not settle or diverged
-  // For reference: simulated nodes whose cost is above the threshold.
+  // For reference: simulated nodes whose (finite) cost is above the threshold.
   std::int64_t significant = 0;
   // Work done, including speculation for parallel simulators.
   std::int64_t simulations_run = 0;

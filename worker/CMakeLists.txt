@@ -5,6 +5,7 @@ add_library(sda_worker
   gripper_path.cc
   simbody_simulator.cc
   simbody_world.cc
+  simulation_settings.cc
 )
 add_library(sda::worker ALIAS sda_worker)
 target_link_libraries(sda_worker

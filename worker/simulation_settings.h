@@ -2,6 +2,10 @@
 // (notes/simbody.md). Outcomes are chaotic in these: fix them per plan and record them.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace sda {
 
 struct SimulationSettings {
@@ -38,5 +42,8 @@ struct SimulationSettings {
   double budget_check_interval = 0.1;  // [s] how often the running cost is compared with the budget
   double unstable_distance = 0.05;     // [m] settling that moves an object more than this: unstable_start
 };
+
+// Every setting by name with its unit, for reports.
+std::vector<std::pair<std::string, double>> settings_table(const SimulationSettings& settings);
 
 }  // namespace sda

@@ -1,7 +1,8 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
   main.cc
+  plan_command.cc
   predict_command.cc
   scene_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::common sda::worker Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::common sda::worker sda::coordinator Boost::program_options)

@@ -14,5 +14,7 @@ inline constexpr int kExitUsage = 2;  // bad flags or arguments
 int scene_command(const std::vector<std::string>& args);
 // sda predict SCENE --active NAME: 0 accepted, 1 rejected, 2 error.
 int predict_command(const std::vector<std::string>& args);
+// sda plan SCENE: 0 a plan was found, 1 none without an infinite-cost step, 2 error.
+int plan_command(const std::vector<std::string>& args);
 
 }  // namespace sda::cli

@@ -10,6 +10,7 @@ namespace {
 constexpr const char* kUsage = R"(usage: sda COMMAND [ARGS...]
 
 commands:
+  plan SCENE            the removal order that disturbs the other objects least
   scene check FILE...   validate scene files and print a summary of each
   predict SCENE --active NAME
                         simulate removing one object; print its costs and verdict
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "scene") return sda::cli::scene_command(rest);
   if (args[0] == "predict") return sda::cli::predict_command(rest);
+  if (args[0] == "plan") return sda::cli::plan_command(rest);
   std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
   return sda::cli::kExitUsage;
 }

@@ -32,4 +32,11 @@ expect predict-top-accepted 0 "verdict +accepted" -- "$sda" predict "$root/scene
 expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
 expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active lid
 expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
+report="$(mktemp)"
+expect plan-three-cartons 0 "best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --report "$report"
+expect plan-report-json 0 '"order": \[' -- cat "$report"
+expect plan-report-versions 0 '"simbody": "3.7' -- cat "$report"
+expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
+expect plan-bad-workers 2 "at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
+rm -f "$report"
 [ "$failures" -eq 0 ] || exit 1

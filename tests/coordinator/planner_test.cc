@@ -94,8 +94,8 @@ TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
       }
       expect_adds_up(plan.statistics, n);
       with_cache_hits += plan.statistics.known_subtree > 0;
-      with_failures += plan.statistics.active_moved + plan.statistics.out_of_workspace +
-                           plan.statistics.planning_failure > 0;
+      with_failures +=
+          plan.statistics.active_moved + plan.statistics.out_of_workspace + plan.statistics.planning_failure > 0;
     }
   }
   // The instances must exercise what they test.

@@ -17,7 +17,8 @@ namespace sda {
 
 class SyntheticSimulator final : public Simulator {
  public:
-  explicit SyntheticSimulator(std::uint64_t seed, double failure_rate = 0.1) : seed_(seed), failure_rate_(failure_rate) {}
+  explicit SyntheticSimulator(std::uint64_t seed, double failure_rate = 0.1)
+      : seed_(seed), failure_rate_(failure_rate) {}
 
   Outcome simulate(const Job& job) const override;
   Outcome settle(const Configuration& configuration) const override;

@@ -1,0 +1,148 @@
+// sda plan SCENE: the gentlest removal order, on an embedded farm of simulator threads.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "apps/sda/commands.h"
+#include "common/scene_error.h"
+#include "common/scene_loader.h"
+#include "coordinator/plan_report.h"
+#include "coordinator/planner.h"
+#include "coordinator/thread_pool_dispatcher.h"
+#include "worker/simbody_simulator.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+namespace {
+
+// "12.3 s", "4 min 05 s"
+std::string duration(double seconds) {
+  char buf[32];
+  if (seconds < 90)
+    std::snprintf(buf, sizeof buf, "%.1f s", seconds);
+  else
+    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(seconds / 60), static_cast<int>(seconds) % 60);
+  return buf;
+}
+
+// One line on a terminal, rewritten in place: how far the search is.
+void show_progress(const PlanProgress& p) {
+  const double done = p.full_tree > 0 ? static_cast<double>(p.simulated + p.pruned + 1) / p.full_tree : 0;
+  const std::string best = std::isfinite(p.best_cost) ? std::to_string(p.best_cost).substr(0, 6) : "-";
+  const std::string estimate = done > 0.02 ? duration(p.elapsed * (1 - done) / done) : "?";
+  std::fprintf(stderr, "\r  simulated %lld  pruned %lld  in flight %lld  best %s  elapsed %s  tree %.0f%% (≤ %s left)   ",
+               static_cast<long long>(p.simulated), static_cast<long long>(p.pruned), static_cast<long long>(p.in_flight),
+               best.c_str(), duration(p.elapsed).c_str(), 100 * done, estimate.c_str());
+}
+
+}  // namespace
+
+int plan_command(const std::vector<std::string>& args) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  int workers = cores, top_k = 2;
+  std::string search = "best", cost_name, report;
+  double threshold = 0;
+  po::options_description options("sda plan SCENE — the removal order that disturbs the other objects least");
+  options.add_options()("help,h", "print this help")(
+      "workers", po::value(&workers)->default_value(cores), "simulator threads (default: the core count)")(
+      "search", po::value(&search)->default_value("best"),
+      "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
+      "cost", po::value(&cost_name), "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
+      "top-k", po::value(&top_k)->default_value(2), "how many best sequences to find exactly (2 adds the runner-up)")(
+      "threshold", po::value(&threshold), "cost above which a step counts as significant movement (default: the scene's)")(
+      "no-cache", "simulate every node, even when a similar configuration was simulated before")(
+      "report", po::value(&report), "write the full JSON report to this file")(
+      "record-trajectories", "keep every step's pose trajectories in the report's outcomes")(
+      "quiet", "no progress line");
+  po::options_description hidden;
+  hidden.add_options()("scene", po::value<std::string>(), "");
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scene", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "sda plan: " << e.what() << "\n" << options;
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << options << "\nexit codes: 0 a plan was found, 1 every removal order has an infinite-cost step, 2 error\n";
+    return kExitOk;
+  }
+  if (!vm.count("scene")) {
+    std::cerr << "sda plan: expected `sda plan SCENE`\n" << options;
+    return kExitUsage;
+  }
+  if (workers < 1 || top_k < 1) {
+    std::cerr << "sda plan: --workers and --top-k must be at least 1\n";
+    return kExitUsage;
+  }
+  if (search != "best" && search != "paper") {
+    std::cerr << "sda plan: --search must be best or paper, not '" << search << "'\n";
+    return kExitUsage;
+  }
+  try {
+    const Scene scene = load_scene(vm["scene"].as<std::string>());
+    PlannerSettings settings;
+    settings.mode = search == "paper" ? SearchMode::paper : SearchMode::best;
+    settings.cost = scene.planner.cost;
+    if (vm.count("cost")) {
+      const auto kind = parse_cost_kind(cost_name);
+      if (!kind) {
+        std::cerr << "sda plan: --cost: unknown cost '" << cost_name << "'\n";
+        return kExitUsage;
+      }
+      settings.cost = *kind;
+    }
+    settings.weights = scene.planner.weights;
+    settings.top_k = top_k;
+    settings.threshold = vm.count("threshold") ? threshold : scene.planner.threshold;
+    settings.use_cache = !vm.count("no-cache");
+    settings.record_trajectories = vm.count("record-trajectories") > 0;
+
+    const SimbodySimulator simulator(scene);
+    const Outcome settled = simulator.settle(perceived_configuration(scene));
+    if (settled.status != OutcomeStatus::ok) {
+      std::cerr << "sda plan: " << scene.source << " does not come to rest: " << settled.message << "\n";
+      return kExitUsage;
+    }
+    ThreadPoolDispatcher dispatcher(simulator, workers);
+    Planner planner(scene, dispatcher, settings);
+    const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
+    if (live) planner.on_progress(show_progress);
+    std::cerr << "planning " << scene.name << ": " << scene.objects.size() << " objects, search " << search << ", "
+              << to_string(settings.cost) << ", " << workers << " simulator" << (workers > 1 ? "s" : "") << "\n";
+    const Plan plan = planner.plan(settled.child);
+    if (live) std::fprintf(stderr, "\n");
+    print_plan_summary(scene, settings, plan, std::cout);
+    if (!report.empty()) {
+      ReportContext context;
+      for (const auto& a : args) context.command += (context.command.empty() ? "sda plan " : " ") + a;
+      context.simulators = workers;
+      context.simulation_settings = settings_table(simulator.settings());
+      context.settle = settled;
+      std::ofstream file(report);
+      if (!file) throw std::runtime_error("cannot write the report to " + report);
+      file << plan_report_json(scene, settings, plan, context) << "\n";
+      std::cout << "report: " << report << "\n";
+    }
+    return plan.ranked.empty() ? 1 : kExitOk;
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "sda plan: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace sda::cli

@@ -1,0 +1,175 @@
+#include "coordinator/plan_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "build_info.h"
+
+namespace sda {
+namespace {
+
+using json = nlohmann::ordered_json;  // keys in the order written: sdafarm, command, scene, …
+
+// JSON has no infinity: failed steps' costs are null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json pose_json(const Pose& p) {
+  const Rpy r = rpy_from_quaternion(p.orientation);
+  return {{"xyz", {p.position.x(), p.position.y(), p.position.z()}},
+          {"rpy_deg", {rad_to_deg(r[0]), rad_to_deg(r[1]), rad_to_deg(r[2])}}};
+}
+
+json costs_json(const Costs& c) {
+  return {{"pose_shift", c.pose_shift},
+          {"path_length", c.path_length},
+          {"swept_volume", c.swept_volume},
+          {"weighted_swept_volume", c.weighted_swept_volume}};
+}
+
+json step_json(const Scene& scene, const PlanStep& step) {
+  json j = {{"object", scene.objects[step.object].name}, {"cost", number(step.cost)}, {"simulated", step.simulated}};
+  if (!step.simulated) return j;
+  const Outcome& o = step.outcome;
+  j["status"] = std::string(to_string(o.status));
+  j["grasp"] = o.grasp;
+  if (!o.message.empty()) j["message"] = o.message;
+  j["costs"] = costs_json(o.costs);
+  j["simulation"] = {{"simulated_time", o.stats.simulated_time}, {"wall_time", o.stats.wall_time}, {"steps", o.stats.steps}};
+  return j;
+}
+
+double percent(std::int64_t part, std::int64_t whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
+
+std::string names(const Scene& scene, const std::vector<int>& order) {
+  std::string s;
+  for (int i : order) s += (s.empty() ? "" : " → ") + scene.objects[i].name;
+  return s;
+}
+
+void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
+                    std::ostream& out) {
+  char line[256];
+  const double per_node = seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0;
+  std::snprintf(line, sizeof line, ": cost %.4f (%.4f per node)\n", seq.cost, per_node);
+  out << title << " " << names(scene, seq.order) << line;
+  for (std::size_t i = 0; i < seq.steps.size(); ++i) {
+    const PlanStep& s = seq.steps[i];
+    if (s.simulated)
+      std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)\n", i + 1,
+                    scene.objects[s.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), s.cost,
+                    std::string(to_string(s.outcome.status)).c_str(), s.outcome.grasp.c_str());
+    else
+      std::snprintf(line, sizeof line, "  %zu. %-14s last object, nothing left to disturb\n", i + 1,
+                    scene.objects[s.object].name.c_str());
+    out << line;
+  }
+}
+
+}  // namespace
+
+void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out) {
+  if (plan.ranked.empty()) {
+    out << "no removal order of " << scene.name << " avoids an infinite-cost step\n";
+  } else {
+    print_sequence(scene, settings, plan.ranked[0], "best sequence", out);
+    for (std::size_t r = 1; r < plan.ranked.size(); ++r)
+      print_sequence(scene, settings, plan.ranked[r], r == 1 ? "runner-up" : "next", out);
+  }
+  const SearchStatistics& s = plan.statistics;
+  char line[256];
+  std::snprintf(line, sizeof line, "search tree: %lld nodes (search %s, cache %s)\n", static_cast<long long>(s.full_tree),
+                std::string(to_string(settings.mode)).c_str(), settings.use_cache ? "on" : "off");
+  out << line;
+  auto row = [&](const char* name, std::int64_t n) {
+    std::snprintf(line, sizeof line, "  %-34s %8lld %6.1f%%\n", name, static_cast<long long>(n), percent(n, s.full_tree));
+    out << line;
+  };
+  row("root", s.root);
+  row("simulated", s.simulated);
+  row("pruned", s.pruned());
+  row(" - known subtree", s.known_subtree);
+  row(" - cost exceeds existing sequence", s.bound);
+  row(" - active object moved", s.active_moved);
+  row(" - object out of workspace", s.out_of_workspace);
+  row(" - planning failure", s.planning_failure);
+  if (s.other_failure) row(" - unstable or diverged", s.other_failure);
+  std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n", std::string(to_string(settings.cost)).c_str(),
+                settings.threshold, static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
+  out << line;
+  std::snprintf(line, sizeof line, "simulations run %lld, of which unnecessary %lld; wall time %.1f s", 
+                static_cast<long long>(s.simulations_run), static_cast<long long>(s.simulations_unnecessary), plan.wall_time);
+  out << line;
+  if (plan.time_to_first_sequence >= 0) {
+    std::snprintf(line, sizeof line, " (first sequence after %.1f s)", plan.time_to_first_sequence);
+    out << line;
+  }
+  out << "\n";
+}
+
+std::string plan_report_json(const Scene& scene, const PlannerSettings& settings, const Plan& plan,
+                             const ReportContext& context) {
+  json objects = json::array();
+  for (const auto& o : scene.objects)
+    objects.push_back({{"name", o.name}, {"shape", describe(o.shape)}, {"mass", o.mass}, {"pose", pose_json(o.pose)}});
+  json simulation = json::object();
+  for (const auto& [name, value] : context.simulation_settings) simulation[name] = value;
+  json ranked = json::array();
+  for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
+    const RankedSequence& seq = plan.ranked[r];
+    json order = json::array(), steps = json::array();
+    for (int i : seq.order) order.push_back(scene.objects[i].name);
+    for (const auto& st : seq.steps) steps.push_back(step_json(scene, st));
+    ranked.push_back({{"rank", r + 1},
+                      {"order", order},
+                      {"cost", seq.cost},
+                      {"mean_cost_per_node", seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0.0},
+                      {"steps", steps}});
+  }
+  const SearchStatistics& s = plan.statistics;
+  const json statistics = {{"full_tree", s.full_tree},
+                           {"root", s.root},
+                           {"simulated", s.simulated},
+                           {"pruned", s.pruned()},
+                           {"known_subtree", s.known_subtree},
+                           {"cost_exceeds_existing_sequence", s.bound},
+                           {"active_object_moved", s.active_moved},
+                           {"object_out_of_workspace", s.out_of_workspace},
+                           {"planning_failure", s.planning_failure},
+                           {"unstable_or_diverged", s.other_failure},
+                           {"significant_movement", s.significant},
+                           {"simulations_run", s.simulations_run},
+                           {"simulations_unnecessary", s.simulations_unnecessary},
+                           {"cache_entries", s.cache_entries}};
+  const json report = {
+      {"sdafarm",
+       {{"version", build_info::kVersion},
+        {"git", build_info::kGitRevision},
+        {"simbody", build_info::kSimbodyVersion},
+        {"compiler", build_info::kCompiler},
+        {"build_type", build_info::kBuildType}}},
+      {"command", context.command},
+      {"scene", {{"name", scene.name}, {"source", scene.source}, {"objects", objects}}},
+      {"settings",
+       {{"search", std::string(to_string(settings.mode))},
+        {"cost", std::string(to_string(settings.cost))},
+        {"weights", settings.weights},
+        {"top_k", settings.top_k},
+        {"threshold", settings.threshold},
+        {"cache", settings.use_cache},
+        {"similarity_tolerance", {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
+        {"simulators", context.simulators},
+        {"simulation", simulation}}},
+      {"root",
+       {{"status", std::string(to_string(context.settle.status))},
+        {"settle_simulated_time", context.settle.stats.simulated_time},
+        {"settle_wall_time", context.settle.stats.wall_time}}},
+      {"ranked", ranked},
+      {"statistics", statistics},
+      {"timings",
+       {{"wall_time", plan.wall_time},
+        {"time_to_first_sequence", plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
+  return report.dump(2);
+}
+
+}  // namespace sda
