@@ -26,12 +26,15 @@ find_package(LCM REQUIRED)        # cmake/FindLCM.cmake: Debian ships no config 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE SDA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SDA_GIT_REVISION)
-  set(SDA_GIT_REVISION unknown)
-endif()
-configure_file(cmake/build_info.h.in ${PROJECT_BINARY_DIR}/generated/build_info.h @ONLY)
+# Version, git revision, Simbody version and compiler for every report, refreshed at each build.
+set(SDA_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/build_info.h)
+add_custom_target(sda_build_info ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${SDA_BUILD_INFO}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DSimbody_VERSION=${Simbody_VERSION}
+          -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID} -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION}
+          -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${SDA_BUILD_INFO}
+  COMMENT "build info")
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)

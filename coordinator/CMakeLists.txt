@@ -8,3 +8,4 @@ add_library(sda_coordinator
 )
 add_library(sda::coordinator ALIAS sda_coordinator)
 target_link_libraries(sda_coordinator PUBLIC sda::common Threads::Threads PRIVATE sda::options nlohmann_json::nlohmann_json)
+add_dependencies(sda_coordinator sda_build_info)  # plan_report.cc includes build_info.h

@@ -35,7 +35,8 @@ json step_json(const Scene& scene, const PlanStep& step) {
   j["grasp"] = o.grasp;
   if (!o.message.empty()) j["message"] = o.message;
   j["costs"] = costs_json(o.costs);
-  j["simulation"] = {{"simulated_time", o.stats.simulated_time}, {"wall_time", o.stats.wall_time}, {"steps", o.stats.steps}};
+  j["simulation"] = {
+      {"simulated_time", o.stats.simulated_time}, {"wall_time", o.stats.wall_time}, {"steps", o.stats.steps}};
   return j;
 }
 
@@ -78,11 +79,13 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   }
   const SearchStatistics& s = plan.statistics;
   char line[256];
-  std::snprintf(line, sizeof line, "search tree: %lld nodes (search %s, cache %s)\n", static_cast<long long>(s.full_tree),
-                std::string(to_string(settings.mode)).c_str(), settings.use_cache ? "on" : "off");
+  std::snprintf(line, sizeof line, "search tree: %lld nodes (search %s, cache %s)\n",
+                static_cast<long long>(s.full_tree), std::string(to_string(settings.mode)).c_str(),
+                settings.use_cache ? "on" : "off");
   out << line;
   auto row = [&](const char* name, std::int64_t n) {
-    std::snprintf(line, sizeof line, "  %-34s %8lld %6.1f%%\n", name, static_cast<long long>(n), percent(n, s.full_tree));
+    std::snprintf(line, sizeof line, "  %-34s %8lld %6.1f%%\n", name, static_cast<long long>(n),
+                  percent(n, s.full_tree));
     out << line;
   };
   row("root", s.root);
@@ -94,11 +97,13 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   row(" - object out of workspace", s.out_of_workspace);
   row(" - planning failure", s.planning_failure);
   if (s.other_failure) row(" - unstable or diverged", s.other_failure);
-  std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n", std::string(to_string(settings.cost)).c_str(),
-                settings.threshold, static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
+  std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n",
+                std::string(to_string(settings.cost)).c_str(), settings.threshold,
+                static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
   out << line;
-  std::snprintf(line, sizeof line, "simulations run %lld, of which unnecessary %lld; wall time %.1f s", 
-                static_cast<long long>(s.simulations_run), static_cast<long long>(s.simulations_unnecessary), plan.wall_time);
+  std::snprintf(line, sizeof line, "simulations run %lld, of which unnecessary %lld; wall time %.1f s",
+                static_cast<long long>(s.simulations_run), static_cast<long long>(s.simulations_unnecessary),
+                plan.wall_time);
   out << line;
   if (plan.time_to_first_sequence >= 0) {
     std::snprintf(line, sizeof line, " (first sequence after %.1f s)", plan.time_to_first_sequence);
@@ -141,34 +146,35 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                            {"simulations_run", s.simulations_run},
                            {"simulations_unnecessary", s.simulations_unnecessary},
                            {"cache_entries", s.cache_entries}};
-  const json report = {
-      {"sdafarm",
-       {{"version", build_info::kVersion},
-        {"git", build_info::kGitRevision},
-        {"simbody", build_info::kSimbodyVersion},
-        {"compiler", build_info::kCompiler},
-        {"build_type", build_info::kBuildType}}},
-      {"command", context.command},
-      {"scene", {{"name", scene.name}, {"source", scene.source}, {"objects", objects}}},
-      {"settings",
-       {{"search", std::string(to_string(settings.mode))},
-        {"cost", std::string(to_string(settings.cost))},
-        {"weights", settings.weights},
-        {"top_k", settings.top_k},
-        {"threshold", settings.threshold},
-        {"cache", settings.use_cache},
-        {"similarity_tolerance", {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
-        {"simulators", context.simulators},
-        {"simulation", simulation}}},
-      {"root",
-       {{"status", std::string(to_string(context.settle.status))},
-        {"settle_simulated_time", context.settle.stats.simulated_time},
-        {"settle_wall_time", context.settle.stats.wall_time}}},
-      {"ranked", ranked},
-      {"statistics", statistics},
-      {"timings",
-       {{"wall_time", plan.wall_time},
-        {"time_to_first_sequence", plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
+  const json report = {{"sdafarm",
+                        {{"version", build_info::kVersion},
+                         {"git", build_info::kGitRevision},
+                         {"simbody", build_info::kSimbodyVersion},
+                         {"compiler", build_info::kCompiler},
+                         {"build_type", build_info::kBuildType}}},
+                       {"command", context.command},
+                       {"scene", {{"name", scene.name}, {"source", scene.source}, {"objects", objects}}},
+                       {"settings",
+                        {{"search", std::string(to_string(settings.mode))},
+                         {"cost", std::string(to_string(settings.cost))},
+                         {"weights", settings.weights},
+                         {"top_k", settings.top_k},
+                         {"threshold", settings.threshold},
+                         {"cache", settings.use_cache},
+                         {"similarity_tolerance",
+                          {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
+                         {"simulators", context.simulators},
+                         {"simulation", simulation}}},
+                       {"root",
+                        {{"status", std::string(to_string(context.settle.status))},
+                         {"settle_simulated_time", context.settle.stats.simulated_time},
+                         {"settle_wall_time", context.settle.stats.wall_time}}},
+                       {"ranked", ranked},
+                       {"statistics", statistics},
+                       {"timings",
+                        {{"wall_time", plan.wall_time},
+                         {"time_to_first_sequence",
+                          plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
   return report.dump(2);
 }
 

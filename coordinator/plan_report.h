@@ -16,7 +16,7 @@ struct ReportContext {
   std::string command;  // the command line that produced the plan
   int simulators = 1;
   std::vector<std::pair<std::string, double>> simulation_settings;  // name, value
-  Outcome settle;       // the root configuration's settling
+  Outcome settle;                                                   // the root configuration's settling
 };
 
 void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out);

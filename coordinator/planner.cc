@@ -87,7 +87,11 @@ class Search {
     std::vector<Child*> order;
     for (Child& c : children) order.push_back(&c);
     if (settings_.mode == SearchMode::best) {
-      for (Child* c : order) obtain(node, *c);
+      for (Child* c : order) {
+        while (!c->have && c->job >= 0 && !arrived_.count(c->job) && in_flight_ < dispatcher_.capacity())
+          if (!prefetch_below(node, children)) break;
+        obtain(node, *c);
+      }
       std::stable_sort(order.begin(), order.end(), [&](const Child* a, const Child* b) {
         return step_cost(a->outcome) < step_cost(b->outcome);  // equal costs keep object order
       });
@@ -114,6 +118,15 @@ class Search {
   // Finds the child's outcome in the cache, or asks for its simulation.
   void request(const Node& node, Child& c) {
     if (take_from_cache(node, c)) return;
+    if (auto it = prefetched_.find(exact_key(node.configuration, c.active)); it != prefetched_.end()) {
+      c.job = it->second;  // already asked for while a simulator was idle
+      prefetched_.erase(it);
+      return;
+    }
+    submit(node, c, static_cast<std::int64_t>(node.removed.size()));  // deeper first; siblings in order
+  }
+
+  void submit(const Node& node, Child& c, std::int64_t priority) {
     Job job;
     job.id = next_job_++;
     job.configuration = node.configuration;
@@ -123,10 +136,51 @@ class Search {
     const std::size_t k = node.configuration.objects.size();
     job.budget = limit() - node.cost - lower_bound(k - 1);
     job.record_trajectories = settings_.record_trajectories;
-    job.priority = static_cast<std::int64_t>(node.removed.size());  // deeper first; siblings in order
+    job.priority = priority;
     dispatcher_.submit(job);
     ++in_flight_;
     c.job = job.id;
+  }
+
+  // While a simulator is idle and the search waits: ask for the children of the cheapest child
+  // known so far, which is the node the search expands next. Lowest priority, so they only fill
+  // idle time; consumed (or not) only when the search gets there, so the plan is unchanged.
+  // Returns false when there is nothing to prefetch.
+  bool prefetch_below(const Node& node, const std::vector<Child>& children) {
+    const Child* cheapest = nullptr;
+    for (const Child& c : children)
+      if (c.have && !has_infinite_cost(c.outcome.status) && c.outcome.child.objects.size() >= 2 &&
+          !prefetched_parents_.count(exact_key(c.outcome.child, -1)) &&
+          (!cheapest || step_cost(c.outcome) < step_cost(cheapest->outcome)))
+        cheapest = &c;
+    if (!cheapest) return false;
+    const double step = step_cost(cheapest->outcome);
+    if (cut(node.cost + step + lower_bound(node.configuration.objects.size() - 1))) return false;
+    prefetched_parents_.insert(exact_key(cheapest->outcome.child, -1));
+    Node next;
+    next.configuration = cheapest->outcome.child;
+    next.cost = node.cost + step;
+    next.removed = node.removed;
+    next.removed.push_back(cheapest->active);
+    for (int object : next.configuration.objects) {
+      Child g;
+      g.active = object;
+      if (settings_.use_cache && cache_.find(next.configuration, object)) continue;
+      submit(next, g, -1000000);
+      prefetched_[exact_key(next.configuration, object)] = g.job;
+    }
+    return true;
+  }
+
+  // The configuration's exact bits and the active object: prefetched jobs are matched exactly.
+  static std::vector<double> exact_key(const Configuration& c, int active) {
+    std::vector<double> key{static_cast<double>(active)};
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
+      const Pose& p = c.poses[i];
+      key.insert(key.end(), {static_cast<double>(c.objects[i]), p.position.x(), p.position.y(), p.position.z(),
+                             p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()});
+    }
+    return key;
   }
 
   bool take_from_cache(const Node& node, Child& c) {
@@ -145,10 +199,7 @@ class Search {
   void obtain(const Node& node, Child& c) {
     if (c.have) return;
     // Outcomes consumed since the request may now answer it: prefer them, as one simulator would.
-    if (take_from_cache(node, c)) {
-      unused_.insert(c.job);
-      return;
-    }
+    if (take_from_cache(node, c)) return;  // the job asked for, if any, was unnecessary
     if (c.job < 0) request(node, c);
     c.outcome = wait_for(c.job);
     c.have = true;
@@ -280,8 +331,9 @@ class Search {
   SimilarityCache cache_;
   SearchStatistics stats_;
   std::vector<RankedSequence> ranked_;
-  std::map<std::int64_t, Outcome> arrived_;  // outcomes received, not yet consumed
-  std::set<std::int64_t> unused_;
+  std::map<std::int64_t, Outcome> arrived_;                 // outcomes received, not yet consumed
+  std::map<std::vector<double>, std::int64_t> prefetched_;  // exact (configuration, active) → job
+  std::set<std::vector<double>> prefetched_parents_;
   std::int64_t next_job_ = 1;
   std::int64_t in_flight_ = 0;
   std::int64_t used_ = 0;

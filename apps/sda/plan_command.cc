@@ -36,9 +36,10 @@ void show_progress(const PlanProgress& p) {
   const double done = p.full_tree > 0 ? static_cast<double>(p.simulated + p.pruned + 1) / p.full_tree : 0;
   const std::string best = std::isfinite(p.best_cost) ? std::to_string(p.best_cost).substr(0, 6) : "-";
   const std::string estimate = done > 0.02 ? duration(p.elapsed * (1 - done) / done) : "?";
-  std::fprintf(stderr, "\r  simulated %lld  pruned %lld  in flight %lld  best %s  elapsed %s  tree %.0f%% (≤ %s left)   ",
-               static_cast<long long>(p.simulated), static_cast<long long>(p.pruned), static_cast<long long>(p.in_flight),
-               best.c_str(), duration(p.elapsed).c_str(), 100 * done, estimate.c_str());
+  std::fprintf(
+      stderr, "\r  simulated %lld  pruned %lld  in flight %lld  best %s  elapsed %s  tree %.0f%% (≤ %s left)   ",
+      static_cast<long long>(p.simulated), static_cast<long long>(p.pruned), static_cast<long long>(p.in_flight),
+      best.c_str(), duration(p.elapsed).c_str(), 100 * done, estimate.c_str());
 }
 
 }  // namespace
@@ -49,17 +50,19 @@ int plan_command(const std::vector<std::string>& args) {
   std::string search = "best", cost_name, report;
   double threshold = 0;
   po::options_description options("sda plan SCENE — the removal order that disturbs the other objects least");
-  options.add_options()("help,h", "print this help")(
-      "workers", po::value(&workers)->default_value(cores), "simulator threads (default: the core count)")(
+  options.add_options()("help,h", "print this help")("workers", po::value(&workers)->default_value(cores),
+                                                     "simulator threads (default: the core count)")(
       "search", po::value(&search)->default_value("best"),
       "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
-      "cost", po::value(&cost_name), "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
+      "cost", po::value(&cost_name),
+      "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
       "top-k", po::value(&top_k)->default_value(2), "how many best sequences to find exactly (2 adds the runner-up)")(
-      "threshold", po::value(&threshold), "cost above which a step counts as significant movement (default: the scene's)")(
+      "threshold", po::value(&threshold),
+      "cost above which a step counts as significant movement (default: the scene's)")(
       "no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "report", po::value(&report), "write the full JSON report to this file")(
-      "record-trajectories", "keep every step's pose trajectories in the report's outcomes")(
-      "quiet", "no progress line");
+      "record-trajectories", "keep every step's pose trajectories in the report's outcomes")("quiet",
+                                                                                             "no progress line");
   po::options_description hidden;
   hidden.add_options()("scene", po::value<std::string>(), "");
   po::options_description all;
@@ -75,7 +78,8 @@ int plan_command(const std::vector<std::string>& args) {
     return kExitUsage;
   }
   if (vm.count("help")) {
-    std::cout << options << "\nexit codes: 0 a plan was found, 1 every removal order has an infinite-cost step, 2 error\n";
+    std::cout << options
+              << "\nexit codes: 0 a plan was found, 1 every removal order has an infinite-cost step, 2 error\n";
     return kExitOk;
   }
   if (!vm.count("scene")) {

@@ -23,7 +23,8 @@ TEST(PlannerWithSimbody, ThreeStackedCartonsComeOffTopFirst) {
     settings.mode = mode;
     const Plan plan = Planner(scene, dispatcher, settings).plan(settled.child);
     ASSERT_FALSE(plan.ranked.empty()) << to_string(mode);
-    const std::vector<int> expected{scene.object_index("top"), scene.object_index("middle"), scene.object_index("bottom")};
+    const std::vector<int> expected{scene.object_index("top"), scene.object_index("middle"),
+                                    scene.object_index("bottom")};
     EXPECT_EQ(plan.ranked[0].order, expected) << to_string(mode);
     EXPECT_LT(plan.ranked[0].cost, 2.2);  // two steps of c_w < 1.1
     EXPECT_EQ(plan.statistics.nodes_accounted(), plan.statistics.full_tree);
