@@ -12,17 +12,25 @@ add_library(sda_common
   mesh_file.cc
   pose.cc
   scene.cc
+  scene_bundle.cc
   scene_checks.cc
   scene_error.cc
   scene_loader.cc
   scene_summary.cc
   shape.cc
   swept_volume.cc
+  thread_pool_dispatcher.cc
   triangle_mesh.cc
   yaml_reader.cc
 )
 add_library(sda::common ALIAS sda_common)
 target_include_directories(sda_common PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(sda_common
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE sda::options CGAL::CGAL assimp::assimp yaml-cpp)
+
+# The wire format of the farm: Job and Outcome to and from the LCM types, validated. A separate
+# target so that only farm code sees generated types.
+add_library(sda_wire wire.cc zmq_context.cc)
+add_library(sda::wire ALIAS sda_wire)
+target_link_libraries(sda_wire PUBLIC sda::common sda::lcmtypes cppzmq PRIVATE sda::options)

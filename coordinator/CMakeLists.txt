@@ -4,8 +4,8 @@ add_library(sda_coordinator
   planner.cc
   search_statistics.cc
   similarity_cache.cc
-  thread_pool_dispatcher.cc
+  zmq_dispatcher.cc
 )
 add_library(sda::coordinator ALIAS sda_coordinator)
-target_link_libraries(sda_coordinator PUBLIC sda::common Threads::Threads PRIVATE sda::options nlohmann_json::nlohmann_json)
+target_link_libraries(sda_coordinator PUBLIC sda::common Threads::Threads PRIVATE sda::options sda::wire nlohmann_json::nlohmann_json)
 add_dependencies(sda_coordinator sda_build_info)  # plan_report.cc includes build_info.h

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "common/job.h"
+#include "common/job_dispatcher.h"
 #include "common/scene.h"
-#include "coordinator/job_dispatcher.h"
 #include "coordinator/search_statistics.h"
 #include "coordinator/similarity_cache.h"
 

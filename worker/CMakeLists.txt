@@ -1,6 +1,7 @@
 # The Simbody simulator (scene → MultibodySystem, gripper, grasp, trajectories, recording).
 # Simbody stays inside this folder: other code sees common/simulator.h.
 add_library(sda_worker
+  farm_worker.cc
   grasp_planner.cc
   gripper_path.cc
   simbody_simulator.cc
@@ -10,4 +11,4 @@ add_library(sda_worker
 add_library(sda::worker ALIAS sda_worker)
 target_link_libraries(sda_worker
   PUBLIC sda::common
-  PRIVATE sda::options SimTKsimbody SimTKmath SimTKcommon)
+  PRIVATE sda::options sda::wire SimTKsimbody SimTKmath SimTKcommon)

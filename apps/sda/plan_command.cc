@@ -11,9 +11,9 @@
 #include "apps/sda/commands.h"
 #include "common/scene_error.h"
 #include "common/scene_loader.h"
+#include "common/thread_pool_dispatcher.h"
 #include "coordinator/plan_report.h"
 #include "coordinator/planner.h"
-#include "coordinator/thread_pool_dispatcher.h"
 #include "worker/simbody_simulator.h"
 
 namespace po = boost::program_options;

@@ -7,3 +7,8 @@ sda_add_test(common_test
     swept_volume_test.cc
   LIBS sda::common
   LABELS common)
+
+sda_add_test(wire_test
+  SOURCES wire_test.cc
+  LIBS sda::wire
+  LABELS common)

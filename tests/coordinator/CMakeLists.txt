@@ -9,3 +9,8 @@ sda_add_test(coordinator_simbody_test
   SOURCES planner_simbody_test.cc
   LIBS sda::coordinator sda::worker
   LABELS coordinator simbody)
+
+sda_add_test(farm_test
+  SOURCES farm_test.cc synthetic_simulator.cc
+  LIBS sda::coordinator sda::worker sda::wire
+  LABELS coordinator farm)

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "common/scene_loader.h"
+#include "common/thread_pool_dispatcher.h"
 #include "coordinator/planner.h"
-#include "coordinator/thread_pool_dispatcher.h"
 #include "worker/simbody_simulator.h"
 
 namespace sda {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "coordinator/thread_pool_dispatcher.h"
+#include "common/thread_pool_dispatcher.h"
 #include "synthetic_simulator.h"
 
 namespace sda {

@@ -1,4 +1,4 @@
-#include "coordinator/thread_pool_dispatcher.h"
+#include "common/thread_pool_dispatcher.h"
 
 #include <stdexcept>
 
@@ -36,6 +36,20 @@ Outcome ThreadPoolDispatcher::wait_any() {
   return out;
 }
 
+std::optional<Outcome> ThreadPoolDispatcher::try_take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (failure_) std::rethrow_exception(failure_);
+  if (done_.empty()) return std::nullopt;
+  Outcome out = std::move(done_.front());
+  done_.pop_front();
+  return out;
+}
+
+int ThreadPoolDispatcher::busy() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<int>(queue_.size()) + running_;
+}
+
 int ThreadPoolDispatcher::cancel_queued() {
   std::lock_guard<std::mutex> lock(mutex_);
   const int n = static_cast<int>(queue_.size());
@@ -56,14 +70,17 @@ void ThreadPoolDispatcher::work() {
         if (it->priority > best->priority) best = it;
       job = std::move(*best);
       queue_.erase(best);
+      ++running_;
     }
     try {
       Outcome out = simulator_->simulate(job);
       std::lock_guard<std::mutex> lock(mutex_);
       done_.push_back(std::move(out));
+      --running_;
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       failure_ = std::current_exception();
+      --running_;
     }
     outcome_ready_.notify_all();
   }

@@ -5,11 +5,12 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
+#include "common/job_dispatcher.h"
 #include "common/simulator.h"
-#include "coordinator/job_dispatcher.h"
 
 namespace sda {
 
@@ -25,6 +26,10 @@ class ThreadPoolDispatcher final : public JobDispatcher {
   // Rethrows, on the caller's thread, an exception a simulation threw.
   Outcome wait_any() override;
   int cancel_queued() override;
+  // An outcome that is ready, without waiting; nullopt when none is.
+  std::optional<Outcome> try_take();
+  // Jobs queued or running.
+  int busy();
   int capacity() const override { return static_cast<int>(threads_.size()); }
 
  private:
@@ -36,6 +41,7 @@ class ThreadPoolDispatcher final : public JobDispatcher {
   std::deque<Job> queue_;
   std::deque<Outcome> done_;
   std::exception_ptr failure_;
+  int running_ = 0;
   bool stopping_ = false;
   std::vector<std::thread> threads_;
 };

@@ -1,0 +1,83 @@
+#include "common/scene_bundle.h"
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/scene_loader.h"
+
+namespace sda {
+namespace {
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void add_mesh(const MeshShape& mesh, std::set<std::string>& files) { files.insert(mesh.file); }
+
+// A relative path that stays inside its folder: no root, no "..".
+bool safe_relative(const std::filesystem::path& p) {
+  if (p.empty() || p.is_absolute() || p.has_root_name()) return false;
+  for (const auto& part : p)
+    if (part == "..") return false;
+  return true;
+}
+
+}  // namespace
+
+std::string content_hash(const SceneBundle& bundle) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+    h = (h ^ 0xff) * 1099511628211ULL;  // separator, so that "ab"+"c" ≠ "a"+"bc"
+  };
+  mix(bundle.name);
+  mix(bundle.yaml);
+  for (const auto& [path, bytes] : bundle.files) {
+    mix(path);
+    mix(bytes);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+SceneBundle bundle_scene(const std::filesystem::path& scene_file, const Scene& scene) {
+  SceneBundle b;
+  b.name = scene_file.filename().string();
+  b.yaml = read_file(scene_file);
+  std::set<std::string> files;
+  for (const auto& o : scene.objects)
+    if (const auto* m = std::get_if<MeshShape>(&o.shape)) add_mesh(*m, files);
+  for (const auto& part : scene.environment)
+    if (const auto* m = std::get_if<MeshShape>(&part.geometry)) add_mesh(*m, files);
+  for (const auto& f : files) b.files.emplace_back(f, read_file(scene_file.parent_path() / f));
+  b.hash = content_hash(b);
+  return b;
+}
+
+Scene unpack_scene(const SceneBundle& bundle, const std::filesystem::path& dir) {
+  if (content_hash(bundle) != bundle.hash) throw std::runtime_error("scene bundle " + bundle.hash + ": content does not match its hash");
+  if (!safe_relative(bundle.name)) throw std::runtime_error("scene bundle: unsafe scene name '" + bundle.name + "'");
+  const std::filesystem::path root = dir / bundle.hash;
+  std::filesystem::create_directories(root);
+  auto write = [&](const std::string& relative, const std::string& bytes) {
+    if (!safe_relative(relative)) throw std::runtime_error("scene bundle: unsafe file path '" + relative + "'");
+    const auto path = root / relative;
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+  };
+  for (const auto& [path, bytes] : bundle.files) write(path, bytes);
+  write(bundle.name, bundle.yaml);
+  return load_scene(root / bundle.name);
+}
+
+}  // namespace sda

@@ -1,0 +1,154 @@
+// Tests the farm's work plane (coordinator/zmq_dispatcher.h, worker/farm_worker.h) over ZeroMQ
+// inproc:// in one process: the plan equals the embedded one, leases redo hung jobs, and
+// malformed or foreign messages are counted and ignored.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <thread>
+#include <zmq.hpp>
+#include <zmq_addon.hpp>
+
+#include "common/scene_bundle.h"
+#include "common/scene_loader.h"
+#include "common/thread_pool_dispatcher.h"
+#include "coordinator/planner.h"
+#include "coordinator/zmq_dispatcher.h"
+#include "common/zmq_native.h"
+#include "synthetic_simulator.h"
+#include "worker/farm_worker.h"
+#include "worker/simbody_simulator.h"
+
+namespace sda {
+namespace {
+
+const std::string kScene = std::string(SDA_SOURCE_DIR) + "/scenes/benchmark/container6.yaml";
+
+// Worker threads for the duration of a test.
+class Workers {
+ public:
+  Workers(ZmqContext& context, const std::string& endpoint, int count, SimulatorFactory factory,
+          const std::string& farm = "sda") {
+    for (int i = 0; i < count; ++i) {
+      FarmWorkerSettings s;
+      s.coordinator = endpoint;
+      s.farm_id = farm;
+      s.worker_id = farm + "-worker-" + std::to_string(i);
+      s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-test-" + std::to_string(::getpid()));
+      s.request_interval = 0.1;
+      workers_.push_back(std::make_unique<FarmWorker>(context, s, factory));
+    }
+    for (auto& w : workers_) threads_.emplace_back([this, &w] { w->run(stop_); });
+  }
+  ~Workers() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+  FarmWorker& operator[](int i) { return *workers_[i]; }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::unique_ptr<FarmWorker>> workers_;
+  std::vector<std::thread> threads_;
+};
+
+SimulatorFactory synthetic(std::uint64_t seed) {
+  return [seed](const Scene&) { return std::make_unique<SyntheticSimulator>(seed); };
+}
+
+void expect_same_plan(const Plan& a, const Plan& b) {
+  ASSERT_EQ(a.ranked.size(), b.ranked.size());
+  for (std::size_t r = 0; r < a.ranked.size(); ++r) {
+    EXPECT_EQ(a.ranked[r].order, b.ranked[r].order);
+    EXPECT_EQ(a.ranked[r].cost, b.ranked[r].cost);
+  }
+  EXPECT_EQ(a.statistics.simulated, b.statistics.simulated);
+}
+
+Plan embedded(const Simulator& sim, const Scene& scene, const Configuration& root) {
+  ThreadPoolDispatcher pool(sim, 2);
+  return Planner(scene, pool, PlannerSettings{}).plan(root);
+}
+
+TEST(Farm, SyntheticPlanOverZeroMqEqualsTheEmbeddedPlan) {
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(77);
+  const Configuration root = synthetic_configuration(6);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-synthetic", bundle_scene(kScene, scene), {"sda", "plan-1"});
+  Workers workers(context, dispatcher.endpoint(), 2, synthetic(77));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_EQ(dispatcher.counters().scenes_sent, 2);  // once per worker
+  EXPECT_EQ(dispatcher.counters().malformed, 0);
+}
+
+TEST(Farm, SimbodyPlanOverZeroMqEqualsTheEmbeddedPlan) {
+  const std::string file = std::string(SDA_SOURCE_DIR) + "/scenes/examples/three_cartons.yaml";
+  const Scene scene = load_scene(file);
+  const SimbodySimulator simulator(scene);
+  const Configuration root = simulator.settle(perceived_configuration(scene)).child;
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-simbody", bundle_scene(file, scene), {"sda", "plan-2"});
+  Workers workers(context, dispatcher.endpoint(), 2,
+                  [](const Scene& s) { return std::make_unique<SimbodySimulator>(s); });
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  ASSERT_FALSE(farm.ranked.empty());
+  expect_same_plan(farm, embedded(simulator, scene, root));  // bit-identical costs across processes' threads
+}
+
+// Never answers its first job: a worker that hangs.
+class HangingOnce final : public Simulator {
+ public:
+  explicit HangingOnce(std::uint64_t seed) : inner_(seed) {}
+  Outcome simulate(const Job& job) const override {
+    if (!hung_.exchange(true)) std::this_thread::sleep_for(std::chrono::seconds(4));
+    return inner_.simulate(job);
+  }
+  Outcome settle(const Configuration& c) const override { return inner_.settle(c); }
+
+ private:
+  SyntheticSimulator inner_;
+  mutable std::atomic<bool> hung_{false};
+};
+
+TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(5);
+  const Configuration root = synthetic_configuration(4);
+  ZmqContext context;
+  WorkPlaneSettings settings{"sda", "plan-3"};
+  settings.job_deadline = 0.5;  // far shorter than the 4 s hang
+  ZmqDispatcher dispatcher(context, "inproc://farm-hang", bundle_scene(kScene, scene), settings);
+  Workers hanging(context, dispatcher.endpoint(), 1, [](const Scene&) { return std::make_unique<HangingOnce>(5); });
+  Workers healthy(context, dispatcher.endpoint(), 1, synthetic(5));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_GE(dispatcher.counters().requeued, 1);
+}
+
+TEST(Farm, GarbageAndOtherFarmsAreCountedAndIgnored) {
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(9);
+  const Configuration root = synthetic_configuration(4);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-garbage", bundle_scene(kScene, scene), {"sda", "plan-4"});
+  // A peer that sends nonsense: a bad type, a bad payload, the wrong number of frames.
+  zmq::socket_t rogue(native(context), zmq::socket_type::dealer);
+  rogue.connect(dispatcher.endpoint());
+  rogue.send(zmq::str_buffer("hello"), zmq::send_flags::sndmore);
+  rogue.send(zmq::str_buffer("world"), zmq::send_flags::none);
+  rogue.send(zmq::str_buffer("request"), zmq::send_flags::sndmore);
+  rogue.send(zmq::str_buffer("\x01\x02\x03"), zmq::send_flags::none);
+  rogue.send(zmq::str_buffer("lonely"), zmq::send_flags::none);
+  Workers other_farm(context, dispatcher.endpoint(), 1, synthetic(9), "another-farm");
+  Workers ours(context, dispatcher.endpoint(), 1, synthetic(9));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_GE(dispatcher.counters().malformed, 3);
+  EXPECT_GE(dispatcher.counters().foreign, 1);
+  EXPECT_EQ(other_farm[0].counters().jobs, 0);
+}
+
+}  // namespace
+}  // namespace sda

@@ -1,0 +1,147 @@
+#include "worker/farm_worker.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <map>
+
+#include "common/thread_pool_dispatcher.h"
+#include "common/wire.h"
+#include "common/zmq_native.h"
+
+namespace sda {
+
+using Clock = std::chrono::steady_clock;
+
+std::string default_worker_id() {
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + ":" + std::to_string(getpid()) + ":worker";
+}
+
+struct FarmWorker::Impl {
+  Impl(ZmqContext& context, FarmWorkerSettings s, SimulatorFactory f)
+      : dealer(native(context), zmq::socket_type::dealer), settings(std::move(s)), factory(std::move(f)) {
+    if (settings.worker_id.empty()) settings.worker_id = default_worker_id();
+    if (settings.scene_dir.empty())
+      settings.scene_dir = std::filesystem::temp_directory_path() / ("sda-worker-" + std::to_string(getpid()));
+    dealer.set(zmq::sockopt::routing_id, settings.worker_id);
+    dealer.set(zmq::sockopt::linger, 0);
+    dealer.connect(settings.coordinator);
+  }
+
+  void send(const char* type, const std::vector<std::uint8_t>& bytes) {
+    const std::array<zmq::const_buffer, 2> frames{zmq::buffer(std::string_view(type)), zmq::buffer(bytes)};
+    zmq::send_multipart(dealer, frames, zmq::send_flags::dontwait);  // a full queue drops; the next request resends
+  }
+
+  void request_work() {
+    work_request_t m;
+    m.utime = now_utime();
+    m.farm_id = settings.farm_id;
+    m.worker_id = settings.worker_id;
+    m.seq = seq++;
+    m.free_slots = settings.threads - (pool ? pool->busy() : 0);
+    m.scene_hash = scene_hash;
+    send(kWorkRequest, encode(m));
+    last_request = Clock::now();
+  }
+
+  void on_scene(const scene_blob_t& m) {
+    if (m.farm_id != settings.farm_id) {
+      ++counters.foreign;
+      return;
+    }
+    if (m.hash == scene_hash) return;
+    pool.reset();  // a new coordinator with another scene: what was running is for the old one
+    scene = std::make_unique<Scene>(unpack_scene(from_wire(m), settings.scene_dir));
+    simulator = factory(*scene);
+    pool = std::make_unique<ThreadPoolDispatcher>(*simulator, settings.threads);
+    scene_hash = m.hash;
+    ++counters.scenes;
+  }
+
+  void on_job(const job_t& m) {
+    if (m.farm_id != settings.farm_id || m.scene_hash != scene_hash || !pool) {
+      ++counters.foreign;
+      return;
+    }
+    Job job = from_wire(m);
+    if (job.active >= static_cast<int>(scene->objects.size()) ||
+        job.configuration.objects.back() >= static_cast<int>(scene->objects.size()))
+      throw WireError("job " + std::to_string(job.id) + " names objects the scene does not have");
+    plans[job.id] = m.plan_id;
+    pool->submit(job);
+    ++counters.jobs;
+  }
+
+  void receive_all() {
+    for (;;) {
+      std::vector<zmq::message_t> parts;
+      if (!zmq::recv_multipart(dealer, std::back_inserter(parts), zmq::recv_flags::dontwait)) return;
+      if (parts.size() != 2) {
+        ++counters.malformed;
+        continue;
+      }
+      const std::string type = parts[0].to_string();
+      try {
+        if (type == kSceneBlob)
+          on_scene(decode<scene_blob_t>(parts[1].data(), parts[1].size(), "scene blob"));
+        else if (type == kJob)
+          on_job(decode<job_t>(parts[1].data(), parts[1].size(), "job"));
+        else
+          ++counters.malformed;
+      } catch (const std::exception&) {  // WireError, or a scene that does not load
+        ++counters.malformed;
+      }
+    }
+  }
+
+  void send_outcomes() {
+    bool sent = false;
+    while (pool) {
+      std::optional<Outcome> o = pool->try_take();
+      if (!o) break;
+      const std::string plan = plans[o->job_id];
+      plans.erase(o->job_id);
+      send(kOutcome, encode(to_wire(*o, {settings.farm_id, plan, seq++, now_utime()}, settings.worker_id)));
+      ++counters.outcomes;
+      sent = true;
+    }
+    if (sent) request_work();
+  }
+
+  zmq::socket_t dealer;
+  FarmWorkerSettings settings;
+  SimulatorFactory factory;
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Simulator> simulator;
+  std::unique_ptr<ThreadPoolDispatcher> pool;  // destroyed before the simulator and scene it uses
+  std::string scene_hash;
+  std::map<std::int64_t, std::string> plans;  // job → plan id, for the outcome's header
+  std::int64_t seq = 0;
+  Clock::time_point last_request;
+  FarmWorkerCounters counters;
+};
+
+FarmWorker::FarmWorker(ZmqContext& context, FarmWorkerSettings settings, SimulatorFactory factory)
+    : impl_(std::make_unique<Impl>(context, std::move(settings), std::move(factory))) {}
+
+FarmWorker::~FarmWorker() = default;
+
+void FarmWorker::run(const std::atomic<bool>& stop) {
+  impl_->request_work();
+  while (!stop) {
+    zmq::pollitem_t item{impl_->dealer.handle(), 0, ZMQ_POLLIN, 0};
+    zmq::poll(&item, 1, std::chrono::milliseconds(50));
+    impl_->receive_all();
+    impl_->send_outcomes();
+    if (Clock::now() - impl_->last_request > std::chrono::duration<double>(impl_->settings.request_interval))
+      impl_->request_work();
+  }
+}
+
+FarmWorkerCounters FarmWorker::counters() const { return impl_->counters; }
+
+}  // namespace sda
