@@ -1,1 +1,4 @@
+add_subdirectory(cli)
 add_subdirectory(sda)
+add_subdirectory(sda-coordinator)
+add_subdirectory(sda-worker)

@@ -31,6 +31,6 @@ target_link_libraries(sda_common
 
 # The wire format of the farm: Job and Outcome to and from the LCM types, validated. A separate
 # target so that only farm code sees generated types.
-add_library(sda_wire wire.cc zmq_context.cc)
+add_library(sda_wire lcm_bus.cc wire.cc zmq_context.cc)
 add_library(sda::wire ALIAS sda_wire)
 target_link_libraries(sda_wire PUBLIC sda::common sda::lcmtypes cppzmq PRIVATE sda::options)

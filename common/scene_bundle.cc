@@ -63,7 +63,8 @@ SceneBundle bundle_scene(const std::filesystem::path& scene_file, const Scene& s
 }
 
 Scene unpack_scene(const SceneBundle& bundle, const std::filesystem::path& dir) {
-  if (content_hash(bundle) != bundle.hash) throw std::runtime_error("scene bundle " + bundle.hash + ": content does not match its hash");
+  if (content_hash(bundle) != bundle.hash)
+    throw std::runtime_error("scene bundle " + bundle.hash + ": content does not match its hash");
   if (!safe_relative(bundle.name)) throw std::runtime_error("scene bundle: unsafe scene name '" + bundle.name + "'");
   const std::filesystem::path root = dir / bundle.hash;
   std::filesystem::create_directories(root);

@@ -12,10 +12,10 @@
 namespace sda {
 
 struct SceneBundle {
-  std::string name;  // the scene file's name
-  std::string yaml;  // its text
+  std::string name;                                        // the scene file's name
+  std::string yaml;                                        // its text
   std::vector<std::pair<std::string, std::string>> files;  // mesh path as written in the scene, bytes
-  std::string hash;  // FNV-1a 64 over all of the above, hex
+  std::string hash;                                        // FNV-1a 64 over all of the above, hex
 };
 
 // Reads the scene file and every mesh it names. `scene` is that file, already loaded.

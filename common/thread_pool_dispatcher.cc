@@ -4,7 +4,8 @@
 
 namespace sda {
 
-ThreadPoolDispatcher::ThreadPoolDispatcher(const Simulator& simulator, int threads) : simulator_(&simulator) {
+ThreadPoolDispatcher::ThreadPoolDispatcher(const Simulator& simulator, int threads, std::function<void()> on_done)
+    : simulator_(&simulator), on_done_(std::move(on_done)) {
   if (threads < 1) throw std::invalid_argument("the embedded farm needs at least one simulator thread");
   for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { work(); });
 }
@@ -83,6 +84,7 @@ void ThreadPoolDispatcher::work() {
       --running_;
     }
     outcome_ready_.notify_all();
+    if (on_done_) on_done_();
   }
 }
 

@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -17,7 +18,8 @@ namespace sda {
 class ThreadPoolDispatcher final : public JobDispatcher {
  public:
   // `simulator` is borrowed; its simulate() must be safe to call from several threads.
-  ThreadPoolDispatcher(const Simulator& simulator, int threads);
+  // `on_done`, if given, is called (on the simulating thread) after each outcome is ready.
+  ThreadPoolDispatcher(const Simulator& simulator, int threads, std::function<void()> on_done = {});
   ~ThreadPoolDispatcher() override;
   ThreadPoolDispatcher(const ThreadPoolDispatcher&) = delete;
   ThreadPoolDispatcher& operator=(const ThreadPoolDispatcher&) = delete;
@@ -36,6 +38,7 @@ class ThreadPoolDispatcher final : public JobDispatcher {
   void work();
 
   const Simulator* simulator_;
+  std::function<void()> on_done_;
   std::mutex mutex_;
   std::condition_variable job_ready_, outcome_ready_;
   std::deque<Job> queue_;

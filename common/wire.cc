@@ -127,7 +127,8 @@ Outcome from_wire(const outcome_t& m) {
   o.status = static_cast<OutcomeStatus>(m.status);
   o.costs = {m.costs.pose_shift, m.costs.path_length, m.costs.swept_volume, m.costs.weighted_swept_volume};
   for (double v : {o.costs.pose_shift, o.costs.path_length, o.costs.swept_volume, o.costs.weighted_swept_volume})
-    if (std::isnan(v) || v < 0) throw WireError("outcome of job " + std::to_string(m.job_id) + ": a cost is NaN or negative");
+    if (std::isnan(v) || v < 0)
+      throw WireError("outcome of job " + std::to_string(m.job_id) + ": a cost is NaN or negative");
   o.child = from_wire(m.child, "outcome child");
   o.grasp = m.grasp;
   o.message = m.message;
@@ -164,7 +165,8 @@ SceneBundle from_wire(const scene_blob_t& m) {
   b.name = m.name;
   b.yaml = m.yaml;
   for (const auto& f : m.files) {
-    if (f.size < 0 || f.data.size() != static_cast<std::size_t>(f.size)) throw WireError("scene blob: file size disagrees");
+    if (f.size < 0 || f.data.size() != static_cast<std::size_t>(f.size))
+      throw WireError("scene blob: file size disagrees");
     b.files.emplace_back(f.path, std::string(f.data.begin(), f.data.end()));
   }
   return b;

@@ -36,9 +36,8 @@ struct Child {
 
 class Search {
  public:
-  Search(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings,
-         const std::function<void(const PlanProgress&)>& progress)
-      : scene_(scene), dispatcher_(dispatcher), settings_(settings), progress_(progress), cache_(settings.tolerance) {}
+  Search(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings, const Planner::Hooks& hooks)
+      : scene_(scene), dispatcher_(dispatcher), settings_(settings), hooks_(hooks), cache_(settings.tolerance) {}
 
   Plan run(const Configuration& root) {
     start_ = Clock::now();
@@ -212,6 +211,7 @@ class Search {
       return;
     }
     if (settings_.use_cache) cache_.store(node.configuration, c.active, c.outcome);
+    if (hooks_.outcome) hooks_.outcome(node.configuration, c.active, c.outcome);
   }
 
   Outcome wait_for(std::int64_t job) {
@@ -294,8 +294,11 @@ class Search {
     auto before = [](const RankedSequence& a, const RankedSequence& b) {
       return a.cost < b.cost || (a.cost == b.cost && a.order < b.order);
     };
+    const double old_limit = limit(), old_best = ranked_.empty() ? kInfinity : ranked_.front().cost;
     ranked_.insert(std::upper_bound(ranked_.begin(), ranked_.end(), s, before), s);
     if (static_cast<int>(ranked_.size()) > settings_.top_k) ranked_.pop_back();
+    if (hooks_.bound && (limit() != old_limit || ranked_.front().cost != old_best))
+      hooks_.bound(limit(), ranked_.front().cost);
     report_progress();
   }
 
@@ -313,7 +316,7 @@ class Search {
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   void report_progress() {
-    if (!progress_) return;
+    if (!hooks_.progress) return;
     PlanProgress p;
     p.simulated = stats_.simulated;
     p.pruned = stats_.pruned();
@@ -321,13 +324,13 @@ class Search {
     p.full_tree = stats_.full_tree;
     p.best_cost = ranked_.empty() ? kInfinity : ranked_.front().cost;
     p.elapsed = elapsed();
-    progress_(p);
+    hooks_.progress(p);
   }
 
   const Scene& scene_;
   JobDispatcher& dispatcher_;
   const PlannerSettings& settings_;
-  const std::function<void(const PlanProgress&)>& progress_;
+  const Planner::Hooks& hooks_;
   SimilarityCache cache_;
   SearchStatistics stats_;
   std::vector<RankedSequence> ranked_;
@@ -348,6 +351,6 @@ Planner::Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings 
   if (settings_.top_k < 1) throw std::invalid_argument("top-k must be at least 1");
 }
 
-Plan Planner::plan(const Configuration& root) { return Search(*scene_, *dispatcher_, settings_, progress_).run(root); }
+Plan Planner::plan(const Configuration& root) { return Search(*scene_, *dispatcher_, settings_, hooks_).run(root); }
 
 }  // namespace sda

@@ -69,7 +69,13 @@ class Planner {
   // Both references are borrowed for the planner's lifetime.
   Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings settings);
 
-  void on_progress(std::function<void(const PlanProgress&)> callback) { progress_ = std::move(callback); }
+  void on_progress(std::function<void(const PlanProgress&)> callback) { hooks_.progress = std::move(callback); }
+  // Called when the K-th best cost (the bound a branch must beat) improves: limit, best.
+  void on_bound(std::function<void(double, double)> callback) { hooks_.bound = std::move(callback); }
+  // Called for every simulated outcome the search uses: the configuration it was removed from, the object.
+  void on_outcome(std::function<void(const Configuration&, int, const Outcome&)> callback) {
+    hooks_.outcome = std::move(callback);
+  }
   // `root` is the settled configuration of every object to remove.
   Plan plan(const Configuration& root);
 
@@ -77,7 +83,16 @@ class Planner {
   const Scene* scene_;
   JobDispatcher* dispatcher_;
   PlannerSettings settings_;
-  std::function<void(const PlanProgress&)> progress_;
+
+ public:
+  struct Hooks {
+    std::function<void(const PlanProgress&)> progress;
+    std::function<void(double, double)> bound;
+    std::function<void(const Configuration&, int, const Outcome&)> outcome;
+  };
+
+ private:
+  Hooks hooks_;
 };
 
 }  // namespace sda

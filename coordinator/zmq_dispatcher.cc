@@ -16,9 +16,9 @@ using Clock = std::chrono::steady_clock;
 
 struct ZmqDispatcher::Impl {
   struct Worker {
-    int free = 0;         // slots it said it has free, less jobs sent since
-    int total = 0;        // free + its jobs out, when it last said
-    std::string scene;    // the scene hash it holds
+    int free = 0;       // slots it said it has free, less jobs sent since
+    int total = 0;      // free + its jobs out, when it last said
+    std::string scene;  // the scene hash it holds
     Clock::time_point last_seen;
     std::set<std::int64_t> jobs;
   };
@@ -40,7 +40,7 @@ struct ZmqDispatcher::Impl {
 
   bool send(const std::string& identity, const char* type, const std::vector<std::uint8_t>& bytes) {
     const std::array<zmq::const_buffer, 3> frames{zmq::buffer(identity), zmq::buffer(std::string_view(type)),
-                                                   zmq::buffer(bytes)};
+                                                  zmq::buffer(bytes)};
     try {
       return zmq::send_multipart(router, frames, zmq::send_flags::dontwait).has_value();
     } catch (const zmq::error_t&) {
@@ -129,8 +129,10 @@ struct ZmqDispatcher::Impl {
   void expire() {
     const auto now = Clock::now();
     for (auto w = workers.begin(); w != workers.end();) {
-      if (now - w->second.last_seen > seconds(settings.worker_silence)) w = workers.erase(w);
-      else ++w;
+      if (now - w->second.last_seen > seconds(settings.worker_silence))
+        w = workers.erase(w);
+      else
+        ++w;
     }
     for (auto it = out.begin(); it != out.end();) {
       const bool gone = !workers.count(it->second.worker);

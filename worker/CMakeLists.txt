@@ -7,6 +7,8 @@ add_library(sda_worker
   simbody_simulator.cc
   simbody_world.cc
   simulation_settings.cc
+  synthetic_simulator.cc
+  worker_process.cc
 )
 add_library(sda::worker ALIAS sda_worker)
 target_link_libraries(sda_worker

@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <map>
+#include <mutex>
 
 #include "common/thread_pool_dispatcher.h"
 #include "common/wire.h"
@@ -22,7 +23,16 @@ std::string default_worker_id() {
 
 struct FarmWorker::Impl {
   Impl(ZmqContext& context, FarmWorkerSettings s, SimulatorFactory f)
-      : dealer(native(context), zmq::socket_type::dealer), settings(std::move(s)), factory(std::move(f)) {
+      : dealer(native(context), zmq::socket_type::dealer),
+        wake_in(native(context), zmq::socket_type::pair),
+        wake_out(native(context), zmq::socket_type::pair),
+        settings(std::move(s)),
+        factory(std::move(f)) {
+    // Simulation threads poke wake_out when an outcome is ready, so the loop sends it at once
+    // instead of at its next poll timeout.
+    const std::string wake = "inproc://sda-worker-wake-" + std::to_string(reinterpret_cast<std::uintptr_t>(this));
+    wake_in.bind(wake);
+    wake_out.connect(wake);
     if (settings.worker_id.empty()) settings.worker_id = default_worker_id();
     if (settings.scene_dir.empty())
       settings.scene_dir = std::filesystem::temp_directory_path() / ("sda-worker-" + std::to_string(getpid()));
@@ -57,7 +67,10 @@ struct FarmWorker::Impl {
     pool.reset();  // a new coordinator with another scene: what was running is for the old one
     scene = std::make_unique<Scene>(unpack_scene(from_wire(m), settings.scene_dir));
     simulator = factory(*scene);
-    pool = std::make_unique<ThreadPoolDispatcher>(*simulator, settings.threads);
+    pool = std::make_unique<ThreadPoolDispatcher>(*simulator, settings.threads, [this] {
+      std::lock_guard<std::mutex> lock(wake_mutex);  // a socket is not for several threads at once
+      wake_out.send(zmq::message_t(), zmq::send_flags::dontwait);
+    });
     scene_hash = m.hash;
     ++counters.scenes;
   }
@@ -113,6 +126,8 @@ struct FarmWorker::Impl {
   }
 
   zmq::socket_t dealer;
+  zmq::socket_t wake_in, wake_out;
+  std::mutex wake_mutex;
   FarmWorkerSettings settings;
   SimulatorFactory factory;
   std::unique_ptr<Scene> scene;
@@ -133,8 +148,12 @@ FarmWorker::~FarmWorker() = default;
 void FarmWorker::run(const std::atomic<bool>& stop) {
   impl_->request_work();
   while (!stop) {
-    zmq::pollitem_t item{impl_->dealer.handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, std::chrono::milliseconds(50));
+    std::array<zmq::pollitem_t, 2> items{
+        {{impl_->dealer.handle(), 0, ZMQ_POLLIN, 0}, {impl_->wake_in.handle(), 0, ZMQ_POLLIN, 0}}};
+    zmq::poll(items.data(), items.size(), std::chrono::milliseconds(50));
+    zmq::message_t poke;
+    while (impl_->wake_in.recv(poke, zmq::recv_flags::dontwait)) {
+    }
     impl_->receive_all();
     impl_->send_outcomes();
     if (Clock::now() - impl_->last_request > std::chrono::duration<double>(impl_->settings.request_interval))

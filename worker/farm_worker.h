@@ -18,12 +18,12 @@
 namespace sda {
 
 struct FarmWorkerSettings {
-  std::string coordinator;           // the coordinator's work endpoint
-  int threads = 1;                   // simulations at once
+  std::string coordinator;  // the coordinator's work endpoint
+  int threads = 1;          // simulations at once
   std::string farm_id = "sda";
-  std::string worker_id;             // unique: "<host>:<pid>:worker" by default
-  std::filesystem::path scene_dir;   // where received scene bundles are unpacked
-  double request_interval = 1.0;     // [s] between work requests when nothing else happens
+  std::string worker_id;            // unique: "<host>:<pid>:worker" by default
+  std::filesystem::path scene_dir;  // where received scene bundles are unpacked
+  double request_interval = 1.0;    // [s] between work requests when nothing else happens
 };
 
 struct FarmWorkerCounters {

@@ -5,4 +5,4 @@ add_executable(sda
   predict_command.cc
   scene_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::common sda::worker sda::coordinator Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::common sda::worker sda::coordinator sda::cli Boost::program_options)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <thread>
 
+#include "apps/cli/planner_flags.h"
 #include "apps/sda/commands.h"
 #include "common/scene_error.h"
 #include "common/scene_loader.h"
@@ -46,23 +47,14 @@ void show_progress(const PlanProgress& p) {
 
 int plan_command(const std::vector<std::string>& args) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
-  int workers = cores, top_k = 2;
-  std::string search = "best", cost_name, report;
-  double threshold = 0;
+  int workers = cores;
+  std::string report;
+  PlannerFlags flags;
   po::options_description options("sda plan SCENE — the removal order that disturbs the other objects least");
   options.add_options()("help,h", "print this help")("workers", po::value(&workers)->default_value(cores),
                                                      "simulator threads (default: the core count)")(
-      "search", po::value(&search)->default_value("best"),
-      "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
-      "cost", po::value(&cost_name),
-      "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
-      "top-k", po::value(&top_k)->default_value(2), "how many best sequences to find exactly (2 adds the runner-up)")(
-      "threshold", po::value(&threshold),
-      "cost above which a step counts as significant movement (default: the scene's)")(
-      "no-cache", "simulate every node, even when a similar configuration was simulated before")(
-      "report", po::value(&report), "write the full JSON report to this file")(
-      "record-trajectories", "keep every step's pose trajectories in the report's outcomes")("quiet",
-                                                                                             "no progress line");
+      "report", po::value(&report), "write the full JSON report to this file")("quiet", "no progress line");
+  add_planner_flags(options, flags);
   po::options_description hidden;
   hidden.add_options()("scene", po::value<std::string>(), "");
   po::options_description all;
@@ -86,32 +78,13 @@ int plan_command(const std::vector<std::string>& args) {
     std::cerr << "sda plan: expected `sda plan SCENE`\n" << options;
     return kExitUsage;
   }
-  if (workers < 1 || top_k < 1) {
-    std::cerr << "sda plan: --workers and --top-k must be at least 1\n";
-    return kExitUsage;
-  }
-  if (search != "best" && search != "paper") {
-    std::cerr << "sda plan: --search must be best or paper, not '" << search << "'\n";
+  if (workers < 1) {
+    std::cerr << "sda plan: --workers must be at least 1\n";
     return kExitUsage;
   }
   try {
     const Scene scene = load_scene(vm["scene"].as<std::string>());
-    PlannerSettings settings;
-    settings.mode = search == "paper" ? SearchMode::paper : SearchMode::best;
-    settings.cost = scene.planner.cost;
-    if (vm.count("cost")) {
-      const auto kind = parse_cost_kind(cost_name);
-      if (!kind) {
-        std::cerr << "sda plan: --cost: unknown cost '" << cost_name << "'\n";
-        return kExitUsage;
-      }
-      settings.cost = *kind;
-    }
-    settings.weights = scene.planner.weights;
-    settings.top_k = top_k;
-    settings.threshold = vm.count("threshold") ? threshold : scene.planner.threshold;
-    settings.use_cache = !vm.count("no-cache");
-    settings.record_trajectories = vm.count("record-trajectories") > 0;
+    const PlannerSettings settings = planner_settings(scene, vm, flags);
 
     const SimbodySimulator simulator(scene);
     const Outcome settled = simulator.settle(perceived_configuration(scene));
@@ -123,8 +96,9 @@ int plan_command(const std::vector<std::string>& args) {
     Planner planner(scene, dispatcher, settings);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
     if (live) planner.on_progress(show_progress);
-    std::cerr << "planning " << scene.name << ": " << scene.objects.size() << " objects, search " << search << ", "
-              << to_string(settings.cost) << ", " << workers << " simulator" << (workers > 1 ? "s" : "") << "\n";
+    std::cerr << "planning " << scene.name << ": " << scene.objects.size() << " objects, search " << flags.search
+              << ", " << to_string(settings.cost) << ", " << workers << " simulator" << (workers > 1 ? "s" : "")
+              << "\n";
     const Plan plan = planner.plan(settled.child);
     if (live) std::fprintf(stderr, "\n");
     print_plan_summary(scene, settings, plan, std::cout);
@@ -142,6 +116,9 @@ int plan_command(const std::vector<std::string>& args) {
     return plan.ranked.empty() ? 1 : kExitOk;
   } catch (const SceneError& e) {
     std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "sda plan: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "sda plan: " << e.what() << "\n";

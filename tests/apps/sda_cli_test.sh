@@ -37,6 +37,6 @@ expect plan-three-cartons 0 "best sequence top → middle → bottom" -- "$sda" 
 expect plan-report-json 0 '"order": \[' -- cat "$report"
 expect plan-report-versions 0 '"simbody": "3.7' -- cat "$report"
 expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
-expect plan-bad-workers 2 "at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
+expect plan-bad-workers 2 "workers must be at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
 rm -f "$report"
 [ "$failures" -eq 0 ] || exit 1

@@ -1,8 +1,6 @@
 sda_add_test(coordinator_test
-  SOURCES
-    planner_test.cc
-    synthetic_simulator.cc
-  LIBS sda::coordinator
+  SOURCES planner_test.cc
+  LIBS sda::coordinator sda::worker
   LABELS coordinator)
 
 sda_add_test(coordinator_simbody_test
@@ -11,6 +9,6 @@ sda_add_test(coordinator_simbody_test
   LABELS coordinator simbody)
 
 sda_add_test(farm_test
-  SOURCES farm_test.cc synthetic_simulator.cc
+  SOURCES farm_test.cc farm_process_test.cc
   LIBS sda::coordinator sda::worker sda::wire
   LABELS coordinator farm)

@@ -12,12 +12,12 @@
 #include "common/scene_bundle.h"
 #include "common/scene_loader.h"
 #include "common/thread_pool_dispatcher.h"
+#include "common/zmq_native.h"
 #include "coordinator/planner.h"
 #include "coordinator/zmq_dispatcher.h"
-#include "common/zmq_native.h"
-#include "synthetic_simulator.h"
 #include "worker/farm_worker.h"
 #include "worker/simbody_simulator.h"
+#include "worker/synthetic_simulator.h"
 
 namespace sda {
 namespace {

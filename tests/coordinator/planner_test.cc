@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "common/thread_pool_dispatcher.h"
-#include "synthetic_simulator.h"
+#include "worker/synthetic_simulator.h"
 
 namespace sda {
 namespace {

@@ -1,9 +1,11 @@
-#include "synthetic_simulator.h"
+#include "worker/synthetic_simulator.h"
 
 #include "common/cost_tracker.h"
 
+#include <chrono>
 #include <cmath>
 #include <random>
+#include <thread>
 
 namespace sda {
 namespace {
@@ -34,6 +36,7 @@ Outcome SyntheticSimulator::settle(const Configuration& configuration) const {
 
 Outcome SyntheticSimulator::simulate(const Job& job) const {
   ++calls_;
+  if (delay_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
   std::uint64_t h = mix(seed_, static_cast<std::uint64_t>(job.active));
   for (std::size_t i = 0; i < job.configuration.objects.size(); ++i) {
     h = mix(h, static_cast<std::uint64_t>(job.configuration.objects[i]));

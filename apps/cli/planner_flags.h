@@ -1,0 +1,31 @@
+// The planner's command-line flags, shared by `sda plan` and `sda-coordinator`.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "common/scene.h"
+#include "coordinator/planner.h"
+
+namespace sda::cli {
+
+// A flag with a bad value; the message names it.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlannerFlags {
+  std::string search = "best";
+  std::string cost;
+  int top_k = 2;
+  double threshold = 0;
+};
+
+void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags);
+// The settings the flags ask for, the scene's planner defaults filling in. Throws UsageError.
+PlannerSettings planner_settings(const Scene& scene, const boost::program_options::variables_map& vm,
+                                 const PlannerFlags& flags);
+
+}  // namespace sda::cli

@@ -1,0 +1,96 @@
+// sda-coordinator SCENE: plan on a farm of sda-worker processes (ZeroMQ work plane, LCM control plane).
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+
+#include "apps/cli/lcm_url.h"
+#include "apps/cli/planner_flags.h"
+#include "common/scene_error.h"
+#include "common/scene_loader.h"
+#include "coordinator/farm_coordinator.h"
+#include "coordinator/plan_report.h"
+#include "worker/simbody_simulator.h"
+
+namespace po = boost::program_options;
+using namespace sda;
+
+int main(int argc, char** argv) {
+  std::string url, report;
+  cli::PlannerFlags flags;
+  FarmCoordinatorSettings farm;
+  po::options_description options("sda-coordinator SCENE — plan on a farm of sda-worker processes");
+  options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
+                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
+      "bind", po::value(&farm.bind)->default_value(farm.bind), "work endpoint to bind (ZeroMQ)")(
+      "advertise", po::value(&farm.advertise), "work endpoint workers are told (default: --bind with this host's address)")(
+      "farm-id", po::value(&farm.work.farm_id)->default_value(farm.work.farm_id), "farm to serve; other farms are ignored")(
+      "plan-id", po::value(&farm.work.plan_id), "plan id (default: scene name and time)")(
+      "lease", po::value(&farm.work.job_deadline)->default_value(farm.work.job_deadline),
+      "[s] a job out longer is given to another worker")(
+      "report", po::value(&report), "write the full JSON report to this file");
+  cli::add_planner_flags(options, flags);
+  po::options_description hidden;
+  hidden.add_options()("scene", po::value<std::string>(), "");
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scene", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "sda-coordinator: " << e.what() << "\n" << options;
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << options << "\nexit codes: 0 a plan was found, 1 none without an infinite-cost step, 2 error\n";
+    return 0;
+  }
+  if (!vm.count("scene")) {
+    std::cerr << "sda-coordinator: expected a SCENE\n" << options;
+    return 2;
+  }
+  try {
+    const std::string file = vm["scene"].as<std::string>();
+    const Scene scene = load_scene(file);
+    const PlannerSettings settings = cli::planner_settings(scene, vm, flags);
+    if (farm.work.plan_id.empty()) farm.work.plan_id = scene.name + "-" + std::to_string(std::time(nullptr));
+    const SimbodySimulator simulator(scene);  // settles the root here; the workers do the rest
+    const Outcome settled = simulator.settle(perceived_configuration(scene));
+    if (settled.status != OutcomeStatus::ok) {
+      std::cerr << "sda-coordinator: " << file << " does not come to rest: " << settled.message << "\n";
+      return 2;
+    }
+    LcmBus bus(cli::lcm_url(url));
+    ZmqContext context;
+    FarmCoordinator coordinator(context, bus, scene, bundle_scene(file, scene), settings, farm);
+    std::cerr << "sda-coordinator: plan " << farm.work.plan_id << " of farm " << farm.work.farm_id << ", work at "
+              << coordinator.advertised_endpoint() << ", control plane " << bus.url() << "\n";
+    const Plan plan = coordinator.plan(settled.child);
+    print_plan_summary(scene, settings, plan, std::cout);
+    const WorkPlaneCounters c = coordinator.counters();
+    std::cout << "work plane: " << c.jobs_sent << " jobs sent, " << c.outcomes << " outcomes, " << c.requeued
+              << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
+              << c.malformed << " malformed\n";
+    if (!report.empty()) {
+      ReportContext context_info;
+      for (int i = 1; i < argc; ++i) context_info.command += std::string(i > 1 ? " " : "sda-coordinator ") + argv[i];
+      context_info.simulators = 0;
+      context_info.simulation_settings = settings_table(simulator.settings());
+      context_info.settle = settled;
+      std::ofstream out(report);
+      if (!out) throw std::runtime_error("cannot write the report to " + report);
+      out << plan_report_json(scene, settings, plan, context_info) << "\n";
+    }
+    return plan.ranked.empty() ? 1 : 0;
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "sda-coordinator: " << e.what() << "\n";
+  }
+  return 2;
+}

@@ -1,0 +1,67 @@
+// sda-worker: simulate jobs for sda-coordinator processes until stopped (SIGINT, SIGTERM).
+#include <boost/program_options.hpp>
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "apps/cli/lcm_url.h"
+#include "worker/simbody_simulator.h"
+#include "worker/synthetic_simulator.h"
+#include "worker/worker_process.h"
+
+namespace po = boost::program_options;
+using namespace sda;
+
+namespace {
+std::atomic<bool> stop{false};
+void on_signal(int) { stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string url;
+  double synthetic_ms = 0;
+  WorkerProcessSettings s;
+  s.worker.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  po::options_description options("sda-worker — simulate jobs for sda-coordinator processes until stopped");
+  options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
+                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
+      "coordinator", po::value(&s.coordinator), "work endpoint to connect to (default: discover from heartbeats)")(
+      "threads", po::value(&s.worker.threads)->default_value(s.worker.threads), "simulations at once (default: cores)")(
+      "farm-id", po::value(&s.worker.farm_id)->default_value(s.worker.farm_id), "farm to work for")(
+      "worker-id", po::value(&s.worker.worker_id), "unique name (default: host:pid:worker)")(
+      "synthetic", po::value(&synthetic_ms), "[ms] fake simulations of this duration, for benchmarks of the farm");
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, options), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "sda-worker: " << e.what() << "\n" << options;
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << options;
+    return 0;
+  }
+  if (s.worker.threads < 1 || synthetic_ms < 0) {
+    std::cerr << "sda-worker: --threads must be at least 1 and --synthetic not negative\n";
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    LcmBus bus(cli::lcm_url(url));
+    ZmqContext context;
+    SimulatorFactory factory = [](const Scene& scene) { return std::make_unique<SimbodySimulator>(scene); };
+    if (vm.count("synthetic"))
+      factory = [synthetic_ms](const Scene&) { return std::make_unique<SyntheticSimulator>(1, 0.1, synthetic_ms / 1000); };
+    WorkerProcess worker(context, bus, s, factory);
+    std::cerr << "sda-worker: " << s.worker.threads << " threads, farm " << s.worker.farm_id << ", "
+              << (s.coordinator.empty() ? "discovering coordinators on " + bus.url() : "working for " + s.coordinator)
+              << "\n";
+    worker.run(stop);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "sda-worker: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,165 @@
+#include "coordinator/farm_coordinator.h"
+
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <net/if.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <thread>
+
+#include "sda/bound_t.hpp"
+#include "sda/cache_entry_t.hpp"
+#include "sda/heartbeat_t.hpp"
+#include "sda/plan_summary_t.hpp"
+#include "sda/progress_t.hpp"
+
+namespace sda {
+namespace {
+
+std::string host_address() {
+  ifaddrs* list = nullptr;
+  std::string found = "127.0.0.1";
+  if (getifaddrs(&list) != 0) return found;
+  for (ifaddrs* a = list; a; a = a->ifa_next) {
+    if (!a->ifa_addr || a->ifa_addr->sa_family != AF_INET || !(a->ifa_flags & IFF_UP) || (a->ifa_flags & IFF_LOOPBACK))
+      continue;
+    char text[INET_ADDRSTRLEN];
+    const auto* in = reinterpret_cast<const sockaddr_in*>(a->ifa_addr);
+    if (inet_ntop(AF_INET, &in->sin_addr, text, sizeof text)) {
+      found = text;
+      break;
+    }
+  }
+  freeifaddrs(list);
+  return found;
+}
+
+double or_negative(double v) { return std::isfinite(v) ? v : -1.0; }
+
+}  // namespace
+
+std::string advertised(const std::string& endpoint) {
+  for (const std::string wildcard : {"tcp://*:", "tcp://0.0.0.0:"})
+    if (endpoint.rfind(wildcard, 0) == 0) return "tcp://" + host_address() + ":" + endpoint.substr(wildcard.size());
+  return endpoint;
+}
+
+FarmCoordinator::FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& scene, const SceneBundle& bundle,
+                                 const PlannerSettings& planner, FarmCoordinatorSettings settings)
+    : bus_(bus),
+      scene_(scene),
+      planner_(planner),
+      settings_(std::move(settings)),
+      dispatcher_(context, settings_.bind, bundle, settings_.work) {
+  advertise_ = settings_.advertise.empty() ? advertised(dispatcher_.endpoint()) : settings_.advertise;
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  sender_id_ = std::string(host) + ":" + std::to_string(getpid()) + ":coordinator";
+}
+
+FarmCoordinator::~FarmCoordinator() = default;
+
+void FarmCoordinator::heartbeat(std::int64_t seq) {
+  heartbeat_t m;
+  m.utime = now_utime();
+  m.farm_id = settings_.work.farm_id;
+  m.plan_id = settings_.work.plan_id;
+  m.seq = seq;
+  m.sender_id = sender_id_;
+  m.role = heartbeat_t::ROLE_COORDINATOR;
+  m.work_endpoint = advertise_;
+  m.threads = 0;
+  m.busy = 0;
+  bus_.publish(kHeartbeatChannel, m);
+}
+
+Plan FarmCoordinator::plan(const Configuration& root) {
+  const WorkPlaneSettings& w = settings_.work;
+  std::int64_t seq = 0;
+  auto header = [&](auto& m) {
+    m.utime = now_utime();
+    m.farm_id = w.farm_id;
+    m.plan_id = w.plan_id;
+    m.seq = seq++;
+  };
+  // Heartbeats go on while the planner waits for workers, from a thread of their own.
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool done = false;
+  std::thread beat([&] {
+    std::int64_t beats = 0;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!done) {
+      heartbeat(beats++);
+      wake.wait_for(lock, std::chrono::duration<double>(settings_.heartbeat_interval), [&] { return done; });
+    }
+  });
+
+  Planner planner(scene_, dispatcher_, planner_);
+  auto last_progress = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+  planner.on_progress([&](const PlanProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress < std::chrono::seconds(1)) return;
+    last_progress = now;
+    progress_t m;
+    header(m);
+    m.full_tree = p.full_tree;
+    m.simulated = p.simulated;
+    m.pruned = p.pruned;
+    m.in_flight = p.in_flight;
+    m.workers = dispatcher_.workers();
+    m.best_cost = or_negative(p.best_cost);
+    m.elapsed = p.elapsed;
+    bus_.publish(kProgressChannel, m);
+  });
+  planner.on_bound([&](double limit, double best) {
+    bound_t m;
+    header(m);
+    m.limit = or_negative(limit);
+    m.best = or_negative(best);
+    m.top_k = planner_.top_k;
+    bus_.publish(kBoundChannel, m);
+  });
+  planner.on_outcome([&](const Configuration& configuration, int active, const Outcome& outcome) {
+    cache_entry_t m;
+    header(m);
+    Job job;
+    job.configuration = configuration;
+    job.active = active;
+    m.configuration = to_wire(job, {}, "").configuration;
+    m.active = active;
+    m.outcome = to_wire(outcome, {w.farm_id, w.plan_id, 0, now_utime()}, "");
+    bus_.publish(kCacheChannel, m);
+  });
+
+  Plan plan = planner.plan(root);
+
+  plan_summary_t summary;
+  header(summary);
+  summary.scene_name = scene_.name;
+  if (!plan.ranked.empty()) {
+    for (const auto& step : plan.ranked[0].steps) {
+      summary.order.push_back(scene_.objects[step.object].name);
+      summary.step_costs.push_back(step.cost);
+    }
+  }
+  summary.num_steps = static_cast<std::int32_t>(summary.order.size());
+  summary.cost = plan.ranked.empty() ? -1 : plan.ranked[0].cost;
+  summary.simulated = plan.statistics.simulated;
+  summary.full_tree = plan.statistics.full_tree;
+  summary.wall_time = plan.wall_time;
+  bus_.publish(kPlanChannel, summary);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    done = true;
+  }
+  wake.notify_all();
+  beat.join();
+  return plan;
+}
+
+}  // namespace sda

@@ -1,0 +1,51 @@
+// The coordinator process of the farm: plans over the ZeroMQ work plane and tells the control
+// plane (LCM) what it is doing: heartbeats with its work endpoint (about once a second, from a
+// thread of its own), the bound on every improvement, every used outcome as a cache entry,
+// progress about once a second, and the final plan.
+#pragma once
+
+#include <string>
+
+#include "common/lcm_bus.h"
+#include "common/scene_bundle.h"
+#include "common/zmq_context.h"
+#include "coordinator/planner.h"
+#include "coordinator/zmq_dispatcher.h"
+
+namespace sda {
+
+struct FarmCoordinatorSettings {
+  std::string bind = "tcp://*:5555";  // the work endpoint
+  std::string advertise;              // the endpoint workers are told; default: bind, with this host's address
+  WorkPlaneSettings work;
+  double heartbeat_interval = 1.0;    // [s]
+};
+
+class FarmCoordinator {
+ public:
+  // Every argument is borrowed for the coordinator's lifetime.
+  FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& scene, const SceneBundle& bundle,
+                  const PlannerSettings& planner, FarmCoordinatorSettings settings);
+  ~FarmCoordinator();
+
+  Plan plan(const Configuration& root);
+  const std::string& advertised_endpoint() const { return advertise_; }
+  WorkPlaneCounters counters() const { return dispatcher_.counters(); }
+
+ private:
+  void heartbeat(std::int64_t seq);
+
+  LcmBus& bus_;
+  const Scene& scene_;
+  PlannerSettings planner_;
+  FarmCoordinatorSettings settings_;
+  ZmqDispatcher dispatcher_;
+  std::string advertise_;
+  std::string sender_id_;
+};
+
+// `endpoint` with a wildcard or 0.0.0.0 host replaced by this host's first non-loopback IPv4
+// address (127.0.0.1 if it has none).
+std::string advertised(const std::string& endpoint);
+
+}  // namespace sda

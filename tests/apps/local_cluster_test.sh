@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Tests scripts/local-cluster: a coordinator and two worker processes in a network namespace
+# with multicast plan the three cartons as `sda plan` does, and lcm-logger records the control
+# plane. Skipped (77) without root or iproute2.
+set -uo pipefail
+root="$1"
+[ "$(id -u)" -eq 0 ] && command -v ip >/dev/null || { echo "skipped: needs root and iproute2"; exit 77; }
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+timeout 300 "$root/scripts/local-cluster" --workers 2 --out "$out" "$root/scenes/examples/three_cartons.yaml" > "$out/stdout.txt" 2>&1
+code=$?
+failures=0
+check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; failures=$((failures + 1)); fi; }
+check "exit code 0" "[ $code -eq 0 ]"
+check "plan top → middle → bottom" "grep -q 'best sequence top → middle → bottom' '$out/plan.txt'"
+check "report written" "grep -q '\"order\"' '$out/report.json'"
+for channel in SDA_HEARTBEAT SDA_CACHE SDA_PLAN; do
+  check "log holds $channel" "grep -a -q $channel '$out/farm.lcmlog'"
+done
+check "no namespace left" "! ip netns list | grep -q sda-cluster"
+[ $failures -eq 0 ] || { cat "$out/stdout.txt" "$out"/*.txt; exit 1; }

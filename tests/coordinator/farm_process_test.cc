@@ -1,0 +1,93 @@
+// Tests coordinator/farm_coordinator.h and worker/worker_process.h together over LCM memq://
+// and ZeroMQ inproc://: the worker finds the coordinator from its heartbeat, the plan equals
+// the embedded one, and the control plane carries a cache entry for every simulated node and
+// the final plan.
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <thread>
+
+#include "common/scene_loader.h"
+#include "common/thread_pool_dispatcher.h"
+#include "coordinator/farm_coordinator.h"
+#include "sda/bound_t.hpp"
+#include "sda/cache_entry_t.hpp"
+#include "sda/plan_summary_t.hpp"
+#include "worker/synthetic_simulator.h"
+#include "worker/worker_process.h"
+
+namespace sda {
+namespace {
+
+TEST(FarmProcesses, WorkerDiscoversTheCoordinatorAndTheControlPlaneTellsAll) {
+  const std::string file = std::string(SDA_SOURCE_DIR) + "/scenes/benchmark/container6.yaml";
+  const Scene scene = load_scene(file);
+  const Configuration root = synthetic_configuration(5);
+  LcmBus bus("memq://");
+  ZmqContext context;
+
+  std::mutex mutex;
+  std::condition_variable arrived;
+  int cache_entries = 0, bounds = 0;
+  std::vector<std::string> summary_order;
+  bus.subscribe<cache_entry_t>(kCacheChannel, [&](const cache_entry_t&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++cache_entries;
+  });
+  bus.subscribe<bound_t>(kBoundChannel, [&](const bound_t&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++bounds;
+  });
+  bus.subscribe<plan_summary_t>(kPlanChannel, [&](const plan_summary_t& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    summary_order = m.order;
+    arrived.notify_all();
+  });
+
+  FarmCoordinatorSettings settings;
+  settings.bind = "inproc://farm-processes";
+  settings.work = {"sda", "plan-p"};
+  FarmCoordinator coordinator(context, bus, scene, bundle_scene(file, scene), PlannerSettings{}, settings);
+
+  WorkerProcessSettings ws;  // no coordinator given: discover it
+  ws.worker.threads = 2;
+  ws.worker.request_interval = 0.1;
+  WorkerProcess worker(context, bus, ws, [](const Scene&) { return std::make_unique<SyntheticSimulator>(3); });
+  std::atomic<bool> stop{false};
+  std::thread worker_thread([&] { worker.run(stop); });
+
+  const Plan plan = coordinator.plan(root);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    ASSERT_TRUE(arrived.wait_for(lock, std::chrono::seconds(10), [&] { return !summary_order.empty(); }));
+  }
+  stop = true;
+  worker_thread.join();
+
+  const SyntheticSimulator sim(3);
+  ThreadPoolDispatcher pool(sim, 1);
+  const Plan embedded = Planner(scene, pool, PlannerSettings{}).plan(root);
+  ASSERT_FALSE(plan.ranked.empty());
+  EXPECT_EQ(plan.ranked[0].order, embedded.ranked[0].order);
+  EXPECT_EQ(plan.ranked[0].cost, embedded.ranked[0].cost);
+  EXPECT_EQ(worker.coordinators(), std::vector<std::string>{"inproc://farm-processes"});
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(cache_entries, plan.statistics.simulated);
+  EXPECT_GE(bounds, 1);
+  ASSERT_EQ(summary_order.size(), plan.ranked[0].order.size());
+  for (std::size_t i = 0; i < summary_order.size(); ++i)
+    EXPECT_EQ(summary_order[i], scene.objects[plan.ranked[0].order[i]].name);
+  EXPECT_EQ(bus.malformed(), 0);
+}
+
+TEST(FarmProcesses, AdvertisedEndpointNamesThisHost) {
+  EXPECT_EQ(advertised("inproc://x"), "inproc://x");
+  EXPECT_EQ(advertised("tcp://10.1.2.3:5555"), "tcp://10.1.2.3:5555");
+  const std::string a = advertised("tcp://*:5555");
+  EXPECT_EQ(a.rfind("tcp://", 0), 0u);
+  EXPECT_EQ(a.substr(a.size() - 5), ":5555");
+  EXPECT_EQ(a.find('*'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sda
