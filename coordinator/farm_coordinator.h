@@ -18,7 +18,7 @@ struct FarmCoordinatorSettings {
   std::string bind = "tcp://*:5555";  // the work endpoint
   std::string advertise;              // the endpoint workers are told; default: bind, with this host's address
   WorkPlaneSettings work;
-  double heartbeat_interval = 1.0;    // [s]
+  double heartbeat_interval = 1.0;  // [s]
 };
 
 class FarmCoordinator {

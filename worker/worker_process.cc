@@ -10,8 +10,7 @@ namespace sda {
 
 using Clock = std::chrono::steady_clock;
 
-WorkerProcess::WorkerProcess(ZmqContext& context, LcmBus& bus, WorkerProcessSettings settings,
-                             SimulatorFactory factory)
+WorkerProcess::WorkerProcess(ZmqContext& context, LcmBus& bus, WorkerProcessSettings settings, SimulatorFactory factory)
     : context_(context), bus_(bus), settings_(std::move(settings)), factory_(std::move(factory)) {
   if (settings_.worker.worker_id.empty()) settings_.worker.worker_id = default_worker_id();
 }

@@ -7,9 +7,12 @@ namespace sda::cli {
 void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
   options.add_options()("search", po::value(&flags.search)->default_value("best"),
                         "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
-      "cost", po::value(&flags.cost), "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
-      "top-k", po::value(&flags.top_k)->default_value(2), "how many best sequences to find exactly (2 adds the runner-up)")(
-      "threshold", po::value(&flags.threshold), "cost above which a step counts as significant movement (default: the scene's)")(
+      "cost", po::value(&flags.cost),
+      "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
+      "top-k", po::value(&flags.top_k)->default_value(2),
+      "how many best sequences to find exactly (2 adds the runner-up)")(
+      "threshold", po::value(&flags.threshold),
+      "cost above which a step counts as significant movement (default: the scene's)")(
       "no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "record-trajectories", "keep every step's pose trajectories in the outcomes");
 }

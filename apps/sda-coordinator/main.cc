@@ -2,9 +2,11 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include "apps/cli/scene_arguments.h"
 
 #include "apps/cli/lcm_url.h"
 #include "apps/cli/planner_flags.h"
@@ -23,25 +25,20 @@ int main(int argc, char** argv) {
   FarmCoordinatorSettings farm;
   po::options_description options("sda-coordinator SCENE — plan on a farm of sda-worker processes");
   options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
-                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
+                                                     "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
       "bind", po::value(&farm.bind)->default_value(farm.bind), "work endpoint to bind (ZeroMQ)")(
-      "advertise", po::value(&farm.advertise), "work endpoint workers are told (default: --bind with this host's address)")(
-      "farm-id", po::value(&farm.work.farm_id)->default_value(farm.work.farm_id), "farm to serve; other farms are ignored")(
-      "plan-id", po::value(&farm.work.plan_id), "plan id (default: scene name and time)")(
+      "advertise", po::value(&farm.advertise),
+      "work endpoint workers are told (default: --bind with this host's address)")(
+      "farm-id", po::value(&farm.work.farm_id)->default_value(farm.work.farm_id),
+      "farm to serve; other farms are ignored")("plan-id", po::value(&farm.work.plan_id),
+                                                "plan id (default: scene name and time)")(
       "lease", po::value(&farm.work.job_deadline)->default_value(farm.work.job_deadline),
-      "[s] a job out longer is given to another worker")(
-      "report", po::value(&report), "write the full JSON report to this file");
+      "[s] a job out longer is given to another worker")("report", po::value(&report),
+                                                         "write the full JSON report to this file");
   cli::add_planner_flags(options, flags);
-  po::options_description hidden;
-  hidden.add_options()("scene", po::value<std::string>(), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scene", 1);
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    vm = cli::parse_scene_arguments(std::vector<std::string>(argv + 1, argv + argc), options);
   } catch (const po::error& e) {
     std::cerr << "sda-coordinator: " << e.what() << "\n" << options;
     return 2;

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   s.worker.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   po::options_description options("sda-worker — simulate jobs for sda-coordinator processes until stopped");
   options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
-                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
+                                                     "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
       "coordinator", po::value(&s.coordinator), "work endpoint to connect to (default: discover from heartbeats)")(
       "threads", po::value(&s.worker.threads)->default_value(s.worker.threads), "simulations at once (default: cores)")(
       "farm-id", po::value(&s.worker.farm_id)->default_value(s.worker.farm_id), "farm to work for")(
@@ -53,7 +53,9 @@ int main(int argc, char** argv) {
     ZmqContext context;
     SimulatorFactory factory = [](const Scene& scene) { return std::make_unique<SimbodySimulator>(scene); };
     if (vm.count("synthetic"))
-      factory = [synthetic_ms](const Scene&) { return std::make_unique<SyntheticSimulator>(1, 0.1, synthetic_ms / 1000); };
+      factory = [synthetic_ms](const Scene&) {
+        return std::make_unique<SyntheticSimulator>(1, 0.1, synthetic_ms / 1000);
+      };
     WorkerProcess worker(context, bus, s, factory);
     std::cerr << "sda-worker: " << s.worker.threads << " threads, farm " << s.worker.farm_id << ", "
               << (s.coordinator.empty() ? "discovering coordinators on " + bus.url() : "working for " + s.coordinator)

@@ -2,11 +2,13 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <thread>
+#include "apps/cli/scene_arguments.h"
 
 #include "apps/cli/planner_flags.h"
 #include "apps/sda/commands.h"
@@ -55,16 +57,9 @@ int plan_command(const std::vector<std::string>& args) {
                                                      "simulator threads (default: the core count)")(
       "report", po::value(&report), "write the full JSON report to this file")("quiet", "no progress line");
   add_planner_flags(options, flags);
-  po::options_description hidden;
-  hidden.add_options()("scene", po::value<std::string>(), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scene", 1);
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    vm = parse_scene_arguments(args, options);
   } catch (const po::error& e) {
     std::cerr << "sda plan: " << e.what() << "\n" << options;
     return kExitUsage;

@@ -1,8 +1,10 @@
 // sda predict SCENE --active NAME: simulate one removal and judge it (paper §V).
 #include <boost/program_options.hpp>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include "apps/cli/scene_arguments.h"
 
 #include "apps/sda/commands.h"
 #include "common/scene_error.h"
@@ -51,16 +53,9 @@ int predict_command(const std::vector<std::string>& args) {
       "threshold", po::value(&threshold), "accept at or below this cost (default: the scene's planner.threshold)")(
       "trajectory", po::value(&trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
       "json", "print the result as JSON");
-  po::options_description hidden;
-  hidden.add_options()("scene", po::value<std::string>(), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scene", 1);
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    vm = parse_scene_arguments(args, options);
   } catch (const po::error& e) {
     std::cerr << "sda predict: " << e.what() << "\n" << options;
     return kExitUsage;

@@ -1,0 +1,14 @@
+// Command lines of the form `PROGRAM SCENE [OPTIONS]`: the options plus one positional scene.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <string>
+#include <vector>
+
+namespace sda::cli {
+
+// Parses and notifies; the scene, if given, is vm["scene"]. Throws boost::program_options::error.
+boost::program_options::variables_map parse_scene_arguments(const std::vector<std::string>& args,
+                                                            const boost::program_options::options_description& options);
+
+}  // namespace sda::cli
