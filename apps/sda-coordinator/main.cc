@@ -33,8 +33,10 @@ int main(int argc, char** argv) {
       "farm to serve; other farms are ignored")("plan-id", po::value(&farm.work.plan_id),
                                                 "plan id (default: scene name and time)")(
       "lease", po::value(&farm.work.job_deadline)->default_value(farm.work.job_deadline),
-      "[s] a job out longer is given to another worker")("report", po::value(&report),
-                                                         "write the full JSON report to this file");
+      "[s] a job out longer is given to another worker")(
+      "worker-timeout", po::value(&farm.work.worker_silence)->default_value(farm.work.worker_silence),
+      "[s] a worker not heard from for this long is gone; its jobs are redone")(
+      "report", po::value(&report), "write the full JSON report to this file");
   cli::add_planner_flags(options, flags);
   po::variables_map vm;
   try {
