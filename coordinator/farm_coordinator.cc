@@ -11,6 +11,8 @@
 #include <condition_variable>
 #include <thread>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
 #include "sda/heartbeat_t.hpp"
@@ -40,7 +42,40 @@ std::string host_address() {
 
 double or_negative(double v) { return std::isfinite(v) ? v : -1.0; }
 
+// A cache entry's configuration and active object, checked as a job's would be.
+job_t to_wire_job(const cache_entry_t& m) {
+  job_t j;
+  j.configuration = m.configuration;
+  j.active = m.active;
+  j.cost = job_t::COST_WEIGHTED_SWEPT_VOLUME;
+  for (double& w : j.weights) w = 1;
+  j.budget = -1;
+  return j;
+}
+
 }  // namespace
+
+WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
+  lcm::LogFile log(log_file, "r");
+  if (!log.good()) throw std::runtime_error("cannot read the log " + log_file);
+  WarmStart w;
+  while (const lcm::LogEvent* event = log.readNextEvent()) {
+    if (event->channel != kCacheChannel) continue;
+    try {
+      const auto m = decode<cache_entry_t>(event->data, static_cast<std::size_t>(event->datalen), "cache entry");
+      if (m.scene_hash != scene_hash_) {
+        ++w.other_scenes;
+        continue;
+      }
+      Job job = from_wire(to_wire_job(m));
+      preloaded_.push_back({job.configuration, m.active, from_wire(m.outcome)});
+      ++w.entries;
+    } catch (const WireError&) {
+      ++w.malformed;
+    }
+  }
+  return w;
+}
 
 std::string advertised(const std::string& endpoint) {
   for (const std::string wildcard : {"tcp://*:", "tcp://0.0.0.0:"})
@@ -54,7 +89,8 @@ FarmCoordinator::FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& 
       scene_(scene),
       planner_(planner),
       settings_(std::move(settings)),
-      dispatcher_(context, settings_.bind, bundle, settings_.work) {
+      dispatcher_(context, settings_.bind, bundle, settings_.work),
+      scene_hash_(bundle.hash) {
   advertise_ = settings_.advertise.empty() ? advertised(dispatcher_.endpoint()) : settings_.advertise;
   char host[256] = "host";
   gethostname(host, sizeof host - 1);
@@ -100,6 +136,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   });
 
   Planner planner(scene_, dispatcher_, planner_);
+  for (const auto& e : preloaded_) planner.preload(e.configuration, e.active, e.outcome);
   auto last_progress = std::chrono::steady_clock::now() - std::chrono::seconds(10);
   planner.on_progress([&](const PlanProgress& p) {
     const auto now = std::chrono::steady_clock::now();
@@ -127,6 +164,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   planner.on_outcome([&](const Configuration& configuration, int active, const Outcome& outcome) {
     cache_entry_t m;
     header(m);
+    m.scene_hash = scene_hash_;
     Job job;
     job.configuration = configuration;
     job.active = active;

@@ -21,6 +21,13 @@ struct FarmCoordinatorSettings {
   double heartbeat_interval = 1.0;  // [s]
 };
 
+// What a warm start found in a log.
+struct WarmStart {
+  int entries = 0;       // outcomes of this scene, preloaded
+  int other_scenes = 0;  // entries of other scenes, ignored
+  int malformed = 0;
+};
+
 class FarmCoordinator {
  public:
   // Every argument is borrowed for the coordinator's lifetime.
@@ -28,6 +35,9 @@ class FarmCoordinator {
                   const PlannerSettings& planner, FarmCoordinatorSettings settings);
   ~FarmCoordinator();
 
+  // Preloads every SDA_CACHE entry of this scene from an lcm-logger log, so that nothing logged
+  // is simulated again. Throws std::runtime_error when the log cannot be read.
+  WarmStart warm_start(const std::string& log_file);
   Plan plan(const Configuration& root);
   const std::string& advertised_endpoint() const { return advertise_; }
   WorkPlaneCounters counters() const { return dispatcher_.counters(); }
@@ -40,8 +50,15 @@ class FarmCoordinator {
   PlannerSettings planner_;
   FarmCoordinatorSettings settings_;
   ZmqDispatcher dispatcher_;
+  std::string scene_hash_;
   std::string advertise_;
   std::string sender_id_;
+  struct Preloaded {
+    Configuration configuration;
+    int active;
+    Outcome outcome;
+  };
+  std::vector<Preloaded> preloaded_;
 };
 
 // `endpoint` with a wildcard or 0.0.0.0 host replaced by this host's first non-loopback IPv4

@@ -39,6 +39,10 @@ class Search {
   Search(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings, const Planner::Hooks& hooks)
       : scene_(scene), dispatcher_(dispatcher), settings_(settings), hooks_(hooks), cache_(settings.tolerance) {}
 
+  void preload(const Configuration& configuration, int active, const Outcome& outcome) {
+    if (settings_.use_cache) cache_.store(configuration, active, outcome);
+  }
+
   Plan run(const Configuration& root) {
     start_ = Clock::now();
     const int n = static_cast<int>(root.objects.size());
@@ -351,6 +355,10 @@ Planner::Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings 
   if (settings_.top_k < 1) throw std::invalid_argument("top-k must be at least 1");
 }
 
-Plan Planner::plan(const Configuration& root) { return Search(*scene_, *dispatcher_, settings_, hooks_).run(root); }
+Plan Planner::plan(const Configuration& root) {
+  Search search(*scene_, *dispatcher_, settings_, hooks_);
+  for (const Known& k : preloaded_) search.preload(k.configuration, k.active, k.outcome);
+  return search.run(root);
+}
 
 }  // namespace sda

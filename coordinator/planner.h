@@ -76,6 +76,10 @@ class Planner {
   void on_outcome(std::function<void(const Configuration&, int, const Outcome&)> callback) {
     hooks_.outcome = std::move(callback);
   }
+  // An outcome known from before (a warm start), used as if the search had simulated it.
+  void preload(const Configuration& configuration, int active, const Outcome& outcome) {
+    preloaded_.push_back({configuration, active, outcome});
+  }
   // `root` is the settled configuration of every object to remove.
   Plan plan(const Configuration& root);
 
@@ -83,6 +87,12 @@ class Planner {
   const Scene* scene_;
   JobDispatcher* dispatcher_;
   PlannerSettings settings_;
+  struct Known {
+    Configuration configuration;
+    int active;
+    Outcome outcome;
+  };
+  std::vector<Known> preloaded_;
 
  public:
   struct Hooks {

@@ -20,7 +20,7 @@ namespace po = boost::program_options;
 using namespace sda;
 
 int main(int argc, char** argv) {
-  std::string url, report;
+  std::string url, report, warm;
   cli::PlannerFlags flags;
   FarmCoordinatorSettings farm;
   po::options_description options("sda-coordinator SCENE — plan on a farm of sda-worker processes");
@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
       "[s] a job out longer is given to another worker")(
       "worker-timeout", po::value(&farm.work.worker_silence)->default_value(farm.work.worker_silence),
       "[s] a worker not heard from for this long is gone; its jobs are redone")(
-      "report", po::value(&report), "write the full JSON report to this file");
+      "report", po::value(&report), "write the full JSON report to this file")(
+      "warm-start", po::value(&warm),
+      "an lcm-logger log of an earlier run: reuse its outcomes, simulate nothing logged");
   cli::add_planner_flags(options, flags);
   po::variables_map vm;
   try {
@@ -67,6 +69,11 @@ int main(int argc, char** argv) {
     LcmBus bus(cli::lcm_url(url));
     ZmqContext context;
     FarmCoordinator coordinator(context, bus, scene, bundle_scene(file, scene), settings, farm);
+    if (!warm.empty()) {
+      const WarmStart w = coordinator.warm_start(warm);
+      std::cerr << "sda-coordinator: warm start from " << warm << ": " << w.entries << " outcomes of this scene, "
+                << w.other_scenes << " of other scenes ignored, " << w.malformed << " malformed\n";
+    }
     std::cerr << "sda-coordinator: plan " << farm.work.plan_id << " of farm " << farm.work.farm_id << ", work at "
               << coordinator.advertised_endpoint() << ", control plane " << bus.url() << "\n";
     const Plan plan = coordinator.plan(settled.child);

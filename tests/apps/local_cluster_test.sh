@@ -18,4 +18,11 @@ for channel in SDA_HEARTBEAT SDA_CACHE SDA_PLAN; do
   check "log holds $channel" "grep -a -q $channel '$out/farm.lcmlog'"
 done
 check "no namespace left" "! ip netns list | grep -q sda-cluster"
-[ $failures -eq 0 ] || { cat "$out/stdout.txt" "$out"/*.txt; exit 1; }
+# Warm start: a second coordinator reading the first run's log simulates nothing logged.
+timeout 300 "$root/scripts/local-cluster" --workers 1 --out "$out/warm" "$root/scenes/examples/three_cartons.yaml" \
+  -- --warm-start "$out/farm.lcmlog" > "$out/warm-stdout.txt" 2>&1
+check "warm start: exit code 0" "[ $? -eq 0 ]"
+check "warm start: same plan" "[ \"\$(grep '^best sequence' '$out/plan.txt')\" = \"\$(grep '^best sequence' '$out/warm/plan.txt')\" ]"
+check "warm start: nothing simulated again" "grep -q 'simulations run 0,' '$out/warm/plan.txt'"
+check "warm start: the log's outcomes were read" "grep -q 'warm start from .*: [1-9][0-9]* outcomes of this scene' '$out/warm/coordinator.txt'"
+[ $failures -eq 0 ] || { for f in "$out"/*.txt "$out"/warm/*.txt; do echo "== $f"; cat "$f"; done; exit 1; }
