@@ -35,6 +35,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
     if (!thread.joinable()) return;
     stop_worker = true;
     thread.join();
+    jobs_ += worker->counters().jobs;
     worker.reset();
     stop_worker = false;
   };

@@ -27,6 +27,8 @@ class WorkerProcess {
   void run(const std::atomic<bool>& stop);
   // The coordinator endpoints worked for, in order.
   std::vector<std::string> coordinators() const;
+  // Jobs taken, over every coordinator worked for.
+  std::int64_t jobs() const { return jobs_; }
 
  private:
   ZmqContext& context_;
@@ -35,6 +37,7 @@ class WorkerProcess {
   SimulatorFactory factory_;
   mutable std::mutex mutex_;
   std::vector<std::string> history_;
+  std::atomic<std::int64_t> jobs_{0};
 };
 
 }  // namespace sda

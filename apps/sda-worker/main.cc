@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
               << (s.coordinator.empty() ? "discovering coordinators on " + bus.url() : "working for " + s.coordinator)
               << "\n";
     worker.run(stop);
+    std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs for " << worker.coordinators().size()
+              << " coordinator(s)\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "sda-worker: " << e.what() << "\n";
