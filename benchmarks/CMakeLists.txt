@@ -4,3 +4,6 @@ target_link_libraries(swept_volume_benchmark PRIVATE sda::options sda::common be
 
 add_executable(simulation_benchmark simulation_benchmark.cc)
 target_link_libraries(simulation_benchmark PRIVATE sda::options sda::worker benchmark::benchmark)
+
+add_executable(farm_benchmark farm_benchmark.cc)
+target_link_libraries(farm_benchmark PRIVATE sda::options sda::coordinator)
