@@ -20,10 +20,14 @@ int main(int argc, char** argv) {
   int jobs = 20000, workers = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--endpoint") endpoint = value;
-    else if (flag == "--jobs") jobs = std::stoi(value);
-    else if (flag == "--workers") workers = std::stoi(value);
-    else if (flag == "--scene") scene_file = value;
+    if (flag == "--endpoint")
+      endpoint = value;
+    else if (flag == "--jobs")
+      jobs = std::stoi(value);
+    else if (flag == "--workers")
+      workers = std::stoi(value);
+    else if (flag == "--scene")
+      scene_file = value;
     else {
       std::fprintf(stderr, "farm_benchmark: unknown flag %s\n", flag.c_str());
       return 2;
@@ -72,9 +76,10 @@ int main(int argc, char** argv) {
   std::sort(latency_us.begin(), latency_us.end());
   const auto pct = [&](double p) { return latency_us[static_cast<std::size_t>(p * (latency_us.size() - 1))]; };
   const sda::WorkPlaneCounters c = dispatcher.counters();
-  std::printf("workers %3d  slots %3d  jobs %d in %.2f s: %8.0f jobs/s, %.1f us per job, round trip p50 %.0f us, p99 %.0f us"
-              "  (redone %lld, duplicates %lld)\n",
-              dispatcher.workers(), dispatcher.capacity(), jobs, seconds, jobs / seconds, 1e6 * seconds / jobs, pct(0.5),
-              pct(0.99), static_cast<long long>(c.requeued), static_cast<long long>(c.duplicates));
+  std::printf(
+      "workers %3d  slots %3d  jobs %d in %.2f s: %8.0f jobs/s, %.1f us per job, round trip p50 %.0f us, p99 %.0f us"
+      "  (redone %lld, duplicates %lld)\n",
+      dispatcher.workers(), dispatcher.capacity(), jobs, seconds, jobs / seconds, 1e6 * seconds / jobs, pct(0.5),
+      pct(0.99), static_cast<long long>(c.requeued), static_cast<long long>(c.duplicates));
   return 0;
 }

@@ -16,8 +16,7 @@ using Clock = std::chrono::steady_clock;
 
 struct ZmqDispatcher::Impl {
   struct Worker {
-    int free = 0;       // slots it said it has free, less jobs sent since
-    int total = 0;      // free + its jobs out, when it last said
+    int threads = 0;    // simulations it runs at once; its free slots are threads − jobs.size()
     std::string scene;  // the scene hash it holds
     Clock::time_point last_seen;
     std::set<std::int64_t> jobs;
@@ -76,8 +75,9 @@ struct ZmqDispatcher::Impl {
       return;
     }
     Worker& w = workers[identity];
-    w.free = std::max(0, static_cast<int>(m.free_slots));
-    w.total = w.free + static_cast<int>(w.jobs.size());
+    // Free slots are counted here, from the jobs this coordinator has out at the worker: the
+    // worker's own count misses jobs still on their way, and would have it sent too many.
+    w.threads = std::max(0, static_cast<int>(m.threads));
     w.scene = m.scene_hash;
     w.last_seen = Clock::now();
   }
@@ -103,7 +103,7 @@ struct ZmqDispatcher::Impl {
 
   void dispatch() {
     for (auto& [identity, w] : workers) {
-      while (w.free > 0 && !queue.empty()) {
+      while (static_cast<int>(w.jobs.size()) < w.threads && !queue.empty()) {
         if (w.scene != scene.hash) {
           if (!send(identity, kSceneBlob, blob)) break;
           w.scene = scene.hash;
@@ -112,12 +112,8 @@ struct ZmqDispatcher::Impl {
         auto best = std::max_element(queue.begin(), queue.end(),
                                      [](const Job& a, const Job& b) { return a.priority < b.priority; });
         Job job = *best;
-        if (!send(identity, kJob, encode(to_wire(job, header(), scene.hash)))) {
-          w.free = 0;
-          break;
-        }
+        if (!send(identity, kJob, encode(to_wire(job, header(), scene.hash)))) break;
         queue.erase(best);
-        --w.free;
         w.jobs.insert(job.id);
         out[job.id] = {std::move(job), identity, Clock::now() + seconds(settings.job_deadline)};
         ++counters.jobs_sent;
@@ -199,7 +195,7 @@ int ZmqDispatcher::cancel_queued() {
 
 int ZmqDispatcher::capacity() const {
   int total = 0;
-  for (const auto& [id, w] : impl_->workers) total += w.total;
+  for (const auto& [id, w] : impl_->workers) total += w.threads;
   return total;
 }
 

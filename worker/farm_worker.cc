@@ -52,6 +52,7 @@ struct FarmWorker::Impl {
     m.farm_id = settings.farm_id;
     m.worker_id = settings.worker_id;
     m.seq = seq++;
+    m.threads = settings.threads;
     m.free_slots = settings.threads - (pool ? pool->busy() : 0);
     m.scene_hash = scene_hash;
     send(kWorkRequest, encode(m));
