@@ -1,5 +1,8 @@
 #include "common/scene_bundle.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -67,17 +70,27 @@ Scene unpack_scene(const SceneBundle& bundle, const std::filesystem::path& dir) 
     throw std::runtime_error("scene bundle " + bundle.hash + ": content does not match its hash");
   if (!safe_relative(bundle.name)) throw std::runtime_error("scene bundle: unsafe scene name '" + bundle.name + "'");
   const std::filesystem::path root = dir / bundle.hash;
-  std::filesystem::create_directories(root);
-  auto write = [&](const std::string& relative, const std::string& bytes) {
-    if (!safe_relative(relative)) throw std::runtime_error("scene bundle: unsafe file path '" + relative + "'");
-    const auto path = root / relative;
-    std::filesystem::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << bytes;
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  };
-  for (const auto& [path, bytes] : bundle.files) write(path, bytes);
-  write(bundle.name, bundle.yaml);
+  if (!std::filesystem::exists(root)) {
+    // Several workers may unpack the same bundle at once: each writes a folder of its own and
+    // renames it into place, so that nobody ever reads a half-written file.
+    static std::atomic<unsigned> counter{0};
+    const std::filesystem::path staging =
+        dir / (bundle.hash + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(staging);
+    auto write = [&](const std::string& relative, const std::string& bytes) {
+      if (!safe_relative(relative)) throw std::runtime_error("scene bundle: unsafe file path '" + relative + "'");
+      const auto path = staging / relative;
+      std::filesystem::create_directories(path.parent_path());
+      std::ofstream out(path, std::ios::binary);
+      out << bytes;
+      if (!out) throw std::runtime_error("cannot write " + path.string());
+    };
+    for (const auto& [path, bytes] : bundle.files) write(path, bytes);
+    write(bundle.name, bundle.yaml);
+    std::error_code taken;
+    std::filesystem::rename(staging, root, taken);
+    if (taken) std::filesystem::remove_all(staging);  // another worker's copy is already in place
+  }
   return load_scene(root / bundle.name);
 }
 

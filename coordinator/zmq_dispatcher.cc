@@ -16,16 +16,19 @@ using Clock = std::chrono::steady_clock;
 
 struct ZmqDispatcher::Impl {
   struct Worker {
-    int threads = 0;    // simulations it runs at once; its free slots are threads − jobs.size()
-    std::string scene;  // the scene hash it holds
+    int threads = 0;          // simulations it runs at once; its free slots are threads − jobs.size()
+    std::string scene;        // the scene hash it holds, by its own word
+    bool sent_scene = false;  // this coordinator's scene is on its way to it, or there
     Clock::time_point last_seen;
     std::set<std::int64_t> jobs;
   };
   struct Out {
     Job job;
     std::string worker;
-    Clock::time_point deadline;
+    Clock::time_point sent, deadline;
   };
+  // A job sent this long before a work request that does not list it was lost.
+  static constexpr double kReconcileGrace = 1.0;  // [s]
 
   Impl(ZmqContext& context, const std::string& endpoint, SceneBundle bundle, WorkPlaneSettings s)
       : router(native(context), zmq::socket_type::router), scene(std::move(bundle)), settings(std::move(s)) {
@@ -78,6 +81,23 @@ struct ZmqDispatcher::Impl {
     // Free slots are counted here, from the jobs this coordinator has out at the worker: the
     // worker's own count misses jobs still on their way, and would have it sent too many.
     w.threads = std::max(0, static_cast<int>(m.threads));
+    // Reconcile: a job sent to this worker well before it wrote this request, that it does not
+    // hold, was lost on the way (or in it): give it to the queue again.
+    if (m.num_jobs < 0 || m.jobs.size() != static_cast<std::size_t>(m.num_jobs)) return;
+    const std::set<std::int64_t> held(m.jobs.begin(), m.jobs.end());
+    const auto now = Clock::now();
+    for (auto job = w.jobs.begin(); job != w.jobs.end();) {
+      auto it = out.find(*job);
+      if (it != out.end() && !held.count(*job) && now - it->second.sent > seconds(kReconcileGrace)) {
+        lost_at[*job].insert(identity);
+        queue.push_front(std::move(it->second.job));
+        out.erase(it);
+        job = w.jobs.erase(job);
+        ++counters.requeued;
+      } else {
+        ++job;
+      }
+    }
     w.scene = m.scene_hash;
     w.last_seen = Clock::now();
   }
@@ -104,18 +124,24 @@ struct ZmqDispatcher::Impl {
   void dispatch() {
     for (auto& [identity, w] : workers) {
       while (static_cast<int>(w.jobs.size()) < w.threads && !queue.empty()) {
-        if (w.scene != scene.hash) {
+        if (w.scene != scene.hash && !w.sent_scene) {
           if (!send(identity, kSceneBlob, blob)) break;
-          w.scene = scene.hash;
+          w.sent_scene = true;  // a request written before it arrives still says "no scene"
           ++counters.scenes_sent;
         }
-        auto best = std::max_element(queue.begin(), queue.end(),
-                                     [](const Job& a, const Job& b) { return a.priority < b.priority; });
+        // The highest-priority job this worker may take: a job that hung or vanished at a worker
+        // goes to another one, unless every live worker has lost it (a farm of one must go on).
+        auto best = queue.end();
+        for (auto it = queue.begin(); it != queue.end(); ++it)
+          if ((best == queue.end() || it->priority > best->priority) &&
+              (!lost_by(it->id, identity) || lost_by_all(it->id)))
+            best = it;
+        if (best == queue.end()) break;
         Job job = *best;
         if (!send(identity, kJob, encode(to_wire(job, header(), scene.hash)))) break;
         queue.erase(best);
         w.jobs.insert(job.id);
-        out[job.id] = {std::move(job), identity, Clock::now() + seconds(settings.job_deadline)};
+        out[job.id] = {std::move(job), identity, Clock::now(), Clock::now() + seconds(settings.job_deadline)};
         ++counters.jobs_sent;
       }
     }
@@ -134,6 +160,7 @@ struct ZmqDispatcher::Impl {
       const bool gone = !workers.count(it->second.worker);
       if (gone || now > it->second.deadline) {
         if (!gone) workers[it->second.worker].jobs.erase(it->first);
+        lost_at[it->first].insert(it->second.worker);
         queue.push_front(std::move(it->second.job));
         it = out.erase(it);
         ++counters.requeued;
@@ -141,6 +168,17 @@ struct ZmqDispatcher::Impl {
         ++it;
       }
     }
+  }
+
+  bool lost_by(std::int64_t job, const std::string& worker) const {
+    auto it = lost_at.find(job);
+    return it != lost_at.end() && it->second.count(worker);
+  }
+
+  bool lost_by_all(std::int64_t job) const {
+    for (const auto& [identity, w] : workers)
+      if (!lost_by(job, identity)) return false;
+    return true;
   }
 
   static Clock::duration seconds(double s) {
@@ -156,6 +194,7 @@ struct ZmqDispatcher::Impl {
   std::deque<Job> queue;
   std::map<std::int64_t, Out> out;
   std::set<std::int64_t> finished;
+  std::map<std::int64_t, std::set<std::string>> lost_at;  // job → workers it was lost at
   std::deque<Outcome> done;
   WorkPlaneCounters counters;
 };

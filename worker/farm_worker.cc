@@ -55,6 +55,8 @@ struct FarmWorker::Impl {
     m.threads = settings.threads;
     m.free_slots = settings.threads - (pool ? pool->busy() : 0);
     m.scene_hash = scene_hash;
+    for (const auto& [job, plan] : plans) m.jobs.push_back(job);
+    m.num_jobs = static_cast<std::int32_t>(m.jobs.size());
     send(kWorkRequest, encode(m));
     last_request = Clock::now();
   }

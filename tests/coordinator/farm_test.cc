@@ -12,6 +12,7 @@
 #include "common/scene_bundle.h"
 #include "common/scene_loader.h"
 #include "common/thread_pool_dispatcher.h"
+#include "common/wire.h"
 #include "common/zmq_native.h"
 #include "coordinator/planner.h"
 #include "coordinator/zmq_dispatcher.h"
@@ -33,7 +34,8 @@ class Workers {
       FarmWorkerSettings s;
       s.coordinator = endpoint;
       s.farm_id = farm;
-      s.worker_id = farm + "-worker-" + std::to_string(i);
+      static std::atomic<int> serial{0};  // identities must be unique on a ROUTER
+      s.worker_id = farm + "-worker-" + std::to_string(serial++);
       s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-test-" + std::to_string(::getpid()));
       s.request_interval = 0.1;
       workers_.push_back(std::make_unique<FarmWorker>(context, s, factory));
@@ -148,6 +150,48 @@ TEST(Farm, GarbageAndOtherFarmsAreCountedAndIgnored) {
   EXPECT_GE(dispatcher.counters().malformed, 3);
   EXPECT_GE(dispatcher.counters().foreign, 1);
   EXPECT_EQ(other_farm[0].counters().jobs, 0);
+}
+
+TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
+  // A peer that registers as a one-thread worker and swallows every job it is sent, while its
+  // requests keep saying it holds none: those jobs were lost, and must be redone elsewhere.
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(11);
+  const Configuration root = synthetic_configuration(4);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-lossy", bundle_scene(kScene, scene), {"sda", "plan-5"});
+  std::atomic<bool> stop{false};
+  std::atomic<int> swallowed{0};
+  std::thread lossy([&] {
+    zmq::socket_t s(native(context), zmq::socket_type::dealer);
+    s.set(zmq::sockopt::routing_id, "lossy");
+    s.connect(dispatcher.endpoint());
+    while (!stop) {
+      work_request_t m;
+      m.farm_id = "sda";
+      m.worker_id = "lossy";
+      m.threads = 1;
+      m.free_slots = 1;
+      m.num_jobs = 0;
+      const auto bytes = encode(m);
+      const std::array<zmq::const_buffer, 2> frames{zmq::str_buffer("request"), zmq::buffer(bytes)};
+      zmq::send_multipart(s, frames);
+      std::vector<zmq::message_t> parts;
+      zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, std::chrono::milliseconds(200)) > 0)
+        while (zmq::recv_multipart(s, std::back_inserter(parts), zmq::recv_flags::dontwait)) {
+          if (parts[0].to_string() == "job") ++swallowed;
+          parts.clear();
+        }
+    }
+  });
+  Workers healthy(context, dispatcher.endpoint(), 1, synthetic(11));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  stop = true;
+  lossy.join();
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_GT(swallowed, 0);
+  EXPECT_GE(dispatcher.counters().requeued, swallowed);
 }
 
 }  // namespace
