@@ -5,7 +5,8 @@
 set -uo pipefail
 root="$1"
 build="$2"
-[ "$(id -u)" -eq 0 ] && command -v ip >/dev/null || { echo "skipped: needs root and iproute2"; exit 77; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+require_netns
 scene="$root/scenes/benchmark/container4.yaml"
 out="$(mktemp -d)"
 ns="sda-kill-$$"
@@ -41,10 +42,8 @@ wait "$coordinator"
 code=$?
 
 "$build/apps/sda/sda" plan "$scene" --workers 2 --quiet > "$out/embedded.txt" 2>&1
-failures=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; failures=$((failures + 1)); fi; }
 check "coordinator exit 0" "[ $code -eq 0 ]"
 check "same best sequence and cost as sda plan" \
   "[ \"\$(grep '^best sequence' '$out/farm.txt')\" = \"\$(grep '^best sequence' '$out/embedded.txt')\" ]"
 check "the killed worker's job was redone" "grep -Eq 'work plane: .* [1-9][0-9]* redone' '$out/farm.txt'"
-[ $failures -eq 0 ] || { for f in "$out"/*.txt; do echo "== $f"; cat "$f"; done; exit 1; }
+finish "$out"

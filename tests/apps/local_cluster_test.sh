@@ -4,13 +4,12 @@
 # plane. Skipped (77) without root or iproute2.
 set -uo pipefail
 root="$1"
-[ "$(id -u)" -eq 0 ] && command -v ip >/dev/null || { echo "skipped: needs root and iproute2"; exit 77; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+require_netns
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 timeout 300 "$root/scripts/local-cluster" --workers 2 --out "$out" "$root/scenes/examples/three_cartons.yaml" > "$out/stdout.txt" 2>&1
 code=$?
-failures=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; failures=$((failures + 1)); fi; }
 check "exit code 0" "[ $code -eq 0 ]"
 check "plan top → middle → bottom" "grep -q 'best sequence top → middle → bottom' '$out/plan.txt'"
 check "report written" "grep -q '\"order\"' '$out/report.json'"
@@ -25,4 +24,4 @@ check "warm start: exit code 0" "[ $? -eq 0 ]"
 check "warm start: same plan" "[ \"\$(grep '^best sequence' '$out/plan.txt')\" = \"\$(grep '^best sequence' '$out/warm/plan.txt')\" ]"
 check "warm start: nothing simulated again" "grep -q 'simulations run 0,' '$out/warm/plan.txt'"
 check "warm start: the log's outcomes were read" "grep -q 'warm start from .*: [1-9][0-9]* outcomes of this scene' '$out/warm/coordinator.txt'"
-[ $failures -eq 0 ] || { for f in "$out"/*.txt "$out"/warm/*.txt; do echo "== $f"; cat "$f"; done; exit 1; }
+finish "$out" "$out/warm"

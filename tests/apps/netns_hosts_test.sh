@@ -4,13 +4,12 @@
 # without root or iproute2.
 set -uo pipefail
 root="$1"
-[ "$(id -u)" -eq 0 ] && command -v ip >/dev/null || { echo "skipped: needs root and iproute2"; exit 77; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+require_netns
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 timeout 300 "$root/scripts/netns-hosts" --out "$out" "$root/scenes/examples/three_cartons.yaml" > "$out/stdout.txt" 2>&1
 code=$?
-failures=0
-check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; failures=$((failures + 1)); fi; }
 check "exit code 0" "[ $code -eq 0 ]"
 check "plan top → middle → bottom" "grep -q 'best sequence top → middle → bottom' '$out/plan.txt'"
 check "coordinator on host 1" "grep -q 'work at tcp://10.200.0.1:5555' '$out/coordinator.txt'"
@@ -19,4 +18,4 @@ for h in host2 host3; do
 done
 check "log recorded on host 1 holds the plan" "grep -a -q SDA_PLAN '$out/farm.lcmlog'"
 check "no namespace left" "! ip netns list | grep -q 'sda-h[123]-'"
-[ $failures -eq 0 ] || { for f in "$out"/*.txt; do echo "== $f"; cat "$f"; done; exit 1; }
+finish "$out"
