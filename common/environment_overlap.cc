@@ -9,12 +9,9 @@ EnvironmentOverlap::EnvironmentOverlap(const std::vector<EnvironmentPart>& envir
   for (const auto& part : environment) {
     std::vector<ConvexPolytope> pieces;
     if (const auto* box = std::get_if<BoxShape>(&part.geometry)) {
-      std::vector<Eigen::Vector3d> corners;
-      for (const auto& c : hull_points(*box)) corners.push_back(part.pose * c);
-      pieces.push_back(convex_polytope(corners));
+      pieces.push_back(convex_polytope(transformed(hull_points(*box), part.pose)));
     } else if (const auto* mesh = std::get_if<MeshShape>(&part.geometry)) {
-      std::vector<Eigen::Vector3d> v;
-      for (const auto& p : mesh->mesh.vertices) v.push_back(part.pose * p);
+      const std::vector<Eigen::Vector3d> v = transformed(mesh->mesh.vertices, part.pose);
       for (const auto& t : mesh->mesh.triangles) pieces.push_back(triangle_polytope(v[t[0]], v[t[1]], v[t[2]]));
     }
     pieces_.push_back(std::move(pieces));

@@ -20,6 +20,13 @@ Rpy rpy_from_quaternion(const Eigen::Quaterniond& q) {
 double deg_to_rad(double degrees) { return degrees * M_PI / 180.0; }
 double rad_to_deg(double radians) { return radians * 180.0 / M_PI; }
 
+std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points, const Pose& pose) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(pose * p);
+  return out;
+}
+
 double rotation_angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
 
 }  // namespace sda

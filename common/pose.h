@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
 namespace sda {
 
@@ -23,6 +24,9 @@ Rpy rpy_from_quaternion(const Eigen::Quaterniond& q);
 
 double deg_to_rad(double degrees);
 double rad_to_deg(double radians);
+
+// Every point placed by the pose (object frame → world).
+std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points, const Pose& pose);
 
 // The angle of the rotation that takes `a` to `b` [rad], in [0, π].
 double rotation_angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);

@@ -14,13 +14,6 @@ std::string mm(double metres) {
   return buf;
 }
 
-std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points, const Pose& pose) {
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(points.size());
-  for (const auto& p : points) out.push_back(pose * p);
-  return out;
-}
-
 // Generalised winding number of `p` w.r.t. a closed outward surface: 1 inside, 0 outside.
 double winding_number(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles,
                       const Eigen::Vector3d& p) {

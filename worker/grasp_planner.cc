@@ -12,13 +12,6 @@ namespace {
 
 constexpr double kPathSampleSpacing = 0.01;  // [m] between collision checks along a path
 
-std::vector<Eigen::Vector3d> placed(const std::vector<Eigen::Vector3d>& local, const Eigen::Quaterniond& q,
-                                    const Eigen::Vector3d& at) {
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& p : local) out.push_back(q * p + at);
-  return out;
-}
-
 // Half-extents of the shape's bounding box in its own frame.
 Eigen::Vector3d half_extents(const Shape& shape) {
   Eigen::AlignedBox3d box;
@@ -57,8 +50,7 @@ class Planner {
     double clear = 0;
     for (std::size_t i = 0; i < config_.objects.size(); ++i) {
       double reach = -INFINITY;
-      for (const auto& p : placed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i].orientation,
-                                  config_.poses[i].position))
+      for (const auto& p : transformed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i]))
         reach = std::max(reach, (p - plan.grasp_position).dot(approach));
       clear = std::max(clear, reach);
     }
@@ -80,11 +72,23 @@ class Planner {
   }
 
  private:
+  // The active object moved by `offset` (it is carried without turning).
+  Pose active_at(const Eigen::Vector3d& offset) const {
+    Pose p = active_pose_;
+    p.position += offset;
+    return p;
+  }
+  static Pose paddle_pose(const GraspPlan& plan, const Eigen::Vector3d& at) {
+    Pose p;
+    p.position = at;
+    p.orientation = plan.paddle_orientation;
+    return p;
+  }
+
   // How far along `out` the active object, already shifted by `offset`, must travel to be
   // exit_margin beyond the workspace through some face of it.
   double exit_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
-    const auto points =
-        placed(hull_points(scene_.objects[active_].shape), active_pose_.orientation, active_pose_.position + offset);
+    const auto points = transformed(hull_points(scene_.objects[active_].shape), active_at(offset));
     double best = INFINITY;
     for (int k = 0; k < 3; ++k) {
       if (std::abs(out[k]) < 1e-9) continue;
@@ -103,16 +107,13 @@ class Planner {
   // clear_margin past every other object whose extent across `out` overlaps its own.
   double clear_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
     Eigen::AlignedBox3d carried;
-    for (const auto& p :
-         placed(hull_points(scene_.objects[active_].shape), active_pose_.orientation, active_pose_.position + offset))
-      carried.extend(p);
+    for (const auto& p : transformed(hull_points(scene_.objects[active_].shape), active_at(offset))) carried.extend(p);
     const double trailing = carried.min().dot(out.cwiseMax(0)) + carried.max().dot(out.cwiseMin(0));
     double need = 0;
     for (std::size_t i = 0; i < config_.objects.size(); ++i) {
       if (config_.objects[i] == active_) continue;
       Eigen::AlignedBox3d other;
-      for (const auto& p : placed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i].orientation,
-                                  config_.poses[i].position))
+      for (const auto& p : transformed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i]))
         other.extend(p);
       bool in_corridor = true;  // overlapping on every axis the motion does not run along
       for (int k = 0; k < 3; ++k)
@@ -138,14 +139,13 @@ class Planner {
       const double t = end * i / samples;
       const Eigen::Vector3d at = plan.path.position(t);
       const bool carrying = t > plan.grasp_time;
-      const EnvironmentContact hit = environment_.deepest(convex_polytope(placed(paddle, plan.paddle_orientation, at)));
+      const EnvironmentContact hit = environment_.deepest(convex_polytope(transformed(paddle, paddle_pose(plan, at))));
       if (hit.depth > settings_.path_clearance)
         return "the gripper hits '" + scene_.environment[hit.part].name + "' " +
                (carrying ? "extracting" : "approaching");
       if (carrying) {
         const Eigen::Vector3d offset = at - plan.grasp_position;
-        const EnvironmentContact c = environment_.deepest(
-            convex_polytope(placed(carried, active_pose_.orientation, active_pose_.position + offset)));
+        const EnvironmentContact c = environment_.deepest(convex_polytope(transformed(carried, active_at(offset))));
         if (c.depth > settings_.path_clearance)
           return "the carried object hits '" + scene_.environment[c.part].name + "'";
       }
