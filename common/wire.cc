@@ -8,6 +8,17 @@
 namespace sda {
 namespace {
 
+// The header every planned message carries.
+template <class Message>
+void stamp(Message& m, const WireHeader& h) {
+  m.utime = h.utime;
+  m.farm_id = h.farm_id;
+  m.plan_id = h.plan_id;
+  m.seq = h.seq;
+}
+
+}  // namespace
+
 configuration_t to_wire(const Configuration& c) {
   configuration_t m;
   m.num_objects = static_cast<std::int32_t>(c.objects.size());
@@ -45,16 +56,10 @@ Configuration from_wire(const configuration_t& m, const char* what) {
   return c;
 }
 
-// The header every planned message carries.
-template <class Message>
-void stamp(Message& m, const WireHeader& h) {
-  m.utime = h.utime;
-  m.farm_id = h.farm_id;
-  m.plan_id = h.plan_id;
-  m.seq = h.seq;
+void require_active_in(const Configuration& configuration, int active, const std::string& what) {
+  if (std::find(configuration.objects.begin(), configuration.objects.end(), active) == configuration.objects.end())
+    throw WireError(what + ": the active object is not in the configuration");
 }
-
-}  // namespace
 
 std::int64_t now_utime() {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -81,9 +86,7 @@ Job from_wire(const job_t& m) {
   job.id = m.job_id;
   job.configuration = from_wire(m.configuration, "job configuration");
   job.active = m.active;
-  if (std::find(job.configuration.objects.begin(), job.configuration.objects.end(), m.active) ==
-      job.configuration.objects.end())
-    throw WireError("job " + std::to_string(m.job_id) + ": the active object is not in the configuration");
+  require_active_in(job.configuration, m.active, "job " + std::to_string(m.job_id));
   if (m.cost < 0 || m.cost > job_t::COST_WEIGHTED_SWEPT_VOLUME)
     throw WireError("job " + std::to_string(m.job_id) + ": unknown cost " + std::to_string(m.cost));
   job.cost = static_cast<CostKind>(m.cost);

@@ -32,6 +32,11 @@ struct WireHeader {
 
 std::int64_t now_utime();
 
+configuration_t to_wire(const Configuration& configuration);
+// `what` names the message in errors.
+Configuration from_wire(const configuration_t& message, const char* what);
+// Throws WireError naming `what` unless `active` is one of the configuration's objects.
+void require_active_in(const Configuration& configuration, int active, const std::string& what);
 job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene_hash);
 Job from_wire(const job_t& message);
 outcome_t to_wire(const Outcome& outcome, const WireHeader& header, const std::string& worker_id);

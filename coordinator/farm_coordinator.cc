@@ -5,6 +5,7 @@
 #include <net/if.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -42,17 +43,6 @@ std::string host_address() {
 
 double or_negative(double v) { return std::isfinite(v) ? v : -1.0; }
 
-// A cache entry's configuration and active object, checked as a job's would be.
-job_t to_wire_job(const cache_entry_t& m) {
-  job_t j;
-  j.configuration = m.configuration;
-  j.active = m.active;
-  j.cost = job_t::COST_WEIGHTED_SWEPT_VOLUME;
-  for (double& w : j.weights) w = 1;
-  j.budget = -1;
-  return j;
-}
-
 }  // namespace
 
 WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
@@ -67,8 +57,9 @@ WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
         ++w.other_scenes;
         continue;
       }
-      Job job = from_wire(to_wire_job(m));
-      preloaded_.push_back({job.configuration, m.active, from_wire(m.outcome)});
+      Configuration configuration = from_wire(m.configuration, "cache entry");
+      require_active_in(configuration, m.active, "cache entry");
+      preloaded_.push_back({std::move(configuration), m.active, from_wire(m.outcome)});
       ++w.entries;
     } catch (const WireError&) {
       ++w.malformed;
@@ -165,10 +156,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
     cache_entry_t m;
     header(m);
     m.scene_hash = scene_hash_;
-    Job job;
-    job.configuration = configuration;
-    job.active = active;
-    m.configuration = to_wire(job, {}, "").configuration;
+    m.configuration = to_wire(configuration);
     m.active = active;
     m.outcome = to_wire(outcome, {w.farm_id, w.plan_id, 0, now_utime()}, "");
     bus_.publish(kCacheChannel, m);
