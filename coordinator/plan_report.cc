@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "build_info.h"
 
@@ -176,6 +178,13 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                          {"time_to_first_sequence",
                           plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
   return report.dump(2);
+}
+
+void write_plan_report(const std::string& file, const Scene& scene, const PlannerSettings& settings, const Plan& plan,
+                       const ReportContext& context) {
+  std::ofstream out(file);
+  out << plan_report_json(scene, settings, plan, context) << "\n";
+  if (!out) throw std::runtime_error("cannot write the report to " + file);
 }
 
 }  // namespace sda

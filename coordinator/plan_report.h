@@ -24,5 +24,8 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
 // and status, statistics, timings).
 std::string plan_report_json(const Scene& scene, const PlannerSettings& settings, const Plan& plan,
                              const ReportContext& context);
+// Writes that report to `file`; throws std::runtime_error when it cannot.
+void write_plan_report(const std::string& file, const Scene& scene, const PlannerSettings& settings, const Plan& plan,
+                       const ReportContext& context);
 
 }  // namespace sda

@@ -88,9 +88,7 @@ int main(int argc, char** argv) {
       context_info.simulators = 0;
       context_info.simulation_settings = settings_table(simulator.settings());
       context_info.settle = settled;
-      std::ofstream out(report);
-      if (!out) throw std::runtime_error("cannot write the report to " + report);
-      out << plan_report_json(scene, settings, plan, context_info) << "\n";
+      write_plan_report(report, scene, settings, plan, context_info);
     }
     return plan.ranked.empty() ? 1 : 0;
   } catch (const SceneError& e) {

@@ -103,9 +103,7 @@ int plan_command(const std::vector<std::string>& args) {
       context.simulators = workers;
       context.simulation_settings = settings_table(simulator.settings());
       context.settle = settled;
-      std::ofstream file(report);
-      if (!file) throw std::runtime_error("cannot write the report to " + report);
-      file << plan_report_json(scene, settings, plan, context) << "\n";
+      write_plan_report(report, scene, settings, plan, context);
       std::cout << "report: " << report << "\n";
     }
     return plan.ranked.empty() ? 1 : kExitOk;
