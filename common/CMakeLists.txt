@@ -11,6 +11,8 @@ add_library(sda_common
   mass_properties.cc
   mesh_file.cc
   pose.cc
+  pose_sampling.cc
+  sampling_simulator.cc
   scene.cc
   scene_bundle.cc
   scene_checks.cc

@@ -11,6 +11,7 @@
 #include "common/cost_kind.h"
 #include "common/costs.h"
 #include "common/pose.h"
+#include "common/sampling_settings.h"
 
 namespace sda {
 
@@ -29,6 +30,9 @@ struct Job {
   // A simulation whose running cost exceeds this may stop early (exceeds_budget).
   double budget = std::numeric_limits<double>::infinity();
   bool record_trajectories = false;
+  // K > 1: simulate K copies, the first as given, the others with perturbed poses, and report
+  // the statistic of their costs (SamplingSimulator).
+  SamplingSettings sampling;
   std::int64_t priority = 0;  // dispatch hint, higher first: the search waits on deep nodes first
 };
 

@@ -61,6 +61,9 @@ void require_active_in(const Configuration& configuration, int active, const std
     throw WireError(what + ": the active object is not in the configuration");
 }
 
+// More samples per job than this is a corrupt or hostile message, not a plan.
+constexpr int kMaxSamples = 1000;
+
 std::int64_t now_utime() {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
@@ -78,6 +81,12 @@ job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene
   m.budget = std::isfinite(job.budget) ? job.budget : -1;
   m.record_trajectories = job.record_trajectories;
   m.priority = job.priority;
+  m.samples = job.sampling.samples;
+  m.position_noise = job.sampling.noise.position;
+  m.rotation_noise = job.sampling.noise.rotation;
+  m.sample_seed = static_cast<std::int64_t>(job.sampling.seed);
+  m.statistic = job.sampling.statistic == SampleStatistic::mean ? job_t::STATISTIC_MEAN : job_t::STATISTIC_QUANTILE;
+  m.quantile = job.sampling.quantile;
   return m;
 }
 
@@ -98,6 +107,20 @@ Job from_wire(const job_t& m) {
   job.budget = m.budget < 0 ? std::numeric_limits<double>::infinity() : m.budget;
   job.record_trajectories = m.record_trajectories;
   job.priority = m.priority;
+  const std::string which = "job " + std::to_string(m.job_id);
+  if (m.samples < 0 || m.samples > kMaxSamples) throw WireError(which + ": samples must be in 0.." + std::to_string(kMaxSamples));
+  if (!std::isfinite(m.position_noise) || m.position_noise < 0 || !std::isfinite(m.rotation_noise) ||
+      m.rotation_noise < 0)
+    throw WireError(which + ": pose noise must be finite and ≥ 0");
+  if (m.statistic != job_t::STATISTIC_MEAN && m.statistic != job_t::STATISTIC_QUANTILE)
+    throw WireError(which + ": unknown statistic " + std::to_string(m.statistic));
+  if (m.statistic == job_t::STATISTIC_QUANTILE && !(m.quantile > 0 && m.quantile <= 1))
+    throw WireError(which + ": quantile must be in (0, 1]");
+  job.sampling.samples = std::max(1, m.samples);
+  job.sampling.noise = {m.position_noise, m.rotation_noise};
+  job.sampling.seed = static_cast<std::uint64_t>(m.sample_seed);
+  job.sampling.statistic = m.statistic == job_t::STATISTIC_MEAN ? SampleStatistic::mean : SampleStatistic::quantile;
+  job.sampling.quantile = m.quantile;
   return job;
 }
 

@@ -85,6 +85,13 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
                 static_cast<long long>(s.full_tree), std::string(to_string(settings.mode)).c_str(),
                 settings.use_cache ? "on" : "off");
   out << line;
+  if (settings.sampling.samples > 1) {
+    const auto& k = settings.sampling;
+    std::snprintf(line, sizeof line, "robust: each node's cost is the %s of %d samples, pose noise %g m, %g°, seed %llu\n",
+                  k.statistic == SampleStatistic::mean ? "mean" : ("quantile " + std::to_string(k.quantile).substr(0, 4)).c_str(),
+                  k.samples, k.noise.position, k.noise.rotation * 180 / M_PI, static_cast<unsigned long long>(k.seed));
+    out << line;
+  }
   auto row = [&](const char* name, std::int64_t n) {
     std::snprintf(line, sizeof line, "  %-34s %8lld %6.1f%%\n", name, static_cast<long long>(n),
                   percent(n, s.full_tree));
@@ -165,6 +172,13 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                          {"cache", settings.use_cache},
                          {"similarity_tolerance",
                           {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
+                         {"sampling",
+                          {{"samples", settings.sampling.samples},
+                           {"position_noise_m", settings.sampling.noise.position},
+                           {"rotation_noise_rad", settings.sampling.noise.rotation},
+                           {"seed", settings.sampling.seed},
+                           {"statistic", std::string(to_string(settings.sampling.statistic))},
+                           {"quantile", settings.sampling.quantile}}},
                          {"simulators", context.simulators},
                          {"simulation", simulation}}},
                        {"root",

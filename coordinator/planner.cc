@@ -139,6 +139,7 @@ class Search {
     const std::size_t k = node.configuration.objects.size();
     job.budget = limit() - node.cost - lower_bound(k - 1);
     job.record_trajectories = settings_.record_trajectories;
+    job.sampling = settings_.sampling;
     job.priority = priority;
     dispatcher_.submit(job);
     ++in_flight_;

@@ -35,6 +35,7 @@ struct PlannerSettings {
   bool use_cache = true;
   SimilarityTolerance tolerance;
   bool record_trajectories = false;
+  SamplingSettings sampling;  // robust planning: each node's cost is a statistic over K samples
 };
 
 struct PlanStep {

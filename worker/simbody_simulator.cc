@@ -66,6 +66,9 @@ class Run {
   std::int64_t steps_before_ = 0;
 };
 
+// The stall check starts after this much simulated time, once the step count means something.
+constexpr double kStallCheckAfter = 0.1;  // [s]
+
 // Index of the first pose whose centre is outside the workspace, or -1.
 int first_outside(const Scene& scene, const std::vector<Pose>& poses) {
   for (std::size_t i = 0; i < poses.size(); ++i)
@@ -157,6 +160,11 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
     window.push_back(passive);
     if (static_cast<int>(window.size()) > rest_samples + 1) window.pop_front();
   };
+  auto displaced = [&](const Pose& now) {
+    const Pose& planned = config.poses[active_slot];
+    return (now.position - planned.position).norm() > settings_.active_moved_distance ||
+           now.orientation.angularDistance(planned.orientation) > settings_.active_moved_angle;
+  };
   auto left_workspace = [&]() -> int {
     for (std::size_t i = 0; i < last.size(); ++i) {
       const bool carried = static_cast<int>(i) == active_slot && grasped;
@@ -173,10 +181,7 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
       const double t = k * dt;
       // Events off the recording grid get their own stop first.
       if (!grasped && grasp->grasp_time < t) {
-        const Pose& planned = config.poses[active_slot];
-        const Pose now = world.object_poses(run.step_to(grasp->grasp_time))[active_slot];
-        if ((now.position - planned.position).norm() > settings_.active_moved_distance ||
-            now.orientation.angularDistance(planned.orientation) > settings_.active_moved_angle) {
+        if (displaced(world.object_poses(run.step_to(grasp->grasp_time))[active_slot])) {
           out.status = OutcomeStatus::active_moved;
           out.message = "the active object was pushed before the grasp";
           break;
@@ -191,6 +196,18 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
       }
       sample(run.step_to(t));
       out.stats.simulated_time = t;
+      // Pushed out of tolerance already: it will not be where the grasp expects it.
+      if (!grasped && displaced(last[active_slot])) {
+        out.status = OutcomeStatus::active_moved;
+        out.message = "the active object was pushed before the grasp";
+        break;
+      }
+      if (t >= kStallCheckAfter && static_cast<double>(run.steps()) > settings_.max_step_rate * t) {
+        out.status = OutcomeStatus::simulation_failed;
+        out.message = "the integrator stalled (" + std::to_string(run.steps()) + " steps in " + std::to_string(t) +
+                      " s): contact too stiff to resolve, e.g. an object crushed between the gripper and another";
+        break;
+      }
       if (const int gone = left_workspace(); gone >= 0) {
         out.status = OutcomeStatus::out_of_workspace;
         out.message = "'" + scene_->objects[config.objects[gone]].name + "' left the workspace";

@@ -27,7 +27,8 @@ std::vector<std::pair<std::string, double>> settings_table(const SimulationSetti
           {"rest_angle_rad", s.rest_angle},
           {"max_settle_time_s", s.max_settle_time},
           {"budget_check_interval_s", s.budget_check_interval},
-          {"unstable_distance_m", s.unstable_distance}};
+          {"unstable_distance_m", s.unstable_distance},
+          {"max_step_rate_per_s", s.max_step_rate}};
 }
 
 }  // namespace sda

@@ -41,6 +41,9 @@ struct SimulationSettings {
   double max_settle_time = 3.0;        // [s] after the release (or for settling)
   double budget_check_interval = 0.1;  // [s] how often the running cost is compared with the budget
   double unstable_distance = 0.05;     // [m] settling that moves an object more than this: unstable_start
+  // Calm actions take 250–500 steps per simulated second; an object squeezed between the
+  // prescribed gripper and a wall drove it to 120,000 (8 µs steps, 140 s of wall time for 3 s).
+  double max_step_rate = 10000;  // [steps/s] more: simulation_failed (stalled integrator)
 };
 
 // Every setting by name with its unit, for reports.

@@ -1,5 +1,9 @@
 #include "apps/cli/planner_flags.h"
 
+#include <cstdlib>
+
+#include "common/pose_sampling.h"
+
 namespace po = boost::program_options;
 
 namespace sda::cli {
@@ -14,7 +18,14 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
       "threshold", po::value(&flags.threshold),
       "cost above which a step counts as significant movement (default: the scene's)")(
       "no-cache", "simulate every node, even when a similar configuration was simulated before")(
-      "record-trajectories", "keep every step's pose trajectories in the outcomes");
+      "record-trajectories", "keep every step's pose trajectories in the outcomes")(
+      "samples", po::value(&flags.samples)->default_value(1),
+      "robust planning: simulate each node K times (as perceived, then K-1 with perturbed poses)")(
+      "pose-noise", po::value(&flags.pose_noise)->default_value("0,0"),
+      "POS,ROT: standard deviations of the perturbation, metres per axis and degrees")(
+      "seed", po::value(&flags.seed)->default_value(0), "seed of every perturbation")(
+      "statistic", po::value(&flags.statistic)->default_value("mean"),
+      "a node's cost over its samples: mean, or qQ for a quantile, e.g. q0.9");
 }
 
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {
@@ -34,6 +45,28 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.threshold = vm.count("threshold") ? flags.threshold : scene.planner.threshold;
   s.use_cache = !vm.count("no-cache");
   s.record_trajectories = vm.count("record-trajectories") > 0;
+  if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
+  s.sampling.samples = flags.samples;
+  try {
+    s.sampling.noise = parse_pose_noise(flags.pose_noise);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--pose-noise: ") + e.what());
+  }
+  if (flags.samples > 1 && !s.sampling.noise.any())
+    throw UsageError("--samples " + std::to_string(flags.samples) + " needs a --pose-noise above 0,0");
+  s.sampling.seed = flags.seed;
+  if (flags.statistic == "mean") {
+    s.sampling.statistic = SampleStatistic::mean;
+  } else {
+    char* end = nullptr;
+    const double q = flags.statistic.size() > 1 && flags.statistic[0] == 'q'
+                         ? std::strtod(flags.statistic.c_str() + 1, &end)
+                         : -1;
+    if (!end || *end != '\0' || !(q > 0 && q <= 1))
+      throw UsageError("--statistic must be mean or qQ with 0 < Q ≤ 1 (e.g. q0.9), not '" + flags.statistic + "'");
+    s.sampling.statistic = SampleStatistic::quantile;
+    s.sampling.quantile = q;
+  }
   return s;
 }
 

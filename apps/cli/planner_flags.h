@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +22,11 @@ struct PlannerFlags {
   std::string cost;
   int top_k = 2;
   double threshold = 0;
+  // Robust planning.
+  int samples = 1;
+  std::string pose_noise = "0,0";
+  std::uint64_t seed = 0;
+  std::string statistic = "mean";
 };
 
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags);

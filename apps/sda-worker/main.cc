@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "apps/cli/lcm_url.h"
+#include "common/sampling_simulator.h"
 #include "worker/simbody_simulator.h"
 #include "worker/synthetic_simulator.h"
 #include "worker/worker_process.h"
@@ -51,7 +52,10 @@ int main(int argc, char** argv) {
   try {
     LcmBus bus(cli::lcm_url(url));
     ZmqContext context;
-    SimulatorFactory factory = [](const Scene& scene) { return std::make_unique<SimbodySimulator>(scene); };
+    // Jobs of a robust plan carry their sampling; the wrapper runs their samples.
+    SimulatorFactory factory = [](const Scene& scene) {
+      return std::make_unique<SamplingSimulator>(std::make_unique<SimbodySimulator>(scene));
+    };
     if (vm.count("synthetic"))
       factory = [synthetic_ms](const Scene&) {
         return std::make_unique<SyntheticSimulator>(1, 0.1, synthetic_ms / 1000);

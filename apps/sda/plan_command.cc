@@ -13,6 +13,7 @@
 #include "apps/cli/planner_flags.h"
 #include "apps/sda/commands.h"
 #include "common/scene_error.h"
+#include "common/sampling_simulator.h"
 #include "common/scene_loader.h"
 #include "common/thread_pool_dispatcher.h"
 #include "coordinator/plan_report.h"
@@ -87,7 +88,8 @@ int plan_command(const std::vector<std::string>& args) {
       std::cerr << "sda plan: " << scene.source << " does not come to rest: " << settled.message << "\n";
       return kExitUsage;
     }
-    ThreadPoolDispatcher dispatcher(simulator, workers);
+    const SamplingSimulator sampling(simulator);
+    ThreadPoolDispatcher dispatcher(sampling, workers);
     Planner planner(scene, dispatcher, settings);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
     if (live) planner.on_progress(show_progress);

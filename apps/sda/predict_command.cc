@@ -125,7 +125,8 @@ int predict_command(const std::vector<std::string>& args) {
           "  weighted_swept    %.4f\n",
           c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
       std::printf("  verdict           %s (%s %s threshold %g)\n", accepted ? "accepted" : "rejected",
-                  std::string(to_string(cost)).c_str(), json_number(value).c_str(), threshold);
+                  std::string(to_string(cost)).c_str(),
+                  std::isfinite(value) ? json_number(value).c_str() : "infinite, the step failed,", threshold);
       std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
                   out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
                   static_cast<long long>(out.stats.steps), settled.stats.wall_time);
