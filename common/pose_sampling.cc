@@ -31,6 +31,12 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t value) {
   return r.next();
 }
 
+std::uint64_t text_seed(std::uint64_t seed, const std::string& text) {
+  std::uint64_t h = seed;
+  for (unsigned char c : text) h = mix_seed(h, c);
+  return h;
+}
+
 std::uint64_t configuration_seed(std::uint64_t seed, const Configuration& configuration) {
   auto bits = [](double v) {
     std::uint64_t b;

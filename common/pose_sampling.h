@@ -24,6 +24,8 @@ class SeededRandom {
 
 // Mixes a value into a seed (for deriving one stream per sample from its inputs).
 std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t value);
+// Mixes a text (a scene's name) into a seed.
+std::uint64_t text_seed(std::uint64_t seed, const std::string& text);
 // A seed that depends on the configuration's objects and the exact bits of its poses.
 std::uint64_t configuration_seed(std::uint64_t seed, const Configuration& configuration);
 

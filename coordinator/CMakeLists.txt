@@ -1,5 +1,6 @@
 # The planner: tree expansion, branch-and-bound, the similarity cache, dispatch.
 add_library(sda_coordinator
+  experiment_results.cc
   farm_coordinator.cc
   plan_report.cc
   planner.cc

@@ -1,5 +1,6 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
+  experiment_command.cc
   main.cc
   plan_command.cc
   predict_command.cc

@@ -17,4 +17,7 @@ int predict_command(const std::vector<std::string>& args);
 // sda plan SCENE: 0 a plan was found, 1 none without an infinite-cost step, 2 error.
 int plan_command(const std::vector<std::string>& args);
 
+// sda experiment SCENE...: 0 done, 2 error.
+int experiment_command(const std::vector<std::string>& args);
+
 }  // namespace sda::cli

@@ -14,6 +14,8 @@ commands:
   scene check FILE...   validate scene files and print a summary of each
   predict SCENE --active NAME
                         simulate removing one object; print its costs and verdict
+  experiment SCENE... --pose-noise POS,ROT
+                        plan each scene many times from noisy perceptions: Table I, Fig. 4
 
 Run `sda COMMAND --help` for a command's options.
 )";
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   if (args[0] == "scene") return sda::cli::scene_command(rest);
   if (args[0] == "predict") return sda::cli::predict_command(rest);
   if (args[0] == "plan") return sda::cli::plan_command(rest);
+  if (args[0] == "experiment") return sda::cli::experiment_command(rest);
   std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
   return sda::cli::kExitUsage;
 }

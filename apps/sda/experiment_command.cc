@@ -1,0 +1,200 @@
+// sda experiment SCENE...: the paper's experiment (§VI) — plan each scene many times from
+// perceptions perturbed by the pose noise, and write Table I, the Fig. 4 histograms and a CSV.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "apps/cli/planner_flags.h"
+#include "apps/sda/commands.h"
+#include "common/pose_sampling.h"
+#include "common/sampling_simulator.h"
+#include "common/scene_error.h"
+#include "common/scene_loader.h"
+#include "common/thread_pool_dispatcher.h"
+#include "coordinator/experiment_results.h"
+#include "coordinator/planner.h"
+#include "worker/simbody_simulator.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+namespace {
+
+std::vector<std::string> names_of(const Scene& scene, const std::vector<int>& order) {
+  std::vector<std::string> names;
+  for (int i : order) names.push_back(scene.objects[i].name);
+  return names;
+}
+
+// One planning run from a perception perturbed with the run's own seed.
+ExperimentRun run_once(const Scene& scene, const SimbodySimulator& simulator, JobDispatcher& dispatcher,
+                       PlannerSettings settings, std::uint64_t seed, int run) {
+  ExperimentRun r;
+  r.scene = scene.name;
+  r.run = run;
+  r.seed = seed;
+  r.first_cost = r.second_cost = r.first_per_node = r.second_per_node = NAN;
+  SeededRandom random(seed);
+  const Outcome settled = simulator.settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
+  if (settled.status != OutcomeStatus::ok) {
+    r.message = "the perturbed perception does not rest: " + settled.message;
+    return r;
+  }
+  settings.sampling.seed = seed;  // the robust samples differ from run to run, too
+  Planner planner(scene, dispatcher, settings);
+  const Plan plan = planner.plan(settled.child);
+  r.statistics = plan.statistics;
+  r.wall_time = plan.wall_time;
+  const double steps = static_cast<double>(scene.objects.size()) - 1;
+  if (plan.ranked.empty()) {
+    r.message = "every removal order has an infinite-cost step";
+    return r;
+  }
+  r.planned = true;
+  r.first = names_of(scene, plan.ranked[0].order);
+  r.first_cost = plan.ranked[0].cost;
+  r.first_per_node = steps > 0 ? r.first_cost / steps : 0;
+  if (plan.ranked.size() > 1) {
+    r.second = names_of(scene, plan.ranked[1].order);
+    r.second_cost = plan.ranked[1].cost;
+    r.second_per_node = steps > 0 ? r.second_cost / steps : 0;
+  }
+  return r;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string file_name(const std::string& scene) {
+  std::string name;
+  for (char c : scene) name += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return name;
+}
+
+}  // namespace
+
+int experiment_command(const std::vector<std::string>& args) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  int workers = cores, runs = 25;
+  std::string out_dir = "experiment";
+  PlannerFlags flags;
+  po::options_description options(
+      "sda experiment SCENE... — plan each scene --runs times from perceptions perturbed by --pose-noise");
+  options.add_options()("help,h", "print this help")("runs", po::value(&runs)->default_value(25),
+                                                     "plans per scene, each from its own perturbed perception")(
+      "out", po::value(&out_dir)->default_value("experiment"),
+      "directory for table1.md, runs.csv, histogram_SCENE.svg and experiment.json")(
+      "workers", po::value(&workers)->default_value(cores), "simulator threads (default: the core count)")(
+      "quiet", "no progress line");
+  add_planner_flags(options, flags);
+  po::options_description hidden;
+  hidden.add_options()("scenes", po::value<std::vector<std::string>>(), "");
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scenes", -1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "sda experiment: " << e.what() << "\n" << options;
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << options << "\nA run's perception is every pose of the scene file perturbed by --pose-noise (seeded by\n"
+              << "--seed, the scene's name and the run), then settled. With --samples K the planner also samples\n"
+              << "each node K times with the same noise. Exit codes: 0 done, 2 error.\n";
+    return kExitOk;
+  }
+  if (!vm.count("scenes")) {
+    std::cerr << "sda experiment: expected `sda experiment SCENE... --pose-noise POS,ROT`\n" << options;
+    return kExitUsage;
+  }
+  if (runs < 1 || workers < 1) {
+    std::cerr << "sda experiment: --runs and --workers must be at least 1\n";
+    return kExitUsage;
+  }
+  try {
+    // Every scene loads, and the flags are valid for each, before any work starts.
+    std::vector<Scene> scenes;
+    for (const auto& file : vm["scenes"].as<std::vector<std::string>>()) scenes.push_back(load_scene(file));
+    std::vector<PlannerSettings> settings;
+    for (const auto& scene : scenes) settings.push_back(planner_settings(scene, vm, flags));
+    std::filesystem::create_directories(out_dir);
+
+    std::string command = "sda experiment";
+    for (const auto& a : args) command += " " + a;
+    const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
+    std::vector<ExperimentRun> results;
+    std::vector<std::string> names;
+    const auto started = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      const Scene& scene = scenes[i];
+      names.push_back(scene.name);
+      const SimbodySimulator simulator(scene);
+      const SamplingSimulator sampling(simulator);
+      ThreadPoolDispatcher dispatcher(sampling, workers);
+      for (int run = 0; run < runs; ++run) {
+        const std::uint64_t seed = mix_seed(text_seed(flags.seed, scene.name), static_cast<std::uint64_t>(run));
+        results.push_back(run_once(scene, simulator, dispatcher, settings[i], seed, run));
+        const ExperimentRun& r = results.back();
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const std::string line = "scene " + std::to_string(i + 1) + "/" + std::to_string(scenes.size()) + " " +
+                                 scene.name + "  run " + std::to_string(run + 1) + "/" + std::to_string(runs) + "  " +
+                                 (r.planned ? sequence_label(r.first) : "no plan") + "  elapsed " +
+                                 std::to_string(static_cast<int>(elapsed)) + " s";
+        if (live)
+          std::fprintf(stderr, "\r%-100s", line.c_str());
+        else if (!vm.count("quiet"))
+          std::fprintf(stderr, "%s\n", line.c_str());
+      }
+    }
+    if (live) std::fprintf(stderr, "\n");
+
+    const std::filesystem::path dir(out_dir);
+    const std::string table = table1_markdown(names, results);
+    const auto& s = settings.front();
+    const std::vector<std::pair<std::string, std::string>> recorded = {
+        {"runs", std::to_string(runs)},
+        {"pose_noise", flags.pose_noise},
+        {"seed", std::to_string(flags.seed)},
+        {"samples", std::to_string(s.sampling.samples)},
+        {"statistic", flags.statistic},
+        {"search", flags.search},
+        {"cost", std::string(to_string(s.cost))},
+        {"top_k", std::to_string(s.top_k)},
+        {"workers", std::to_string(workers)}};
+    std::string header = "# Table I\n\n`" + command + "`\n\n" + versions_line() + "\n\n";
+    write_file(dir / "table1.md", header + table);
+    write_file(dir / "runs.csv", runs_csv(results));
+    write_file(dir / "experiment.json", experiment_json(command, recorded, names, results));
+    std::cout << table << "\n";
+    for (const auto& name : names) {
+      const std::filesystem::path svg = dir / ("histogram_" + file_name(name) + ".svg");
+      write_file(svg, histogram_svg(name, results));
+      std::printf("%s: most frequent first-ranked sequence in %.0f%% of planned runs (%s)\n", name.c_str(),
+                  100 * modal_share(name, results), svg.c_str());
+    }
+    std::cout << "wrote " << (dir / "table1.md").string() << ", runs.csv, experiment.json\n";
+    return kExitOk;
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "sda experiment: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace sda::cli
