@@ -129,7 +129,7 @@ class Search {
     submit(node, c, static_cast<std::int64_t>(node.removed.size()));  // deeper first; siblings in order
   }
 
-  void submit(const Node& node, Child& c, std::int64_t priority) {
+  void submit(const Node& node, Child& c, std::int64_t priority, double budget = -1) {
     Job job;
     job.id = next_job_++;
     job.configuration = node.configuration;
@@ -137,7 +137,7 @@ class Search {
     job.cost = settings_.cost;
     job.weights = settings_.weights;
     const std::size_t k = node.configuration.objects.size();
-    job.budget = limit() - node.cost - lower_bound(k - 1);
+    job.budget = budget >= 0 ? budget : limit() - node.cost - lower_bound(k - 1);
     job.record_trajectories = settings_.record_trajectories;
     job.sampling = settings_.sampling;
     job.priority = priority;
@@ -209,11 +209,12 @@ class Search {
     c.have = true;
     if (c.outcome.status == OutcomeStatus::exceeds_budget &&
         !cut(node.cost + step_cost(c.outcome) + lower_bound(node.configuration.objects.size() - 1))) {
-      // Cannot happen (budgets only shrink), but never act on a bound that does not cut.
-      c.have = false;
-      c.job = -1;
-      obtain(node, c);
-      return;
+      // The budget was passed by less than the rounding of the sums that test the cut (ties:
+      // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
+      // end, without a budget, so that asking again cannot give the same answer again.
+      submit(node, c, static_cast<std::int64_t>(node.removed.size()), kInfinity);
+      --used_;  // the budgeted answer is not used
+      c.outcome = wait_for(c.job);
     }
     if (settings_.use_cache) cache_.store(node.configuration, c.active, c.outcome);
     if (hooks_.outcome) hooks_.outcome(node.configuration, c.active, c.outcome);

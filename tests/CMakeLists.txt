@@ -19,6 +19,8 @@ add_subdirectory(coordinator)
 
 add_test(NAME sda_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sda_cli_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sda_cli PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL=memq://")
+add_test(NAME sda_experiment COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sda_experiment_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
+set_tests_properties(sda_experiment PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL=memq://")
 
 # Multi-process: a farm in a network namespace the test makes (needs root and iproute2; skipped otherwise).
 add_test(NAME local_cluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/local_cluster_test.sh ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@ sda_add_test(common_test
     convex_overlap_test.cc
     costs_test.cc
     pose_test.cc
+    sampling_simulator_test.cc
     scene_loader_test.cc
     swept_volume_test.cc
   LIBS sda::common

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/sampling_simulator.h"
 #include "common/thread_pool_dispatcher.h"
 #include "worker/synthetic_simulator.h"
 
@@ -20,7 +21,7 @@ struct Ranked {
 
 // Every removal order, simulated step by step with no cache and no pruning; finite ones only.
 void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
-               std::vector<Ranked>& out) {
+               std::vector<Ranked>& out, const SamplingSettings& sampling = {}) {
   if (c.objects.size() == 1) {
     order.push_back(c.objects[0]);
     out.push_back({cost, order});
@@ -31,17 +32,19 @@ void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, doub
     job.configuration = c;
     job.active = active;
     job.cost = kind;
+    job.sampling = sampling;
     const Outcome o = sim.simulate(job);
     if (has_infinite_cost(o.status)) continue;
     std::vector<int> next = order;
     next.push_back(active);
-    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out);
+    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling);
   }
 }
 
-std::vector<Ranked> exhaustive_top(const Simulator& sim, CostKind kind, const Configuration& root, int k) {
+std::vector<Ranked> exhaustive_top(const Simulator& sim, CostKind kind, const Configuration& root, int k,
+                                   const SamplingSettings& sampling = {}) {
   std::vector<Ranked> all;
-  enumerate(sim, kind, root, 0, {}, all);
+  enumerate(sim, kind, root, 0, {}, all, sampling);
   std::sort(all.begin(), all.end());
   if (static_cast<int>(all.size()) > k) all.resize(k);
   return all;
@@ -101,6 +104,72 @@ TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
   // The instances must exercise what they test.
   EXPECT_GT(with_cache_hits, 20);
   EXPECT_GT(with_failures, 100);
+}
+
+TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
+  // Each node's cost is the mean over 3 samples (synthetic: costs hash the perturbed poses), so
+  // the bound and the cache must work on that statistic for the plan to stay exact.
+  int cache_hits = 0;
+  for (int instance = 0; instance < 40; ++instance) {
+    const SyntheticSimulator synthetic(7000 + instance, 0.05);
+    const SamplingSimulator sim(synthetic);
+    SamplingSettings sampling;
+    sampling.samples = 3;
+    sampling.noise = {0.003, 0.02};
+    sampling.seed = instance;
+    const Configuration root = synthetic_configuration(3 + instance % 3);
+    const auto expected = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 2, sampling);
+    PlannerSettings settings;
+    settings.sampling = sampling;
+    const Plan plan = plan_with(sim, root, settings, 2);
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    ASSERT_EQ(plan.ranked.size(), expected.size());
+    for (std::size_t r = 0; r < expected.size(); ++r) {
+      EXPECT_EQ(plan.ranked[r].order, expected[r].order);
+      EXPECT_DOUBLE_EQ(plan.ranked[r].cost, expected[r].cost);
+    }
+    cache_hits += plan.statistics.known_subtree > 0;
+  }
+  EXPECT_GT(cache_hits, 0);  // the cache was exercised on the statistic (2 of these 40 hit it)
+}
+
+// Synthetic: every step costs exactly 1, but a job with a finite budget reports exceeds_budget
+// at exactly its budget — a simulator whose running cost passes the budget by a rounding error.
+class BudgetAtTheEdgeSimulator final : public Simulator {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    for (std::size_t i = 0; i < job.configuration.objects.size(); ++i)
+      if (job.configuration.objects[i] != job.active) {
+        o.child.objects.push_back(job.configuration.objects[i]);
+        o.child.poses.push_back(job.configuration.poses[i]);
+      }
+    o.costs.weighted_swept_volume = 1;
+    if (std::isfinite(job.budget) && job.budget <= 1) {
+      o.status = OutcomeStatus::exceeds_budget;
+      o.costs.weighted_swept_volume = job.budget;
+    }
+    return o;
+  }
+  Outcome settle(const Configuration& c) const override {
+    Outcome o;
+    o.child = c;
+    return o;
+  }
+};
+
+TEST(Planner, ABudgetExceededOnlyByRoundingIsSimulatedToTheEndOnce) {
+  // Every order ties at n − 1. Before the fix the planner asked for the same budgeted job again
+  // and again, forever (seen on logistics scene 1, where every step costs 1.0000).
+  const BudgetAtTheEdgeSimulator sim;
+  const Plan plan = plan_with(sim, synthetic_configuration(4), PlannerSettings{}, 2);
+  ASSERT_EQ(plan.ranked.size(), 2u);
+  EXPECT_EQ(plan.ranked[0].cost, 3.0);
+  EXPECT_EQ(plan.ranked[0].order, (std::vector<int>{0, 1, 2, 3}));  // ties: lexicographic
+  EXPECT_EQ(plan.ranked[1].order, (std::vector<int>{0, 1, 3, 2}));
+  expect_adds_up(plan.statistics, 4);
+  EXPECT_LE(plan.statistics.simulations_run, 2 * full_tree_size(4));
 }
 
 TEST(Planner, TopKMatchesExhaustiveTopK) {

@@ -4,3 +4,9 @@ sda_add_test(worker_test
     simbody_simulator_test.cc
   LIBS sda::worker
   LABELS worker)
+
+# The paper's scenes, planned: needs the planner as well as Simbody.
+sda_add_test(paper_scenes_test
+  SOURCES paper_scenes_test.cc
+  LIBS sda::worker sda::coordinator
+  LABELS worker)
