@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "build_info.h"
+#include "common/overloaded.h"
 
 namespace sda {
 namespace {
@@ -29,6 +30,59 @@ json costs_json(const Costs& c) {
           {"weighted_swept_volume", c.weighted_swept_volume}};
 }
 
+json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+json mesh_json(const TriangleMesh& m) {
+  json vertices = json::array(), triangles = json::array();
+  for (const auto& v : m.vertices) vertices.push_back(vector_json(v));
+  for (const auto& t : m.triangles) triangles.push_back({t[0], t[1], t[2]});
+  return {{"vertices", vertices}, {"triangles", triangles}};
+}
+
+// The shape for drawing: box size, cylinder radius and length, or the mesh itself.
+json geometry_json(const Shape& shape) {
+  return std::visit(Overloaded{[](const BoxShape& b) { return json{{"box", vector_json(b.size)}}; },
+                               [](const CylinderShape& c) {
+                                 return json{{"cylinder", {{"radius", c.radius}, {"length", c.length}}}};
+                               },
+                               [](const MeshShape& m) { return json{{"mesh", mesh_json(m.mesh)}}; }},
+                    shape);
+}
+
+json environment_json(const Scene& scene) {
+  json parts = json::array();
+  for (const auto& e : scene.environment) {
+    json g = std::visit(
+        Overloaded{[](const PlaneShape& p) { return json{{"plane", {{"normal", vector_json(p.normal)}, {"offset", p.offset}}}}; },
+                   [](const BoxShape& b) { return json{{"box", vector_json(b.size)}}; },
+                   [](const MeshShape& m) { return json{{"mesh", mesh_json(m.mesh)}}; }},
+        e.geometry);
+    parts.push_back({{"name", e.name}, {"geometry", g}, {"pose", pose_json(e.pose)}});
+  }
+  return parts;
+}
+
+// Poses as flat [x, y, z, qw, qx, qy, qz, …] arrays, rounded to 0.01 mm: 7 numbers a sample.
+json flat_poses(const std::vector<Pose>& poses) {
+  json flat = json::array();
+  auto round5 = [](double v) { return std::round(v * 1e5) / 1e5; };
+  for (const auto& p : poses)
+    for (double v : {p.position.x(), p.position.y(), p.position.z(), p.orientation.w(), p.orientation.x(),
+                     p.orientation.y(), p.orientation.z()})
+      flat.push_back(round5(v));
+  return flat;
+}
+
+json trajectory_json(const Scene& scene, const Outcome& o) {
+  json objects = json::object();
+  for (const auto& t : o.trajectories) objects[scene.objects[t.object].name] = flat_poses(t.poses);
+  return {{"interval", o.record_interval},
+          {"grasp_time", o.grasp_time},
+          {"release_time", o.release_time},
+          {"objects", objects},
+          {"gripper", flat_poses(o.gripper_trajectory)}};
+}
+
 json step_json(const Scene& scene, const PlanStep& step) {
   json j = {{"object", scene.objects[step.object].name}, {"cost", number(step.cost)}, {"simulated", step.simulated}};
   if (!step.simulated) return j;
@@ -39,6 +93,7 @@ json step_json(const Scene& scene, const PlanStep& step) {
   j["costs"] = costs_json(o.costs);
   j["simulation"] = {
       {"simulated_time", o.stats.simulated_time}, {"wall_time", o.stats.wall_time}, {"steps", o.stats.steps}};
+  if (!o.trajectories.empty()) j["trajectory"] = trajectory_json(scene, o);
   return j;
 }
 
@@ -125,7 +180,17 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                              const ReportContext& context) {
   json objects = json::array();
   for (const auto& o : scene.objects)
-    objects.push_back({{"name", o.name}, {"shape", describe(o.shape)}, {"mass", o.mass}, {"pose", pose_json(o.pose)}});
+    objects.push_back({{"name", o.name},
+                       {"shape", describe(o.shape)},
+                       {"geometry", geometry_json(o.shape)},
+                       {"mass", o.mass},
+                       {"pose", pose_json(o.pose)}});
+  json tree = json::array();
+  for (const auto& n : plan.tree) {
+    json path = json::array();
+    for (int i : n.path) path.push_back(scene.objects[i].name);
+    tree.push_back({{"path", path}, {"outcome", n.outcome}, {"cost", number(n.cost)}});
+  }
   json simulation = json::object();
   for (const auto& [name, value] : context.simulation_settings) simulation[name] = value;
   json ranked = json::array();
@@ -162,7 +227,15 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                          {"compiler", build_info::kCompiler},
                          {"build_type", build_info::kBuildType}}},
                        {"command", context.command},
-                       {"scene", {{"name", scene.name}, {"source", scene.source}, {"objects", objects}}},
+                       {"scene",
+                        {{"name", scene.name},
+                         {"source", scene.source},
+                         {"description", scene.description},
+                         {"objects", objects},
+                         {"environment", environment_json(scene)},
+                         {"workspace", {{"min", vector_json(scene.workspace.min)}, {"max", vector_json(scene.workspace.max)}}},
+                         {"access", vector_json(scene.access.direction)},
+                         {"gripper", {{"box", vector_json(scene.gripper.box.size)}, {"speed", scene.gripper.speed}}}}},
                        {"settings",
                         {{"search", std::string(to_string(settings.mode))},
                          {"cost", std::string(to_string(settings.cost))},
@@ -187,6 +260,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                          {"settle_wall_time", context.settle.stats.wall_time}}},
                        {"ranked", ranked},
                        {"statistics", statistics},
+                       {"tree", tree},
                        {"timings",
                         {{"wall_time", plan.wall_time},
                          {"time_to_first_sequence",

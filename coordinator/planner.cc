@@ -60,6 +60,7 @@ class Search {
     plan.ranked = ranked_;
     stats_.cache_entries = static_cast<std::int64_t>(cache_.size());
     plan.statistics = stats_;
+    plan.tree = std::move(tree_);
     plan.wall_time = elapsed();
     plan.time_to_first_sequence = first_sequence_time_;
     return plan;
@@ -103,6 +104,7 @@ class Search {
       if (cut(node.cost + lower_bound(k))) {
         // Everything left of this node is cut: each remaining child and its subtree.
         for (std::size_t j = i; j < order.size(); ++j) {
+          tree_node(node, order[j]->active, "bound", order[j]->have ? step_cost(order[j]->outcome) : kInfinity);
           if (order[j]->have && !order[j]->from_cache)
             ++stats_.simulated, prune(node, full_tree_size(k - 1) - 1, "bound");
           else
@@ -247,15 +249,18 @@ class Search {
     const std::int64_t below = full_tree_size(k - 1) - 1;
     Node child_node = node;
     child_node.under_reused = reused;
+    const double step = step_cost(c.outcome);
     if (has_infinite_cost(c.outcome.status)) {
+      tree_node(node, c.active, reused ? "cached" : std::string(to_string(c.outcome.status)), step);
       prune(child_node, below, std::string(to_string(c.outcome.status)));
       return;
     }
-    const double step = step_cost(c.outcome);
     if (cut(node.cost + step + lower_bound(k - 1))) {
+      tree_node(node, c.active, "bound", step);
       prune(child_node, below, "bound");
       return;
     }
+    tree_node(node, c.active, reused ? "cached" : "simulated", step);
     child_node.configuration = c.outcome.child;
     child_node.cost = node.cost + step;
     child_node.removed.push_back(c.active);
@@ -264,10 +269,17 @@ class Search {
       const int last = child_node.configuration.objects.front();
       child_node.removed.push_back(last);
       child_node.steps.push_back(last_step(last));
+      tree_.push_back({child_node.removed, "last", 0.0});
       record(child_node.removed, child_node.cost, child_node.steps);
     } else {
       expand(child_node);
     }
+  }
+
+  void tree_node(const Node& parent, int active, const std::string& outcome, double cost) {
+    std::vector<int> path = parent.removed;
+    path.push_back(active);
+    tree_.push_back({std::move(path), outcome, cost});
   }
 
   PlanStep last_step(int object) const {
@@ -339,6 +351,7 @@ class Search {
   const Planner::Hooks& hooks_;
   SimilarityCache cache_;
   SearchStatistics stats_;
+  std::vector<TreeNode> tree_;
   std::vector<RankedSequence> ranked_;
   std::map<std::int64_t, Outcome> arrived_;                 // outcomes received, not yet consumed
   std::map<std::vector<double>, std::int64_t> prefetched_;  // exact (configuration, active) → job

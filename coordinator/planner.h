@@ -58,8 +58,18 @@ struct PlanProgress {
   double elapsed = 0;    // [s]
 };
 
+// One node of the search tree as the search met it, for pictures of the tree (sda tree, sda view).
+struct TreeNode {
+  std::vector<int> path;  // objects removed from the root to reach it; its parent drops the last
+  // simulated | cached (reused, or under a reused node) | bound (cut by the K-th best cost) |
+  // a failure status (active_moved, out_of_workspace, …) | last (the final object, not simulated)
+  std::string outcome;
+  double cost = 0;  // this step's cost; infinite for failures and unsimulated cuts
+};
+
 struct Plan {
   std::vector<RankedSequence> ranked;  // finite sequences, best first, at most top_k
+  std::vector<TreeNode> tree;          // every node the search reached, in the order it did
   SearchStatistics statistics;
   double wall_time = 0;               // [s]
   double time_to_first_sequence = 0;  // [s], or −1 when none was found

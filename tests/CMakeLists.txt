@@ -22,6 +22,11 @@ set_tests_properties(sda_cli PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL
 add_test(NAME sda_experiment COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sda_experiment_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sda_experiment PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL=memq://")
 
+# The plan page in Debian's headless Chromium (scripts/setup installs it and web/node_modules).
+add_test(NAME plan_page_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
+set_tests_properties(plan_page_browser PROPERTIES LABELS "browser;apps" SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "LCM_DEFAULT_URL=memq://")
+
 # Multi-process: a farm in a network namespace the test makes (needs root and iproute2; skipped otherwise).
 add_test(NAME local_cluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/local_cluster_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(local_cluster PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400

@@ -5,5 +5,7 @@ add_executable(sda
   plan_command.cc
   predict_command.cc
   scene_command.cc
+  tree_command.cc
+  view_command.cc
 )
 target_link_libraries(sda PRIVATE sda::options sda::common sda::worker sda::coordinator sda::cli Boost::program_options)

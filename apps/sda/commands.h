@@ -17,6 +17,12 @@ int predict_command(const std::vector<std::string>& args);
 // sda plan SCENE: 0 a plan was found, 1 none without an infinite-cost step, 2 error.
 int plan_command(const std::vector<std::string>& args);
 
+// sda view REPORT -o FILE: 0 written, 2 error.
+int view_command(const std::vector<std::string>& args);
+// sda tree REPORT: 0 printed, 2 error.
+int tree_command(const std::vector<std::string>& args);
+// The text of a report file; throws std::runtime_error naming the file.
+std::string read_report(const std::string& file);
 // sda experiment SCENE...: 0 done, 2 error.
 int experiment_command(const std::vector<std::string>& args);
 

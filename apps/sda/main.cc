@@ -16,6 +16,9 @@ commands:
                         simulate removing one object; print its costs and verdict
   experiment SCENE... --pose-noise POS,ROT
                         plan each scene many times from noisy perceptions: Table I, Fig. 4
+  view REPORT -o plan.html
+                        the plan as a page: the scene in 3-D, each step replayed, the tree
+  tree REPORT           the search tree as Graphviz DOT
 
 Run `sda COMMAND --help` for a command's options.
 )";
@@ -33,6 +36,8 @@ int main(int argc, char** argv) {
   if (args[0] == "predict") return sda::cli::predict_command(rest);
   if (args[0] == "plan") return sda::cli::plan_command(rest);
   if (args[0] == "experiment") return sda::cli::experiment_command(rest);
+  if (args[0] == "view") return sda::cli::view_command(rest);
+  if (args[0] == "tree") return sda::cli::tree_command(rest);
   std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
   return sda::cli::kExitUsage;
 }

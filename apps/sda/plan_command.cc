@@ -16,6 +16,7 @@
 #include "common/sampling_simulator.h"
 #include "common/scene_loader.h"
 #include "common/thread_pool_dispatcher.h"
+#include "coordinator/plan_page.h"
 #include "coordinator/plan_report.h"
 #include "coordinator/planner.h"
 #include "worker/simbody_simulator.h"
@@ -51,12 +52,13 @@ void show_progress(const PlanProgress& p) {
 int plan_command(const std::vector<std::string>& args) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   int workers = cores;
-  std::string report;
+  std::string report, html;
   PlannerFlags flags;
   po::options_description options("sda plan SCENE — the removal order that disturbs the other objects least");
   options.add_options()("help,h", "print this help")("workers", po::value(&workers)->default_value(cores),
                                                      "simulator threads (default: the core count)")(
-      "report", po::value(&report), "write the full JSON report to this file")("quiet", "no progress line");
+      "report", po::value(&report), "write the full JSON report to this file")(
+      "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")("quiet", "no progress line");
   add_planner_flags(options, flags);
   po::variables_map vm;
   try {
@@ -80,7 +82,8 @@ int plan_command(const std::vector<std::string>& args) {
   }
   try {
     const Scene scene = load_scene(vm["scene"].as<std::string>());
-    const PlannerSettings settings = planner_settings(scene, vm, flags);
+    PlannerSettings settings = planner_settings(scene, vm, flags);
+    if (!html.empty()) settings.record_trajectories = true;
 
     const SimbodySimulator simulator(scene);
     const Outcome settled = simulator.settle(perceived_configuration(scene));
@@ -99,14 +102,20 @@ int plan_command(const std::vector<std::string>& args) {
     const Plan plan = planner.plan(settled.child);
     if (live) std::fprintf(stderr, "\n");
     print_plan_summary(scene, settings, plan, std::cout);
+    ReportContext context;
+    for (const auto& a : args) context.command += (context.command.empty() ? "sda plan " : " ") + a;
+    context.simulators = workers;
+    context.simulation_settings = settings_table(simulator.settings());
+    context.settle = settled;
     if (!report.empty()) {
-      ReportContext context;
-      for (const auto& a : args) context.command += (context.command.empty() ? "sda plan " : " ") + a;
-      context.simulators = workers;
-      context.simulation_settings = settings_table(simulator.settings());
-      context.settle = settled;
       write_plan_report(report, scene, settings, plan, context);
       std::cout << "report: " << report << "\n";
+    }
+    if (!html.empty()) {
+      std::ofstream page(html);
+      page << plan_page_html(plan_report_json(scene, settings, plan, context));
+      if (!page) throw std::runtime_error(html + ": cannot be written");
+      std::cout << "page: " << html << "\n";
     }
     return plan.ranked.empty() ? 1 : kExitOk;
   } catch (const SceneError& e) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "common/sampling_simulator.h"
 #include "common/thread_pool_dispatcher.h"
@@ -170,6 +171,27 @@ TEST(Planner, ABudgetExceededOnlyByRoundingIsSimulatedToTheEndOnce) {
   EXPECT_EQ(plan.ranked[1].order, (std::vector<int>{0, 1, 3, 2}));
   expect_adds_up(plan.statistics, 4);
   EXPECT_LE(plan.statistics.simulations_run, 2 * full_tree_size(4));
+}
+
+TEST(Planner, TheTreeHoldsEveryNodeReachedWithItsParentFirstAndTheBestPath) {
+  for (int instance = 0; instance < 20; ++instance) {
+    const SyntheticSimulator sim(3000 + instance);
+    const Plan plan = plan_with(sim, synthetic_configuration(4 + instance % 2), PlannerSettings{}, 1);
+    if (plan.ranked.empty()) continue;
+    std::set<std::vector<int>> seen{{}};
+    for (const auto& n : plan.tree) {
+      ASSERT_FALSE(n.path.empty());
+      EXPECT_TRUE(seen.count(std::vector<int>(n.path.begin(), n.path.end() - 1))) << "parent after child";
+      EXPECT_TRUE(seen.insert(n.path).second) << "node twice";
+    }
+    const auto& best = plan.ranked[0].order;
+    for (std::size_t depth = 1; depth <= best.size(); ++depth) {
+      const std::vector<int> prefix(best.begin(), best.begin() + depth);
+      const auto it = std::find_if(plan.tree.begin(), plan.tree.end(), [&](const TreeNode& n) { return n.path == prefix; });
+      ASSERT_NE(it, plan.tree.end()) << "best path node missing at depth " << depth;
+      EXPECT_EQ(it->outcome, depth == best.size() ? "last" : it->outcome == "cached" ? "cached" : "simulated");
+    }
+  }
 }
 
 TEST(Planner, TopKMatchesExhaustiveTopK) {

@@ -1,0 +1,23 @@
+// sda tree REPORT: the search tree of a plan report as Graphviz DOT, on standard output.
+#include <iostream>
+
+#include "apps/sda/commands.h"
+#include "coordinator/plan_page.h"
+
+namespace sda::cli {
+
+int tree_command(const std::vector<std::string>& args) {
+  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h") {
+    std::cerr << "usage: sda tree REPORT > tree.dot   (then: dot -Tsvg tree.dot -o tree.svg)\n";
+    return args.size() == 1 ? kExitOk : kExitUsage;
+  }
+  try {
+    std::cout << tree_dot(read_report(args[0]));
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "sda tree: " << args[0] << ": " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace sda::cli

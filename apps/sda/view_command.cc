@@ -1,0 +1,63 @@
+// sda view REPORT -o plan.html: the plan as a self-contained page (scene in 3-D, each step
+// replayed from its recorded trajectories, the search tree).
+#include <boost/program_options.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apps/sda/commands.h"
+#include "coordinator/plan_page.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+
+std::string read_report(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file + ": cannot be read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int view_command(const std::vector<std::string>& args) {
+  std::string report, out;
+  po::options_description options("sda view REPORT -o plan.html — the plan as a page that opens from disk");
+  options.add_options()("help,h", "print this help")("output,o", po::value(&out), "the HTML file to write");
+  po::options_description hidden;
+  hidden.add_options()("report", po::value(&report), "");
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("report", 1);
+  try {
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << options << "\nThe report comes from sda plan --report (add --record-trajectories to replay the steps).\n";
+      return kExitOk;
+    }
+  } catch (const po::error& e) {
+    std::cerr << "sda view: " << e.what() << "\n" << options;
+    return kExitUsage;
+  }
+  if (report.empty() || out.empty()) {
+    std::cerr << "sda view: expected `sda view REPORT -o plan.html`\n" << options;
+    return kExitUsage;
+  }
+  try {
+    const std::string page = plan_page_html(read_report(report));
+    std::ofstream file(out);
+    file << page;
+    if (!file) throw std::runtime_error(out + ": cannot be written");
+    std::cout << "wrote " << out << " (" << page.size() / 1024 << " KiB)\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "sda view: " << report << ": " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace sda::cli
