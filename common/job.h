@@ -75,6 +75,7 @@ struct Outcome {
   std::vector<ObjectTrajectory> trajectories;  // every object's, when the job asked for them
   std::vector<Pose> gripper_trajectory;        // likewise
   SimulationStats stats;
+  std::string worker;  // on a farm: the worker that simulated it ("" in one process)
 
   // The cost the planner uses: infinite for failed steps.
   double cost(CostKind kind) const;

@@ -161,6 +161,7 @@ Outcome from_wire(const outcome_t& m) {
   o.grasp_time = m.grasp_time;
   o.release_time = m.release_time;
   o.stats = {m.simulated_time, m.wall_time, m.steps};
+  o.worker = m.worker_id;
   return o;
 }
 

@@ -2,6 +2,7 @@
 add_library(sda_coordinator
   experiment_results.cc
   farm_coordinator.cc
+  log_replay.cc
   plan_page.cc
   plan_report.cc
   planner.cc

@@ -158,7 +158,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
     m.scene_hash = scene_hash_;
     m.configuration = to_wire(configuration);
     m.active = active;
-    m.outcome = to_wire(outcome, {w.farm_id, w.plan_id, 0, now_utime()}, "");
+    m.outcome = to_wire(outcome, {w.farm_id, w.plan_id, 0, now_utime()}, outcome.worker);
     bus_.publish(kCacheChannel, m);
   });
 
@@ -170,6 +170,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   if (!plan.ranked.empty()) {
     for (const auto& step : plan.ranked[0].steps) {
       summary.order.push_back(scene_.objects[step.object].name);
+      summary.objects.push_back(step.object);
       summary.step_costs.push_back(step.cost);
     }
   }

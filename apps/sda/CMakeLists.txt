@@ -4,6 +4,7 @@ add_executable(sda
   main.cc
   plan_command.cc
   predict_command.cc
+  replay_command.cc
   scene_command.cc
   tree_command.cc
   view_command.cc

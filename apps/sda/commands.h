@@ -23,6 +23,8 @@ int view_command(const std::vector<std::string>& args);
 int tree_command(const std::vector<std::string>& args);
 // The text of a report file; throws std::runtime_error naming the file.
 std::string read_report(const std::string& file);
+// sda replay LOG: 0 the plan finished, 1 the log ends before, 2 error.
+int replay_command(const std::vector<std::string>& args);
 // sda experiment SCENE...: 0 done, 2 error.
 int experiment_command(const std::vector<std::string>& args);
 

@@ -19,6 +19,7 @@ commands:
   view REPORT -o plan.html
                         the plan as a page: the scene in 3-D, each step replayed, the tree
   tree REPORT           the search tree as Graphviz DOT
+  replay LOG            the plan and timeline of a farm run, from its lcm-logger log
 
 Run `sda COMMAND --help` for a command's options.
 )";
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   if (args[0] == "experiment") return sda::cli::experiment_command(rest);
   if (args[0] == "view") return sda::cli::view_command(rest);
   if (args[0] == "tree") return sda::cli::tree_command(rest);
+  if (args[0] == "replay") return sda::cli::replay_command(rest);
   std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
   return sda::cli::kExitUsage;
 }

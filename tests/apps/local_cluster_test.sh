@@ -7,7 +7,7 @@ root="$1"
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 require_netns
 out="$(mktemp -d)"
-trap 'rm -rf "$out"' EXIT
+trap 'rm -rf "$out"' EXIT; [ -n "${SDA_KEEP:-}" ] && trap - EXIT
 timeout 300 "$root/scripts/local-cluster" --workers 2 --out "$out" "$root/scenes/examples/three_cartons.yaml" > "$out/stdout.txt" 2>&1
 code=$?
 check "exit code 0" "[ $code -eq 0 ]"
@@ -17,6 +17,14 @@ for channel in SDA_HEARTBEAT SDA_CACHE SDA_PLAN; do
   check "log holds $channel" "grep -a -q $channel '$out/farm.lcmlog'"
 done
 check "no namespace left" "! ip netns list | grep -q sda-cluster"
+# Replay: the log alone gives back the plan and its timeline.
+sda="${SDA_BUILD_DIR:-$root/build}/apps/sda/sda"
+"$sda" replay "$out/farm.lcmlog" --report "$out/replay.json" > "$out/replay.txt" 2>&1
+check "replay: exit code 0" "[ $? -eq 0 ]"
+check "replay: the same best sequence" "grep -A1 'best sequence, cost' '$out/replay.txt' | grep -q '1. top .* ok, access grasp, simulated by worker-'"
+check "replay: time to the first sequence and to the proof" "grep -q 'first complete sequence after [0-9]' '$out/replay.txt' && grep -q 'optimum proven (search ended) after [0-9]' '$out/replay.txt'"
+check "replay: both workers with jobs" "grep -Eq '^  worker-1 +1 threads +[1-9]' '$out/replay.txt' && grep -Eq '^  worker-2 +1 threads +[1-9]' '$out/replay.txt'"
+check "replay: report written" "python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r[\"ranked\"][0][\"order\"][0]==\"top\"' '$out/replay.json'"
 # Warm start: a second coordinator reading the first run's log simulates nothing logged.
 timeout 300 "$root/scripts/local-cluster" --workers 1 --out "$out/warm" "$root/scenes/examples/three_cartons.yaml" \
   -- --warm-start "$out/farm.lcmlog" > "$out/warm-stdout.txt" 2>&1

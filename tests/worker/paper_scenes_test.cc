@@ -26,8 +26,8 @@ struct PaperScene {
 const std::vector<PaperScene> kScenes = {
     // 3 stands in front of 0, 2 in front of 1: a back carton's face is reached through them.
     {"scenes/logistics/scene1.yaml", {{"3", "0"}, {"2", "1"}}},
-    // 1 lies across 0 and 2; 3 leans on 2.
-    {"scenes/logistics/scene2.yaml", {{"1", "0"}, {"1", "2"}, {"3", "2"}}},
+    // 1 lies across 0 and 2; 3 sits on 1.
+    {"scenes/logistics/scene2.yaml", {{"1", "0"}, {"1", "2"}, {"3", "1"}}},
     // Can 1 stands in front of the box 0.
     {"scenes/supermarket/scene3.yaml", {{"1", "0"}}},
     // Box 1 lies partly on box 0.

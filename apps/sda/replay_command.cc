@@ -1,0 +1,59 @@
+// sda replay LOG [--report FILE] [--plan-id ID]: the plan and the timeline of a farm run, from
+// the lcm-logger log of its control plane.
+#include <boost/program_options.hpp>
+
+#include <fstream>
+#include <iostream>
+
+#include "apps/sda/commands.h"
+#include "coordinator/log_replay.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+
+int replay_command(const std::vector<std::string>& args) {
+  std::string log, report, plan_id;
+  po::options_description options("sda replay LOG — the plan and timeline of a farm run, from its lcm-logger log");
+  options.add_options()("help,h", "print this help")("report", po::value(&report), "write the rebuilt report (JSON) here")(
+      "plan-id", po::value(&plan_id), "the plan to replay (default: the last one that finished in the log)");
+  po::options_description hidden;
+  hidden.add_options()("log", po::value(&log), "");
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("log", 1);
+  try {
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << options << "\nRecord the log with: lcm-logger --lcm-url=URL --flush-interval=50 farm.lcmlog\n"
+                << "Exit codes: 0 the plan finished in the log, 1 the log ends before it did, 2 error.\n";
+      return kExitOk;
+    }
+  } catch (const po::error& e) {
+    std::cerr << "sda replay: " << e.what() << "\n" << options;
+    return kExitUsage;
+  }
+  if (log.empty()) {
+    std::cerr << "sda replay: expected `sda replay LOG`\n" << options;
+    return kExitUsage;
+  }
+  try {
+    const Replay replay = replay_log(log, plan_id);
+    std::cout << replay_summary(replay);
+    if (!report.empty()) {
+      std::ofstream out(report);
+      out << replay_report_json(replay, log);
+      if (!out) throw std::runtime_error(report + ": cannot be written");
+      std::cout << "report: " << report << "\n";
+    }
+    return replay.finished ? kExitOk : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sda replay: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace sda::cli
