@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/pose_sampling.h"
 #include "common/wire.h"
 
 namespace sda {
@@ -40,6 +41,10 @@ class LcmBus {
   void subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
     auto holder = std::make_unique<Holder>();
     holder->deliver = [this, handler, channel](const lcm::ReceiveBuffer* rbuf) {
+      if (drop_rate_ > 0 && drop_random_.uniform() < drop_rate_) {
+        ++dropped_;
+        return;
+      }
       try {
         handler(decode<Message>(rbuf->data, rbuf->data_size, channel.c_str()));
       } catch (const WireError&) {
@@ -54,6 +59,8 @@ class LcmBus {
   // Runs handlers for what has arrived, waiting up to `timeout_ms`; returns false on timeout.
   bool handle(int timeout_ms) { return lcm_.handleTimeout(timeout_ms) > 0; }
   long malformed() const { return malformed_; }
+  // Received messages thrown away by the test-only loss knob (SDA_TEST_LCM_DROP).
+  long dropped() const { return dropped_; }
   const std::string& url() const { return url_; }
 
  private:
@@ -68,6 +75,11 @@ class LcmBus {
   std::vector<std::unique_ptr<Holder>> holders_;
   std::mutex publish_mutex_;
   std::atomic<long> malformed_{0};
+  // Test-only: SDA_TEST_LCM_DROP=0.2 drops 20 % of received messages, as a lossy network would,
+  // chosen by a stream seeded with SDA_TEST_LCM_DROP_SEED (default 1).
+  double drop_rate_ = 0;
+  SeededRandom drop_random_{1};
+  std::atomic<long> dropped_{0};
 };
 
 }  // namespace sda

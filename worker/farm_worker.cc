@@ -1,5 +1,7 @@
 #include "worker/farm_worker.h"
 
+#include <atomic>
+
 #include <unistd.h>
 
 #include <array>
@@ -30,7 +32,11 @@ struct FarmWorker::Impl {
         factory(std::move(f)) {
     // Simulation threads poke wake_out when an outcome is ready, so the loop sends it at once
     // instead of at its next poll timeout.
-    const std::string wake = "inproc://sda-worker-wake-" + std::to_string(reinterpret_cast<std::uintptr_t>(this));
+    // A serial, not the address: a worker that rejoins (its coordinator restarted, or its
+    // heartbeats lost) builds a new Impl, often at the old one's address, before ZeroMQ has
+    // released the old name, and the bind failed with "Address already in use".
+    static std::atomic<std::uint64_t> serial{0};
+    const std::string wake = "inproc://sda-worker-wake-" + std::to_string(serial++);
     wake_in.bind(wake);
     wake_out.connect(wake);
     if (settings.worker_id.empty()) settings.worker_id = default_worker_id();

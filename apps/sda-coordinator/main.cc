@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
     std::cout << "work plane: " << c.jobs_sent << " jobs sent, " << c.outcomes << " outcomes, " << c.requeued
               << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
               << c.malformed << " malformed\n";
+    if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
     if (!report.empty()) {
       ReportContext context_info;
       for (int i = 1; i < argc; ++i) context_info.command += std::string(i > 1 ? " " : "sda-coordinator ") + argv[i];

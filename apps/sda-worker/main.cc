@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     worker.run(stop);
     std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs for " << worker.coordinators().size()
               << " coordinator(s)\n";
+    if (bus.dropped()) std::cerr << "sda-worker: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "sda-worker: " << e.what() << "\n";

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Faults of the farm with real processes in a network namespace the test makes (skipped, 77,
+# without root or iproute2). Each plan must equal `sda plan`'s for the same scene.
+#  1. 20 % of every process's received LCM messages dropped, and a second worker that joins
+#     only after the plan is under way (it must get work).
+#  2. The coordinator killed with SIGKILL mid-plan and restarted with --warm-start from the
+#     lcm-logger log of the first run: the logged outcomes are reused, not simulated again.
+set -uo pipefail
+root="$1"
+build="$2"
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+require_netns
+scene="$root/scenes/benchmark/container4.yaml"
+out="$(mktemp -d)"
+ns="sda-faults-$$"
+url="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  ip netns del "$ns" 2>/dev/null
+  [ -n "${SDA_KEEP:-}" ] && echo "kept $out" || rm -rf "$out"
+}
+trap cleanup EXIT
+ip netns add "$ns" && ip -n "$ns" link set lo up && ip -n "$ns" route add 224.0.0.0/4 dev lo || exit 1
+# `ip netns exec` execs its program, so a job started straight from here has the program's pid;
+# started from a shell function it would be a subshell's, and signals would miss the program.
+netns=(ip netns exec "$ns")
+worker_cmd=("$build/apps/sda-worker/sda-worker" --lcm-url "$url" --threads 1)
+coordinator_cmd=("$build/apps/sda-coordinator/sda-coordinator" "$scene" --lcm-url "$url" --bind "tcp://127.0.0.1:*")
+logged() { grep -a -o "$1" "$2" 2>/dev/null | wc -l; }
+wait_for() {  # wait_for CHANNEL LOG COUNT: until the log holds COUNT messages on CHANNEL (at most 60 s)
+  for _ in $(seq 1 1200); do [ "$(logged "$1" "$2")" -ge "$3" ] && return 0; sleep 0.05; done
+  return 1
+}
+stop_all() { for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done; wait 2>/dev/null; pids=(); }
+
+"$build/apps/sda/sda" plan "$scene" --workers 2 --quiet > "$out/embedded.txt" 2>&1
+best() { grep '^best sequence' "$1"; }
+
+# 1. Lossy control plane, and a worker joining mid-plan.
+export SDA_TEST_LCM_DROP=0.2
+"${netns[@]}" lcm-logger --lcm-url="$url" --force --quiet --flush-interval=50 "$out/lossy.lcmlog" > /dev/null 2>&1 &
+pids+=($!)
+"${netns[@]}" "${worker_cmd[@]}" --worker-id early > "$out/early.txt" 2>&1 &
+pids+=($!)
+"${netns[@]}" "${coordinator_cmd[@]}" > "$out/lossy.txt" 2> "$out/lossy-coordinator.txt" &
+coordinator=$!
+pids+=($coordinator)
+wait_for SDA_CACHE "$out/lossy.lcmlog" 2 || echo "no outcome logged in time"
+"${netns[@]}" "${worker_cmd[@]}" --worker-id late > "$out/late.txt" 2>&1 &
+pids+=($!)
+wait "$coordinator"
+code=$?
+stop_all
+unset SDA_TEST_LCM_DROP
+check "lossy: coordinator exit 0" "[ $code -eq 0 ]"
+check "lossy: same plan as sda plan" "[ \"\$(best '$out/lossy.txt')\" = \"\$(best '$out/embedded.txt')\" ]"
+check "lossy: messages were really dropped" "grep -q 'LCM messages dropped (SDA_TEST_LCM_DROP)' '$out/early.txt' '$out/late.txt'"
+check "joined mid-plan: the late worker simulated" "grep -Eq 'stopped after [1-9][0-9]* jobs' '$out/late.txt'"
+
+# 2. The coordinator killed mid-plan, then restarted from the log.
+"${netns[@]}" lcm-logger --lcm-url="$url" --force --quiet --flush-interval=50 "$out/first.lcmlog" > /dev/null 2>&1 &
+logger=$!
+pids+=($logger)
+for w in w1 w2; do
+  "${netns[@]}" "${worker_cmd[@]}" --worker-id "$w" > "$out/$w.txt" 2>&1 &
+  pids+=($!)
+done
+"${netns[@]}" "${coordinator_cmd[@]}" > "$out/first.txt" 2> "$out/first-coordinator.txt" &
+first=$!
+pids+=($first)
+wait_for SDA_CACHE "$out/first.lcmlog" 4 || echo "no outcomes logged in time"
+kill -9 "$first"
+sleep 0.3  # let the logger write what it has
+kill -INT "$logger"
+wait "$logger" 2>/dev/null
+check "killed: the first coordinator did not finish" "! grep -q '^best sequence' '$out/first.txt'"
+"${netns[@]}" "${coordinator_cmd[@]}" --warm-start "$out/first.lcmlog" > "$out/second.txt" 2> "$out/second-coordinator.txt"
+code=$?
+stop_all
+check "restarted: exit 0" "[ $code -eq 0 ]"
+check "restarted: same plan as sda plan" "[ \"\$(best '$out/second.txt')\" = \"\$(best '$out/embedded.txt')\" ]"
+preloaded=$(sed -n 's/.*warm start from .*: \([0-9]*\) outcomes of this scene.*/\1/p' "$out/second-coordinator.txt")
+check "restarted: the logged outcomes were read" "[ \"${preloaded:-0}\" -ge 4 ]"
+run_first=$(sed -n 's/^simulations run \([0-9]*\),.*/\1/p' "$out/embedded.txt")
+run_second=$(sed -n 's/^simulations run \([0-9]*\),.*/\1/p' "$out/second.txt")
+check "restarted: nothing logged simulated again (${run_second:-?} + ${preloaded:-?} logged vs ${run_first:-?} in one go)" \
+  "[ \$((run_second + preloaded)) -le \$((run_first + 2)) ] && [ \"$run_second\" -lt \"$run_first\" ]"
+finish "$out"
