@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -29,6 +30,10 @@ struct Job {
   PoseWeights weights = kPaperPoseWeights;
   // A simulation whose running cost exceeds this may stop early (exceeds_budget).
   double budget = std::numeric_limits<double>::infinity();
+  // The path's cost so far plus the bound on the rest: on a farm, budget = limit − offset for
+  // the latest K-th best cost `limit`. live_budget (empty elsewhere) reads that while it runs.
+  double budget_offset = 0;
+  std::function<double()> live_budget;
   bool record_trajectories = false;
   // K > 1: simulate K copies, the first as given, the others with perturbed poses, and report
   // the statistic of their costs (SamplingSimulator).

@@ -139,7 +139,8 @@ class Search {
     job.cost = settings_.cost;
     job.weights = settings_.weights;
     const std::size_t k = node.configuration.objects.size();
-    job.budget = budget >= 0 ? budget : limit() - node.cost - lower_bound(k - 1);
+    job.budget_offset = node.cost + lower_bound(k - 1);
+    job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
     job.record_trajectories = settings_.record_trajectories;
     job.sampling = settings_.sampling;
     job.priority = priority;

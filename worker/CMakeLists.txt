@@ -2,6 +2,7 @@
 # Simbody stays inside this folder: other code sees common/simulator.h.
 add_library(sda_worker
   farm_worker.cc
+  live_bounds.cc
   grasp_planner.cc
   gripper_path.cc
   simbody_simulator.cc

@@ -13,6 +13,7 @@
 
 #include "common/scene.h"
 #include "common/simulator.h"
+#include "worker/live_bounds.h"
 #include "common/zmq_context.h"
 
 namespace sda {
@@ -24,6 +25,7 @@ struct FarmWorkerSettings {
   std::string worker_id;            // unique: "<host>:<pid>:worker" by default
   std::filesystem::path scene_dir;  // where received scene bundles are unpacked
   double request_interval = 1.0;    // [s] between work requests when nothing else happens
+  std::shared_ptr<LiveBounds> bounds;  // bounds heard on LCM, applied to running jobs (optional)
 };
 
 struct FarmWorkerCounters {

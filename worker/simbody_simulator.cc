@@ -144,7 +144,8 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
     for (int object : config.objects) out.trajectories.push_back({object, {}});
 
   // Only costs that never decrease can prove a budget exceeded before the end.
-  const bool has_budget = std::isfinite(job.budget) && is_monotone_cost(job.cost);
+  const bool has_budget = (std::isfinite(job.budget) || job.live_budget) && is_monotone_cost(job.cost);
+  auto budget = [&] { return job.live_budget ? std::min(job.budget, job.live_budget()) : job.budget; };
   std::deque<std::vector<Pose>> window;
   bool grasped = false, released = false;
   std::vector<Pose> last;
@@ -213,7 +214,7 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
         out.message = "'" + scene_->objects[config.objects[gone]].name + "' left the workspace";
         break;
       }
-      if (has_budget && k % budget_every == 0 && costs.running(job.cost) > job.budget) {
+      if (has_budget && k % budget_every == 0 && costs.running(job.cost) > budget()) {
         out.status = OutcomeStatus::exceeds_budget;
         break;
       }

@@ -4,6 +4,7 @@
 #include <map>
 #include <thread>
 
+#include "sda/bound_t.hpp"
 #include "sda/heartbeat_t.hpp"
 
 namespace sda {
@@ -26,6 +27,11 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
     if (m.farm_id == settings_.worker.farm_id && m.role == heartbeat_t::ROLE_COORDINATOR && !m.work_endpoint.empty())
       heard[m.work_endpoint] = Clock::now();
   });
+  // Bounds found after a job started stop it early (exceeds_budget) instead of at its end.
+  auto bounds = std::make_shared<LiveBounds>();
+  bus_.subscribe<bound_t>(kBoundChannel, [&](const bound_t& m) {
+    if (m.farm_id == settings_.worker.farm_id) bounds->update(m.plan_id, m.limit);
+  });
 
   std::string current;
   std::unique_ptr<FarmWorker> worker;
@@ -44,6 +50,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
     current = endpoint;
     FarmWorkerSettings s = settings_.worker;
     s.coordinator = endpoint;
+    s.bounds = bounds;
     worker = std::make_unique<FarmWorker>(context_, s, factory_);
     thread = std::thread([&] { worker->run(stop_worker); });
     std::lock_guard<std::mutex> lock(mutex_);

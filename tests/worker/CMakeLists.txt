@@ -1,6 +1,7 @@
 sda_add_test(worker_test
   SOURCES
     gripper_path_test.cc
+    live_bounds_test.cc
     simbody_simulator_test.cc
   LIBS sda::worker
   LABELS worker)
