@@ -5,6 +5,7 @@ add_library(sda_coordinator
   log_replay.cc
   plan_page.cc
   plan_report.cc
+  report_json.cc
   planner.cc
   search_statistics.cc
   similarity_cache.cc

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "build_info.h"
+#include "coordinator/report_json.h"
 
 namespace sda {
 namespace {
@@ -217,7 +218,6 @@ std::string experiment_json(const std::string& command, const std::vector<std::p
   json runs_json = json::array();
   auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   for (const auto& r : runs) {
-    const auto& s = r.statistics;
     runs_json.push_back({{"scene", r.scene},
                          {"run", r.run},
                          {"seed", r.seed},
@@ -227,25 +227,10 @@ std::string experiment_json(const std::string& command, const std::vector<std::p
                          {"first_cost", number(r.first_cost)},
                          {"second", r.second},
                          {"second_cost", number(r.second_cost)},
-                         {"statistics",
-                          {{"full_tree", s.full_tree},
-                           {"simulated", s.simulated},
-                           {"known_subtree", s.known_subtree},
-                           {"cost_exceeds_existing_sequence", s.bound},
-                           {"active_object_moved", s.active_moved},
-                           {"object_out_of_workspace", s.out_of_workspace},
-                           {"planning_failure", s.planning_failure},
-                           {"unstable_or_diverged", s.other_failure},
-                           {"significant_movement", s.significant},
-                           {"simulations_run", s.simulations_run}}},
+                         {"statistics", statistics_json(r.statistics)},
                          {"wall_time_s", r.wall_time}});
   }
-  const json report = {{"sdafarm",
-                        {{"version", build_info::kVersion},
-                         {"git_revision", build_info::kGitRevision},
-                         {"simbody", build_info::kSimbodyVersion},
-                         {"compiler", build_info::kCompiler},
-                         {"build_type", build_info::kBuildType}}},
+  const json report = {{"sdafarm", versions_json()},
                        {"command", command},
                        {"settings", settings_json},
                        {"scenes", scenes},

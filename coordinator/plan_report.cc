@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "build_info.h"
+#include "coordinator/report_json.h"
 #include "common/overloaded.h"
 
 namespace sda {
@@ -206,26 +206,8 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                       {"steps", steps}});
   }
   const SearchStatistics& s = plan.statistics;
-  const json statistics = {{"full_tree", s.full_tree},
-                           {"root", s.root},
-                           {"simulated", s.simulated},
-                           {"pruned", s.pruned()},
-                           {"known_subtree", s.known_subtree},
-                           {"cost_exceeds_existing_sequence", s.bound},
-                           {"active_object_moved", s.active_moved},
-                           {"object_out_of_workspace", s.out_of_workspace},
-                           {"planning_failure", s.planning_failure},
-                           {"unstable_or_diverged", s.other_failure},
-                           {"significant_movement", s.significant},
-                           {"simulations_run", s.simulations_run},
-                           {"simulations_unnecessary", s.simulations_unnecessary},
-                           {"cache_entries", s.cache_entries}};
-  const json report = {{"sdafarm",
-                        {{"version", build_info::kVersion},
-                         {"git", build_info::kGitRevision},
-                         {"simbody", build_info::kSimbodyVersion},
-                         {"compiler", build_info::kCompiler},
-                         {"build_type", build_info::kBuildType}}},
+  const json statistics = statistics_json(s);
+  const json report = {{"sdafarm", versions_json()},
                        {"command", context.command},
                        {"scene",
                         {{"name", scene.name},

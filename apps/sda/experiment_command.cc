@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "apps/cli/planner_flags.h"
+#include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
 #include "common/pose_sampling.h"
 #include "common/sampling_simulator.h"
@@ -97,16 +98,9 @@ int experiment_command(const std::vector<std::string>& args) {
       "workers", po::value(&workers)->default_value(cores), "simulator threads (default: the core count)")(
       "quiet", "no progress line");
   add_planner_flags(options, flags);
-  po::options_description hidden;
-  hidden.add_options()("scenes", po::value<std::vector<std::string>>(), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scenes", -1);
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    vm = parse_arguments(args, options, "scenes", -1);
   } catch (const po::error& e) {
     std::cerr << "sda experiment: " << e.what() << "\n" << options;
     return kExitUsage;

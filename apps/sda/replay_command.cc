@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
 #include "coordinator/log_replay.h"
 
@@ -17,16 +18,9 @@ int replay_command(const std::vector<std::string>& args) {
   po::options_description options("sda replay LOG — the plan and timeline of a farm run, from its lcm-logger log");
   options.add_options()("help,h", "print this help")("report", po::value(&report), "write the rebuilt report (JSON) here")(
       "plan-id", po::value(&plan_id), "the plan to replay (default: the last one that finished in the log)");
-  po::options_description hidden;
-  hidden.add_options()("log", po::value(&log), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("log", 1);
   try {
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parse_arguments(args, options, "log");
+    if (vm.count("log")) log = vm["log"].as<std::string>();
     if (vm.count("help")) {
       std::cout << options << "\nRecord the log with: lcm-logger --lcm-url=URL --flush-interval=50 farm.lcmlog\n"
                 << "Exit codes: 0 the plan finished in the log, 1 the log ends before it did, 2 error.\n";

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
 #include "coordinator/plan_page.h"
 
@@ -25,16 +26,9 @@ int view_command(const std::vector<std::string>& args) {
   std::string report, out;
   po::options_description options("sda view REPORT -o plan.html — the plan as a page that opens from disk");
   options.add_options()("help,h", "print this help")("output,o", po::value(&out), "the HTML file to write");
-  po::options_description hidden;
-  hidden.add_options()("report", po::value(&report), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("report", 1);
   try {
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parse_arguments(args, options, "report");
+    if (vm.count("report")) report = vm["report"].as<std::string>();
     if (vm.count("help")) {
       std::cout << options << "\nThe report comes from sda plan --report (add --record-trajectories to replay the steps).\n";
       return kExitOk;

@@ -11,18 +11,7 @@ build="$2"
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 require_netns
 scene="$root/scenes/benchmark/container4.yaml"
-out="$(mktemp -d)"
-ns="sda-faults-$$"
-url="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  wait 2>/dev/null
-  ip netns del "$ns" 2>/dev/null
-  [ -n "${SDA_KEEP:-}" ] && echo "kept $out" || rm -rf "$out"
-}
-trap cleanup EXIT
-ip netns add "$ns" && ip -n "$ns" link set lo up && ip -n "$ns" route add 224.0.0.0/4 dev lo || exit 1
+setup_netns_farm faults
 # `ip netns exec` execs its program, so a job started straight from here has the program's pid;
 # started from a shell function it would be a subshell's, and signals would miss the program.
 netns=(ip netns exec "$ns")

@@ -8,18 +8,7 @@ build="$2"
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 require_netns
 scene="$root/scenes/benchmark/container4.yaml"
-out="$(mktemp -d)"
-ns="sda-kill-$$"
-url="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  wait 2>/dev/null
-  ip netns del "$ns" 2>/dev/null
-  rm -rf "$out"
-}
-trap cleanup EXIT
-ip netns add "$ns" && ip -n "$ns" link set lo up && ip -n "$ns" route add 224.0.0.0/4 dev lo || exit 1
+setup_netns_farm kill
 
 for i in 1 2; do
   ip netns exec "$ns" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --threads 1 --worker-id "w$i" > "$out/w$i.txt" 2>&1 &

@@ -17,3 +17,21 @@ finish() {
   for dir in "$@"; do for f in "$dir"/*.txt; do [ -f "$f" ] && { echo "== $f"; cat "$f"; }; done; done
   exit 1
 }
+
+# Sets up a farm test: $out (a temporary folder), $ns (a fresh network namespace with loopback up
+# and a multicast route, so LCM multicast stays inside it), $url (LCM inside it), and $pids,
+# whose processes are killed, with the namespace and $out removed, on exit (SDA_KEEP=1 keeps $out).
+setup_netns_farm() {
+  out="$(mktemp -d)"
+  ns="sda-$1-$$"
+  url="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"
+  pids=()
+  trap cleanup_netns_farm EXIT
+  ip netns add "$ns" && ip -n "$ns" link set lo up && ip -n "$ns" route add 224.0.0.0/4 dev lo || exit 1
+}
+cleanup_netns_farm() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  ip netns del "$ns" 2>/dev/null
+  if [ -n "${SDA_KEEP:-}" ]; then echo "kept $out"; else rm -rf "$out"; fi
+}
