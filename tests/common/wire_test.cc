@@ -27,7 +27,13 @@ TEST(Wire, JobRoundTripThroughBytes) {
   job.active = 4;
   job.cost = CostKind::path_length;
   job.budget = 1.25;
+  job.budget_offset = 2.5;
   job.priority = 3;
+  job.sampling.samples = 4;
+  job.sampling.noise = {0.003, 0.01};
+  job.sampling.seed = 0xfeedfacecafebeefULL;  // above 2^63: travels as int64 and back
+  job.sampling.statistic = SampleStatistic::quantile;
+  job.sampling.quantile = 0.75;
   const WireHeader header{"farm", "plan", 7, 123};
   const auto bytes = encode(to_wire(job, header, "abc"));
   const job_t message = decode<job_t>(bytes.data(), bytes.size(), "job");
@@ -38,6 +44,13 @@ TEST(Wire, JobRoundTripThroughBytes) {
   EXPECT_EQ(back.active, 4);
   EXPECT_EQ(back.cost, CostKind::path_length);
   EXPECT_EQ(back.budget, 1.25);
+  EXPECT_EQ(back.budget_offset, 2.5);
+  EXPECT_EQ(back.sampling.samples, 4);
+  EXPECT_EQ(back.sampling.noise.position, 0.003);
+  EXPECT_EQ(back.sampling.noise.rotation, 0.01);
+  EXPECT_EQ(back.sampling.seed, 0xfeedfacecafebeefULL);
+  EXPECT_EQ(back.sampling.statistic, SampleStatistic::quantile);
+  EXPECT_EQ(back.sampling.quantile, 0.75);
   EXPECT_EQ(back.configuration.objects, job.configuration.objects);
   EXPECT_TRUE(back.configuration.poses[1].orientation.isApprox(job.configuration.poses[1].orientation, 1e-15));
 }
@@ -96,6 +109,19 @@ TEST(Wire, InvalidContentIsRefusedWithItsReason) {
   m = to_wire(job, {}, "");
   m.cost = 9;
   EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("unknown cost")));
+  m = to_wire(job, {}, "");
+  m.samples = 5000;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("samples must be in")));
+  m = to_wire(job, {}, "");
+  m.position_noise = -1;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("pose noise")));
+  m = to_wire(job, {}, "");
+  m.statistic = job_t::STATISTIC_QUANTILE;
+  m.quantile = 0;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("quantile must be in")));
+  m = to_wire(job, {}, "");
+  m.budget_offset = INFINITY;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("budget_offset")));
   outcome_t o = to_wire(Outcome{}, {}, "");
   o.status = 17;
   EXPECT_THAT([&] { from_wire(o); }, ::testing::ThrowsMessage<WireError>(HasSubstr("unknown status")));
