@@ -143,6 +143,7 @@ int experiment_command(const std::vector<std::string>& args) {
         const std::uint64_t seed = mix_seed(text_seed(flags.seed, scene.name), static_cast<std::uint64_t>(run));
         results.push_back(run_once(scene, simulator, dispatcher, settings[i], seed, run));
         const ExperimentRun& r = results.back();
+        write_file(std::filesystem::path(out_dir) / "runs.csv", runs_csv(results));  // an interrupted experiment keeps its runs
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const std::string line = "scene " + std::to_string(i + 1) + "/" + std::to_string(scenes.size()) + " " +
                                  scene.name + "  run " + std::to_string(run + 1) + "/" + std::to_string(runs) + "  " +
