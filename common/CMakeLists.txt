@@ -19,6 +19,7 @@ add_library(sda_common
   scene_error.cc
   scene_loader.cc
   scene_summary.cc
+  seeded_random.cc
   shape.cc
   swept_volume.cc
   thread_pool_dispatcher.cc

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "common/pose_sampling.h"
+#include "common/seeded_random.h"
 #include "common/wire.h"
 
 namespace sda {

@@ -8,24 +8,10 @@
 
 #include "common/job.h"
 #include "common/sampling_settings.h"
+#include "common/seeded_random.h"
 
 namespace sda {
 
-// A random stream that is the same on every platform (splitmix64; Box–Muller for normals).
-class SeededRandom {
- public:
-  explicit SeededRandom(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  double uniform();  // [0, 1)
-  double normal();   // standard normal
- private:
-  std::uint64_t state_;
-};
-
-// Mixes a value into a seed (for deriving one stream per sample from its inputs).
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t value);
-// Mixes a text (a scene's name) into a seed.
-std::uint64_t text_seed(std::uint64_t seed, const std::string& text);
 // A seed that depends on the configuration's objects and the exact bits of its poses.
 std::uint64_t configuration_seed(std::uint64_t seed, const Configuration& configuration);
 
