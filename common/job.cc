@@ -22,6 +22,16 @@ std::string_view to_string(OutcomeStatus status) {
   return "?";
 }
 
+Configuration without(const Configuration& configuration, int object) {
+  Configuration out;
+  for (std::size_t i = 0; i < configuration.objects.size(); ++i)
+    if (configuration.objects[i] != object) {
+      out.objects.push_back(configuration.objects[i]);
+      out.poses.push_back(configuration.poses[i]);
+    }
+  return out;
+}
+
 bool has_infinite_cost(OutcomeStatus status) {
   return status != OutcomeStatus::ok && status != OutcomeStatus::exceeds_budget;
 }

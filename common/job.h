@@ -22,6 +22,9 @@ struct Configuration {
   std::vector<Pose> poses;   // poses[i] is the pose of objects[i]
 };
 
+// The configuration with `object` taken out, every other pose unchanged.
+Configuration without(const Configuration& configuration, int object);
+
 struct Job {
   std::int64_t id = 0;
   Configuration configuration;

@@ -100,8 +100,7 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     int failures = 0;
     for (const auto& o : samples) failures += has_infinite_cost(o.status) ? 1 : 0;
     out.status = OutcomeStatus::ok;
-    out.message = to_string(s.statistic) == "mean" ? std::string("mean") + of
-                                                    : "quantile " + std::to_string(s.quantile).substr(0, 4) + of;
+    out.message = (mean ? std::string("mean") : "quantile " + std::to_string(s.quantile).substr(0, 4)) + of;
     if (failures > 0) out.message += " (" + std::to_string(failures) + " failed)";
   }
   return out;

@@ -7,13 +7,12 @@
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
-#include "build_info.h"
 #include "common/lcm_bus.h"
 #include "common/wire.h"
+#include "coordinator/report_json.h"
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
 #include "sda/heartbeat_t.hpp"
@@ -66,7 +65,7 @@ std::string plan_of(const Event& e) {
 bool same_configuration(const Configuration& a, const Configuration& b) {
   if (a.objects != b.objects) return false;
   for (std::size_t i = 0; i < a.poses.size(); ++i)
-    if (a.poses[i].position != b.poses[i].position || !a.poses[i].orientation.coeffs().isApprox(b.poses[i].orientation.coeffs(), 0))
+    if (a.poses[i].position != b.poses[i].position || a.poses[i].orientation.coeffs() != b.poses[i].orientation.coeffs())
       return false;
   return true;
 }
@@ -104,7 +103,7 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
   struct Beat {
     std::int64_t time;
     std::string worker;
-    int threads, busy;
+    int threads;
   };
   std::vector<Beat> beats;
   for (const auto& e : events) {
@@ -145,7 +144,7 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
       if (!decode_event(e, m)) { ++r.malformed; continue; }
       // Workers beat whether or not they have work: those during the plan count, whatever plan they name.
       if (m.role == heartbeat_t::ROLE_WORKER && m.threads > 0 && m.farm_id == (r.farm_id.empty() ? m.farm_id : r.farm_id))
-        beats.push_back({e.time, m.sender_id, m.threads, m.busy});
+        beats.push_back({e.time, m.sender_id, m.threads});
     } else if (e.channel == kPlanChannel) {
       plan_summary_t m;
       if (!decode_event(e, m)) { ++r.malformed; continue; }
@@ -203,7 +202,7 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
       if (!step.found) previous = nullptr;  // a warm-started step, or a lost message: the rest stays unknown
     }
     r.steps.push_back(std::move(step));
-    if (step.simulated && !r.steps.back().found) break;
+    if (r.steps.back().simulated && !r.steps.back().found) break;
   }
   return r;
 }
@@ -283,7 +282,7 @@ std::string replay_report_json(const Replay& r, const std::string& log_file) {
   json order = json::array();
   for (const auto& s : r.steps) order.push_back(s.object);
   const json report = {
-      {"sdafarm", {{"version", build_info::kVersion}, {"git_revision", build_info::kGitRevision}}},
+      {"sdafarm", versions_json()},
       {"replayed_from", log_file},
       {"farm_id", r.farm_id},
       {"plan_id", r.plan_id},

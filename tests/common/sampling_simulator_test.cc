@@ -26,11 +26,7 @@ class PoseCostSimulator final : public Simulator {
     simulated.push_back(job.configuration);
     Outcome o;
     o.job_id = job.id;
-    for (std::size_t i = 0; i < job.configuration.objects.size(); ++i)
-      if (job.configuration.objects[i] != job.active) {
-        o.child.objects.push_back(job.configuration.objects[i]);
-        o.child.poses.push_back(job.configuration.poses[i]);
-      }
+    o.child = without(job.configuration, job.active);
     const double x = o.child.poses.front().position.x();
     o.costs.weighted_swept_volume = 1 + 10 * std::abs(x);
     o.costs.pose_shift = std::abs(x);

@@ -141,11 +141,7 @@ class BudgetAtTheEdgeSimulator final : public Simulator {
   Outcome simulate(const Job& job) const override {
     Outcome o;
     o.job_id = job.id;
-    for (std::size_t i = 0; i < job.configuration.objects.size(); ++i)
-      if (job.configuration.objects[i] != job.active) {
-        o.child.objects.push_back(job.configuration.objects[i]);
-        o.child.poses.push_back(job.configuration.poses[i]);
-      }
+    o.child = without(job.configuration, job.active);
     o.costs.weighted_swept_volume = 1;
     if (std::isfinite(job.budget) && job.budget <= 1) {
       o.status = OutcomeStatus::exceeds_budget;
