@@ -154,6 +154,8 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
     }
   }
   r.cache_entries = static_cast<std::int64_t>(entries.size());
+  // A log with nothing of the plan but its summary: it started wall_time before that.
+  if (start < 0 && summary_time >= 0) start = summary_time - static_cast<std::int64_t>(summary.wall_time * 1e6);
   const std::int64_t end = summary_time >= 0 ? summary_time : (events.empty() ? 0 : events.back().time);
   for (const auto& b : beats) {
     if (b.time < start || b.time > end) continue;
@@ -177,7 +179,6 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
   r.simulated = summary.simulated;
   r.full_tree = summary.full_tree;
   r.wall_time = summary.wall_time;
-  if (start < 0) start = summary_time - static_cast<std::int64_t>(summary.wall_time * 1e6);
   r.time_to_proof = (summary_time - start) / 1e6;
   // Walk the best sequence through the logged outcomes: step i is removed from the child of step i − 1.
   const Entry* previous = nullptr;
