@@ -1,6 +1,7 @@
 # The Simbody simulator (scene → MultibodySystem, gripper, grasp, trajectories, recording).
 # Simbody stays inside this folder: other code sees common/simulator.h.
 add_library(sda_worker
+  contact_meshes.cc
   farm_worker.cc
   live_bounds.cc
   grasp_planner.cc

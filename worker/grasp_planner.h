@@ -6,7 +6,7 @@
 //   2. "top": from above, onto the face that looks most upwards.
 // Each: T1 approaches in a straight line from clear of every object (settings.standoff beyond
 // the farthest one along the approach) to touching the face, the paddle's thin side along the
-// approach; the grasp welds; T2 lifts by settings.lift, then extracts along the access
+// approach; the grasp holds it (its motion follows the gripper); T2 lifts by settings.lift, then extracts along the access
 // direction at the gripper's speed until the object is settings.clear_margin past every other
 // object in its corridor, then at settings.free_space_speed until it is settings.exit_margin
 // beyond the workspace; then release.

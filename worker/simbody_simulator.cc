@@ -36,7 +36,7 @@ class Run {
   Run(SimbodyWorld& world, const SimulationSettings& settings) : world_(world), integrator_(world.system()) {
     integrator_.setAccuracy(settings.accuracy);
     // Land exactly on every recording and event time, so that samples are integrated states
-    // and welds switch on one. Letting it step freely and interpolate saved 3.5 % of the steps
+    // and the grasp switches on one. Letting it step freely and interpolate saved 3.5 % of the steps
     // at 6 objects and cost more at 2: not worth inexact samples.
     integrator_.setAllowInterpolation(false);
     integrator_.initialize(world.initial_state());
@@ -49,11 +49,11 @@ class Run {
       throw std::runtime_error(integrator_.getTerminationReasonString(integrator_.getTerminationReason()));
     return integrator_.getState();
   }
-  // Restarts integration from the current state with the weld switched (initialize realises
-  // and projects the state onto the constraints).
-  void set_weld(bool enabled) {
+  // Restarts integration from the current state with the grasp switched (initialize realises
+  // the state, so a grasped object starts on its prescribed motion).
+  void set_grasped(bool enabled) {
     SimTK::State state = integrator_.getState();
-    world_.set_weld(state, enabled);
+    world_.set_grasped(state, enabled);
     steps_before_ += integrator_.getNumStepsTaken();
     integrator_.initialize(state);
   }
@@ -187,12 +187,12 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
           out.message = "the active object was pushed before the grasp";
           break;
         }
-        run.set_weld(true);
+        run.set_grasped(true);
         grasped = true;
       }
       if (!released && grasp->release_time < t) {
         run.step_to(grasp->release_time);
-        run.set_weld(false);
+        run.set_grasped(false);
         released = true;
       }
       sample(run.step_to(t));

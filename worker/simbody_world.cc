@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "common/mass_properties.h"
+#include "worker/contact_meshes.h"
 
 namespace sda {
 namespace {
@@ -38,12 +40,6 @@ PolygonalMesh to_simtk(const TriangleMesh& mesh) {
 
 ContactMaterial material(double stiffness, double friction, const SimulationSettings& s) {
   return {stiffness, s.dissipation, friction, friction * s.dynamic_friction_ratio, 0};
-}
-
-// A brick mesh with faces of about `face` metres (Simbody's own resolution rule).
-PolygonalMesh brick_mesh(const Vec3& half, double face) {
-  const int resolution = std::clamp(static_cast<int>(max(half) / face + 0.5), 1, 16);
-  return PolygonalMesh::createBrickMesh(half, resolution);
 }
 
 }  // namespace
@@ -84,9 +80,10 @@ void SimbodyWorld::add_object(const SceneObject& object, const SimulationSetting
                          .joinClique(clique));
     box_cliques_.push_back(clique);
   } else if (const auto* can = std::get_if<CylinderShape>(&object.shape)) {
-    // Resolution 2: a 24-gon that rolls like a can. Resolution 1 (a 12-gon) was 10 % faster at
-    // 6 objects but rolls like a polygon.
-    const auto mesh = PolygonalMesh::createCylinderMesh(ZAxis, can->radius, can->length / 2, 2);
+    // An 18-gon rolls like a can (a 12-gon rolls like a polygon). Simbody's own cylinder mesh of
+    // that outline has 360 faces for a 12 cm can; can_mesh has 216 (contact_meshes.h).
+    const int segments = std::max(1, static_cast<int>(std::lround(can->length / settings.can_segment_length)));
+    const auto mesh = can_mesh(can->radius, can->length / 2, settings.can_sides, segments);
     body.addContactSurface(
         Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
                          .joinClique(clique));
@@ -148,6 +145,37 @@ class PathMotion : public Motion::Custom::Implementation {
   GripperPath path_;
 };
 
+// Drives a grasped object: its planned pose, translated with the gripper from the grasp on.
+// A Free mobiliser's q is the orientation quaternion, then the position.
+class CarriedMotion : public Motion::Custom::Implementation {
+ public:
+  CarriedMotion(GripperPath path, const Pose& planned, const Eigen::Vector3d& grasp_position)
+      : path_(std::move(path)), planned_(planned), grasp_position_(grasp_position) {}
+  Implementation* clone() const override { return new CarriedMotion(*this); }
+  Motion::Level getLevel(const State&) const override { return Motion::Position; }
+  void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
+    const Eigen::Quaterniond& r = planned_.orientation;
+    const Eigen::Vector3d p = planned_.position + path_.position(s.getTime()) - grasp_position_;
+    write(nq, q, {r.w(), r.x(), r.y(), r.z()}, p);
+  }
+  void calcPrescribedPositionDot(const State& s, int nq, Real* qdot) const override {
+    write(nq, qdot, {0, 0, 0, 0}, path_.velocity(s.getTime()));
+  }
+  void calcPrescribedPositionDotDot(const State& s, int nq, Real* qdotdot) const override {
+    write(nq, qdotdot, {0, 0, 0, 0}, path_.acceleration(s.getTime()));
+  }
+
+ private:
+  static void write(int nq, Real* out, const Eigen::Vector4d& rotation, const Eigen::Vector3d& position) {
+    if (nq != 7) throw std::logic_error("a carried object needs a quaternion Free mobiliser (7 q)");
+    for (int i = 0; i < 4; ++i) out[i] = rotation[i];
+    for (int i = 0; i < 3; ++i) out[4 + i] = position[i];
+  }
+  GripperPath path_;
+  Pose planned_;
+  Eigen::Vector3d grasp_position_;
+};
+
 }  // namespace
 
 void SimbodyWorld::add_gripper(const Scene& scene, const GraspPlan& grasp, int active_slot,
@@ -165,11 +193,12 @@ void SimbodyWorld::add_gripper(const Scene& scene, const GraspPlan& grasp, int a
   gripper_ = std::make_unique<MobilizedBody::Translation>(matter_.Ground(), Transform(), body, Transform());
   Motion::Custom(*gripper_, new PathMotion(grasp.path));
   gripper_start_ = grasp.path.position(0);
-  // The weld holds the object where it was planned to be grasped, relative to the gripper.
-  const Transform object_in_gripper =
-      ~Transform(Vec3(to_simtk(grasp.grasp_position))) * to_simtk(start_poses_[active_slot]);
-  weld_ = std::make_unique<Constraint::Weld>(*gripper_, object_in_gripper, bodies_[active_slot], Transform());
-  weld_->setDisabledByDefault(true);
+  // While grasped, the object moves with the gripper, held where it was planned to be grasped.
+  // Prescribing its motion is what a weld to a prescribed gripper does, without the constraint
+  // solve (that was 10 % of the wall time while carrying).
+  carried_ = std::make_unique<Motion::Custom>(
+      bodies_[active_slot], new CarriedMotion(grasp.path, start_poses_[active_slot], grasp.grasp_position));
+  carried_->setDisabledByDefault(true);
 }
 
 State SimbodyWorld::initial_state() {
@@ -189,12 +218,12 @@ Pose SimbodyWorld::gripper_pose(const State& state) const {
   return gripper_ ? from_simtk(gripper_->getBodyTransform(state)) : Pose{};
 }
 
-void SimbodyWorld::set_weld(State& state, bool enabled) const {
-  if (!weld_) return;
-  if (enabled)
-    weld_->enable(state);
+void SimbodyWorld::set_grasped(State& state, bool grasped) const {
+  if (!carried_) return;
+  if (grasped)
+    carried_->enable(state);
   else
-    weld_->disable(state);
+    carried_->disable(state);
 }
 
 }  // namespace sda

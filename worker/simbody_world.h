@@ -15,7 +15,7 @@ namespace sda {
 
 class SimbodyWorld {
  public:
-  // `grasp` null: no gripper (settling). Otherwise `active` is the object it welds to.
+  // `grasp` null: no gripper (settling). Otherwise `active` is the object it grasps.
   SimbodyWorld(const Scene& scene, const Configuration& configuration, const SimulationSettings& settings,
                const GraspPlan* grasp, int active);
 
@@ -24,7 +24,8 @@ class SimbodyWorld {
   SimTK::State initial_state();
   std::vector<Pose> object_poses(const SimTK::State& state) const;
   Pose gripper_pose(const SimTK::State& state) const;
-  void set_weld(SimTK::State& state, bool enabled) const;
+  // Grasp (the active object moves with the gripper) or release.
+  void set_grasped(SimTK::State& state, bool grasped) const;
 
  private:
   void add_environment(const Scene& scene, const SimulationSettings& settings);
@@ -42,7 +43,7 @@ class SimbodyWorld {
   std::vector<SimTK::MobilizedBody::Free> bodies_;
   std::vector<Pose> start_poses_;
   std::unique_ptr<SimTK::MobilizedBody::Translation> gripper_;
-  std::unique_ptr<SimTK::Constraint::Weld> weld_;
+  std::unique_ptr<SimTK::Motion::Custom> carried_;  // the active object's motion while grasped
   Eigen::Vector3d gripper_start_ = Eigen::Vector3d::Zero();
 };
 

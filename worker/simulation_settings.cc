@@ -12,6 +12,8 @@ std::vector<std::pair<std::string, double>> settings_table(const SimulationSetti
           {"dynamic_friction_ratio", s.dynamic_friction_ratio},
           {"transition_velocity_m_per_s", s.transition_velocity},
           {"box_mesh_resolution", s.box_mesh_resolution},
+          {"can_sides", s.can_sides},
+          {"can_segment_length_m", s.can_segment_length},
           {"environment_face_size_m", s.environment_face_size},
           {"standoff_m", s.standoff},
           {"lift_m", s.lift},

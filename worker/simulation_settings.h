@@ -20,6 +20,8 @@ struct SimulationSettings {
   double dynamic_friction_ratio = 5.0 / 6.0;  // μd = ratio · μs (0.6 → 0.5)
   double transition_velocity = 1e-2;          // friction regularisation [m/s]
   int box_mesh_resolution = 2;                // createBrickMesh resolution for objects
+  int can_sides = 18;                         // cans: an 18-gon prism (contact_meshes.h)...
+  double can_segment_length = 0.04;           // [m] ...in rings of side faces this long
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
   // Gripper trajectories.
   double standoff = 0.03;         // [m] the approach starts this far clear of every object

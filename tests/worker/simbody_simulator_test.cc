@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <thread>
 
 #include "common/scene_loader.h"
@@ -253,6 +256,39 @@ TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
   const Outcome out = remove(scene, "box");
   EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.costs.weighted_swept_volume > 2)
       << to_string(out.status) << " c_w " << out.costs.weighted_swept_volume;
+}
+
+constexpr double kSlope = 15 * M_PI / 180;
+
+// A can standing on a 15° slope through the origin.
+std::string can_on_slope(double radius, double length) {
+  const double half = length / 2;
+  std::ostringstream y;
+  y << "name: slope\nenvironment:\n  - {name: slope, plane: {normal: [" << std::sin(kSlope) << ", 0, " << std::cos(kSlope)
+    << "], offset: 0}}\nworkspace: {min: [-1, -1, -1], max: [1, 1, 1]}\naccess: {direction: [-1, 0, 0]}\nobjects:\n"
+    << "  - {name: can, cylinder: {radius: " << radius << ", length: " << length << "}, mass: 0.4, pose: {xyz: ["
+    << half * std::sin(kSlope) << ", 0, " << half * std::cos(kSlope) << "], rpy_deg: [0, 15, 0]}}\n";
+  return y.str();
+}
+
+// Angle [°] between the can's axis and the slope's normal after settling.
+double tilt_after_settling(const std::string& scene_yaml) {
+  const Scene scene = scene_text(scene_yaml);
+  const Outcome settled = SimbodySimulator(scene).settle(perceived_configuration(scene));
+  const Eigen::Vector3d normal(std::sin(kSlope), 0, std::cos(kSlope));
+  const Eigen::Vector3d axis = settled.child.poses[0].orientation * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(axis.dot(normal), -1.0, 1.0)) * 180 / M_PI;
+}
+
+TEST(SimbodyPhysics, ShortCanStandsOnASlopeWhereATallOneTips) {
+  // A can tips once the vertical through its centre of mass leaves its base, at
+  // atan(r / (L/2)): 33.7° for r 4 cm, L 12 cm; 11.3° for r 2 cm, L 20 cm. Friction 0.6 holds
+  // both on 15° (slip at 31°), so the first stands and the second falls. The model tips early
+  // (measured: the short can between 20° and 24°, with this mesh and with Simbody's own), and a
+  // cap of plain fan triangles would carry it at 2/3 r only: 15° keeps clear of both.
+  // Regularised friction creeps (notes/simbody.md), so this checks the tilt, not rest.
+  EXPECT_LT(tilt_after_settling(can_on_slope(0.04, 0.12)), 3.0);
+  EXPECT_GT(tilt_after_settling(can_on_slope(0.02, 0.2)), 45.0);
 }
 
 TEST(SimbodyPhysics, MeshObjectsTouchAndRest) {
