@@ -39,6 +39,7 @@ class Run {
     // and the grasp switches on one. Letting it step freely and interpolate saved 3.5 % of the steps
     // at 6 objects and cost more at 2: not worth inexact samples.
     integrator_.setAllowInterpolation(false);
+    integrator_.setMaximumStepSize(settings.max_step);
     integrator_.initialize(world.initial_state());
   }
 

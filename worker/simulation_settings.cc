@@ -4,6 +4,7 @@ namespace sda {
 
 std::vector<std::pair<std::string, double>> settings_table(const SimulationSettings& s) {
   return {{"accuracy", s.accuracy},
+          {"max_step_s", s.max_step},
           {"record_interval_s", s.record_interval},
           {"foundation_stiffness_pa", s.foundation_stiffness},
           {"foundation_thickness_m", s.foundation_thickness},

@@ -11,6 +11,10 @@ namespace sda {
 struct SimulationSettings {
   // Integration (SemiExplicitEuler2, error-controlled).
   double accuracy = 1e-3;
+  // Left free, the error control grew steps past what the stiff contacts allow and had 28 % of
+  // them rejected, shrinking by up to 4× (6-object container: 4,640 attempts for 3,317 steps).
+  // Capped at 2.5 ms every step passed the same error test, and 4 steps fill a recording interval.
+  double max_step = 2.5e-3;  // [s]
   double record_interval = 0.01;  // [s]: 100 Hz pose recording
   // Contact.
   double foundation_stiffness = 3e5;          // elastic foundation [Pa], meshes
