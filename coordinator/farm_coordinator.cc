@@ -90,7 +90,7 @@ FarmCoordinator::FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& 
 
 FarmCoordinator::~FarmCoordinator() = default;
 
-void FarmCoordinator::heartbeat(std::int64_t seq) {
+void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   heartbeat_t m;
   m.utime = now_utime();
   m.farm_id = settings_.work.farm_id;
@@ -100,7 +100,7 @@ void FarmCoordinator::heartbeat(std::int64_t seq) {
   m.role = heartbeat_t::ROLE_COORDINATOR;
   m.work_endpoint = advertise_;
   m.threads = 0;
-  m.busy = 0;
+  m.busy = in_flight;
   bus_.publish(kHeartbeatChannel, m);
 }
 
@@ -117,11 +117,12 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   std::mutex mutex;
   std::condition_variable wake;
   bool done = false;
+  std::atomic<int> in_flight{0};  // as the planner last reported
   std::thread beat([&] {
     std::int64_t beats = 0;
     std::unique_lock<std::mutex> lock(mutex);
     while (!done) {
-      heartbeat(beats++);
+      heartbeat(beats++, in_flight);
       wake.wait_for(lock, std::chrono::duration<double>(settings_.heartbeat_interval), [&] { return done; });
     }
   });
@@ -130,6 +131,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   for (const auto& e : preloaded_) planner.preload(e.configuration, e.active, e.outcome);
   auto last_progress = std::chrono::steady_clock::now() - std::chrono::seconds(10);
   planner.on_progress([&](const PlanProgress& p) {
+    in_flight = static_cast<int>(p.in_flight);
     const auto now = std::chrono::steady_clock::now();
     if (now - last_progress < std::chrono::seconds(1)) return;
     last_progress = now;

@@ -43,7 +43,7 @@ class FarmCoordinator {
   WorkPlaneCounters counters() const { return dispatcher_.counters(); }
 
  private:
-  void heartbeat(std::int64_t seq);
+  void heartbeat(std::int64_t seq, int in_flight);
 
   LcmBus& bus_;
   const Scene& scene_;

@@ -148,6 +148,7 @@ struct FarmWorker::Impl {
   std::int64_t seq = 0;
   Clock::time_point last_request;
   FarmWorkerCounters counters;
+  std::atomic<int> busy{0};  // pool->busy() as of the last loop, for other threads
 };
 
 FarmWorker::FarmWorker(ZmqContext& context, FarmWorkerSettings settings, SimulatorFactory factory)
@@ -166,11 +167,14 @@ void FarmWorker::run(const std::atomic<bool>& stop) {
     }
     impl_->receive_all();
     impl_->send_outcomes();
+    impl_->busy = impl_->pool ? impl_->pool->busy() : 0;
     if (Clock::now() - impl_->last_request > std::chrono::duration<double>(impl_->settings.request_interval))
       impl_->request_work();
   }
 }
 
 FarmWorkerCounters FarmWorker::counters() const { return impl_->counters; }
+
+int FarmWorker::busy() const { return impl_->busy; }
 
 }  // namespace sda

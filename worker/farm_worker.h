@@ -45,6 +45,8 @@ class FarmWorker {
   // Works until `stop` becomes true (checked every 50 ms).
   void run(const std::atomic<bool>& stop);
   FarmWorkerCounters counters() const;
+  // Jobs held now, running or queued (for heartbeats); safe from any thread.
+  int busy() const;
 
  private:
   struct Impl;

@@ -71,7 +71,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
       m.sender_id = settings_.worker.worker_id;
       m.role = heartbeat_t::ROLE_WORKER;
       m.threads = settings_.worker.threads;
-      m.busy = 0;
+      m.busy = worker ? worker->busy() : 0;
       bus_.publish(kHeartbeatChannel, m);
       last_beat = Clock::now();
     }

@@ -4,6 +4,7 @@
 // the final plan.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <thread>
 
@@ -12,6 +13,7 @@
 #include "coordinator/farm_coordinator.h"
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
+#include "sda/heartbeat_t.hpp"
 #include "sda/plan_summary_t.hpp"
 #include "worker/synthetic_simulator.h"
 #include "worker/worker_process.h"
@@ -78,6 +80,51 @@ TEST(FarmProcesses, WorkerDiscoversTheCoordinatorAndTheControlPlaneTellsAll) {
   for (std::size_t i = 0; i < summary_order.size(); ++i)
     EXPECT_EQ(summary_order[i], scene.objects[plan.ranked[0].order[i]].name);
   EXPECT_EQ(bus.malformed(), 0);
+}
+
+TEST(FarmProcesses, HeartbeatsTellHowBusyEachProcessIs) {
+  // Simulations of 50 ms on 2 worker threads, heartbeats every 20 ms: some heartbeats fall while
+  // jobs run, so the worker reports 1–2 held jobs, never more than its threads, and the
+  // coordinator reports jobs in flight. Neither reports any once the plan is done.
+  const std::string file = std::string(SDA_SOURCE_DIR) + "/scenes/benchmark/container6.yaml";
+  const Scene scene = load_scene(file);
+  LcmBus bus("memq://");
+  ZmqContext context;
+  std::mutex mutex;
+  int worker_max = 0, coordinator_max = 0, worker_last = -1;
+  bus.subscribe<heartbeat_t>(kHeartbeatChannel, [&](const heartbeat_t& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (m.role == heartbeat_t::ROLE_WORKER) {
+      worker_max = std::max(worker_max, m.busy);
+      worker_last = m.busy;
+    } else {
+      coordinator_max = std::max(coordinator_max, m.busy);
+    }
+  });
+
+  FarmCoordinatorSettings settings;
+  settings.bind = "inproc://farm-busy";
+  settings.work = {"sda", "plan-b"};
+  settings.heartbeat_interval = 0.02;
+  FarmCoordinator coordinator(context, bus, scene, bundle_scene(file, scene), PlannerSettings{}, settings);
+  WorkerProcessSettings ws;
+  ws.coordinator = "inproc://farm-busy";
+  ws.heartbeat_interval = 0.02;
+  ws.worker.threads = 2;
+  ws.worker.request_interval = 0.1;
+  WorkerProcess worker(context, bus, ws, [](const Scene&) { return std::make_unique<SyntheticSimulator>(3, 0.1, 0.05); });
+  std::atomic<bool> stop{false};
+  std::thread worker_thread([&] { worker.run(stop); });
+  coordinator.plan(synthetic_configuration(3));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // idle heartbeats after the plan
+  stop = true;
+  worker_thread.join();
+
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_GE(worker_max, 1);
+  EXPECT_LE(worker_max, 2);
+  EXPECT_GE(coordinator_max, 1);
+  EXPECT_EQ(worker_last, 0);
 }
 
 TEST(FarmProcesses, AdvertisedEndpointNamesThisHost) {
