@@ -78,7 +78,7 @@ TEST(SimbodySimulator, WedgedBoxIsAPlanningFailure) {
 }
 
 TEST(SimbodySimulator, ReleaseDoesNotThrowTheActiveObject) {
-  // The path ends at rest and the paddle never touches the active object, so after the weld
+  // The path ends at rest and the paddle never touches the active object, so after the grasp
   // lets go only gravity acts: the carton falls straight down. In its first 0.1 s (a 5 cm fall,
   // before it lands) it may not move sideways by more than a millimetre.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
@@ -90,6 +90,26 @@ TEST(SimbodySimulator, ReleaseDoesNotThrowTheActiveObject) {
   const Eigen::Vector3d sideways = traj[release + 10].position - traj[release].position;
   EXPECT_LT(std::hypot(sideways.x(), sideways.y()), 1e-3);
   EXPECT_LT(sideways.z(), -0.02);  // it is falling: ½ g t² ≈ 4.9 cm after 0.1 s
+}
+
+TEST(SimbodySimulator, GraspedObjectMovesRigidlyWithTheGripper) {
+  // From the grasp to the release the carton is held where it was grasped: its offset from the
+  // translating gripper and its orientation stay fixed (to rounding), while the gripper carries
+  // it well over a metre out of the container.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const Outcome out = remove(scene, "top", true);
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  const auto& carton = out.trajectories[scene.object_index("top")].poses;
+  const auto& gripper = out.gripper_trajectory;
+  const auto first = static_cast<std::size_t>(out.grasp_time / out.record_interval) + 1;
+  const auto last = static_cast<std::size_t>(out.release_time / out.record_interval);
+  ASSERT_LT(last, carton.size());
+  const Eigen::Vector3d offset = carton[first].position - gripper[first].position;
+  for (std::size_t k = first; k <= last; ++k) {
+    EXPECT_LT((carton[k].position - gripper[k].position - offset).norm(), 1e-9) << "sample " << k;
+    EXPECT_LT(carton[k].orientation.angularDistance(carton[first].orientation), 1e-9) << "sample " << k;
+  }
+  EXPECT_GT((gripper[last].position - gripper[first].position).norm(), 1.0);
 }
 
 TEST(SimbodySimulator, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
