@@ -45,6 +45,7 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
   sample.budget = sample_budget;
   const std::uint64_t base = mix_seed(configuration_seed(s.seed, job.configuration), job.active);
   std::vector<Outcome> samples;
+  int left_out = 0;    // perturbed copies that would not rest
   double running = 0;  // Σ of the samples' job.cost, for the mean's early stop
   bool over_budget = false;
   for (int i = 0; i < planned; ++i) {
@@ -52,11 +53,12 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
       SeededRandom random(mix_seed(base, static_cast<std::uint64_t>(i)));
       // A perturbed pose is a guess, not a physical state (boxes tilted into the floor): the
       // sample starts from where it comes to rest, so that settling is not counted as damage.
+      // Noise can also make a perception that cannot be (a carton tilted off its support, a can
+      // rolling): it says nothing of the action, so it is left out of the statistic, not
+      // counted as a failed step.
       const Outcome settled = inner_->settle(perturbed(job.configuration, s.noise, random));
       if (settled.status != OutcomeStatus::ok) {
-        samples.push_back(settled);
-        samples.back().message = "the perturbed configuration does not rest: " + settled.message;
-        if (mean) break;
+        ++left_out;
         continue;
       }
       sample.configuration = settled.child;
@@ -66,6 +68,7 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     if (!mean) continue;
     if (has_infinite_cost(o.status)) break;  // the mean is infinite whatever follows
     running += o.costs.value(job.cost);
+    // Sound with copies left out too: the mean is then over fewer samples, so higher.
     if (o.status == OutcomeStatus::exceeds_budget || running > job.budget * planned) {
       over_budget = true;
       break;
@@ -82,12 +85,13 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     out.stats.wall_time += o.stats.wall_time;
     out.stats.steps += o.stats.steps;
   }
-  out.costs.pose_shift = statistic(field(samples, &Costs::pose_shift), planned, s);
-  out.costs.path_length = statistic(field(samples, &Costs::path_length), planned, s);
-  out.costs.swept_volume = statistic(field(samples, &Costs::swept_volume), planned, s);
-  out.costs.weighted_swept_volume = statistic(field(samples, &Costs::weighted_swept_volume), planned, s);
+  const int counted = planned - left_out;
+  out.costs.pose_shift = statistic(field(samples, &Costs::pose_shift), counted, s);
+  out.costs.path_length = statistic(field(samples, &Costs::path_length), counted, s);
+  out.costs.swept_volume = statistic(field(samples, &Costs::swept_volume), counted, s);
+  out.costs.weighted_swept_volume = statistic(field(samples, &Costs::weighted_swept_volume), counted, s);
 
-  const std::string of = " of " + std::to_string(planned) + " samples";
+  const std::string of = " of " + std::to_string(counted) + " samples";
   if (!std::isfinite(out.costs.value(job.cost))) {
     // The statistic failed: report why with the first failed sample's status.
     const auto failed = std::find_if(samples.begin(), samples.end(), [](const Outcome& o) { return has_infinite_cost(o.status); });
@@ -102,6 +106,7 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     out.status = OutcomeStatus::ok;
     out.message = (mean ? std::string("mean") : "quantile " + std::to_string(s.quantile).substr(0, 4)) + of;
     if (failures > 0) out.message += " (" + std::to_string(failures) + " failed)";
+    if (left_out > 0) out.message += "; " + std::to_string(left_out) + " perturbed cop" + (left_out > 1 ? "ies" : "y") + " did not rest, left out";
   }
   return out;
 }

@@ -4,6 +4,8 @@
 // on the statistic unchanged: the k − 1 bound holds because every sample's volume cost is ≥ 1,
 // and so is their mean or any quantile.
 //
+// A perturbed copy that does not come to rest is a perception that cannot be, not a failed step:
+// it is left out, and the statistic is over the other samples.
 // The child configuration (and any trajectories) are the first successful sample's, normally
 // the unperturbed one. Budgets stay sound: for the mean a sample may stop once its cost passes
 // K · budget (then the mean is above the budget); a quantile runs every sample to the end.

@@ -18,6 +18,7 @@ namespace {
 class PoseCostSimulator final : public Simulator {
  public:
   double fail_above = 1e9;
+  int settles_that_rest = 1000;  // later settles report unstable_start
   mutable std::vector<Configuration> simulated;
   mutable int settles = 0;
 
@@ -39,6 +40,10 @@ class PoseCostSimulator final : public Simulator {
     ++settles;
     Outcome o;
     o.child = c;
+    if (settles > settles_that_rest) {
+      o.status = OutcomeStatus::unstable_start;
+      o.message = "still moving";
+    }
     return o;
   }
 
@@ -112,6 +117,21 @@ TEST(SamplingSimulator, AFailedSampleMakesTheMeanInfiniteButNotAHighQuantile) {
   EXPECT_EQ(low.status, OutcomeStatus::ok) << low.message;
   EXPECT_EQ(low.costs.weighted_swept_volume, 1.0);
   EXPECT_EQ(inner2.simulated.size(), 8u);  // a quantile runs every sample
+}
+
+TEST(SamplingSimulator, PerturbedCopiesThatDoNotRestAreLeftOutOfTheStatistic) {
+  // Of 4 perturbed copies only the first rests: the mean is over the given configuration and
+  // that one (2 samples), not infinite, and the message says what was left out.
+  PoseCostSimulator inner;
+  inner.settles_that_rest = 1;
+  const SamplingSimulator sim(inner);
+  const Outcome o = sim.simulate(two_object_job(5));
+  ASSERT_EQ(inner.simulated.size(), 2u);
+  EXPECT_EQ(inner.settles, 4);
+  EXPECT_EQ(o.status, OutcomeStatus::ok) << o.message;
+  const double perturbed = 1 + 10 * std::abs(inner.simulated[1].poses[1].position.x());
+  EXPECT_DOUBLE_EQ(o.costs.weighted_swept_volume, (1.0 + perturbed) / 2);
+  EXPECT_NE(o.message.find("of 2 samples; 3 perturbed copies did not rest, left out"), std::string::npos) << o.message;
 }
 
 TEST(SamplingSimulator, AMeanAboveTheBudgetIsReportedAsExceedingIt) {
