@@ -189,18 +189,24 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
     step.simulated = i + 1 < summary.num_steps;
     const int object = i < static_cast<int>(summary.objects.size()) ? summary.objects[i] : -1;
     if (step.simulated) {
+      // A node stopped at a budget and later run to the end was logged twice: the planner used
+      // the complete outcome (the other is only a lower bound), so that is the step's.
+      const Entry* match = nullptr;
       for (const auto& entry : entries) {
         const bool root = previous == nullptr;
         if (entry.active != object) continue;
         if (root ? entry.configuration.objects.size() != static_cast<std::size_t>(summary.num_steps)
                  : !same_configuration(entry.configuration, previous->outcome.child))
           continue;
-        step.found = true;
-        step.outcome = entry.outcome;
-        previous = &entry;
-        break;
+        if (!match || (match->outcome.status == OutcomeStatus::exceeds_budget &&
+                       entry.outcome.status != OutcomeStatus::exceeds_budget))
+          match = &entry;
       }
-      if (!step.found) previous = nullptr;  // a warm-started step, or a lost message: the rest stays unknown
+      if (match) {
+        step.found = true;
+        step.outcome = match->outcome;
+      }
+      previous = match;  // none: a warm-started step, or a lost message; the rest stays unknown
     }
     r.steps.push_back(std::move(step));
     if (r.steps.back().simulated && !r.steps.back().found) break;

@@ -9,6 +9,6 @@ sda_add_test(coordinator_simbody_test
   LABELS coordinator simbody)
 
 sda_add_test(farm_test
-  SOURCES farm_test.cc farm_process_test.cc
+  SOURCES farm_test.cc farm_process_test.cc log_replay_test.cc
   LIBS sda::coordinator sda::worker sda::wire
   LABELS coordinator farm)
