@@ -37,6 +37,9 @@ struct Job {
   // the latest K-th best cost `limit`. live_budget (empty elsewhere) reads that while it runs.
   double budget_offset = 0;
   std::function<double()> live_budget;
+  // False: no later bound may stop it. The planner reruns a node to the end this way when a
+  // budget was passed by less than the rounding of its own cut test.
+  bool live_bounds = true;
   bool record_trajectories = false;
   // K > 1: simulate K copies, the first as given, the others with perturbed poses, and report
   // the statistic of their costs (SamplingSimulator).

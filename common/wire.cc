@@ -80,6 +80,7 @@ job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene
   for (int i = 0; i < 6; ++i) m.weights[i] = job.weights[i];
   m.budget = std::isfinite(job.budget) ? job.budget : -1;
   m.budget_offset = job.budget_offset;
+  m.live_bounds = job.live_bounds;
   m.record_trajectories = job.record_trajectories;
   m.priority = job.priority;
   m.samples = job.sampling.samples;
@@ -108,6 +109,7 @@ Job from_wire(const job_t& m) {
   job.budget = m.budget < 0 ? std::numeric_limits<double>::infinity() : m.budget;
   if (!std::isfinite(m.budget_offset)) throw WireError("job: budget_offset is not finite");
   job.budget_offset = m.budget_offset;
+  job.live_bounds = m.live_bounds;
   job.record_trajectories = m.record_trajectories;
   job.priority = m.priority;
   const std::string which = "job " + std::to_string(m.job_id);

@@ -131,6 +131,7 @@ class Search {
     submit(node, c, static_cast<std::int64_t>(node.removed.size()));  // deeper first; siblings in order
   }
 
+  // budget < 0: the current limit's; otherwise that budget, and no later bound may stop it.
   void submit(const Node& node, Child& c, std::int64_t priority, double budget = -1) {
     Job job;
     job.id = next_job_++;
@@ -141,6 +142,7 @@ class Search {
     const std::size_t k = node.configuration.objects.size();
     job.budget_offset = node.cost + lower_bound(k - 1);
     job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
+    job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
     job.sampling = settings_.sampling;
     job.priority = priority;
@@ -214,7 +216,9 @@ class Search {
         !cut(node.cost + step_cost(c.outcome) + lower_bound(node.configuration.objects.size() - 1))) {
       // The budget was passed by less than the rounding of the sums that test the cut (ties:
       // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
-      // end, without a budget, so that asking again cannot give the same answer again.
+      // end, without a budget and deaf to the farm's live bounds, so that asking again cannot
+      // give the same answer again (a worker applying the live bound did, and a budget-stopped
+      // step, with its half-simulated child, got into a farm's best sequence).
       submit(node, c, static_cast<std::int64_t>(node.removed.size()), kInfinity);
       --used_;  // the budgeted answer is not used
       c.outcome = wait_for(c.job);

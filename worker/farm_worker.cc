@@ -94,7 +94,7 @@ struct FarmWorker::Impl {
         job.configuration.objects.back() >= static_cast<int>(scene->objects.size()))
       throw WireError("job " + std::to_string(job.id) + " names objects the scene does not have");
     plans[job.id] = m.plan_id;
-    if (settings.bounds) job.live_budget = settings.bounds->budget(m.plan_id, job.budget_offset);
+    if (settings.bounds && job.live_bounds) job.live_budget = settings.bounds->budget(m.plan_id, job.budget_offset);
     pool->submit(job);
     ++counters.jobs;
   }

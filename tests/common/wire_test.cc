@@ -28,6 +28,7 @@ TEST(Wire, JobRoundTripThroughBytes) {
   job.cost = CostKind::path_length;
   job.budget = 1.25;
   job.budget_offset = 2.5;
+  job.live_bounds = false;  // the default is true
   job.priority = 3;
   job.sampling.samples = 4;
   job.sampling.noise = {0.003, 0.01};
@@ -45,6 +46,7 @@ TEST(Wire, JobRoundTripThroughBytes) {
   EXPECT_EQ(back.cost, CostKind::path_length);
   EXPECT_EQ(back.budget, 1.25);
   EXPECT_EQ(back.budget_offset, 2.5);
+  EXPECT_FALSE(back.live_bounds);
   EXPECT_EQ(back.sampling.samples, 4);
   EXPECT_EQ(back.sampling.noise.position, 0.003);
   EXPECT_EQ(back.sampling.noise.rotation, 0.01);

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <atomic>
+#include <map>
+#include <memory>
 #include <thread>
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
@@ -127,6 +129,62 @@ TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
   const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
   expect_same_plan(farm, embedded(sim, scene, root));
   EXPECT_GE(dispatcher.counters().requeued, 1);
+}
+
+// Stops a job as exceeds_budget when its live budget is below its cost of 1.5, else finishes it.
+class LiveBudgetProbe final : public Simulator {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    o.child = without(job.configuration, job.active);
+    o.costs.weighted_swept_volume = 1.5;
+    if (job.live_budget && job.live_budget() < 1.5) o.status = OutcomeStatus::exceeds_budget;
+    return o;
+  }
+  Outcome settle(const Configuration& c) const override {
+    Outcome o;
+    o.child = c;
+    return o;
+  }
+};
+
+TEST(Farm, ARerunToTheEndIsDeafToLiveBounds) {
+  // The farm has heard a limit of 2 for the plan; a job whose path so far plus bound is 1 then
+  // has a live budget of 1, below its cost. An ordinary job stops on it; a rerun to the end
+  // (live_bounds false, as the planner sends when a budget did not cut) must not.
+  const Scene scene = load_scene(kScene);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-live", bundle_scene(kScene, scene), WorkPlaneSettings{"sda", "plan-l"});
+  auto bounds = std::make_shared<LiveBounds>();
+  bounds->update("plan-l", 2.0);
+  FarmWorkerSettings s;
+  s.coordinator = dispatcher.endpoint();
+  s.worker_id = "live-worker";
+  s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-test-" + std::to_string(::getpid()));
+  s.request_interval = 0.1;
+  s.bounds = bounds;
+  FarmWorker worker(context, s, [](const Scene&) { return std::make_unique<LiveBudgetProbe>(); });
+  std::atomic<bool> stop{false};
+  std::thread thread([&] { worker.run(stop); });
+  Job job;
+  job.configuration = synthetic_configuration(3);
+  job.active = job.configuration.objects[0];
+  job.budget_offset = 1.0;
+  job.id = 1;
+  dispatcher.submit(job);
+  job.id = 2;
+  job.live_bounds = false;
+  dispatcher.submit(job);
+  std::map<std::int64_t, OutcomeStatus> status;
+  for (int i = 0; i < 2; ++i) {
+    const Outcome o = dispatcher.wait_any();
+    status[o.job_id] = o.status;
+  }
+  stop = true;
+  thread.join();
+  EXPECT_EQ(status[1], OutcomeStatus::exceeds_budget);
+  EXPECT_EQ(status[2], OutcomeStatus::ok);
 }
 
 TEST(Farm, GarbageAndOtherFarmsAreCountedAndIgnored) {
