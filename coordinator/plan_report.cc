@@ -252,8 +252,12 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
 
 void write_plan_report(const std::string& file, const Scene& scene, const PlannerSettings& settings, const Plan& plan,
                        const ReportContext& context) {
+  write_report_text(file, plan_report_json(scene, settings, plan, context));
+}
+
+void write_report_text(const std::string& file, const std::string& json) {
   std::ofstream out(file);
-  out << plan_report_json(scene, settings, plan, context) << "\n";
+  out << json << "\n";
   if (!out) throw std::runtime_error("cannot write the report to " + file);
 }
 

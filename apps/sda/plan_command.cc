@@ -107,13 +107,14 @@ int plan_command(const std::vector<std::string>& args) {
     context.simulators = workers;
     context.simulation_settings = settings_table(simulator.settings());
     context.settle = settled;
+    const std::string json = report.empty() && html.empty() ? "" : plan_report_json(scene, settings, plan, context);
     if (!report.empty()) {
-      write_plan_report(report, scene, settings, plan, context);
+      write_report_text(report, json);
       std::cout << "report: " << report << "\n";
     }
     if (!html.empty()) {
       std::ofstream page(html);
-      page << plan_page_html(plan_report_json(scene, settings, plan, context));
+      page << plan_page_html(json);
       if (!page) throw std::runtime_error(html + ": cannot be written");
       std::cout << "page: " << html << "\n";
     }
