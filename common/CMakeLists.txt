@@ -22,6 +22,7 @@ add_library(sda_common
   seeded_random.cc
   shape.cc
   swept_volume.cc
+  text_file.cc
   thread_pool_dispatcher.cc
   triangle_mesh.cc
   yaml_reader.cc

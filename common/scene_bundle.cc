@@ -4,23 +4,14 @@
 
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "common/scene_loader.h"
+#include "common/text_file.h"
 
 namespace sda {
 namespace {
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void add_mesh(const MeshShape& mesh, std::set<std::string>& files) { files.insert(mesh.file); }
 
@@ -54,13 +45,13 @@ std::string content_hash(const SceneBundle& bundle) {
 SceneBundle bundle_scene(const std::filesystem::path& scene_file, const Scene& scene) {
   SceneBundle b;
   b.name = scene_file.filename().string();
-  b.yaml = read_file(scene_file);
+  b.yaml = read_text_file(scene_file);
   std::set<std::string> files;
   for (const auto& o : scene.objects)
     if (const auto* m = std::get_if<MeshShape>(&o.shape)) add_mesh(*m, files);
   for (const auto& part : scene.environment)
     if (const auto* m = std::get_if<MeshShape>(&part.geometry)) add_mesh(*m, files);
-  for (const auto& f : files) b.files.emplace_back(f, read_file(scene_file.parent_path() / f));
+  for (const auto& f : files) b.files.emplace_back(f, read_text_file(scene_file.parent_path() / f));
   b.hash = content_hash(b);
   return b;
 }
@@ -81,9 +72,7 @@ Scene unpack_scene(const SceneBundle& bundle, const std::filesystem::path& dir) 
       if (!safe_relative(relative)) throw std::runtime_error("scene bundle: unsafe file path '" + relative + "'");
       const auto path = staging / relative;
       std::filesystem::create_directories(path.parent_path());
-      std::ofstream out(path, std::ios::binary);
-      out << bytes;
-      if (!out) throw std::runtime_error("cannot write " + path.string());
+      write_text_file(path, bytes);
     };
     for (const auto& [path, bytes] : bundle.files) write(path, bytes);
     write(bundle.name, bundle.yaml);

@@ -1,7 +1,7 @@
 #include "coordinator/plan_page.h"
 
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <map>
 // GCC 12 reports a "potential null pointer dereference" inside nlohmann::json's own string
 // conversion when reading values out of a parsed document: a false positive in the library.
@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/text_file.h"
 #include "web_assets.h"  // generated from web/page.html and web/viewer.js
 
 namespace sda {
@@ -53,12 +54,10 @@ std::string script_safe(const std::string& s) {
   return out;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("three.js not found at " + path + ": run scripts/setup, or set SDA_THREE_JS");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string read_three_js(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("three.js not found at " + path + ": run scripts/setup, or set SDA_THREE_JS");
+  return read_text_file(path);
 }
 
 std::string dot_quote(const std::string& s) {
@@ -80,7 +79,7 @@ std::string plan_page_html(const std::string& report_json) {
   const std::string title = "sdafarm plan: " + report["scene"].value("name", std::string("scene"));
   replace(page, "@TITLE@", html_escape(title));
   replace(page, "@REPORT@", script_safe(report.dump()));
-  replace(page, "@THREE@", script_safe(read_file(three_js_path())));
+  replace(page, "@THREE@", script_safe(read_three_js(three_js_path())));
   replace(page, "@VIEWER@", script_safe(web_assets::kViewerJs));
   return page;
 }

@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "coordinator/report_json.h"
+#include "common/text_file.h"
 #include "common/overloaded.h"
 
 namespace sda {
@@ -252,13 +252,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
 
 void write_plan_report(const std::string& file, const Scene& scene, const PlannerSettings& settings, const Plan& plan,
                        const ReportContext& context) {
-  write_report_text(file, plan_report_json(scene, settings, plan, context));
-}
-
-void write_report_text(const std::string& file, const std::string& json) {
-  std::ofstream out(file);
-  out << json << "\n";
-  if (!out) throw std::runtime_error("cannot write the report to " + file);
+  write_text_file(file, plan_report_json(scene, settings, plan, context) + "\n");
 }
 
 }  // namespace sda

@@ -27,7 +27,5 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
 // Writes that report to `file`; throws std::runtime_error when it cannot.
 void write_plan_report(const std::string& file, const Scene& scene, const PlannerSettings& settings, const Plan& plan,
                        const ReportContext& context);
-// Writes a report already made (plan_report_json) to `file`; throws likewise.
-void write_report_text(const std::string& file, const std::string& json);
 
 }  // namespace sda

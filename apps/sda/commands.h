@@ -21,8 +21,6 @@ int plan_command(const std::vector<std::string>& args);
 int view_command(const std::vector<std::string>& args);
 // sda tree REPORT: 0 printed, 2 error.
 int tree_command(const std::vector<std::string>& args);
-// The text of a report file; throws std::runtime_error naming the file.
-std::string read_report(const std::string& file);
 // sda replay LOG: 0 the plan finished, 1 the log ends before, 2 error.
 int replay_command(const std::vector<std::string>& args);
 // sda experiment SCENE...: 0 done, 2 error.

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -18,6 +17,7 @@
 #include "common/sampling_simulator.h"
 #include "common/scene_error.h"
 #include "common/scene_loader.h"
+#include "common/text_file.h"
 #include "common/thread_pool_dispatcher.h"
 #include "coordinator/experiment_results.h"
 #include "coordinator/planner.h"
@@ -68,12 +68,6 @@ ExperimentRun run_once(const Scene& scene, const SimbodySimulator& simulator, Jo
     r.second_per_node = steps > 0 ? r.second_cost / steps : 0;
   }
   return r;
-}
-
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 std::string file_name(const std::string& scene) {
@@ -143,7 +137,7 @@ int experiment_command(const std::vector<std::string>& args) {
         const std::uint64_t seed = mix_seed(text_seed(flags.seed, scene.name), static_cast<std::uint64_t>(run));
         results.push_back(run_once(scene, simulator, dispatcher, settings[i], seed, run));
         const ExperimentRun& r = results.back();
-        write_file(std::filesystem::path(out_dir) / "runs.csv", runs_csv(results));  // an interrupted experiment keeps its runs
+        write_text_file(std::filesystem::path(out_dir) / "runs.csv", runs_csv(results));  // an interrupted experiment keeps its runs
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const std::string line = "scene " + std::to_string(i + 1) + "/" + std::to_string(scenes.size()) + " " +
                                  scene.name + "  run " + std::to_string(run + 1) + "/" + std::to_string(runs) + "  " +
@@ -171,13 +165,13 @@ int experiment_command(const std::vector<std::string>& args) {
         {"top_k", std::to_string(s.top_k)},
         {"workers", std::to_string(workers)}};
     std::string header = "# Table I\n\n`" + command + "`\n\n" + versions_line() + "\n\n";
-    write_file(dir / "table1.md", header + table);
-    write_file(dir / "runs.csv", runs_csv(results));
-    write_file(dir / "experiment.json", experiment_json(command, recorded, names, results));
+    write_text_file(dir / "table1.md", header + table);
+    write_text_file(dir / "runs.csv", runs_csv(results));
+    write_text_file(dir / "experiment.json", experiment_json(command, recorded, names, results));
     std::cout << table << "\n";
     for (const auto& name : names) {
       const std::filesystem::path svg = dir / ("histogram_" + file_name(name) + ".svg");
-      write_file(svg, histogram_svg(name, results));
+      write_text_file(svg, histogram_svg(name, results));
       std::printf("%s: most frequent first-ranked sequence in %.0f%% of planned runs (%s)\n", name.c_str(),
                   100 * modal_share(name, results), svg.c_str());
     }

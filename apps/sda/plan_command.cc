@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <thread>
 #include "apps/cli/scene_arguments.h"
@@ -15,6 +14,7 @@
 #include "common/scene_error.h"
 #include "common/sampling_simulator.h"
 #include "common/scene_loader.h"
+#include "common/text_file.h"
 #include "common/thread_pool_dispatcher.h"
 #include "coordinator/plan_page.h"
 #include "coordinator/plan_report.h"
@@ -109,13 +109,11 @@ int plan_command(const std::vector<std::string>& args) {
     context.settle = settled;
     const std::string json = report.empty() && html.empty() ? "" : plan_report_json(scene, settings, plan, context);
     if (!report.empty()) {
-      write_report_text(report, json);
+      write_text_file(report, json + "\n");
       std::cout << "report: " << report << "\n";
     }
     if (!html.empty()) {
-      std::ofstream page(html);
-      page << plan_page_html(json);
-      if (!page) throw std::runtime_error(html + ": cannot be written");
+      write_text_file(html, plan_page_html(json));
       std::cout << "page: " << html << "\n";
     }
     return plan.ranked.empty() ? 1 : kExitOk;

@@ -2,11 +2,11 @@
 // the lcm-logger log of its control plane.
 #include <boost/program_options.hpp>
 
-#include <fstream>
 #include <iostream>
 
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
+#include "common/text_file.h"
 #include "coordinator/log_replay.h"
 
 namespace po = boost::program_options;
@@ -38,9 +38,7 @@ int replay_command(const std::vector<std::string>& args) {
     const Replay replay = replay_log(log, plan_id);
     std::cout << replay_summary(replay);
     if (!report.empty()) {
-      std::ofstream out(report);
-      out << replay_report_json(replay, log);
-      if (!out) throw std::runtime_error(report + ": cannot be written");
+      write_text_file(report, replay_report_json(replay, log));
       std::cout << "report: " << report << "\n";
     }
     return replay.finished ? kExitOk : 1;

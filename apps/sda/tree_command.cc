@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "apps/sda/commands.h"
+#include "common/text_file.h"
 #include "coordinator/plan_page.h"
 
 namespace sda::cli {
@@ -11,11 +12,13 @@ int tree_command(const std::vector<std::string>& args) {
     std::cerr << "usage: sda tree REPORT > tree.dot   (then: dot -Tsvg tree.dot -o tree.svg)\n";
     return args.size() == 1 ? kExitOk : kExitUsage;
   }
+  std::string text;
   try {
-    std::cout << tree_dot(read_report(args[0]));
+    text = read_text_file(args[0]);  // its error names the file
+    std::cout << tree_dot(text);
     return kExitOk;
   } catch (const std::exception& e) {
-    std::cerr << "sda tree: " << args[0] << ": " << e.what() << "\n";
+    std::cerr << "sda tree: " << (text.empty() ? "" : args[0] + ": ") << e.what() << "\n";
     return kExitUsage;
   }
 }

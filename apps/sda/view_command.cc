@@ -2,25 +2,16 @@
 // replayed from its recorded trajectories, the search tree).
 #include <boost/program_options.hpp>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
+#include "common/text_file.h"
 #include "coordinator/plan_page.h"
 
 namespace po = boost::program_options;
 
 namespace sda::cli {
-
-std::string read_report(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file + ": cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int view_command(const std::vector<std::string>& args) {
   std::string report, out;
@@ -41,15 +32,15 @@ int view_command(const std::vector<std::string>& args) {
     std::cerr << "sda view: expected `sda view REPORT -o plan.html`\n" << options;
     return kExitUsage;
   }
+  std::string text;
   try {
-    const std::string page = plan_page_html(read_report(report));
-    std::ofstream file(out);
-    file << page;
-    if (!file) throw std::runtime_error(out + ": cannot be written");
+    text = read_text_file(report);  // its error names the file
+    const std::string page = plan_page_html(text);
+    write_text_file(out, page);
     std::cout << "wrote " << out << " (" << page.size() / 1024 << " KiB)\n";
     return kExitOk;
   } catch (const std::exception& e) {
-    std::cerr << "sda view: " << report << ": " << e.what() << "\n";
+    std::cerr << "sda view: " << (text.empty() ? "" : report + ": ") << e.what() << "\n";
     return kExitUsage;
   }
 }
