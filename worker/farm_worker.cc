@@ -1,10 +1,9 @@
 #include "worker/farm_worker.h"
 
-#include <atomic>
-
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <mutex>

@@ -31,7 +31,7 @@ const std::string kScene = std::string(SDA_SOURCE_DIR) + "/scenes/benchmark/cont
 class Workers {
  public:
   Workers(ZmqContext& context, const std::string& endpoint, int count, SimulatorFactory factory,
-          const std::string& farm = "sda") {
+          const std::string& farm = "sda", std::shared_ptr<LiveBounds> bounds = nullptr) {
     for (int i = 0; i < count; ++i) {
       FarmWorkerSettings s;
       s.coordinator = endpoint;
@@ -40,6 +40,7 @@ class Workers {
       s.worker_id = farm + "-worker-" + std::to_string(serial++);
       s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-test-" + std::to_string(::getpid()));
       s.request_interval = 0.1;
+      s.bounds = bounds;
       workers_.push_back(std::make_unique<FarmWorker>(context, s, factory));
     }
     for (auto& w : workers_) threads_.emplace_back([this, &w] { w->run(stop_); });
@@ -158,15 +159,8 @@ TEST(Farm, ARerunToTheEndIsDeafToLiveBounds) {
   ZmqDispatcher dispatcher(context, "inproc://farm-live", bundle_scene(kScene, scene), WorkPlaneSettings{"sda", "plan-l"});
   auto bounds = std::make_shared<LiveBounds>();
   bounds->update("plan-l", 2.0);
-  FarmWorkerSettings s;
-  s.coordinator = dispatcher.endpoint();
-  s.worker_id = "live-worker";
-  s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-test-" + std::to_string(::getpid()));
-  s.request_interval = 0.1;
-  s.bounds = bounds;
-  FarmWorker worker(context, s, [](const Scene&) { return std::make_unique<LiveBudgetProbe>(); });
-  std::atomic<bool> stop{false};
-  std::thread thread([&] { worker.run(stop); });
+  Workers worker(context, dispatcher.endpoint(), 1, [](const Scene&) { return std::make_unique<LiveBudgetProbe>(); },
+                 "sda", bounds);
   Job job;
   job.configuration = synthetic_configuration(3);
   job.active = job.configuration.objects[0];
@@ -181,8 +175,6 @@ TEST(Farm, ARerunToTheEndIsDeafToLiveBounds) {
     const Outcome o = dispatcher.wait_any();
     status[o.job_id] = o.status;
   }
-  stop = true;
-  thread.join();
   EXPECT_EQ(status[1], OutcomeStatus::exceeds_budget);
   EXPECT_EQ(status[2], OutcomeStatus::ok);
 }
