@@ -1,9 +1,9 @@
 # Google Benchmark targets: built, never run as tests. Figures go to the README.
 add_executable(swept_volume_benchmark swept_volume_benchmark.cc)
-target_link_libraries(swept_volume_benchmark PRIVATE sda::options sda::common benchmark::benchmark)
+target_link_libraries(swept_volume_benchmark PRIVATE sda::options sda::common_costs sda::common_scene benchmark::benchmark)
 
 add_executable(simulation_benchmark simulation_benchmark.cc)
-target_link_libraries(simulation_benchmark PRIVATE sda::options sda::worker benchmark::benchmark)
+target_link_libraries(simulation_benchmark PRIVATE sda::options sda::worker_simbody benchmark::benchmark)
 
 add_executable(farm_benchmark farm_benchmark.cc)
-target_link_libraries(farm_benchmark PRIVATE sda::options sda::coordinator)
+target_link_libraries(farm_benchmark PRIVATE sda::options sda::coordinator_farm)

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "common/scene_bundle.h"
-#include "common/scene_loader.h"
-#include "coordinator/zmq_dispatcher.h"
+#include "common/farm/scene_bundle.h"
+#include "common/scene/scene_loader.h"
+#include "coordinator/farm/zmq_dispatcher.h"
 
 using Clock = std::chrono::steady_clock;
 

@@ -6,8 +6,9 @@
 
 #include <sstream>
 
-#include "common/scene_loader.h"
-#include "worker/simbody_simulator.h"
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "worker/simbody/simbody_simulator.h"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "common/shape.h"
-#include "common/swept_volume.h"
+#include "common/costs/swept_volume.h"
+#include "common/scene/shape.h"
 
 namespace {
 

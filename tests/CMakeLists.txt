@@ -38,3 +38,7 @@ set_tests_properties(farm_faults PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CO
 add_test(NAME netns_hosts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_hosts_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns_hosts PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400
                      ENVIRONMENT "SDA_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
+# Every repository path that README.md and docs/ name exists.
+add_test(NAME docs_paths COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs)
+set_tests_properties(docs_paths PROPERTIES LABELS docs)

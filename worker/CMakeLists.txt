@@ -1,18 +1,6 @@
-# The Simbody simulator (scene → MultibodySystem, gripper, grasp, trajectories, recording).
-# Simbody stays inside this folder: other code sees common/simulator.h.
-add_library(sda_worker
-  contact_meshes.cc
-  farm_worker.cc
-  live_bounds.cc
-  grasp_planner.cc
-  gripper_path.cc
-  simbody_simulator.cc
-  simbody_world.cc
-  simulation_settings.cc
-  synthetic_simulator.cc
-  worker_process.cc
-)
-add_library(sda::worker ALIAS sda_worker)
-target_link_libraries(sda_worker
-  PUBLIC sda::common
-  PRIVATE sda::options sda::wire SimTKsimbody SimTKmath SimTKcommon)
+# The worker: what any physics engine shares, the Simbody engine, a synthetic stand-in, and the
+# farm loop that serves jobs.
+add_subdirectory(simulation)  # settings, gripper paths, grasp candidates: pure geometry
+add_subdirectory(simbody)     # the Simbody simulator; Simbody stays in this folder
+add_subdirectory(synthetic)   # a simulator with no physics, for search tests and farm benchmarks
+add_subdirectory(farm)        # sda-worker's loop: jobs over ZeroMQ, live bounds over LCM

@@ -1,5 +1,5 @@
 // The control plane's LCM URL for the farm programs: --lcm-url, else $LCM_DEFAULT_URL, else UDP
-// multicast on this host's default group with the receive buffer notes/lcm-zmq.md asks for.
+// multicast on this host's default group with the receive buffer docs/farm.md explains.
 #pragma once
 
 #include <cstdlib>

@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "common/pose_sampling.h"
+#include "common/search/pose_sampling.h"
 
 namespace po = boost::program_options;
 
@@ -59,9 +59,8 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
     s.sampling.statistic = SampleStatistic::mean;
   } else {
     char* end = nullptr;
-    const double q = flags.statistic.size() > 1 && flags.statistic[0] == 'q'
-                         ? std::strtod(flags.statistic.c_str() + 1, &end)
-                         : -1;
+    const double q =
+        flags.statistic.size() > 1 && flags.statistic[0] == 'q' ? std::strtod(flags.statistic.c_str() + 1, &end) : -1;
     if (!end || *end != '\0' || !(q > 0 && q <= 1))
       throw UsageError("--statistic must be mean or qQ with 0 < Q ≤ 1 (e.g. q0.9), not '" + flags.statistic + "'");
     s.sampling.statistic = SampleStatistic::quantile;

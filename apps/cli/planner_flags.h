@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/scene.h"
-#include "coordinator/planner.h"
+#include "common/scene/scene.h"
+#include "coordinator/search/planner.h"
 
 namespace sda::cli {
 

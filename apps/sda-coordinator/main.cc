@@ -6,15 +6,15 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
-#include "apps/cli/scene_arguments.h"
 
 #include "apps/cli/lcm_url.h"
+#include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
-#include "common/scene_error.h"
-#include "common/scene_loader.h"
-#include "coordinator/farm_coordinator.h"
-#include "coordinator/plan_report.h"
-#include "worker/simbody_simulator.h"
+#include "apps/cli/run_guarded.h"
+#include "apps/cli/scene_arguments.h"
+#include "common/farm/lcm_bus.h"
+#include "common/farm/scene_bundle.h"
+#include "coordinator/farm/farm_coordinator.h"
 
 namespace po = boost::program_options;
 using namespace sda;
@@ -45,30 +45,24 @@ int main(int argc, char** argv) {
     vm = cli::parse_scene_arguments(std::vector<std::string>(argv + 1, argv + argc), options);
   } catch (const po::error& e) {
     std::cerr << "sda-coordinator: " << e.what() << "\n" << options;
-    return 2;
+    return cli::kExitError;
   }
   if (vm.count("help")) {
     std::cout << options << "\nexit codes: 0 a plan was found, 1 none without an infinite-cost step, 2 error\n";
-    return 0;
+    return cli::kExitOk;
   }
   if (!vm.count("scene")) {
     std::cerr << "sda-coordinator: expected a SCENE\n" << options;
-    return 2;
+    return cli::kExitError;
   }
-  try {
-    const std::string file = vm["scene"].as<std::string>();
-    const Scene scene = load_scene(file);
-    const PlannerSettings settings = cli::planner_settings(scene, vm, flags);
-    if (farm.work.plan_id.empty()) farm.work.plan_id = scene.name + "-" + std::to_string(std::time(nullptr));
-    const SimbodySimulator simulator(scene);  // settles the root here; the workers do the rest
-    const Outcome settled = simulator.settle(perceived_configuration(scene));
-    if (settled.status != OutcomeStatus::ok) {
-      std::cerr << "sda-coordinator: " << file << " does not come to rest: " << settled.message << "\n";
-      return 2;
-    }
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  return cli::run_guarded("sda-coordinator", [&] {
+    const cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);
+    if (farm.work.plan_id.empty()) farm.work.plan_id = run.scene.name + "-" + std::to_string(std::time(nullptr));
+    const Outcome settled = run.settle_root();  // the root settles here; the workers do the rest
     LcmBus bus(cli::lcm_url(url));
     ZmqContext context;
-    FarmCoordinator coordinator(context, bus, scene, bundle_scene(file, scene), settings, farm);
+    FarmCoordinator coordinator(context, bus, run.scene, bundle_scene(run.file, run.scene), run.settings, farm);
     if (!warm.empty()) {
       const WarmStart w = coordinator.warm_start(warm);
       std::cerr << "sda-coordinator: warm start from " << warm << ": " << w.entries << " outcomes of this scene, "
@@ -77,25 +71,17 @@ int main(int argc, char** argv) {
     std::cerr << "sda-coordinator: plan " << farm.work.plan_id << " of farm " << farm.work.farm_id << ", work at "
               << coordinator.advertised_endpoint() << ", control plane " << bus.url() << "\n";
     const Plan plan = coordinator.plan(settled.child);
-    print_plan_summary(scene, settings, plan, std::cout);
+    ReportContext context_info;
+    context_info.command = cli::command_line("sda-coordinator", args);
+    context_info.simulators = 0;
+    context_info.simulation_settings = settings_table(run.simulator.settings());
+    context_info.settle = settled;
+    write_plan_outputs(run, plan, context_info, {report, ""}, std::cout);
     const WorkPlaneCounters c = coordinator.counters();
     std::cout << "work plane: " << c.jobs_sent << " jobs sent, " << c.outcomes << " outcomes, " << c.requeued
               << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
               << c.malformed << " malformed\n";
     if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
-    if (!report.empty()) {
-      ReportContext context_info;
-      for (int i = 1; i < argc; ++i) context_info.command += std::string(i > 1 ? " " : "sda-coordinator ") + argv[i];
-      context_info.simulators = 0;
-      context_info.simulation_settings = settings_table(simulator.settings());
-      context_info.settle = settled;
-      write_plan_report(report, scene, settings, plan, context_info);
-    }
-    return plan.ranked.empty() ? 1 : 0;
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "sda-coordinator: " << e.what() << "\n";
-  }
-  return 2;
+    return cli::plan_exit_code(plan);
+  });
 }

@@ -4,11 +4,13 @@
 #include <iostream>
 #include <thread>
 
+#include "apps/cli/exit_codes.h"
 #include "apps/cli/lcm_url.h"
-#include "common/sampling_simulator.h"
-#include "worker/simbody_simulator.h"
-#include "worker/synthetic_simulator.h"
-#include "worker/worker_process.h"
+#include "apps/cli/run_guarded.h"
+#include "common/search/sampling_simulator.h"
+#include "worker/farm/worker_process.h"
+#include "worker/simbody/simbody_simulator.h"
+#include "worker/synthetic/synthetic_simulator.h"
 
 namespace po = boost::program_options;
 using namespace sda;
@@ -37,19 +39,19 @@ int main(int argc, char** argv) {
     po::notify(vm);
   } catch (const po::error& e) {
     std::cerr << "sda-worker: " << e.what() << "\n" << options;
-    return 2;
+    return cli::kExitError;
   }
   if (vm.count("help")) {
     std::cout << options;
-    return 0;
+    return cli::kExitOk;
   }
   if (s.worker.threads < 1 || synthetic_ms < 0) {
     std::cerr << "sda-worker: --threads must be at least 1 and --synthetic not negative\n";
-    return 2;
+    return cli::kExitError;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  try {
+  return cli::run_guarded("sda-worker", [&] {
     LcmBus bus(cli::lcm_url(url));
     ZmqContext context;
     // Jobs of a robust plan carry their sampling; the wrapper runs their samples.
@@ -68,9 +70,6 @@ int main(int argc, char** argv) {
     std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs for " << worker.coordinators().size()
               << " coordinator(s)\n";
     if (bus.dropped()) std::cerr << "sda-worker: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "sda-worker: " << e.what() << "\n";
-    return 2;
-  }
+    return cli::kExitOk;
+  });
 }

@@ -4,11 +4,9 @@
 #include <string>
 #include <vector>
 
-namespace sda::cli {
+#include "apps/cli/exit_codes.h"
 
-// Exit codes shared by every command.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitUsage = 2;  // bad flags or arguments
+namespace sda::cli {
 
 // sda scene check FILE...: 0 all valid, 1 a scene has problems, 2 usage.
 int scene_command(const std::vector<std::string>& args);

@@ -8,20 +8,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <thread>
 
+#include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
+#include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
-#include "common/pose_sampling.h"
-#include "common/sampling_simulator.h"
-#include "common/scene_error.h"
-#include "common/scene_loader.h"
-#include "common/text_file.h"
-#include "common/thread_pool_dispatcher.h"
-#include "coordinator/experiment_results.h"
-#include "coordinator/planner.h"
-#include "worker/simbody_simulator.h"
+#include "common/search/perceived_configuration.h"
+#include "common/search/pose_sampling.h"
+#include "common/search/sampling_simulator.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "common/util/text_file.h"
+#include "coordinator/report/experiment_results.h"
+#include "coordinator/search/planner.h"
 
 namespace po = boost::program_options;
 
@@ -35,15 +36,17 @@ std::vector<std::string> names_of(const Scene& scene, const std::vector<int>& or
 }
 
 // One planning run from a perception perturbed with the run's own seed.
-ExperimentRun run_once(const Scene& scene, const SimbodySimulator& simulator, JobDispatcher& dispatcher,
-                       PlannerSettings settings, std::uint64_t seed, int run) {
+ExperimentRun run_once(const PlanRun& setup, JobDispatcher& dispatcher, std::uint64_t seed, int run) {
+  const Scene& scene = setup.scene;
+  PlannerSettings settings = setup.settings;
   ExperimentRun r;
   r.scene = scene.name;
   r.run = run;
   r.seed = seed;
   r.first_cost = r.second_cost = r.first_per_node = r.second_per_node = NAN;
   SeededRandom random(seed);
-  const Outcome settled = simulator.settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
+  const Outcome settled =
+      setup.simulator.settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
   if (settled.status != OutcomeStatus::ok) {
     r.message = "the perturbed perception does not rest: " + settled.message;
     return r;
@@ -97,49 +100,48 @@ int experiment_command(const std::vector<std::string>& args) {
     vm = parse_arguments(args, options, "scenes", -1);
   } catch (const po::error& e) {
     std::cerr << "sda experiment: " << e.what() << "\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (vm.count("help")) {
-    std::cout << options << "\nA run's perception is every pose of the scene file perturbed by --pose-noise (seeded by\n"
+    std::cout << options
+              << "\nA run's perception is every pose of the scene file perturbed by --pose-noise (seeded by\n"
               << "--seed, the scene's name and the run), then settled. With --samples K the planner also samples\n"
               << "each node K times with the same noise. Exit codes: 0 done, 2 error.\n";
     return kExitOk;
   }
   if (!vm.count("scenes")) {
     std::cerr << "sda experiment: expected `sda experiment SCENE... --pose-noise POS,ROT`\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (runs < 1 || workers < 1) {
     std::cerr << "sda experiment: --runs and --workers must be at least 1\n";
-    return kExitUsage;
+    return kExitError;
   }
-  try {
+  return run_guarded("sda experiment", [&] {
     // Every scene loads, and the flags are valid for each, before any work starts.
-    std::vector<Scene> scenes;
-    for (const auto& file : vm["scenes"].as<std::vector<std::string>>()) scenes.push_back(load_scene(file));
-    std::vector<PlannerSettings> settings;
-    for (const auto& scene : scenes) settings.push_back(planner_settings(scene, vm, flags));
+    std::vector<std::unique_ptr<PlanRun>> setups;
+    for (const auto& file : vm["scenes"].as<std::vector<std::string>>())
+      setups.push_back(std::make_unique<PlanRun>(file, vm, flags));
     std::filesystem::create_directories(out_dir);
 
-    std::string command = "sda experiment";
-    for (const auto& a : args) command += " " + a;
+    const std::string command = command_line("sda experiment", args);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
     std::vector<ExperimentRun> results;
     std::vector<std::string> names;
     const auto started = std::chrono::steady_clock::now();
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-      const Scene& scene = scenes[i];
+    for (std::size_t i = 0; i < setups.size(); ++i) {
+      const Scene& scene = setups[i]->scene;
       names.push_back(scene.name);
-      const SimbodySimulator simulator(scene);
-      const SamplingSimulator sampling(simulator);
+      const SamplingSimulator sampling(setups[i]->simulator);
       ThreadPoolDispatcher dispatcher(sampling, workers);
       for (int run = 0; run < runs; ++run) {
         const std::uint64_t seed = mix_seed(text_seed(flags.seed, scene.name), static_cast<std::uint64_t>(run));
-        results.push_back(run_once(scene, simulator, dispatcher, settings[i], seed, run));
+        results.push_back(run_once(*setups[i], dispatcher, seed, run));
         const ExperimentRun& r = results.back();
-        write_text_file(std::filesystem::path(out_dir) / "runs.csv", runs_csv(results));  // an interrupted experiment keeps its runs
+        write_text_file(std::filesystem::path(out_dir) / "runs.csv",
+                        runs_csv(results));  // an interrupted experiment keeps its runs
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const std::string line = "scene " + std::to_string(i + 1) + "/" + std::to_string(scenes.size()) + " " +
+        const std::string line = "scene " + std::to_string(i + 1) + "/" + std::to_string(setups.size()) + " " +
                                  scene.name + "  run " + std::to_string(run + 1) + "/" + std::to_string(runs) + "  " +
                                  (r.planned ? sequence_label(r.first) : "no plan") + "  elapsed " +
                                  std::to_string(static_cast<int>(elapsed)) + " s";
@@ -153,16 +155,12 @@ int experiment_command(const std::vector<std::string>& args) {
 
     const std::filesystem::path dir(out_dir);
     const std::string table = table1_markdown(names, results);
-    const auto& s = settings.front();
+    const auto& s = setups.front()->settings;
     const std::vector<std::pair<std::string, std::string>> recorded = {
-        {"runs", std::to_string(runs)},
-        {"pose_noise", flags.pose_noise},
-        {"seed", std::to_string(flags.seed)},
-        {"samples", std::to_string(s.sampling.samples)},
-        {"statistic", flags.statistic},
-        {"search", flags.search},
-        {"cost", std::string(to_string(s.cost))},
-        {"top_k", std::to_string(s.top_k)},
+        {"runs", std::to_string(runs)},           {"pose_noise", flags.pose_noise},
+        {"seed", std::to_string(flags.seed)},     {"samples", std::to_string(s.sampling.samples)},
+        {"statistic", flags.statistic},           {"search", flags.search},
+        {"cost", std::string(to_string(s.cost))}, {"top_k", std::to_string(s.top_k)},
         {"workers", std::to_string(workers)}};
     std::string header = "# Table I\n\n`" + command + "`\n\n" + versions_line() + "\n\n";
     write_text_file(dir / "table1.md", header + table);
@@ -177,13 +175,7 @@ int experiment_command(const std::vector<std::string>& args) {
     }
     std::cout << "wrote " << (dir / "table1.md").string() << ", runs.csv, experiment.json\n";
     return kExitOk;
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "sda experiment: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  });
 }
 
 }  // namespace sda::cli

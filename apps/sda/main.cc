@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
-    return args.empty() ? sda::cli::kExitUsage : sda::cli::kExitOk;
+    return args.empty() ? sda::cli::kExitError : sda::cli::kExitOk;
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "scene") return sda::cli::scene_command(rest);
@@ -41,5 +41,5 @@ int main(int argc, char** argv) {
   if (args[0] == "tree") return sda::cli::tree_command(rest);
   if (args[0] == "replay") return sda::cli::replay_command(rest);
   std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
-  return sda::cli::kExitUsage;
+  return sda::cli::kExitError;
 }

@@ -7,19 +7,14 @@
 #include <cstdio>
 #include <iostream>
 #include <thread>
-#include "apps/cli/scene_arguments.h"
 
+#include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
+#include "apps/cli/run_guarded.h"
+#include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
-#include "common/scene_error.h"
-#include "common/sampling_simulator.h"
-#include "common/scene_loader.h"
-#include "common/text_file.h"
-#include "common/thread_pool_dispatcher.h"
-#include "coordinator/plan_page.h"
-#include "coordinator/plan_report.h"
-#include "coordinator/planner.h"
-#include "worker/simbody_simulator.h"
+#include "common/search/sampling_simulator.h"
+#include "common/search/thread_pool_dispatcher.h"
 
 namespace po = boost::program_options;
 
@@ -58,14 +53,15 @@ int plan_command(const std::vector<std::string>& args) {
   options.add_options()("help,h", "print this help")("workers", po::value(&workers)->default_value(cores),
                                                      "simulator threads (default: the core count)")(
       "report", po::value(&report), "write the full JSON report to this file")(
-      "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")("quiet", "no progress line");
+      "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")(
+      "quiet", "no progress line");
   add_planner_flags(options, flags);
   po::variables_map vm;
   try {
     vm = parse_scene_arguments(args, options);
   } catch (const po::error& e) {
     std::cerr << "sda plan: " << e.what() << "\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (vm.count("help")) {
     std::cout << options
@@ -74,59 +70,34 @@ int plan_command(const std::vector<std::string>& args) {
   }
   if (!vm.count("scene")) {
     std::cerr << "sda plan: expected `sda plan SCENE`\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (workers < 1) {
     std::cerr << "sda plan: --workers must be at least 1\n";
-    return kExitUsage;
+    return kExitError;
   }
-  try {
-    const Scene scene = load_scene(vm["scene"].as<std::string>());
-    PlannerSettings settings = planner_settings(scene, vm, flags);
-    if (!html.empty()) settings.record_trajectories = true;
-
-    const SimbodySimulator simulator(scene);
-    const Outcome settled = simulator.settle(perceived_configuration(scene));
-    if (settled.status != OutcomeStatus::ok) {
-      std::cerr << "sda plan: " << scene.source << " does not come to rest: " << settled.message << "\n";
-      return kExitUsage;
-    }
-    const SamplingSimulator sampling(simulator);
+  return run_guarded("sda plan", [&] {
+    PlanRun run(vm["scene"].as<std::string>(), vm, flags);
+    if (!html.empty()) run.settings.record_trajectories = true;
+    const Outcome settled = run.settle_root();
+    const SamplingSimulator sampling(run.simulator);
     ThreadPoolDispatcher dispatcher(sampling, workers);
-    Planner planner(scene, dispatcher, settings);
+    Planner planner(run.scene, dispatcher, run.settings);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
     if (live) planner.on_progress(show_progress);
-    std::cerr << "planning " << scene.name << ": " << scene.objects.size() << " objects, search " << flags.search
-              << ", " << to_string(settings.cost) << ", " << workers << " simulator" << (workers > 1 ? "s" : "")
-              << "\n";
+    std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
+              << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"
+              << (workers > 1 ? "s" : "") << "\n";
     const Plan plan = planner.plan(settled.child);
     if (live) std::fprintf(stderr, "\n");
-    print_plan_summary(scene, settings, plan, std::cout);
     ReportContext context;
-    for (const auto& a : args) context.command += (context.command.empty() ? "sda plan " : " ") + a;
+    context.command = command_line("sda plan", args);
     context.simulators = workers;
-    context.simulation_settings = settings_table(simulator.settings());
+    context.simulation_settings = settings_table(run.simulator.settings());
     context.settle = settled;
-    const std::string json = report.empty() && html.empty() ? "" : plan_report_json(scene, settings, plan, context);
-    if (!report.empty()) {
-      write_text_file(report, json + "\n");
-      std::cout << "report: " << report << "\n";
-    }
-    if (!html.empty()) {
-      write_text_file(html, plan_page_html(json));
-      std::cout << "page: " << html << "\n";
-    }
-    return plan.ranked.empty() ? 1 : kExitOk;
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitUsage;
-  } catch (const UsageError& e) {
-    std::cerr << "sda plan: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "sda plan: " << e.what() << "\n";
-    return kExitUsage;
-  }
+    write_plan_outputs(run, plan, context, {report, html}, std::cout);
+    return plan_exit_code(plan);
+  });
 }
 
 }  // namespace sda::cli

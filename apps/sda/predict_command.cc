@@ -4,12 +4,15 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include "apps/cli/scene_arguments.h"
 
+#include "apps/cli/plan_run.h"
+#include "apps/cli/run_guarded.h"
+#include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
-#include "common/scene_error.h"
-#include "common/scene_loader.h"
-#include "worker/simbody_simulator.h"
+#include "common/scene/scene_error.h"
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "worker/simbody/simbody_simulator.h"
 
 namespace po = boost::program_options;
 
@@ -58,7 +61,7 @@ int predict_command(const std::vector<std::string>& args) {
     vm = parse_scene_arguments(args, options);
   } catch (const po::error& e) {
     std::cerr << "sda predict: " << e.what() << "\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (vm.count("help")) {
     std::cout << options << "\nexit codes: 0 accepted, 1 rejected, 2 error\n";
@@ -66,33 +69,29 @@ int predict_command(const std::vector<std::string>& args) {
   }
   if (!vm.count("scene") || !vm.count("active")) {
     std::cerr << "sda predict: expected `sda predict SCENE --active NAME`\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
-  try {
+  return run_guarded("sda predict", [&] {
     const Scene scene = load_scene(vm["scene"].as<std::string>());
     const std::string active = vm["active"].as<std::string>();
     const int index = scene.object_index(active);
     if (index < 0) {
       std::cerr << "sda predict: the scene has no object '" << active << "'\n";
-      return kExitUsage;
+      return kExitError;
     }
     CostKind cost = scene.planner.cost;
     if (vm.count("cost")) {
       auto parsed = parse_cost_kind(cost_name);
       if (!parsed) {
         std::cerr << "sda predict: --cost: unknown cost '" << cost_name << "'\n";
-        return kExitUsage;
+        return kExitError;
       }
       cost = *parsed;
     }
     if (!vm.count("threshold")) threshold = scene.planner.threshold;
 
     const SimbodySimulator simulator(scene);
-    const Outcome settled = simulator.settle(perceived_configuration(scene));
-    if (settled.status != OutcomeStatus::ok) {
-      std::cerr << "sda predict: the scene does not come to rest: " << settled.message << "\n";
-      return kExitUsage;
-    }
+    const Outcome settled = settle_perceived(simulator, scene);
     Job job;
     job.configuration = settled.child;
     job.active = index;
@@ -131,14 +130,8 @@ int predict_command(const std::vector<std::string>& args) {
                   out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
                   static_cast<long long>(out.stats.steps), settled.stats.wall_time);
     }
-    return accepted ? kExitOk : 1;
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "sda predict: " << e.what() << "\n";
-    return kExitUsage;
-  }
+    return accepted ? kExitOk : kExitNo;
+  });
 }
 
 }  // namespace sda::cli

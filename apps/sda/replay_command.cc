@@ -6,8 +6,8 @@
 
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
-#include "common/text_file.h"
-#include "coordinator/log_replay.h"
+#include "common/util/text_file.h"
+#include "coordinator/farm/log_replay.h"
 
 namespace po = boost::program_options;
 
@@ -16,7 +16,8 @@ namespace sda::cli {
 int replay_command(const std::vector<std::string>& args) {
   std::string log, report, plan_id;
   po::options_description options("sda replay LOG — the plan and timeline of a farm run, from its lcm-logger log");
-  options.add_options()("help,h", "print this help")("report", po::value(&report), "write the rebuilt report (JSON) here")(
+  options.add_options()("help,h", "print this help")("report", po::value(&report),
+                                                     "write the rebuilt report (JSON) here")(
       "plan-id", po::value(&plan_id), "the plan to replay (default: the last one that finished in the log)");
   try {
     const po::variables_map vm = parse_arguments(args, options, "log");
@@ -28,11 +29,11 @@ int replay_command(const std::vector<std::string>& args) {
     }
   } catch (const po::error& e) {
     std::cerr << "sda replay: " << e.what() << "\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (log.empty()) {
     std::cerr << "sda replay: expected `sda replay LOG`\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   try {
     const Replay replay = replay_log(log, plan_id);
@@ -41,10 +42,10 @@ int replay_command(const std::vector<std::string>& args) {
       write_text_file(report, replay_report_json(replay, log));
       std::cout << "report: " << report << "\n";
     }
-    return replay.finished ? kExitOk : 1;
+    return replay.finished ? kExitOk : kExitNo;
   } catch (const std::exception& e) {
     std::cerr << "sda replay: " << e.what() << "\n";
-    return kExitUsage;
+    return kExitError;
   }
 }
 

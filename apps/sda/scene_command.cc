@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "apps/sda/commands.h"
-#include "common/scene_error.h"
-#include "common/scene_loader.h"
-#include "common/scene_summary.h"
+#include "common/scene/scene_error.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/scene_summary.h"
 
 namespace po = boost::program_options;
 
@@ -26,7 +26,7 @@ int scene_command(const std::vector<std::string>& args) {
     po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
   } catch (const po::error& e) {
     std::cerr << "sda scene: " << e.what() << "\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (vm.count("help")) {
     std::cout << options << "\nexit codes: 0 every scene valid, 1 a scene has problems, 2 usage error\n";
@@ -34,7 +34,7 @@ int scene_command(const std::vector<std::string>& args) {
   }
   if (!vm.count("action") || vm["action"].as<std::string>() != "check" || !vm.count("files")) {
     std::cerr << "sda scene: expected `sda scene check FILE...`\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   int exit_code = kExitOk;
   for (const auto& file : vm["files"].as<std::vector<std::string>>()) {
@@ -43,7 +43,7 @@ int scene_command(const std::vector<std::string>& args) {
       std::cout << "OK\n";
     } catch (const SceneError& e) {
       std::cerr << e.what() << "\n" << file << ": " << e.problems().size() << " problem(s); scene not usable\n";
-      exit_code = 1;
+      exit_code = kExitNo;
     }
   }
   return exit_code;

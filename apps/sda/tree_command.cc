@@ -2,15 +2,15 @@
 #include <iostream>
 
 #include "apps/sda/commands.h"
-#include "common/text_file.h"
-#include "coordinator/plan_page.h"
+#include "common/util/text_file.h"
+#include "coordinator/report/plan_page.h"
 
 namespace sda::cli {
 
 int tree_command(const std::vector<std::string>& args) {
   if (args.size() != 1 || args[0] == "--help" || args[0] == "-h") {
     std::cerr << "usage: sda tree REPORT > tree.dot   (then: dot -Tsvg tree.dot -o tree.svg)\n";
-    return args.size() == 1 ? kExitOk : kExitUsage;
+    return args.size() == 1 ? kExitOk : kExitError;
   }
   std::string text;
   try {
@@ -19,7 +19,7 @@ int tree_command(const std::vector<std::string>& args) {
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "sda tree: " << (text.empty() ? "" : args[0] + ": ") << e.what() << "\n";
-    return kExitUsage;
+    return kExitError;
   }
 }
 

@@ -6,8 +6,8 @@
 
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
-#include "common/text_file.h"
-#include "coordinator/plan_page.h"
+#include "common/util/text_file.h"
+#include "coordinator/report/plan_page.h"
 
 namespace po = boost::program_options;
 
@@ -21,16 +21,17 @@ int view_command(const std::vector<std::string>& args) {
     const po::variables_map vm = parse_arguments(args, options, "report");
     if (vm.count("report")) report = vm["report"].as<std::string>();
     if (vm.count("help")) {
-      std::cout << options << "\nThe report comes from sda plan --report (add --record-trajectories to replay the steps).\n";
+      std::cout << options
+                << "\nThe report comes from sda plan --report (add --record-trajectories to replay the steps).\n";
       return kExitOk;
     }
   } catch (const po::error& e) {
     std::cerr << "sda view: " << e.what() << "\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   if (report.empty() || out.empty()) {
     std::cerr << "sda view: expected `sda view REPORT -o plan.html`\n" << options;
-    return kExitUsage;
+    return kExitError;
   }
   std::string text;
   try {
@@ -41,7 +42,7 @@ int view_command(const std::vector<std::string>& args) {
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "sda view: " << (text.empty() ? "" : report + ": ") << e.what() << "\n";
-    return kExitUsage;
+    return kExitError;
   }
 }
 

@@ -1,15 +1,20 @@
 sda_add_test(common_test
   SOURCES
-    convex_overlap_test.cc
-    costs_test.cc
-    pose_test.cc
-    sampling_simulator_test.cc
-    scene_loader_test.cc
-    swept_volume_test.cc
-  LIBS sda::common
+    costs/costs_test.cc
+    costs/swept_volume_test.cc
+    geometry/convex_overlap_test.cc
+    geometry/pose_test.cc
+    scene/scene_loader_test.cc
+  LIBS sda::common_scene
+  LABELS common)
+
+# Robust planning's sampling, over a synthetic simulator: no physics engine.
+sda_add_test(common_search_test
+  SOURCES search/sampling_simulator_test.cc
+  LIBS sda::common_search
   LABELS common)
 
 sda_add_test(wire_test
-  SOURCES wire_test.cc
-  LIBS sda::wire
-  LABELS common)
+  SOURCES farm/wire_test.cc
+  LIBS sda::common_farm
+  LABELS common farm)

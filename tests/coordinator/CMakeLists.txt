@@ -1,14 +1,15 @@
+# The search against exhaustive enumeration, on a synthetic simulator: links no physics engine.
 sda_add_test(coordinator_test
-  SOURCES planner_test.cc
-  LIBS sda::coordinator sda::worker
+  SOURCES search/planner_test.cc
+  LIBS sda::coordinator_search sda::worker_synthetic
   LABELS coordinator)
 
 sda_add_test(coordinator_simbody_test
-  SOURCES planner_simbody_test.cc
-  LIBS sda::coordinator sda::worker
+  SOURCES search/planner_simbody_test.cc
+  LIBS sda::coordinator_search sda::worker_simbody
   LABELS coordinator simbody)
 
 sda_add_test(farm_test
-  SOURCES farm_test.cc farm_process_test.cc log_replay_test.cc
-  LIBS sda::coordinator sda::worker sda::wire
+  SOURCES farm/farm_test.cc farm/farm_process_test.cc farm/log_replay_test.cc
+  LIBS sda::coordinator_farm sda::worker_farm sda::worker_simbody sda::worker_synthetic
   LABELS coordinator farm)

@@ -6,5 +6,5 @@ sda_add_test(smoke_test
     lcm_smoke_test.cc
     simbody_smoke_test.cc
     zmq_smoke_test.cc
-  LIBS sda::common sda::lcmtypes SimTKsimbody SimTKmath SimTKcommon cppzmq assimp::assimp CGAL::CGAL
+  LIBS sda::common_scene sda::lcmtypes SimTKsimbody SimTKmath SimTKcommon cppzmq assimp::assimp CGAL::CGAL
   LABELS smoke)

@@ -1,7 +1,7 @@
-// Smoke test: assimp reads STL, OBJ and PLY files from tests/data through common/mesh_file.h.
+// Smoke test: assimp reads STL, OBJ and PLY files from tests/data through common/scene/mesh_file.h.
 #include <gtest/gtest.h>
 
-#include "common/mesh_file.h"
+#include "common/scene/mesh_file.h"
 
 namespace sda {
 namespace {

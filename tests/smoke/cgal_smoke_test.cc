@@ -1,7 +1,7 @@
-// Smoke test: CGAL's convex_hull_3 through common/convex_hull.h.
+// Smoke test: CGAL's convex_hull_3 through common/geometry/convex_hull.h.
 #include <gtest/gtest.h>
 
-#include "common/convex_hull.h"
+#include "common/geometry/convex_hull.h"
 
 namespace sda {
 namespace {

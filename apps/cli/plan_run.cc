@@ -1,0 +1,47 @@
+#include "apps/cli/plan_run.h"
+
+#include "apps/cli/exit_codes.h"
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "common/util/text_file.h"
+#include "coordinator/report/plan_page.h"
+
+namespace sda::cli {
+
+PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm,
+                 const PlannerFlags& flags)
+    : file(scene_file), scene(load_scene(scene_file)), settings(planner_settings(scene, vm, flags)), simulator(scene) {}
+
+Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
+  Outcome settled = simulator.settle(perceived_configuration(scene));
+  if (settled.status != OutcomeStatus::ok)
+    throw UsageError(scene.source + " does not come to rest: " + settled.message);
+  return settled;
+}
+
+Outcome PlanRun::settle_root() const { return settle_perceived(simulator, scene); }
+
+void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context,
+                        const PlanOutputs& outputs, std::ostream& out) {
+  print_plan_summary(run.scene, run.settings, plan, out);
+  if (outputs.report.empty() && outputs.html.empty()) return;
+  const std::string json = plan_report_json(run.scene, run.settings, plan, context);
+  if (!outputs.report.empty()) {
+    write_text_file(outputs.report, json + "\n");
+    out << "report: " << outputs.report << "\n";
+  }
+  if (!outputs.html.empty()) {
+    write_text_file(outputs.html, plan_page_html(json));
+    out << "page: " << outputs.html << "\n";
+  }
+}
+
+int plan_exit_code(const Plan& plan) { return plan.ranked.empty() ? kExitNo : kExitOk; }
+
+std::string command_line(const std::string& program, const std::vector<std::string>& args) {
+  std::string line = program;
+  for (const auto& a : args) line += " " + a;
+  return line;
+}
+
+}  // namespace sda::cli

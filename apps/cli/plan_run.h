@@ -1,0 +1,56 @@
+// The one path from a scene file to a plan, shared by `sda plan`, `sda-coordinator` and
+// `sda experiment`: load → planner settings → simulator → settle → (plan, by the caller's
+// dispatcher) → print → report.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <ostream>
+#include <string>
+
+#include "apps/cli/planner_flags.h"
+#include "common/scene/scene.h"
+#include "coordinator/report/plan_report.h"
+#include "coordinator/search/planner.h"
+#include "worker/simbody/simbody_simulator.h"
+
+namespace sda::cli {
+
+// A loaded scene with the settings the flags ask for and its simulator. Not movable: the
+// simulator borrows the scene.
+class PlanRun {
+ public:
+  // Throws SceneError for a bad scene file and UsageError for a bad flag.
+  PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm, const PlannerFlags& flags);
+  PlanRun(const PlanRun&) = delete;
+  PlanRun& operator=(const PlanRun&) = delete;
+
+  // The perceived configuration, settled. Throws UsageError when it does not come to rest.
+  Outcome settle_root() const;
+
+  const std::string file;
+  const Scene scene;
+  PlannerSettings settings;
+  const SimbodySimulator simulator;  // settles the root; in-process runs also simulate with it
+};
+
+// The scene's perceived configuration, settled by `simulator`. Throws UsageError, naming the
+// scene file, when it does not come to rest.
+Outcome settle_perceived(const Simulator& simulator, const Scene& scene);
+
+// Where a plan's results go.
+struct PlanOutputs {
+  std::string report;  // JSON report file, or empty
+  std::string html;    // plan page file, or empty
+};
+
+// Prints the summary to `out`, and writes the report and the page that `outputs` asks for.
+void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context,
+                        const PlanOutputs& outputs, std::ostream& out);
+
+// kExitOk when the plan has a sequence, kExitNo when none avoids an infinite-cost step.
+int plan_exit_code(const Plan& plan);
+
+// `program` followed by `args`, as the report records the command.
+std::string command_line(const std::string& program, const std::vector<std::string>& args);
+
+}  // namespace sda::cli

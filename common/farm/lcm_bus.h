@@ -1,0 +1,85 @@
+// The farm's control plane: typed publish and subscribe over LCM, one instance per process.
+// - The URL is always explicit: nothing falls back to LCM's multicast default.
+// - Subscriptions get unbounded queues (LCM's default of 30 loses bursts, docs/farm.md).
+// - Messages are decoded by common/farm/wire.h's decode(): a malformed one is counted, never acted on.
+// - publish() may be called from any thread; handlers run on the thread calling handle().
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <lcm/lcm-cpp.hpp>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "common/farm/wire.h"
+#include "common/search/seeded_random.h"
+
+namespace sda {
+
+// Channels of the control plane.
+inline constexpr const char* kHeartbeatChannel = "SDA_HEARTBEAT";
+inline constexpr const char* kBoundChannel = "SDA_BOUND";
+inline constexpr const char* kCacheChannel = "SDA_CACHE";
+inline constexpr const char* kProgressChannel = "SDA_PROGRESS";
+inline constexpr const char* kPlanChannel = "SDA_PLAN";
+
+class LcmBus {
+ public:
+  // Throws std::runtime_error when the URL cannot be opened (e.g. udpm:// without a multicast route).
+  explicit LcmBus(const std::string& url);
+
+  template <class Message>
+  void publish(const std::string& channel, const Message& message) {
+    const auto bytes = encode(message);
+    std::lock_guard<std::mutex> lock(publish_mutex_);
+    lcm_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+  }
+
+  template <class Message>
+  void subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
+    auto holder = std::make_unique<Holder>();
+    holder->deliver = [this, handler, channel](const lcm::ReceiveBuffer* rbuf) {
+      if (drop_rate_ > 0 && drop_random_.uniform() < drop_rate_) {
+        ++dropped_;
+        return;
+      }
+      try {
+        handler(decode<Message>(rbuf->data, rbuf->data_size, channel.c_str()));
+      } catch (const WireError&) {
+        ++malformed_;
+      }
+    };
+    lcm::Subscription* sub = lcm_.subscribe(channel, &Holder::on_message, holder.get());
+    sub->setQueueCapacity(0);
+    holders_.push_back(std::move(holder));
+  }
+
+  // Runs handlers for what has arrived, waiting up to `timeout_ms`; returns false on timeout.
+  bool handle(int timeout_ms) { return lcm_.handleTimeout(timeout_ms) > 0; }
+  long malformed() const { return malformed_; }
+  // Received messages thrown away by the test-only loss knob (SDA_TEST_LCM_DROP).
+  long dropped() const { return dropped_; }
+  const std::string& url() const { return url_; }
+
+ private:
+  // LCM 1.3 subscribes member functions only: one holder per subscription carries the handler.
+  struct Holder {
+    std::function<void(const lcm::ReceiveBuffer*)> deliver;
+    void on_message(const lcm::ReceiveBuffer* rbuf, const std::string&) { deliver(rbuf); }
+  };
+
+  std::string url_;
+  lcm::LCM lcm_;
+  std::vector<std::unique_ptr<Holder>> holders_;
+  std::mutex publish_mutex_;
+  std::atomic<long> malformed_{0};
+  // Test-only: SDA_TEST_LCM_DROP=0.2 drops 20 % of received messages, as a lossy network would,
+  // chosen by a stream seeded with SDA_TEST_LCM_DROP_SEED (default 1).
+  double drop_rate_ = 0;
+  SeededRandom drop_random_{1};
+  std::atomic<long> dropped_{0};
+};
+
+}  // namespace sda

@@ -1,0 +1,208 @@
+#include "common/farm/wire.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace sda {
+namespace {
+
+// The header every planned message carries.
+template <class Message>
+void stamp(Message& m, const WireHeader& h) {
+  m.utime = h.utime;
+  m.farm_id = h.farm_id;
+  m.plan_id = h.plan_id;
+  m.seq = h.seq;
+}
+
+}  // namespace
+
+configuration_t to_wire(const Configuration& c) {
+  configuration_t m;
+  m.num_objects = static_cast<std::int32_t>(c.objects.size());
+  m.objects = c.objects;
+  for (const Pose& p : c.poses) {
+    pose_t w;
+    for (int k = 0; k < 3; ++k) w.position[k] = p.position[k];
+    w.orientation[0] = p.orientation.w();
+    w.orientation[1] = p.orientation.x();
+    w.orientation[2] = p.orientation.y();
+    w.orientation[3] = p.orientation.z();
+    m.poses.push_back(w);
+  }
+  return m;
+}
+
+Configuration from_wire(const configuration_t& m, const char* what) {
+  if (m.num_objects < 0 || m.objects.size() != static_cast<std::size_t>(m.num_objects) ||
+      m.poses.size() != m.objects.size())
+    throw WireError(std::string(what) + ": object and pose counts disagree");
+  Configuration c;
+  for (std::size_t i = 0; i < m.objects.size(); ++i) {
+    if (m.objects[i] < 0 || (i > 0 && m.objects[i] <= m.objects[i - 1]))
+      throw WireError(std::string(what) + ": object indices must be ascending and non-negative");
+    const pose_t& w = m.poses[i];
+    Pose p;
+    p.position = {w.position[0], w.position[1], w.position[2]};
+    const Eigen::Quaterniond q(w.orientation[0], w.orientation[1], w.orientation[2], w.orientation[3]);
+    if (!p.position.allFinite() || !q.coeffs().allFinite() || q.norm() < 1e-9)
+      throw WireError(std::string(what) + ": pose " + std::to_string(i) + " is not finite or not a rotation");
+    p.orientation = q.normalized();
+    c.objects.push_back(m.objects[i]);
+    c.poses.push_back(p);
+  }
+  return c;
+}
+
+void require_active_in(const Configuration& configuration, int active, const std::string& what) {
+  if (std::find(configuration.objects.begin(), configuration.objects.end(), active) == configuration.objects.end())
+    throw WireError(what + ": the active object is not in the configuration");
+}
+
+// More samples per job than this is a corrupt or hostile message, not a plan.
+constexpr int kMaxSamples = 1000;
+
+std::int64_t now_utime() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene_hash) {
+  job_t m;
+  stamp(m, header);
+  m.job_id = job.id;
+  m.scene_hash = scene_hash;
+  m.configuration = to_wire(job.configuration);
+  m.active = job.active;
+  m.cost = static_cast<std::int8_t>(job.cost);
+  for (int i = 0; i < 6; ++i) m.weights[i] = job.weights[i];
+  m.budget = std::isfinite(job.budget) ? job.budget : -1;
+  m.budget_offset = job.budget_offset;
+  m.live_bounds = job.live_bounds;
+  m.record_trajectories = job.record_trajectories;
+  m.priority = job.priority;
+  m.samples = job.sampling.samples;
+  m.position_noise = job.sampling.noise.position;
+  m.rotation_noise = job.sampling.noise.rotation;
+  m.sample_seed = static_cast<std::int64_t>(job.sampling.seed);
+  m.statistic = job.sampling.statistic == SampleStatistic::mean ? job_t::STATISTIC_MEAN : job_t::STATISTIC_QUANTILE;
+  m.quantile = job.sampling.quantile;
+  return m;
+}
+
+Job from_wire(const job_t& m) {
+  Job job;
+  job.id = m.job_id;
+  job.configuration = from_wire(m.configuration, "job configuration");
+  job.active = m.active;
+  require_active_in(job.configuration, m.active, "job " + std::to_string(m.job_id));
+  if (m.cost < 0 || m.cost > job_t::COST_WEIGHTED_SWEPT_VOLUME)
+    throw WireError("job " + std::to_string(m.job_id) + ": unknown cost " + std::to_string(m.cost));
+  job.cost = static_cast<CostKind>(m.cost);
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(m.weights[i]) || m.weights[i] < 0) throw WireError("job: weights must be finite and ≥ 0");
+    job.weights[i] = m.weights[i];
+  }
+  if (std::isnan(m.budget)) throw WireError("job: budget is NaN");
+  job.budget = m.budget < 0 ? std::numeric_limits<double>::infinity() : m.budget;
+  if (!std::isfinite(m.budget_offset)) throw WireError("job: budget_offset is not finite");
+  job.budget_offset = m.budget_offset;
+  job.live_bounds = m.live_bounds;
+  job.record_trajectories = m.record_trajectories;
+  job.priority = m.priority;
+  const std::string which = "job " + std::to_string(m.job_id);
+  if (m.samples < 0 || m.samples > kMaxSamples)
+    throw WireError(which + ": samples must be in 0.." + std::to_string(kMaxSamples));
+  if (!std::isfinite(m.position_noise) || m.position_noise < 0 || !std::isfinite(m.rotation_noise) ||
+      m.rotation_noise < 0)
+    throw WireError(which + ": pose noise must be finite and ≥ 0");
+  if (m.statistic != job_t::STATISTIC_MEAN && m.statistic != job_t::STATISTIC_QUANTILE)
+    throw WireError(which + ": unknown statistic " + std::to_string(m.statistic));
+  if (m.statistic == job_t::STATISTIC_QUANTILE && !(m.quantile > 0 && m.quantile <= 1))
+    throw WireError(which + ": quantile must be in (0, 1]");
+  job.sampling.samples = std::max(1, m.samples);
+  job.sampling.noise = {m.position_noise, m.rotation_noise};
+  job.sampling.seed = static_cast<std::uint64_t>(m.sample_seed);
+  job.sampling.statistic = m.statistic == job_t::STATISTIC_MEAN ? SampleStatistic::mean : SampleStatistic::quantile;
+  job.sampling.quantile = m.quantile;
+  return job;
+}
+
+outcome_t to_wire(const Outcome& o, const WireHeader& header, const std::string& worker_id) {
+  outcome_t m;
+  stamp(m, header);
+  m.job_id = o.job_id;
+  m.worker_id = worker_id;
+  m.status = static_cast<std::int8_t>(o.status);
+  m.costs.pose_shift = o.costs.pose_shift;
+  m.costs.path_length = o.costs.path_length;
+  m.costs.swept_volume = o.costs.swept_volume;
+  m.costs.weighted_swept_volume = o.costs.weighted_swept_volume;
+  m.child = to_wire(o.child);
+  m.grasp = o.grasp;
+  m.message = o.message;
+  m.grasp_time = o.grasp_time;
+  m.release_time = o.release_time;
+  m.simulated_time = o.stats.simulated_time;
+  m.wall_time = o.stats.wall_time;
+  m.steps = o.stats.steps;
+  return m;
+}
+
+Outcome from_wire(const outcome_t& m) {
+  if (m.status < outcome_t::STATUS_OK || m.status > outcome_t::STATUS_SIMULATION_FAILED)
+    throw WireError("outcome of job " + std::to_string(m.job_id) + ": unknown status " + std::to_string(m.status));
+  Outcome o;
+  o.job_id = m.job_id;
+  o.status = static_cast<OutcomeStatus>(m.status);
+  o.costs = {m.costs.pose_shift, m.costs.path_length, m.costs.swept_volume, m.costs.weighted_swept_volume};
+  for (double v : {o.costs.pose_shift, o.costs.path_length, o.costs.swept_volume, o.costs.weighted_swept_volume})
+    if (std::isnan(v) || v < 0)
+      throw WireError("outcome of job " + std::to_string(m.job_id) + ": a cost is NaN or negative");
+  o.child = from_wire(m.child, "outcome child");
+  o.grasp = m.grasp;
+  o.message = m.message;
+  o.grasp_time = m.grasp_time;
+  o.release_time = m.release_time;
+  o.stats = {m.simulated_time, m.wall_time, m.steps};
+  o.worker = m.worker_id;
+  return o;
+}
+
+scene_blob_t to_wire(const SceneBundle& b, const WireHeader& header) {
+  scene_blob_t m;
+  m.utime = header.utime;
+  m.farm_id = header.farm_id;
+  m.seq = header.seq;
+  m.hash = b.hash;
+  m.name = b.name;
+  m.yaml = b.yaml;
+  m.num_files = static_cast<std::int32_t>(b.files.size());
+  for (const auto& [path, bytes] : b.files) {
+    scene_file_t f;
+    f.path = path;
+    f.size = static_cast<std::int32_t>(bytes.size());
+    f.data.assign(bytes.begin(), bytes.end());
+    m.files.push_back(f);
+  }
+  return m;
+}
+
+SceneBundle from_wire(const scene_blob_t& m) {
+  if (m.num_files < 0 || m.files.size() != static_cast<std::size_t>(m.num_files))
+    throw WireError("scene blob: file count disagrees");
+  SceneBundle b;
+  b.hash = m.hash;
+  b.name = m.name;
+  b.yaml = m.yaml;
+  for (const auto& f : m.files) {
+    if (f.size < 0 || f.data.size() != static_cast<std::size_t>(f.size))
+      throw WireError("scene blob: file size disagrees");
+    b.files.emplace_back(f.path, std::string(f.data.begin(), f.data.end()));
+  }
+  return b;
+}
+
+}  // namespace sda

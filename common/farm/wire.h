@@ -1,0 +1,65 @@
+// Job and Outcome to and from their LCM types (lcmtypes/), with validation: a message from the
+// network is untrusted input, so a malformed one raises WireError naming the problem.
+// Only farm code includes this; the rest of the program never sees generated types.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/farm/scene_bundle.h"
+#include "common/search/job.h"
+#include "sda/job_t.hpp"
+#include "sda/outcome_t.hpp"
+#include "sda/scene_blob_t.hpp"
+#include "sda/work_request_t.hpp"
+
+namespace sda {
+
+class WireError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The fields every message carries.
+struct WireHeader {
+  std::string farm_id;
+  std::string plan_id;
+  std::int64_t seq = 0;
+  std::int64_t utime = 0;  // [µs since the Unix epoch]
+};
+
+std::int64_t now_utime();
+
+configuration_t to_wire(const Configuration& configuration);
+// `what` names the message in errors.
+Configuration from_wire(const configuration_t& message, const char* what);
+// Throws WireError naming `what` unless `active` is one of the configuration's objects.
+void require_active_in(const Configuration& configuration, int active, const std::string& what);
+job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene_hash);
+Job from_wire(const job_t& message);
+outcome_t to_wire(const Outcome& outcome, const WireHeader& header, const std::string& worker_id);
+Outcome from_wire(const outcome_t& message);
+scene_blob_t to_wire(const SceneBundle& bundle, const WireHeader& header);
+SceneBundle from_wire(const scene_blob_t& message);
+
+// LCM encoding of any generated type into bytes, and back. decode() throws WireError when the
+// bytes are not exactly one well-formed message of that type.
+template <class Message>
+std::vector<std::uint8_t> encode(const Message& message) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  if (message.encode(bytes.data(), 0, static_cast<int>(bytes.size())) != static_cast<int>(bytes.size()))
+    throw WireError("could not encode a message");
+  return bytes;
+}
+
+template <class Message>
+Message decode(const void* data, std::size_t size, const char* what) {
+  Message message;
+  if (size > 0x7fffffff || message.decode(data, 0, static_cast<int>(size)) != static_cast<int>(size))
+    throw WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes)");
+  return message;
+}
+
+}  // namespace sda

@@ -1,0 +1,17 @@
+# The scene model, its YAML and mesh loading, and its geometric checks.
+add_library(sda_common_scene
+  environment_overlap.cc
+  mass_properties.cc
+  mesh_file.cc
+  scene.cc
+  scene_checks.cc
+  scene_error.cc
+  scene_loader.cc
+  scene_summary.cc
+  shape.cc
+  yaml_reader.cc
+)
+add_library(sda::common_scene ALIAS sda_common_scene)
+target_link_libraries(sda_common_scene
+  PUBLIC sda::common_costs sda::common_geometry
+  PRIVATE sda::options assimp::assimp yaml-cpp)

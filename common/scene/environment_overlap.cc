@@ -1,0 +1,42 @@
+#include "common/scene/environment_overlap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sda {
+
+EnvironmentOverlap::EnvironmentOverlap(const std::vector<EnvironmentPart>& environment) : parts_(&environment) {
+  for (const auto& part : environment) {
+    std::vector<ConvexPolytope> pieces;
+    if (const auto* box = std::get_if<BoxShape>(&part.geometry)) {
+      pieces.push_back(convex_polytope(transformed(hull_points(*box), part.pose)));
+    } else if (const auto* mesh = std::get_if<MeshShape>(&part.geometry)) {
+      const std::vector<Eigen::Vector3d> v = transformed(mesh->mesh.vertices, part.pose);
+      for (const auto& t : mesh->mesh.triangles) pieces.push_back(triangle_polytope(v[t[0]], v[t[1]], v[t[2]]));
+    }
+    pieces_.push_back(std::move(pieces));
+  }
+}
+
+double EnvironmentOverlap::depth(const ConvexPolytope& body, std::size_t part) const {
+  double deepest = -INFINITY;
+  if (const auto* plane = std::get_if<PlaneShape>(&(*parts_)[part].geometry)) {
+    for (const auto& v : body.vertices) deepest = std::max(deepest, plane->offset - plane->normal.dot(v));
+    return deepest;
+  }
+  for (const auto& piece : pieces_[part])
+    if (piece.bounds.intersects(body.bounds)) deepest = std::max(deepest, penetration_depth(body, piece));
+  return deepest;
+}
+
+EnvironmentContact EnvironmentOverlap::deepest(const ConvexPolytope& body) const {
+  EnvironmentContact contact;
+  contact.depth = -INFINITY;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const double d = depth(body, i);
+    if (d > contact.depth) contact = {d, static_cast<int>(i)};
+  }
+  return contact;
+}
+
+}  // namespace sda

@@ -1,0 +1,30 @@
+// The static environment prepared for overlap queries: how deep a convex body reaches into it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/geometry/convex_overlap.h"
+#include "common/scene/scene.h"
+
+namespace sda {
+
+struct EnvironmentContact {
+  double depth = -1;  // [m] deepest penetration; ≤ 0 when it touches nothing
+  int part = -1;      // index into Scene::environment of that part, or -1
+};
+
+class EnvironmentOverlap {
+ public:
+  explicit EnvironmentOverlap(const std::vector<EnvironmentPart>& environment);
+
+  EnvironmentContact deepest(const ConvexPolytope& body) const;
+  // Depth into one part.
+  double depth(const ConvexPolytope& body, std::size_t part) const;
+
+ private:
+  const std::vector<EnvironmentPart>* parts_;        // borrowed
+  std::vector<std::vector<ConvexPolytope>> pieces_;  // per part: its box, or its mesh's triangles, in world
+};
+
+}  // namespace sda

@@ -1,0 +1,75 @@
+// The scene every process shares: static environment, workspace, access side, gripper and the
+// objects of the pile. SI units, z up, world frame. Loaded by common/scene/scene_loader.h.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/costs/cost_kind.h"
+#include "common/geometry/pose.h"
+#include "common/scene/shape.h"
+
+namespace sda {
+
+// Default Coulomb friction where a scene gives none (cardboard on cardboard or steel).
+inline constexpr double kDefaultFriction = 0.6;
+
+struct PlaneShape {                                   // the half-space {x : normal · x ≤ offset} is solid
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing out of the solid
+  double offset = 0;                                  // [m]
+};
+
+struct EnvironmentPart {
+  std::string name;
+  std::variant<PlaneShape, BoxShape, MeshShape> geometry;
+  Pose pose;  // ignored for planes, which are given in world coordinates
+  double friction = kDefaultFriction;
+};
+
+struct Workspace {  // an axis-aligned box; an object that leaves it is out_of_workspace
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  bool contains(const Eigen::Vector3d& p, double tolerance = 0) const;
+};
+
+struct Access {
+  Eigen::Vector3d direction = -Eigen::Vector3d::UnitX();  // unit; the gripper comes from and leaves towards it
+};
+
+struct GripperSpec {
+  BoxShape box{Eigen::Vector3d(0.04, 0.16, 0.10)};  // the paddle that touches the objects [m]
+  double speed = 0.25;                              // cruise speed along its paths [m/s]
+};
+
+struct SceneObject {
+  std::string name;
+  Shape shape;
+  double mass = 0;  // [kg]
+  Pose pose;        // of the shape's centroidal frame
+  double friction = kDefaultFriction;
+};
+
+struct PlannerDefaults {
+  CostKind cost = CostKind::weighted_swept_volume;
+  PoseWeights weights = kPaperPoseWeights;
+  double threshold = 2.0;  // paper §V: c_w above it counts as significant movement
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  std::string source;  // the file it came from, for messages and reports
+  std::vector<EnvironmentPart> environment;
+  Workspace workspace;
+  Access access;
+  GripperSpec gripper;
+  std::vector<SceneObject> objects;
+  PlannerDefaults planner;
+
+  // Index of the object with this name, or -1.
+  int object_index(const std::string& object_name) const;
+};
+
+}  // namespace sda

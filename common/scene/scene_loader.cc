@@ -1,0 +1,310 @@
+#include "common/scene/scene_loader.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "common/geometry/convex_hull.h"
+#include "common/scene/mesh_file.h"
+#include "common/scene/scene_checks.h"
+#include "common/scene/yaml_reader.h"
+
+namespace sda {
+namespace {
+
+std::string item(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+// Reads one scene's YAML tree into a Scene, recording problems instead of stopping at the first.
+class SceneParser {
+ public:
+  SceneParser(const std::string& source, std::filesystem::path base_dir)
+      : in_(source), base_dir_(std::move(base_dir)) {}
+
+  Scene parse(const YAML::Node& root) {
+    Scene scene;
+    if (!in_.expect_map(root, "",
+                        {"name", "description", "environment", "workspace", "access", "gripper", "objects", "planner"}))
+      return scene;
+    scene.name = in_.text(root, "name", "", true).value_or("");
+    scene.description = in_.text(root, "description", "", false).value_or("");
+    scene.description.erase(scene.description.find_last_not_of(" \n") + 1);  // folded YAML ends in a newline
+    if (root["environment"] && in_.expect_sequence(root["environment"], "environment"))
+      for (std::size_t i = 0; i < root["environment"].size(); ++i)
+        environment_part(root["environment"][i], item("environment", i), scene);
+    workspace(root, scene.workspace);
+    access(root, scene.access);
+    if (root["gripper"]) gripper(root["gripper"], scene.gripper);
+    objects(root, scene);
+    if (root["planner"]) planner(root["planner"], scene.planner);
+    return scene;
+  }
+
+  YamlReader& reader() { return in_; }
+  const std::vector<int>& object_lines() const { return object_lines_; }
+
+ private:
+  void check_unique_name(const YAML::Node& map, const std::string& path, const std::string& name) {
+    if (!name.empty() && !names_.insert(name).second)
+      in_.problem(map["name"], join_path(path, "name"), "duplicate name '" + name + "'");
+  }
+
+  Pose pose(const YAML::Node& map, const std::string& path, bool required) {
+    Pose p;
+    const YAML::Node node = map["pose"];
+    const std::string key = join_path(path, "pose");
+    if (!node) {
+      if (required) in_.problem(map, key, "missing (a pose {xyz, rpy_deg} is required)");
+      return p;
+    }
+    if (!in_.expect_map(node, key, {"xyz", "rpy_deg", "quat_wxyz"})) return p;
+    p.position = in_.vec3(node, "xyz", key, true).value_or(Eigen::Vector3d::Zero());
+    if (node["rpy_deg"] && node["quat_wxyz"]) in_.problem(node, key, "give either rpy_deg or quat_wxyz, not both");
+    if (auto rpy = in_.vec3(node, "rpy_deg", key, false))
+      p.orientation = quaternion_from_rpy({deg_to_rad(rpy->x()), deg_to_rad(rpy->y()), deg_to_rad(rpy->z())});
+    if (auto q = in_.numbers(node, "quat_wxyz", key, 4, false)) {
+      const Eigen::Quaterniond quat((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
+      if (quat.norm() < 1e-9)
+        in_.problem(node["quat_wxyz"], join_path(key, "quat_wxyz"), "must not be zero");
+      else
+        p.orientation = quat.normalized();
+    }
+    return p;
+  }
+
+  std::optional<BoxShape> box(const YAML::Node& node, const std::string& path) {
+    if (!in_.expect_map(node, path, {"size"})) return std::nullopt;
+    auto size = in_.vec3(node, "size", path, true);
+    if (!size) return std::nullopt;
+    if ((size->array() <= 0).any()) {
+      in_.problem(node["size"], join_path(path, "size"), "every edge length must be positive");
+      return std::nullopt;
+    }
+    return BoxShape{*size};
+  }
+
+  std::optional<CylinderShape> cylinder(const YAML::Node& node, const std::string& path) {
+    if (!in_.expect_map(node, path, {"radius", "length"})) return std::nullopt;
+    auto r = in_.positive(node, "radius", path, true);
+    auto l = in_.positive(node, "length", path, true);
+    if (!r || !l) return std::nullopt;
+    return CylinderShape{*r, *l};
+  }
+
+  // A closed, outward mesh moved to its volume centroid; `centroid` receives the offset so the
+  // caller can keep the object where the file put it.
+  std::optional<MeshShape> mesh(const YAML::Node& node, const std::string& path, Eigen::Vector3d& centroid) {
+    if (!in_.expect_map(node, path, {"file", "scale"})) return std::nullopt;
+    auto file = in_.text(node, "file", path, true);
+    const double scale = in_.positive(node, "scale", path, false).value_or(1.0);
+    if (!file) return std::nullopt;
+    MeshShape shape{*file, scale, {}};
+    const YAML::Node at = node["file"];
+    const std::string key = join_path(path, "file");
+    try {
+      shape.mesh = load_mesh_file(base_dir_ / *file, scale);
+    } catch (const std::exception& e) {
+      in_.problem(at, key, e.what());
+      return std::nullopt;
+    }
+    if (const int open = count_open_edges(shape.mesh); open > 0) {
+      in_.problem(at, key,
+                  "mesh is not closed (" + std::to_string(open) +
+                      " edges do not join exactly two triangles); contact and mass need a closed surface");
+      return std::nullopt;
+    }
+    const double hull = convex_hull_volume(shape.mesh.vertices);
+    double v = signed_volume(shape.mesh);
+    if (hull <= 1e-12 || std::abs(v) <= 1e-12) {
+      in_.problem(at, key, "mesh is degenerate: it encloses no volume");
+      return std::nullopt;
+    }
+    if (v < 0) flip_winding(shape.mesh);  // inside-out files are common; the surface is still valid
+    centroid = volume_centroid(shape.mesh);
+    translate(shape.mesh, -centroid);
+    return shape;
+  }
+
+  void environment_part(const YAML::Node& node, const std::string& path, Scene& scene) {
+    if (!in_.expect_map(node, path, {"name", "plane", "box", "mesh", "pose", "friction"})) return;
+    EnvironmentPart part;
+    part.name = in_.text(node, "name", path, true).value_or("");
+    check_unique_name(node, path, part.name);
+    part.pose = pose(node, path, false);
+    part.friction = friction(node, path);
+    const int kinds = !!node["plane"] + !!node["box"] + !!node["mesh"];
+    if (kinds != 1) {
+      in_.problem(node, path, "needs exactly one of plane, box, mesh");
+      return;
+    }
+    if (node["plane"]) {
+      const std::string key = join_path(path, "plane");
+      if (!in_.expect_map(node["plane"], key, {"normal", "offset"})) return;
+      auto normal = in_.vec3(node["plane"], "normal", key, true);
+      auto offset = in_.number(node["plane"], "offset", key, false);
+      if (!normal) return;
+      if (normal->norm() < 1e-9) {
+        in_.problem(node["plane"]["normal"], join_path(key, "normal"), "must not be zero");
+        return;
+      }
+      if (node["pose"])
+        in_.problem(node["pose"], join_path(path, "pose"), "a plane is given in world coordinates; remove the pose");
+      part.geometry = PlaneShape{normal->normalized(), offset.value_or(0.0)};
+    } else if (node["box"]) {
+      auto b = box(node["box"], join_path(path, "box"));
+      if (!b) return;
+      part.geometry = *b;
+    } else {
+      Eigen::Vector3d centroid;
+      auto m = mesh(node["mesh"], join_path(path, "mesh"), centroid);
+      if (!m) return;
+      part.pose.position += part.pose.orientation * centroid;
+      part.geometry = std::move(*m);
+    }
+    scene.environment.push_back(std::move(part));
+  }
+
+  double friction(const YAML::Node& node, const std::string& path) {
+    auto f = in_.number(node, "friction", path, false);
+    if (f && *f < 0) {
+      in_.problem(node["friction"], join_path(path, "friction"), "must not be negative");
+      return kDefaultFriction;
+    }
+    return f.value_or(kDefaultFriction);
+  }
+
+  void workspace(const YAML::Node& root, Workspace& w) {
+    const YAML::Node node = root["workspace"];
+    if (!node) {
+      in_.problem(root, "workspace", "missing (a box {min, max} is required)");
+      return;
+    }
+    if (!in_.expect_map(node, "workspace", {"min", "max"})) return;
+    auto lo = in_.vec3(node, "min", "workspace", true);
+    auto hi = in_.vec3(node, "max", "workspace", true);
+    if (!lo || !hi) return;
+    if ((lo->array() >= hi->array()).any()) {
+      in_.problem(node, "workspace", "min must be below max on every axis");
+      return;
+    }
+    w.min = *lo;
+    w.max = *hi;
+  }
+
+  void access(const YAML::Node& root, Access& a) {
+    const YAML::Node node = root["access"];
+    if (!node) {
+      in_.problem(root, "access", "missing (the open side, e.g. {direction: [-1, 0, 0]}, is required)");
+      return;
+    }
+    if (!in_.expect_map(node, "access", {"direction"})) return;
+    auto d = in_.vec3(node, "direction", "access", true);
+    if (!d) return;
+    if (d->norm() < 1e-9) {
+      in_.problem(node["direction"], "access.direction", "must not be zero");
+      return;
+    }
+    a.direction = d->normalized();
+  }
+
+  void gripper(const YAML::Node& node, GripperSpec& g) {
+    if (!in_.expect_map(node, "gripper", {"box", "speed"})) return;
+    if (node["box"])
+      if (auto b = box(node["box"], "gripper.box")) g.box = *b;
+    if (auto s = in_.positive(node, "speed", "gripper", false)) g.speed = *s;
+  }
+
+  void objects(const YAML::Node& root, Scene& scene) {
+    const YAML::Node list = root["objects"];
+    if (!list) {
+      in_.problem(root, "objects", "missing (at least one object is required)");
+      return;
+    }
+    if (!in_.expect_sequence(list, "objects")) return;
+    if (list.size() == 0) in_.problem(list, "objects", "must hold at least one object");
+    for (std::size_t i = 0; i < list.size(); ++i) object(list[i], item("objects", i), scene);
+  }
+
+  void object(const YAML::Node& node, const std::string& path, Scene& scene) {
+    if (!in_.expect_map(node, path, {"name", "box", "cylinder", "mesh", "mass", "pose", "friction"})) return;
+    SceneObject obj;
+    obj.name = in_.text(node, "name", path, true).value_or("");
+    check_unique_name(node, path, obj.name);
+    obj.mass = in_.positive(node, "mass", path, true).value_or(0);
+    obj.pose = pose(node, path, true);
+    obj.friction = friction(node, path);
+    const int kinds = !!node["box"] + !!node["cylinder"] + !!node["mesh"];
+    if (kinds != 1) {
+      in_.problem(node, path, "needs exactly one shape: box, cylinder or mesh");
+      return;
+    }
+    if (node["box"]) {
+      auto b = box(node["box"], join_path(path, "box"));
+      if (!b) return;
+      obj.shape = *b;
+    } else if (node["cylinder"]) {
+      auto c = cylinder(node["cylinder"], join_path(path, "cylinder"));
+      if (!c) return;
+      obj.shape = *c;
+    } else {
+      Eigen::Vector3d centroid;
+      auto m = mesh(node["mesh"], join_path(path, "mesh"), centroid);
+      if (!m) return;
+      obj.pose.position += obj.pose.orientation * centroid;  // the pose placed the file's origin
+      obj.shape = std::move(*m);
+    }
+    object_lines_.push_back(node.Mark().line + 1);
+    scene.objects.push_back(std::move(obj));
+  }
+
+  void planner(const YAML::Node& node, PlannerDefaults& p) {
+    if (!in_.expect_map(node, "planner", {"cost", "weights", "threshold"})) return;
+    if (auto name = in_.text(node, "cost", "planner", false)) {
+      if (auto kind = parse_cost_kind(*name))
+        p.cost = *kind;
+      else
+        in_.problem(node["cost"], "planner.cost",
+                    "unknown cost '" + *name + "' (pose_shift, path_length, swept_volume, weighted_swept_volume)");
+    }
+    if (auto w = in_.numbers(node, "weights", "planner", 6, false)) {
+      for (std::size_t i = 0; i < 6; ++i) {
+        if ((*w)[i] < 0) in_.problem(node["weights"], "planner.weights", "weights must not be negative");
+        p.weights[i] = (*w)[i];
+      }
+    }
+    if (auto t = in_.positive(node, "threshold", "planner", false)) p.threshold = *t;
+  }
+
+  YamlReader in_;
+  std::filesystem::path base_dir_;
+  std::set<std::string> names_;
+  std::vector<int> object_lines_;
+};
+
+}  // namespace
+
+Scene parse_scene(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw SceneError({{source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg}});
+  }
+  SceneParser parser(source, base_dir);
+  Scene scene = parser.parse(root);
+  if (!parser.reader().ok()) throw SceneError(std::move(parser.reader().problems()));
+  scene.source = source;
+  std::vector<SceneProblem> geometric = geometric_problems(scene, parser.object_lines());
+  if (!geometric.empty()) throw SceneError(std::move(geometric));
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in || std::filesystem::is_directory(file))
+    throw SceneError({{file.string(), 0, "", "cannot be read (missing, or not a readable file)"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), file.string(), file.parent_path());
+}
+
+}  // namespace sda

@@ -1,0 +1,43 @@
+#include "common/search/job.h"
+
+namespace sda {
+
+std::string_view to_string(OutcomeStatus status) {
+  switch (status) {
+    case OutcomeStatus::ok:
+      return "ok";
+    case OutcomeStatus::exceeds_budget:
+      return "exceeds_budget";
+    case OutcomeStatus::active_moved:
+      return "active_moved";
+    case OutcomeStatus::out_of_workspace:
+      return "out_of_workspace";
+    case OutcomeStatus::planning_failure:
+      return "planning_failure";
+    case OutcomeStatus::unstable_start:
+      return "unstable_start";
+    case OutcomeStatus::simulation_failed:
+      return "simulation_failed";
+  }
+  return "?";
+}
+
+Configuration without(const Configuration& configuration, int object) {
+  Configuration out;
+  for (std::size_t i = 0; i < configuration.objects.size(); ++i)
+    if (configuration.objects[i] != object) {
+      out.objects.push_back(configuration.objects[i]);
+      out.poses.push_back(configuration.poses[i]);
+    }
+  return out;
+}
+
+bool has_infinite_cost(OutcomeStatus status) {
+  return status != OutcomeStatus::ok && status != OutcomeStatus::exceeds_budget;
+}
+
+double Outcome::cost(CostKind kind) const {
+  return has_infinite_cost(status) ? std::numeric_limits<double>::infinity() : costs.value(kind);
+}
+
+}  // namespace sda

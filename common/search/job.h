@@ -1,0 +1,95 @@
+// What the planner asks of a simulator and what it gets back (docs/architecture.md):
+// a Job in, an Outcome out. No simulator types appear here.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/costs/cost_kind.h"
+#include "common/costs/costs.h"
+#include "common/geometry/pose.h"
+#include "common/search/sampling_settings.h"
+
+namespace sda {
+
+// The objects still in the scene and their (settled) poses.
+struct Configuration {
+  std::vector<int> objects;  // indices into Scene::objects, ascending
+  std::vector<Pose> poses;   // poses[i] is the pose of objects[i]
+};
+
+// The configuration with `object` taken out, every other pose unchanged.
+Configuration without(const Configuration& configuration, int object);
+
+struct Job {
+  std::int64_t id = 0;
+  Configuration configuration;
+  int active = -1;  // index into Scene::objects of the object to remove; must be in the configuration
+  CostKind cost = CostKind::weighted_swept_volume;
+  PoseWeights weights = kPaperPoseWeights;
+  // A simulation whose running cost exceeds this may stop early (exceeds_budget).
+  double budget = std::numeric_limits<double>::infinity();
+  // The path's cost so far plus the bound on the rest: on a farm, budget = limit − offset for
+  // the latest K-th best cost `limit`. live_budget (empty elsewhere) reads that while it runs.
+  double budget_offset = 0;
+  std::function<double()> live_budget;
+  // False: no later bound may stop it. The planner reruns a node to the end this way when a
+  // budget was passed by less than the rounding of its own cut test.
+  bool live_bounds = true;
+  bool record_trajectories = false;
+  // K > 1: simulate K copies, the first as given, the others with perturbed poses, and report
+  // the statistic of their costs (SamplingSimulator).
+  SamplingSettings sampling;
+  std::int64_t priority = 0;  // dispatch hint, higher first: the search waits on deep nodes first
+};
+
+// An expected result of the work, not an error: every status but ok and exceeds_budget makes
+// the step's cost infinite.
+enum class OutcomeStatus {
+  ok,
+  exceeds_budget,     // stopped early: costs are a proven lower bound above the budget
+  active_moved,       // the active object was pushed out of reach before the grasp
+  out_of_workspace,   // an object left the workspace
+  planning_failure,   // no grasp candidate is reachable without the gripper hitting the environment
+  unstable_start,     // the configuration does not rest: objects moved far while settling
+  simulation_failed,  // the integrator gave up (diverged); reported, never a crash
+};
+
+std::string_view to_string(OutcomeStatus status);
+bool has_infinite_cost(OutcomeStatus status);
+
+struct ObjectTrajectory {
+  int object = -1;          // index into Scene::objects
+  std::vector<Pose> poses;  // one per recording interval, from the start of the action
+};
+
+struct SimulationStats {
+  double simulated_time = 0;  // [s]
+  double wall_time = 0;       // [s]
+  std::int64_t steps = 0;     // integrator steps
+};
+
+struct Outcome {
+  std::int64_t job_id = 0;
+  OutcomeStatus status = OutcomeStatus::ok;
+  Costs costs;                                 // over the passive objects; meaningful for ok and exceeds_budget
+  Configuration child;                         // the passive objects' final poses: the next configuration
+  std::string grasp;                           // the grasp candidate used: "access" or "top"
+  double grasp_time = 0;                       // [s] from the start of the action: end of T1
+  double release_time = 0;                     // [s] end of T2
+  std::string message;                         // a human-readable reason for a non-ok status
+  double record_interval = 0.01;               // [s]
+  std::vector<ObjectTrajectory> trajectories;  // every object's, when the job asked for them
+  std::vector<Pose> gripper_trajectory;        // likewise
+  SimulationStats stats;
+  std::string worker;  // on a farm: the worker that simulated it ("" in one process)
+
+  // The cost the planner uses: infinite for failed steps.
+  double cost(CostKind kind) const;
+};
+
+}  // namespace sda

@@ -1,0 +1,91 @@
+#include "common/search/thread_pool_dispatcher.h"
+
+#include <stdexcept>
+
+namespace sda {
+
+ThreadPoolDispatcher::ThreadPoolDispatcher(const Simulator& simulator, int threads, std::function<void()> on_done)
+    : simulator_(&simulator), on_done_(std::move(on_done)) {
+  if (threads < 1) throw std::invalid_argument("the embedded farm needs at least one simulator thread");
+  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { work(); });
+}
+
+ThreadPoolDispatcher::~ThreadPoolDispatcher() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    queue_.clear();
+  }
+  job_ready_.notify_all();
+  for (auto& t : threads_) t.join();
+}
+
+void ThreadPoolDispatcher::submit(const Job& job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(job);
+  }
+  job_ready_.notify_one();
+}
+
+Outcome ThreadPoolDispatcher::wait_any() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  outcome_ready_.wait(lock, [this] { return !done_.empty() || failure_; });
+  if (failure_) std::rethrow_exception(failure_);
+  Outcome out = std::move(done_.front());
+  done_.pop_front();
+  return out;
+}
+
+std::optional<Outcome> ThreadPoolDispatcher::try_take() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (failure_) std::rethrow_exception(failure_);
+  if (done_.empty()) return std::nullopt;
+  Outcome out = std::move(done_.front());
+  done_.pop_front();
+  return out;
+}
+
+int ThreadPoolDispatcher::busy() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<int>(queue_.size()) + running_;
+}
+
+int ThreadPoolDispatcher::cancel_queued() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int n = static_cast<int>(queue_.size());
+  queue_.clear();
+  return n;
+}
+
+void ThreadPoolDispatcher::work() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      job_ready_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      // Highest priority first; among equals, first submitted first.
+      auto best = queue_.begin();
+      for (auto it = queue_.begin(); it != queue_.end(); ++it)
+        if (it->priority > best->priority) best = it;
+      job = std::move(*best);
+      queue_.erase(best);
+      ++running_;
+    }
+    try {
+      Outcome out = simulator_->simulate(job);
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_.push_back(std::move(out));
+      --running_;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      failure_ = std::current_exception();
+      --running_;
+    }
+    outcome_ready_.notify_all();
+    if (on_done_) on_done_();
+  }
+}
+
+}  // namespace sda

@@ -1,0 +1,230 @@
+#include "coordinator/farm/farm_coordinator.h"
+
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <net/if.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "common/farm/lcm_bus.h"
+#include "common/farm/wire.h"
+#include "sda/bound_t.hpp"
+#include "sda/cache_entry_t.hpp"
+#include "sda/heartbeat_t.hpp"
+#include "sda/plan_summary_t.hpp"
+#include "sda/progress_t.hpp"
+
+namespace sda {
+namespace {
+
+std::string host_address() {
+  ifaddrs* list = nullptr;
+  std::string found = "127.0.0.1";
+  if (getifaddrs(&list) != 0) return found;
+  for (ifaddrs* a = list; a; a = a->ifa_next) {
+    if (!a->ifa_addr || a->ifa_addr->sa_family != AF_INET || !(a->ifa_flags & IFF_UP) || (a->ifa_flags & IFF_LOOPBACK))
+      continue;
+    char text[INET_ADDRSTRLEN];
+    const auto* in = reinterpret_cast<const sockaddr_in*>(a->ifa_addr);
+    if (inet_ntop(AF_INET, &in->sin_addr, text, sizeof text)) {
+      found = text;
+      break;
+    }
+  }
+  freeifaddrs(list);
+  return found;
+}
+
+double or_negative(double v) { return std::isfinite(v) ? v : -1.0; }
+
+}  // namespace
+
+WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
+  lcm::LogFile log(log_file, "r");
+  if (!log.good()) throw std::runtime_error("cannot read the log " + log_file);
+  WarmStart w;
+  while (const lcm::LogEvent* event = log.readNextEvent()) {
+    if (event->channel != kCacheChannel) continue;
+    try {
+      const auto m = decode<cache_entry_t>(event->data, static_cast<std::size_t>(event->datalen), "cache entry");
+      if (m.scene_hash != scene_hash_) {
+        ++w.other_scenes;
+        continue;
+      }
+      Configuration configuration = from_wire(m.configuration, "cache entry");
+      require_active_in(configuration, m.active, "cache entry");
+      preloaded_.push_back({std::move(configuration), m.active, from_wire(m.outcome)});
+      ++w.entries;
+    } catch (const WireError&) {
+      ++w.malformed;
+    }
+  }
+  return w;
+}
+
+std::string advertised(const std::string& endpoint) {
+  for (const std::string wildcard : {"tcp://*:", "tcp://0.0.0.0:"})
+    if (endpoint.rfind(wildcard, 0) == 0) return "tcp://" + host_address() + ":" + endpoint.substr(wildcard.size());
+  return endpoint;
+}
+
+FarmCoordinator::FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& scene, const SceneBundle& bundle,
+                                 const PlannerSettings& planner, FarmCoordinatorSettings settings)
+    : bus_(bus),
+      scene_(scene),
+      planner_(planner),
+      settings_(std::move(settings)),
+      dispatcher_(context, settings_.bind, bundle, settings_.work),
+      scene_hash_(bundle.hash) {
+  advertise_ = settings_.advertise.empty() ? advertised(dispatcher_.endpoint()) : settings_.advertise;
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  sender_id_ = std::string(host) + ":" + std::to_string(getpid()) + ":coordinator";
+}
+
+FarmCoordinator::~FarmCoordinator() = default;
+
+void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
+  heartbeat_t m;
+  m.utime = now_utime();
+  m.farm_id = settings_.work.farm_id;
+  m.plan_id = settings_.work.plan_id;
+  m.seq = seq;
+  m.sender_id = sender_id_;
+  m.role = heartbeat_t::ROLE_COORDINATOR;
+  m.work_endpoint = advertise_;
+  m.threads = 0;
+  m.busy = in_flight;
+  bus_.publish(kHeartbeatChannel, m);
+}
+
+namespace {
+
+// Calls `beat` every `interval` from a thread of its own until destroyed: heartbeats go on
+// while the planner waits for workers, and the thread is joined on every path out of a plan.
+class PeriodicThread {
+ public:
+  PeriodicThread(double interval, std::function<void(std::int64_t)> beat)
+      : thread_([this, interval, beat = std::move(beat)] {
+          std::int64_t beats = 0;
+          std::unique_lock<std::mutex> lock(mutex_);
+          while (!done_) {
+            beat(beats++);
+            wake_.wait_for(lock, std::chrono::duration<double>(interval), [&] { return done_; });
+          }
+        }) {}
+  ~PeriodicThread() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  PeriodicThread(const PeriodicThread&) = delete;
+  PeriodicThread& operator=(const PeriodicThread&) = delete;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread thread_;  // last: starts once the members it uses exist
+};
+
+}  // namespace
+
+template <class Message>
+void FarmCoordinator::stamp(Message& m) {
+  m.utime = now_utime();
+  m.farm_id = settings_.work.farm_id;
+  m.plan_id = settings_.work.plan_id;
+  m.seq = seq_++;
+}
+
+void FarmCoordinator::publish_progress(const PlanProgress& p) {
+  progress_t m;
+  stamp(m);
+  m.full_tree = p.full_tree;
+  m.simulated = p.simulated;
+  m.pruned = p.pruned;
+  m.in_flight = p.in_flight;
+  m.workers = dispatcher_.workers();
+  m.best_cost = or_negative(p.best_cost);
+  m.elapsed = p.elapsed;
+  bus_.publish(kProgressChannel, m);
+}
+
+void FarmCoordinator::publish_bound(double limit, double best) {
+  bound_t m;
+  stamp(m);
+  m.limit = or_negative(limit);
+  m.best = or_negative(best);
+  m.top_k = planner_.top_k;
+  bus_.publish(kBoundChannel, m);
+}
+
+void FarmCoordinator::publish_cache_entry(const Configuration& configuration, int active, const Outcome& outcome) {
+  const WorkPlaneSettings& w = settings_.work;
+  cache_entry_t m;
+  stamp(m);
+  m.scene_hash = scene_hash_;
+  m.configuration = to_wire(configuration);
+  m.active = active;
+  m.outcome = to_wire(outcome, {w.farm_id, w.plan_id, 0, now_utime()}, outcome.worker);
+  bus_.publish(kCacheChannel, m);
+}
+
+void FarmCoordinator::publish_summary(const Plan& plan) {
+  plan_summary_t summary;
+  stamp(summary);
+  summary.scene_name = scene_.name;
+  if (!plan.ranked.empty()) {
+    for (const auto& step : plan.ranked[0].steps) {
+      summary.object_names.push_back(scene_.objects[step.object].name);
+      summary.objects.push_back(step.object);
+      summary.step_costs.push_back(step.cost);
+    }
+  }
+  summary.num_steps = static_cast<std::int32_t>(summary.object_names.size());
+  summary.cost = plan.ranked.empty() ? -1 : plan.ranked[0].cost;
+  summary.simulated = plan.statistics.simulated;
+  summary.full_tree = plan.statistics.full_tree;
+  summary.wall_time = plan.wall_time;
+  bus_.publish(kPlanChannel, summary);
+}
+
+Plan FarmCoordinator::plan(const Configuration& root) {
+  seq_ = 0;
+  std::atomic<int> in_flight{0};  // as the planner last reported
+  const PeriodicThread beat(settings_.heartbeat_interval, [&](std::int64_t beats) { heartbeat(beats, in_flight); });
+
+  Planner planner(scene_, dispatcher_, planner_);
+  for (const auto& e : preloaded_) planner.preload(e.configuration, e.active, e.outcome);
+  auto last_progress = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+  planner.on_progress([&](const PlanProgress& p) {
+    in_flight = static_cast<int>(p.in_flight);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress < std::chrono::seconds(1)) return;  // about once a second
+    last_progress = now;
+    publish_progress(p);
+  });
+  planner.on_bound([&](double limit, double best) { publish_bound(limit, best); });
+  planner.on_outcome([&](const Configuration& configuration, int active, const Outcome& outcome) {
+    publish_cache_entry(configuration, active, outcome);
+  });
+  Plan plan = planner.plan(root);
+  publish_summary(plan);
+  return plan;
+}
+
+}  // namespace sda

@@ -1,0 +1,77 @@
+// The coordinator process of the farm: plans over the ZeroMQ work plane and tells the control
+// plane (LCM) what it is doing: heartbeats with its work endpoint (about once a second, from a
+// thread of its own), the bound on every improvement, every used outcome as a cache entry,
+// progress about once a second, and the final plan.
+#pragma once
+
+#include <string>
+
+#include "common/farm/scene_bundle.h"
+#include "common/farm/zmq_context.h"
+#include "coordinator/farm/zmq_dispatcher.h"
+#include "coordinator/search/planner.h"
+
+namespace sda {
+
+class LcmBus;  // common/farm/lcm_bus.h: kept out of this header, with the generated LCM types behind it
+
+struct FarmCoordinatorSettings {
+  std::string bind = "tcp://*:5555";  // the work endpoint
+  std::string advertise;              // the endpoint workers are told; default: bind, with this host's address
+  WorkPlaneSettings work;
+  double heartbeat_interval = 1.0;  // [s]
+};
+
+// What a warm start found in a log.
+struct WarmStart {
+  int entries = 0;       // outcomes of this scene, preloaded
+  int other_scenes = 0;  // entries of other scenes, ignored
+  int malformed = 0;
+};
+
+class FarmCoordinator {
+ public:
+  // Every argument is borrowed for the coordinator's lifetime.
+  FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& scene, const SceneBundle& bundle,
+                  const PlannerSettings& planner, FarmCoordinatorSettings settings);
+  ~FarmCoordinator();
+
+  // Preloads every SDA_CACHE entry of this scene from an lcm-logger log, so that nothing logged
+  // is simulated again. Throws std::runtime_error when the log cannot be read.
+  WarmStart warm_start(const std::string& log_file);
+  Plan plan(const Configuration& root);
+  const std::string& advertised_endpoint() const { return advertise_; }
+  WorkPlaneCounters counters() const { return dispatcher_.counters(); }
+
+ private:
+  void heartbeat(std::int64_t seq, int in_flight);
+  // Fills the header every control-plane message of a plan has: time, farm, plan, sequence.
+  template <class Message>
+  void stamp(Message& m);
+  void publish_progress(const PlanProgress& p);
+  void publish_bound(double limit, double best);
+  void publish_cache_entry(const Configuration& configuration, int active, const Outcome& outcome);
+  void publish_summary(const Plan& plan);
+
+  LcmBus& bus_;
+  const Scene& scene_;
+  PlannerSettings planner_;
+  FarmCoordinatorSettings settings_;
+  ZmqDispatcher dispatcher_;
+  std::string scene_hash_;
+  std::string advertise_;
+  std::string sender_id_;
+  struct Preloaded {
+    Configuration configuration;
+    int active;
+    Outcome outcome;
+  };
+  std::vector<Preloaded> preloaded_;
+  std::int64_t seq_ = 0;  // of the plan's messages; heartbeats count their own
+};
+
+// `endpoint` with a wildcard or 0.0.0.0 host replaced by this host's first non-loopback IPv4
+// address (127.0.0.1 if it has none).
+std::string advertised(const std::string& endpoint);
+
+}  // namespace sda

@@ -1,0 +1,52 @@
+// The farm's work plane, coordinator side: jobs to sda-worker processes over ZeroMQ. The
+// coordinator binds a ROUTER; workers connect DEALERs, ask for work with their free slots, get
+// the scene bundle once, then jobs, and send outcomes back.
+// - Leases: a job goes back to the queue when its deadline passes or its worker falls silent.
+// - Counted and dropped: a second outcome for a job (its first one won), an outcome for a job
+//   not out, messages of another farm or plan, and malformed messages.
+// Everything happens on the caller's thread, inside submit() and wait_any().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "common/farm/scene_bundle.h"
+#include "common/farm/zmq_context.h"
+#include "common/search/job_dispatcher.h"
+
+namespace sda {
+
+struct WorkPlaneSettings {
+  std::string farm_id = "sda";
+  std::string plan_id;
+  double job_deadline = 600;   // [s] a job out longer than this is given to another worker
+  double worker_silence = 10;  // [s] a worker not heard from for this long is gone; its jobs are redone
+};
+
+struct WorkPlaneCounters {
+  std::int64_t jobs_sent = 0, outcomes = 0, duplicates = 0, stale = 0, foreign = 0, malformed = 0, requeued = 0;
+  std::int64_t scenes_sent = 0;
+};
+
+class ZmqDispatcher final : public JobDispatcher {
+ public:
+  // Binds `endpoint` (tcp://*:5555, tcp://127.0.0.1:*, inproc://name, ipc://path).
+  ZmqDispatcher(ZmqContext& context, const std::string& endpoint, SceneBundle scene, WorkPlaneSettings settings);
+  ~ZmqDispatcher() override;
+
+  void submit(const Job& job) override;
+  Outcome wait_any() override;
+  int cancel_queued() override;
+  int capacity() const override;  // slots of the workers heard from
+
+  std::string endpoint() const;  // as bound, with a wildcard port resolved
+  WorkPlaneCounters counters() const;
+  int workers() const;  // workers heard from and not silent
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sda

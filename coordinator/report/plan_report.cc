@@ -1,0 +1,263 @@
+#include "coordinator/report/plan_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "common/util/overloaded.h"
+#include "coordinator/report/report_json.h"
+
+namespace sda {
+namespace {
+
+using json = nlohmann::ordered_json;  // keys in the order written: sdafarm, command, scene, …
+
+// JSON has no infinity: failed steps' costs are null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json pose_json(const Pose& p) {
+  const Rpy r = rpy_from_quaternion(p.orientation);
+  return {{"xyz", {p.position.x(), p.position.y(), p.position.z()}},
+          {"rpy_deg", {rad_to_deg(r[0]), rad_to_deg(r[1]), rad_to_deg(r[2])}}};
+}
+
+json costs_json(const Costs& c) {
+  return {{"pose_shift", c.pose_shift},
+          {"path_length", c.path_length},
+          {"swept_volume", c.swept_volume},
+          {"weighted_swept_volume", c.weighted_swept_volume}};
+}
+
+json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+json mesh_json(const TriangleMesh& m) {
+  json vertices = json::array(), triangles = json::array();
+  for (const auto& v : m.vertices) vertices.push_back(vector_json(v));
+  for (const auto& t : m.triangles) triangles.push_back({t[0], t[1], t[2]});
+  return {{"vertices", vertices}, {"triangles", triangles}};
+}
+
+// The shape for drawing: box size, cylinder radius and length, or the mesh itself.
+json geometry_json(const Shape& shape) {
+  return std::visit(Overloaded{[](const BoxShape& b) {
+                                 return json{{"box", vector_json(b.size)}};
+                               },
+                               [](const CylinderShape& c) {
+                                 return json{{"cylinder", {{"radius", c.radius}, {"length", c.length}}}};
+                               },
+                               [](const MeshShape& m) {
+                                 return json{{"mesh", mesh_json(m.mesh)}};
+                               }},
+                    shape);
+}
+
+json environment_json(const Scene& scene) {
+  json parts = json::array();
+  for (const auto& e : scene.environment) {
+    json g = std::visit(Overloaded{[](const PlaneShape& p) {
+                                     return json{{"plane", {{"normal", vector_json(p.normal)}, {"offset", p.offset}}}};
+                                   },
+                                   [](const BoxShape& b) {
+                                     return json{{"box", vector_json(b.size)}};
+                                   },
+                                   [](const MeshShape& m) {
+                                     return json{{"mesh", mesh_json(m.mesh)}};
+                                   }},
+                        e.geometry);
+    parts.push_back({{"name", e.name}, {"geometry", g}, {"pose", pose_json(e.pose)}});
+  }
+  return parts;
+}
+
+// Poses as flat [x, y, z, qw, qx, qy, qz, …] arrays, rounded to 0.01 mm: 7 numbers a sample.
+json flat_poses(const std::vector<Pose>& poses) {
+  json flat = json::array();
+  auto round5 = [](double v) { return std::round(v * 1e5) / 1e5; };
+  for (const auto& p : poses)
+    for (double v : {p.position.x(), p.position.y(), p.position.z(), p.orientation.w(), p.orientation.x(),
+                     p.orientation.y(), p.orientation.z()})
+      flat.push_back(round5(v));
+  return flat;
+}
+
+json trajectory_json(const Scene& scene, const Outcome& o) {
+  json objects = json::object();
+  for (const auto& t : o.trajectories) objects[scene.objects[t.object].name] = flat_poses(t.poses);
+  return {{"interval", o.record_interval},
+          {"grasp_time", o.grasp_time},
+          {"release_time", o.release_time},
+          {"objects", objects},
+          {"gripper", flat_poses(o.gripper_trajectory)}};
+}
+
+json step_json(const Scene& scene, const PlanStep& step) {
+  json j = {{"object", scene.objects[step.object].name}, {"cost", number(step.cost)}, {"simulated", step.simulated}};
+  if (!step.simulated) return j;
+  const Outcome& o = step.outcome;
+  j["status"] = std::string(to_string(o.status));
+  j["grasp"] = o.grasp;
+  if (!o.message.empty()) j["message"] = o.message;
+  j["costs"] = costs_json(o.costs);
+  j["simulation"] = {
+      {"simulated_time", o.stats.simulated_time}, {"wall_time", o.stats.wall_time}, {"steps", o.stats.steps}};
+  if (!o.trajectories.empty()) j["trajectory"] = trajectory_json(scene, o);
+  return j;
+}
+
+double percent(std::int64_t part, std::int64_t whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
+
+std::string names(const Scene& scene, const std::vector<int>& order) {
+  std::string s;
+  for (int i : order) s += (s.empty() ? "" : " → ") + scene.objects[i].name;
+  return s;
+}
+
+void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
+                    std::ostream& out) {
+  char line[256];
+  const double per_node = seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0;
+  std::snprintf(line, sizeof line, ": cost %.4f (%.4f per node)\n", seq.cost, per_node);
+  out << title << " " << names(scene, seq.order) << line;
+  for (std::size_t i = 0; i < seq.steps.size(); ++i) {
+    const PlanStep& s = seq.steps[i];
+    if (s.simulated)
+      std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)\n", i + 1,
+                    scene.objects[s.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), s.cost,
+                    std::string(to_string(s.outcome.status)).c_str(), s.outcome.grasp.c_str());
+    else
+      std::snprintf(line, sizeof line, "  %zu. %-14s last object, nothing left to disturb\n", i + 1,
+                    scene.objects[s.object].name.c_str());
+    out << line;
+  }
+}
+
+}  // namespace
+
+void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out) {
+  if (plan.ranked.empty()) {
+    out << "no removal order of " << scene.name << " avoids an infinite-cost step\n";
+  } else {
+    print_sequence(scene, settings, plan.ranked[0], "best sequence", out);
+    for (std::size_t r = 1; r < plan.ranked.size(); ++r)
+      print_sequence(scene, settings, plan.ranked[r], r == 1 ? "runner-up" : "next", out);
+  }
+  const SearchStatistics& s = plan.statistics;
+  char line[256];
+  std::snprintf(line, sizeof line, "search tree: %lld nodes (search %s, cache %s)\n",
+                static_cast<long long>(s.full_tree), std::string(to_string(settings.mode)).c_str(),
+                settings.use_cache ? "on" : "off");
+  out << line;
+  if (settings.sampling.samples > 1) {
+    const auto& k = settings.sampling;
+    std::snprintf(
+        line, sizeof line, "robust: each node's cost is the %s of %d samples, pose noise %g m, %g°, seed %llu\n",
+        k.statistic == SampleStatistic::mean ? "mean" : ("quantile " + std::to_string(k.quantile).substr(0, 4)).c_str(),
+        k.samples, k.noise.position, k.noise.rotation * 180 / M_PI, static_cast<unsigned long long>(k.seed));
+    out << line;
+  }
+  auto row = [&](const char* name, std::int64_t n) {
+    std::snprintf(line, sizeof line, "  %-34s %8lld %6.1f%%\n", name, static_cast<long long>(n),
+                  percent(n, s.full_tree));
+    out << line;
+  };
+  row("root", s.root);
+  row("simulated", s.simulated);
+  row("pruned", s.pruned());
+  row(" - known subtree", s.known_subtree);
+  row(" - cost exceeds existing sequence", s.bound);
+  row(" - active object moved", s.active_moved);
+  row(" - object out of workspace", s.out_of_workspace);
+  row(" - planning failure", s.planning_failure);
+  if (s.other_failure) row(" - unstable or diverged", s.other_failure);
+  std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n",
+                std::string(to_string(settings.cost)).c_str(), settings.threshold,
+                static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
+  out << line;
+  std::snprintf(line, sizeof line, "simulations run %lld, of which unnecessary %lld; wall time %.1f s",
+                static_cast<long long>(s.simulations_run), static_cast<long long>(s.simulations_unnecessary),
+                plan.wall_time);
+  out << line;
+  if (plan.time_to_first_sequence >= 0) {
+    std::snprintf(line, sizeof line, " (first sequence after %.1f s)", plan.time_to_first_sequence);
+    out << line;
+  }
+  out << "\n";
+}
+
+std::string plan_report_json(const Scene& scene, const PlannerSettings& settings, const Plan& plan,
+                             const ReportContext& context) {
+  json objects = json::array();
+  for (const auto& o : scene.objects)
+    objects.push_back({{"name", o.name},
+                       {"shape", describe(o.shape)},
+                       {"geometry", geometry_json(o.shape)},
+                       {"mass", o.mass},
+                       {"pose", pose_json(o.pose)}});
+  json tree = json::array();
+  for (const auto& n : plan.tree) {
+    json path = json::array();
+    for (int i : n.path) path.push_back(scene.objects[i].name);
+    tree.push_back({{"path", path}, {"outcome", n.outcome}, {"cost", number(n.cost)}});
+  }
+  json simulation = json::object();
+  for (const auto& [name, value] : context.simulation_settings) simulation[name] = value;
+  json ranked = json::array();
+  for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
+    const RankedSequence& seq = plan.ranked[r];
+    json order = json::array(), steps = json::array();
+    for (int i : seq.order) order.push_back(scene.objects[i].name);
+    for (const auto& st : seq.steps) steps.push_back(step_json(scene, st));
+    ranked.push_back({{"rank", r + 1},
+                      {"order", order},
+                      {"cost", seq.cost},
+                      {"mean_cost_per_node", seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0.0},
+                      {"steps", steps}});
+  }
+  const SearchStatistics& s = plan.statistics;
+  const json statistics = statistics_json(s);
+  const json report = {
+      {"sdafarm", versions_json()},
+      {"command", context.command},
+      {"scene",
+       {{"name", scene.name},
+        {"source", scene.source},
+        {"description", scene.description},
+        {"objects", objects},
+        {"environment", environment_json(scene)},
+        {"workspace", {{"min", vector_json(scene.workspace.min)}, {"max", vector_json(scene.workspace.max)}}},
+        {"access", vector_json(scene.access.direction)},
+        {"gripper", {{"box", vector_json(scene.gripper.box.size)}, {"speed", scene.gripper.speed}}}}},
+      {"settings",
+       {{"search", std::string(to_string(settings.mode))},
+        {"cost", std::string(to_string(settings.cost))},
+        {"weights", settings.weights},
+        {"top_k", settings.top_k},
+        {"threshold", settings.threshold},
+        {"cache", settings.use_cache},
+        {"similarity_tolerance",
+         {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
+        {"sampling",
+         {{"samples", settings.sampling.samples},
+          {"position_noise_m", settings.sampling.noise.position},
+          {"rotation_noise_rad", settings.sampling.noise.rotation},
+          {"seed", settings.sampling.seed},
+          {"statistic", std::string(to_string(settings.sampling.statistic))},
+          {"quantile", settings.sampling.quantile}}},
+        {"simulators", context.simulators},
+        {"simulation", simulation}}},
+      {"root",
+       {{"status", std::string(to_string(context.settle.status))},
+        {"settle_simulated_time", context.settle.stats.simulated_time},
+        {"settle_wall_time", context.settle.stats.wall_time}}},
+      {"ranked", ranked},
+      {"statistics", statistics},
+      {"tree", tree},
+      {"timings",
+       {{"wall_time", plan.wall_time},
+        {"time_to_first_sequence",
+         plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
+  return report.dump(2);
+}
+
+}  // namespace sda

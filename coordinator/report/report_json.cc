@@ -1,0 +1,32 @@
+#include "coordinator/report/report_json.h"
+
+#include "build_info.h"
+
+namespace sda {
+
+nlohmann::ordered_json versions_json() {
+  return {{"version", build_info::kVersion},
+          {"git_revision", build_info::kGitRevision},
+          {"simbody", build_info::kSimbodyVersion},
+          {"compiler", build_info::kCompiler},
+          {"build_type", build_info::kBuildType}};
+}
+
+nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
+  return {{"full_tree", s.full_tree},
+          {"root", s.root},
+          {"simulated", s.simulated},
+          {"pruned", s.pruned()},
+          {"known_subtree", s.known_subtree},
+          {"cost_exceeds_existing_sequence", s.bound},
+          {"active_object_moved", s.active_moved},
+          {"object_out_of_workspace", s.out_of_workspace},
+          {"planning_failure", s.planning_failure},
+          {"unstable_or_diverged", s.other_failure},
+          {"significant_movement", s.significant},
+          {"simulations_run", s.simulations_run},
+          {"simulations_unnecessary", s.simulations_unnecessary},
+          {"cache_entries", s.cache_entries}};
+}
+
+}  // namespace sda

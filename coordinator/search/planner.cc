@@ -1,0 +1,384 @@
+#include "coordinator/search/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace sda {
+
+std::string_view to_string(SearchMode mode) { return mode == SearchMode::paper ? "paper" : "best"; }
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+
+// One node on the search path: the configuration before its children's removals.
+struct Node {
+  Configuration configuration;
+  double cost = 0;           // accumulated from the root
+  std::vector<int> removed;  // objects taken out so far, in order
+  std::vector<PlanStep> steps;
+  bool under_reused = false;  // below a node whose outcome came from the cache
+};
+
+// A child of the node being expanded: removing `active`, with its outcome once known.
+struct Child {
+  int active = -1;
+  std::int64_t job = -1;  // the simulation asked for it, or −1
+  bool have = false;
+  bool from_cache = false;
+  Outcome outcome;
+};
+
+class Search {
+ public:
+  Search(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings, const PlannerHooks& hooks)
+      : scene_(scene), dispatcher_(dispatcher), settings_(settings), hooks_(hooks), cache_(settings.tolerance) {}
+
+  void preload(const Configuration& configuration, int active, const Outcome& outcome) {
+    if (settings_.use_cache) cache_.store(configuration, active, outcome);
+  }
+
+  Plan run(const Configuration& root) {
+    start_ = Clock::now();
+    const int n = static_cast<int>(root.objects.size());
+    stats_.full_tree = full_tree_size(n);
+    stats_.root = 1;
+    Node node;
+    node.configuration = root;
+    if (n == 1) {
+      record({root.objects[0]}, 0, {last_step(root.objects[0])});
+    } else if (n > 1) {
+      expand(node);
+    }
+    drain();
+    Plan plan;
+    plan.ranked = ranked_;
+    stats_.cache_entries = static_cast<std::int64_t>(cache_.size());
+    plan.statistics = stats_;
+    plan.tree = std::move(tree_);
+    plan.wall_time = elapsed();
+    plan.time_to_first_sequence = first_sequence_time_;
+    return plan;
+  }
+
+ private:
+  // Admissible cost-to-go from a configuration of k objects: each of the k − 1 simulated
+  // steps still to come has passive objects, so a volume cost of at least 1.
+  double lower_bound(std::size_t k) const {
+    return settings_.mode == SearchMode::best && is_volume_cost(settings_.cost) && k > 0 ? k - 1.0 : 0.0;
+  }
+  // The cost a sequence must beat to enter the top K.
+  double limit() const { return static_cast<int>(ranked_.size()) < settings_.top_k ? kInfinity : ranked_.back().cost; }
+  // Whether a branch whose completions cost at least `value` is cut. The paper stops at
+  // "reaches"; mode best keeps ties, so that the tie-break by order can decide them.
+  bool cut(double value) const { return settings_.mode == SearchMode::paper ? value >= limit() : value > limit(); }
+
+  void expand(const Node& node) {
+    const std::size_t k = node.configuration.objects.size();
+    std::vector<Child> children;
+    for (int object : node.configuration.objects) {
+      Child c;
+      c.active = object;
+      children.push_back(std::move(c));
+    }
+    for (Child& c : children) request(node, c);
+
+    std::vector<Child*> order;
+    for (Child& c : children) order.push_back(&c);
+    if (settings_.mode == SearchMode::best) {
+      for (Child* c : order) {
+        while (!c->have && c->job >= 0 && !arrived_.count(c->job) && in_flight_ < dispatcher_.capacity())
+          if (!prefetch_below(node, children)) break;
+        obtain(node, *c);
+      }
+      std::stable_sort(order.begin(), order.end(), [&](const Child* a, const Child* b) {
+        return step_cost(a->outcome) < step_cost(b->outcome);  // equal costs keep object order
+      });
+    }
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (cut(node.cost + lower_bound(k))) {
+        // Everything left of this node is cut: each remaining child and its subtree.
+        for (std::size_t j = i; j < order.size(); ++j) {
+          tree_node(node, order[j]->active, "bound", order[j]->have ? step_cost(order[j]->outcome) : kInfinity);
+          if (order[j]->have && !order[j]->from_cache)
+            ++stats_.simulated, prune(node, full_tree_size(k - 1) - 1, "bound");
+          else
+            prune(node, full_tree_size(k - 1), "bound");
+        }
+        return;
+      }
+      Child& c = *order[i];
+      obtain(node, c);
+      visit(node, c);
+    }
+  }
+
+  double step_cost(const Outcome& o) const { return o.cost(settings_.cost); }
+
+  // Finds the child's outcome in the cache, or asks for its simulation.
+  void request(const Node& node, Child& c) {
+    if (take_from_cache(node, c)) return;
+    if (auto it = prefetched_.find(exact_key(node.configuration, c.active)); it != prefetched_.end()) {
+      c.job = it->second;  // already asked for while a simulator was idle
+      prefetched_.erase(it);
+      return;
+    }
+    submit(node, c, static_cast<std::int64_t>(node.removed.size()));  // deeper first; siblings in order
+  }
+
+  // budget < 0: the current limit's; otherwise that budget, and no later bound may stop it.
+  void submit(const Node& node, Child& c, std::int64_t priority, double budget = -1) {
+    Job job;
+    job.id = next_job_++;
+    job.configuration = node.configuration;
+    job.active = c.active;
+    job.cost = settings_.cost;
+    job.weights = settings_.weights;
+    const std::size_t k = node.configuration.objects.size();
+    job.budget_offset = node.cost + lower_bound(k - 1);
+    job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
+    job.live_bounds = budget < 0;
+    job.record_trajectories = settings_.record_trajectories;
+    job.sampling = settings_.sampling;
+    job.priority = priority;
+    dispatcher_.submit(job);
+    ++in_flight_;
+    c.job = job.id;
+  }
+
+  // While a simulator is idle and the search waits: ask for the children of the cheapest child
+  // known so far, which is the node the search expands next. Lowest priority, so they only fill
+  // idle time; consumed (or not) only when the search gets there, so the plan is unchanged.
+  // Returns false when there is nothing to prefetch.
+  bool prefetch_below(const Node& node, const std::vector<Child>& children) {
+    const Child* cheapest = nullptr;
+    for (const Child& c : children)
+      if (c.have && !has_infinite_cost(c.outcome.status) && c.outcome.child.objects.size() >= 2 &&
+          !prefetched_parents_.count(exact_key(c.outcome.child, -1)) &&
+          (!cheapest || step_cost(c.outcome) < step_cost(cheapest->outcome)))
+        cheapest = &c;
+    if (!cheapest) return false;
+    const double step = step_cost(cheapest->outcome);
+    if (cut(node.cost + step + lower_bound(node.configuration.objects.size() - 1))) return false;
+    prefetched_parents_.insert(exact_key(cheapest->outcome.child, -1));
+    Node next;
+    next.configuration = cheapest->outcome.child;
+    next.cost = node.cost + step;
+    next.removed = node.removed;
+    next.removed.push_back(cheapest->active);
+    for (int object : next.configuration.objects) {
+      Child g;
+      g.active = object;
+      if (settings_.use_cache && cache_.find(next.configuration, object)) continue;
+      submit(next, g, -1000000);
+      prefetched_[exact_key(next.configuration, object)] = g.job;
+    }
+    return true;
+  }
+
+  // The configuration's exact bits and the active object: prefetched jobs are matched exactly.
+  static std::vector<double> exact_key(const Configuration& c, int active) {
+    std::vector<double> key{static_cast<double>(active)};
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
+      const Pose& p = c.poses[i];
+      key.insert(key.end(), {static_cast<double>(c.objects[i]), p.position.x(), p.position.y(), p.position.z(),
+                             p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()});
+    }
+    return key;
+  }
+
+  bool take_from_cache(const Node& node, Child& c) {
+    if (!settings_.use_cache) return false;
+    const Outcome* hit = cache_.find(node.configuration, c.active);
+    if (!hit) return false;
+    // A simulation stopped early only proves a lower bound: good enough only if it still cuts.
+    if (hit->status == OutcomeStatus::exceeds_budget &&
+        !cut(node.cost + step_cost(*hit) + lower_bound(node.configuration.objects.size() - 1)))
+      return false;
+    c.outcome = *hit;
+    c.have = c.from_cache = true;
+    return true;
+  }
+
+  void obtain(const Node& node, Child& c) {
+    if (c.have) return;
+    // Outcomes consumed since the request may now answer it: prefer them, as one simulator would.
+    if (take_from_cache(node, c)) return;  // the job asked for, if any, was unnecessary
+    if (c.job < 0) request(node, c);
+    c.outcome = wait_for(c.job);
+    c.have = true;
+    if (c.outcome.status == OutcomeStatus::exceeds_budget &&
+        !cut(node.cost + step_cost(c.outcome) + lower_bound(node.configuration.objects.size() - 1))) {
+      // The budget was passed by less than the rounding of the sums that test the cut (ties:
+      // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
+      // end, without a budget and deaf to the farm's live bounds, so that asking again cannot
+      // give the same answer again (a worker applying the live bound did, and a budget-stopped
+      // step, with its half-simulated child, got into a farm's best sequence).
+      submit(node, c, static_cast<std::int64_t>(node.removed.size()), kInfinity);
+      --used_;  // the budgeted answer is not used
+      c.outcome = wait_for(c.job);
+    }
+    if (settings_.use_cache) cache_.store(node.configuration, c.active, c.outcome);
+    if (hooks_.outcome) hooks_.outcome(node.configuration, c.active, c.outcome);
+  }
+
+  Outcome wait_for(std::int64_t job) {
+    while (!arrived_.count(job)) {
+      Outcome o = dispatcher_.wait_any();
+      --in_flight_;
+      ++stats_.simulations_run;
+      arrived_[o.job_id] = std::move(o);
+      report_progress();
+    }
+    Outcome o = std::move(arrived_[job]);
+    arrived_.erase(job);
+    ++used_;
+    return o;
+  }
+
+  void visit(const Node& node, const Child& c) {
+    const std::size_t k = node.configuration.objects.size();
+    const bool reused = node.under_reused || c.from_cache;
+    if (c.from_cache) {
+      ++stats_.known_subtree;
+    } else {
+      ++stats_.simulated;
+      const double cost = step_cost(c.outcome);
+      if (std::isfinite(cost) && cost > settings_.threshold) ++stats_.significant;
+    }
+    const std::int64_t below = full_tree_size(k - 1) - 1;
+    Node child_node = node;
+    child_node.under_reused = reused;
+    const double step = step_cost(c.outcome);
+    if (has_infinite_cost(c.outcome.status)) {
+      tree_node(node, c.active, reused ? "cached" : std::string(to_string(c.outcome.status)), step);
+      prune(child_node, below, std::string(to_string(c.outcome.status)));
+      return;
+    }
+    if (cut(node.cost + step + lower_bound(k - 1))) {
+      tree_node(node, c.active, "bound", step);
+      prune(child_node, below, "bound");
+      return;
+    }
+    tree_node(node, c.active, reused ? "cached" : "simulated", step);
+    child_node.configuration = c.outcome.child;
+    child_node.cost = node.cost + step;
+    child_node.removed.push_back(c.active);
+    child_node.steps.push_back({c.active, step, true, c.outcome});
+    if (k - 1 == 1) {
+      const int last = child_node.configuration.objects.front();
+      child_node.removed.push_back(last);
+      child_node.steps.push_back(last_step(last));
+      tree_.push_back({child_node.removed, "last", 0.0});
+      record(child_node.removed, child_node.cost, child_node.steps);
+    } else {
+      expand(child_node);
+    }
+  }
+
+  void tree_node(const Node& parent, int active, const std::string& outcome, double cost) {
+    std::vector<int> path = parent.removed;
+    path.push_back(active);
+    tree_.push_back({std::move(path), outcome, cost});
+  }
+
+  PlanStep last_step(int object) const {
+    PlanStep s;
+    s.object = object;
+    s.simulated = false;  // nothing is left to disturb: cost 0 (docs/costs.md)
+    return s;
+  }
+
+  void prune(const Node& under, std::int64_t nodes, const std::string& reason) {
+    if (nodes == 0) return;
+    if (under.under_reused)
+      stats_.known_subtree += nodes;
+    else if (reason == "bound")
+      stats_.bound += nodes;
+    else if (reason == "active_moved")
+      stats_.active_moved += nodes;
+    else if (reason == "out_of_workspace")
+      stats_.out_of_workspace += nodes;
+    else if (reason == "planning_failure")
+      stats_.planning_failure += nodes;
+    else
+      stats_.other_failure += nodes;
+  }
+
+  void record(const std::vector<int>& order, double cost, const std::vector<PlanStep>& steps) {
+    if (!std::isfinite(cost)) return;
+    if (first_sequence_time_ < 0) first_sequence_time_ = elapsed();
+    RankedSequence s{order, cost, steps};
+    auto before = [](const RankedSequence& a, const RankedSequence& b) {
+      return a.cost < b.cost || (a.cost == b.cost && a.order < b.order);
+    };
+    const double old_limit = limit(), old_best = ranked_.empty() ? kInfinity : ranked_.front().cost;
+    ranked_.insert(std::upper_bound(ranked_.begin(), ranked_.end(), s, before), s);
+    if (static_cast<int>(ranked_.size()) > settings_.top_k) ranked_.pop_back();
+    if (hooks_.bound && (limit() != old_limit || ranked_.front().cost != old_best))
+      hooks_.bound(limit(), ranked_.front().cost);
+    report_progress();
+  }
+
+  // Speculative simulations still out: drop the queued ones, wait for the running ones.
+  void drain() {
+    in_flight_ -= dispatcher_.cancel_queued();
+    while (in_flight_ > 0) {
+      dispatcher_.wait_any();
+      --in_flight_;
+      ++stats_.simulations_run;
+    }
+    stats_.simulations_unnecessary = stats_.simulations_run - used_;
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  void report_progress() {
+    if (!hooks_.progress) return;
+    PlanProgress p;
+    p.simulated = stats_.simulated;
+    p.pruned = stats_.pruned();
+    p.in_flight = in_flight_;
+    p.full_tree = stats_.full_tree;
+    p.best_cost = ranked_.empty() ? kInfinity : ranked_.front().cost;
+    p.elapsed = elapsed();
+    hooks_.progress(p);
+  }
+
+  const Scene& scene_;
+  JobDispatcher& dispatcher_;
+  const PlannerSettings& settings_;
+  const PlannerHooks& hooks_;
+  SimilarityCache cache_;
+  SearchStatistics stats_;
+  std::vector<TreeNode> tree_;
+  std::vector<RankedSequence> ranked_;
+  std::map<std::int64_t, Outcome> arrived_;                 // outcomes received, not yet consumed
+  std::map<std::vector<double>, std::int64_t> prefetched_;  // exact (configuration, active) → job
+  std::set<std::vector<double>> prefetched_parents_;
+  std::int64_t next_job_ = 1;
+  std::int64_t in_flight_ = 0;
+  std::int64_t used_ = 0;
+  double first_sequence_time_ = -1;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+Planner::Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings settings)
+    : scene_(&scene), dispatcher_(&dispatcher), settings_(std::move(settings)) {
+  if (settings_.top_k < 1) throw std::invalid_argument("top-k must be at least 1");
+}
+
+Plan Planner::plan(const Configuration& root) {
+  Search search(*scene_, *dispatcher_, settings_, hooks_);
+  for (const Known& k : preloaded_) search.preload(k.configuration, k.active, k.outcome);
+  return search.run(root);
+}
+
+}  // namespace sda

@@ -1,0 +1,117 @@
+// Manipulation sequence planning (paper Alg. 3–4): which object to take out first, then next,
+// so that the summed step costs are least. A depth-first branch-and-bound over the lazily
+// expanded tree of removal orders, with the similarity cache, implicit pruning of failed steps,
+// exact top-K, and (mode best) an admissible lower bound and cheapest-first children.
+//
+// Parallelism without nondeterminism: expanding a node submits every child's simulation at
+// once, so all simulators are busy, but the search consumes outcomes in its own fixed order and
+// only ever reuses outcomes it has consumed. The plan is the same for any number of simulators.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "common/scene/scene.h"
+#include "common/search/job.h"
+#include "common/search/job_dispatcher.h"
+#include "coordinator/search/search_statistics.h"
+#include "coordinator/search/similarity_cache.h"
+
+namespace sda {
+
+enum class SearchMode {
+  paper,  // as the paper: children in object order, prune when the cost so far reaches the K-th best, no bound
+  best,   // lower bound k − 1 for volume costs, cheapest child first, prune only above the K-th best
+};
+
+std::string_view to_string(SearchMode mode);
+
+struct PlannerSettings {
+  SearchMode mode = SearchMode::best;
+  CostKind cost = CostKind::weighted_swept_volume;
+  PoseWeights weights = kPaperPoseWeights;
+  int top_k = 2;           // 2 gives the paper's second-ranked sequence
+  double threshold = 2.0;  // for the "significant movement" statistic
+  bool use_cache = true;
+  SimilarityTolerance tolerance;
+  bool record_trajectories = false;
+  SamplingSettings sampling;  // robust planning: each node's cost is a statistic over K samples
+};
+
+struct PlanStep {
+  int object = -1;        // index into Scene::objects
+  double cost = 0;        // this step's cost under the plan's cost kind
+  bool simulated = true;  // false for the last object, removed with nothing left to disturb
+  Outcome outcome;
+};
+
+// Ties are broken by the removal order's object indices, lexicographically.
+struct RankedSequence {
+  std::vector<int> order;  // object indices, first removed first
+  double cost = 0;         // Σ step costs
+  std::vector<PlanStep> steps;
+};
+
+struct PlanProgress {
+  std::int64_t simulated = 0, pruned = 0, in_flight = 0, full_tree = 0;
+  double best_cost = 0;  // infinity until a sequence is complete
+  double elapsed = 0;    // [s]
+};
+
+// One node of the search tree as the search met it, for pictures of the tree (sda tree, sda view).
+struct TreeNode {
+  std::vector<int> path;  // objects removed from the root to reach it; its parent drops the last
+  // simulated | cached (reused, or under a reused node) | bound (cut by the K-th best cost) |
+  // a failure status (active_moved, out_of_workspace, …) | last (the final object, not simulated)
+  std::string outcome;
+  double cost = 0;  // this step's cost; infinite for failures and unsimulated cuts
+};
+
+struct Plan {
+  std::vector<RankedSequence> ranked;  // finite sequences, best first, at most top_k
+  std::vector<TreeNode> tree;          // every node the search reached, in the order it did
+  SearchStatistics statistics;
+  double wall_time = 0;               // [s]
+  double time_to_first_sequence = 0;  // [s], or −1 when none was found
+};
+
+// What a Planner calls back as the search goes on; any may be empty.
+struct PlannerHooks {
+  std::function<void(const PlanProgress&)> progress;
+  std::function<void(double, double)> bound;
+  std::function<void(const Configuration&, int, const Outcome&)> outcome;
+};
+
+class Planner {
+ public:
+  // Both references are borrowed for the planner's lifetime.
+  Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings settings);
+
+  void on_progress(std::function<void(const PlanProgress&)> callback) { hooks_.progress = std::move(callback); }
+  // Called when the K-th best cost (the bound a branch must beat) improves: limit, best.
+  void on_bound(std::function<void(double, double)> callback) { hooks_.bound = std::move(callback); }
+  // Called for every simulated outcome the search uses: the configuration it was removed from, the object.
+  void on_outcome(std::function<void(const Configuration&, int, const Outcome&)> callback) {
+    hooks_.outcome = std::move(callback);
+  }
+  // An outcome known from before (a warm start), used as if the search had simulated it.
+  void preload(const Configuration& configuration, int active, const Outcome& outcome) {
+    preloaded_.push_back({configuration, active, outcome});
+  }
+  // `root` is the settled configuration of every object to remove.
+  Plan plan(const Configuration& root);
+
+ private:
+  const Scene* scene_;
+  JobDispatcher* dispatcher_;
+  PlannerSettings settings_;
+  struct Known {
+    Configuration configuration;
+    int active;
+    Outcome outcome;
+  };
+  std::vector<Known> preloaded_;
+  PlannerHooks hooks_;
+};
+
+}  // namespace sda

@@ -1,0 +1,15 @@
+#include "coordinator/search/search_statistics.h"
+
+namespace sda {
+
+std::int64_t full_tree_size(int objects) {
+  // n!/i! for i = n down to 1: 1, n, n(n−1), …
+  std::int64_t total = 0, level = 1;
+  for (int i = objects; i >= 1; --i) {
+    total += level;
+    level *= i;
+  }
+  return total;
+}
+
+}  // namespace sda

@@ -1,0 +1,133 @@
+// Tests common/farm/wire.h: jobs and outcomes survive the wire, and malformed messages are refused.
+#include "common/farm/wire.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sda {
+namespace {
+
+using ::testing::HasSubstr;
+
+Configuration two_objects() {
+  Configuration c;
+  c.objects = {1, 4};
+  c.poses.resize(2);
+  c.poses[0].position = {0.1, 0.2, 0.3};
+  c.poses[1].orientation = quaternion_from_rpy({0.1, 0.2, 0.3});
+  return c;
+}
+
+TEST(Wire, JobRoundTripThroughBytes) {
+  Job job;
+  job.id = 42;
+  job.configuration = two_objects();
+  job.active = 4;
+  job.cost = CostKind::path_length;
+  job.budget = 1.25;
+  job.budget_offset = 2.5;
+  job.live_bounds = false;  // the default is true
+  job.priority = 3;
+  job.sampling.samples = 4;
+  job.sampling.noise = {0.003, 0.01};
+  job.sampling.seed = 0xfeedfacecafebeefULL;  // above 2^63: travels as int64 and back
+  job.sampling.statistic = SampleStatistic::quantile;
+  job.sampling.quantile = 0.75;
+  const WireHeader header{"farm", "plan", 7, 123};
+  const auto bytes = encode(to_wire(job, header, "abc"));
+  const job_t message = decode<job_t>(bytes.data(), bytes.size(), "job");
+  EXPECT_EQ(message.farm_id, "farm");
+  EXPECT_EQ(message.scene_hash, "abc");
+  const Job back = from_wire(message);
+  EXPECT_EQ(back.id, 42);
+  EXPECT_EQ(back.active, 4);
+  EXPECT_EQ(back.cost, CostKind::path_length);
+  EXPECT_EQ(back.budget, 1.25);
+  EXPECT_EQ(back.budget_offset, 2.5);
+  EXPECT_FALSE(back.live_bounds);
+  EXPECT_EQ(back.sampling.samples, 4);
+  EXPECT_EQ(back.sampling.noise.position, 0.003);
+  EXPECT_EQ(back.sampling.noise.rotation, 0.01);
+  EXPECT_EQ(back.sampling.seed, 0xfeedfacecafebeefULL);
+  EXPECT_EQ(back.sampling.statistic, SampleStatistic::quantile);
+  EXPECT_EQ(back.sampling.quantile, 0.75);
+  EXPECT_EQ(back.configuration.objects, job.configuration.objects);
+  EXPECT_TRUE(back.configuration.poses[1].orientation.isApprox(job.configuration.poses[1].orientation, 1e-15));
+}
+
+TEST(Wire, InfiniteBudgetTravelsAsNone) {
+  Job job;
+  job.configuration = two_objects();
+  job.active = 1;
+  EXPECT_LT(to_wire(job, {}, "").budget, 0);
+  EXPECT_TRUE(std::isinf(from_wire(to_wire(job, {}, "")).budget));
+}
+
+TEST(Wire, OutcomeRoundTrip) {
+  Outcome o;
+  o.job_id = 9;
+  o.status = OutcomeStatus::out_of_workspace;
+  o.costs = {0.1, 0.2, 1.5, 1.7};
+  o.child = two_objects();
+  o.grasp = "top";
+  o.message = "'can' left the workspace";
+  o.stats = {6.5, 1.2, 3000};
+  const auto bytes = encode(to_wire(o, {}, "host:1:worker"));
+  const Outcome back = from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome"));
+  EXPECT_EQ(back.job_id, 9);
+  EXPECT_EQ(back.status, OutcomeStatus::out_of_workspace);
+  EXPECT_EQ(back.costs.weighted_swept_volume, 1.7);
+  EXPECT_EQ(back.message, o.message);
+  EXPECT_EQ(back.stats.steps, 3000);
+}
+
+TEST(Wire, TruncatedOrGarbageBytesAreRefused) {
+  Job job;
+  job.configuration = two_objects();
+  job.active = 1;
+  auto bytes = encode(to_wire(job, {}, ""));
+  EXPECT_THROW(decode<job_t>(bytes.data(), bytes.size() - 1, "job"), WireError);
+  const std::vector<std::uint8_t> garbage(100, 0xab);
+  EXPECT_THROW(decode<job_t>(garbage.data(), garbage.size(), "job"), WireError);
+  bytes.push_back(0);  // one byte too many is not one message either
+  EXPECT_THROW(decode<job_t>(bytes.data(), bytes.size(), "job"), WireError);
+}
+
+TEST(Wire, InvalidContentIsRefusedWithItsReason) {
+  Job job;
+  job.configuration = two_objects();
+  job.active = 1;
+  job_t m = to_wire(job, {}, "");
+  m.active = 2;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("not in the configuration")));
+  m = to_wire(job, {}, "");
+  m.configuration.poses[0].position[1] = NAN;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("not finite")));
+  m = to_wire(job, {}, "");
+  m.configuration.objects = {4, 1};
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("ascending")));
+  m = to_wire(job, {}, "");
+  m.cost = 9;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("unknown cost")));
+  m = to_wire(job, {}, "");
+  m.samples = 5000;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("samples must be in")));
+  m = to_wire(job, {}, "");
+  m.position_noise = -1;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("pose noise")));
+  m = to_wire(job, {}, "");
+  m.statistic = job_t::STATISTIC_QUANTILE;
+  m.quantile = 0;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("quantile must be in")));
+  m = to_wire(job, {}, "");
+  m.budget_offset = INFINITY;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("budget_offset")));
+  outcome_t o = to_wire(Outcome{}, {}, "");
+  o.status = 17;
+  EXPECT_THAT([&] { from_wire(o); }, ::testing::ThrowsMessage<WireError>(HasSubstr("unknown status")));
+}
+
+}  // namespace
+}  // namespace sda

@@ -1,0 +1,58 @@
+// Tests common/geometry/convex_overlap.h: penetration depths of boxes and triangles worked out by hand.
+#include "common/geometry/convex_overlap.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/geometry/pose.h"
+#include "common/scene/shape.h"
+
+namespace sda {
+namespace {
+
+ConvexPolytope cube_at(const Eigen::Vector3d& centre, double yaw_deg = 0, double side = 1) {
+  Pose p;
+  p.position = centre;
+  p.orientation = quaternion_from_rpy({0, 0, deg_to_rad(yaw_deg)});
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& v : hull_points(BoxShape{Eigen::Vector3d::Constant(side)})) pts.push_back(p * v);
+  return convex_polytope(pts);
+}
+
+TEST(ConvexOverlap, SeparatedCubesDoNotOverlap) {
+  EXPECT_LT(penetration_depth(cube_at({0, 0, 0}), cube_at({1.1, 0, 0})), 0);
+}
+
+TEST(ConvexOverlap, TouchingCubesOverlapByZero) {
+  EXPECT_NEAR(penetration_depth(cube_at({0, 0, 0}), cube_at({1.0, 0, 0})), 0.0, 1e-12);
+}
+
+TEST(ConvexOverlap, CubesOverlappingAlongXByAQuarter) {
+  // Centres 0.75 apart, half-sides 0.5 each: 0.5 + 0.5 − 0.75 = 0.25.
+  EXPECT_NEAR(penetration_depth(cube_at({0, 0, 0}), cube_at({0.75, 0.1, -0.05})), 0.25, 1e-12);
+}
+
+TEST(ConvexOverlap, RotatedCubesCornerDepth) {
+  // A cube turned 45° about z reaches √2/2 from its centre along x. Centred at 0.5 + √2/2 − 0.05,
+  // its corner edge enters the other cube's +x face by 0.05.
+  const double x = 0.5 + std::sqrt(0.5) - 0.05;
+  EXPECT_NEAR(penetration_depth(cube_at({0, 0, 0}), cube_at({x, 0, 0}, 45)), 0.05, 1e-9);
+}
+
+TEST(ConvexOverlap, TriangleThroughABox) {
+  // A horizontal triangle 0.1 below a unit cube's top face, spanning it: pushing the cube up by
+  // 0.1 (or the triangle down by 0.9) separates them; 0.1 is the shorter.
+  const ConvexPolytope cube = cube_at({0, 0, 0});
+  const ConvexPolytope tri = triangle_polytope({-3, -3, 0.4}, {3, -3, 0.4}, {0, 3, 0.4});
+  EXPECT_NEAR(penetration_depth(cube, tri), 0.1, 1e-12);
+  EXPECT_LT(penetration_depth(cube, triangle_polytope({-3, -3, 0.6}, {3, -3, 0.6}, {0, 3, 0.6})), 0);
+}
+
+TEST(ConvexOverlap, TriangleBesideABoxDoesNotOverlap) {
+  // In the plane z = 0 but entirely at x > 0.6: the in-plane edge normal separates them.
+  EXPECT_LT(penetration_depth(cube_at({0, 0, 0}), triangle_polytope({0.6, 0, 0}, {2, -1, 0}, {2, 1, 0})), 0);
+}
+
+}  // namespace
+}  // namespace sda

@@ -1,0 +1,251 @@
+// Tests the farm's work plane (coordinator/farm/zmq_dispatcher.h, worker/farm/farm_worker.h) over ZeroMQ
+// inproc:// in one process: the plan equals the embedded one, leases redo hung jobs, and
+// malformed or foreign messages are counted and ignored.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <map>
+#include <memory>
+#include <thread>
+#include <zmq.hpp>
+#include <zmq_addon.hpp>
+
+#include "common/farm/scene_bundle.h"
+#include "common/farm/wire.h"
+#include "common/farm/zmq_native.h"
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/farm/zmq_dispatcher.h"
+#include "coordinator/search/planner.h"
+#include "worker/farm/farm_worker.h"
+#include "worker/simbody/simbody_simulator.h"
+#include "worker/synthetic/synthetic_simulator.h"
+
+namespace sda {
+namespace {
+
+const std::string kScene = std::string(SDA_SOURCE_DIR) + "/scenes/benchmark/container6.yaml";
+
+// Worker threads for the duration of a test.
+class Workers {
+ public:
+  Workers(ZmqContext& context, const std::string& endpoint, int count, SimulatorFactory factory,
+          const std::string& farm = "sda", std::shared_ptr<LiveBounds> bounds = nullptr) {
+    for (int i = 0; i < count; ++i) {
+      FarmWorkerSettings s;
+      s.coordinator = endpoint;
+      s.farm_id = farm;
+      static std::atomic<int> serial{0};  // identities must be unique on a ROUTER
+      s.worker_id = farm + "-worker-" + std::to_string(serial++);
+      s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-test-" + std::to_string(::getpid()));
+      s.request_interval = 0.1;
+      s.bounds = bounds;
+      workers_.push_back(std::make_unique<FarmWorker>(context, s, factory));
+    }
+    for (auto& w : workers_) threads_.emplace_back([this, &w] { w->run(stop_); });
+  }
+  ~Workers() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+  FarmWorker& operator[](int i) { return *workers_[i]; }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::unique_ptr<FarmWorker>> workers_;
+  std::vector<std::thread> threads_;
+};
+
+SimulatorFactory synthetic(std::uint64_t seed) {
+  return [seed](const Scene&) { return std::make_unique<SyntheticSimulator>(seed); };
+}
+
+void expect_same_plan(const Plan& a, const Plan& b) {
+  ASSERT_EQ(a.ranked.size(), b.ranked.size());
+  for (std::size_t r = 0; r < a.ranked.size(); ++r) {
+    EXPECT_EQ(a.ranked[r].order, b.ranked[r].order);
+    EXPECT_EQ(a.ranked[r].cost, b.ranked[r].cost);
+  }
+  EXPECT_EQ(a.statistics.simulated, b.statistics.simulated);
+}
+
+Plan embedded(const Simulator& sim, const Scene& scene, const Configuration& root) {
+  ThreadPoolDispatcher pool(sim, 2);
+  return Planner(scene, pool, PlannerSettings{}).plan(root);
+}
+
+TEST(Farm, SyntheticPlanOverZeroMqEqualsTheEmbeddedPlan) {
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(77);
+  const Configuration root = synthetic_configuration(6);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-synthetic", bundle_scene(kScene, scene), {"sda", "plan-1"});
+  Workers workers(context, dispatcher.endpoint(), 2, synthetic(77));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_EQ(dispatcher.counters().scenes_sent, 2);  // once per worker
+  EXPECT_EQ(dispatcher.counters().malformed, 0);
+}
+
+TEST(Farm, SimbodyPlanOverZeroMqEqualsTheEmbeddedPlan) {
+  const std::string file = std::string(SDA_SOURCE_DIR) + "/scenes/examples/three_cartons.yaml";
+  const Scene scene = load_scene(file);
+  const SimbodySimulator simulator(scene);
+  const Configuration root = simulator.settle(perceived_configuration(scene)).child;
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-simbody", bundle_scene(file, scene), {"sda", "plan-2"});
+  Workers workers(context, dispatcher.endpoint(), 2,
+                  [](const Scene& s) { return std::make_unique<SimbodySimulator>(s); });
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  ASSERT_FALSE(farm.ranked.empty());
+  expect_same_plan(farm, embedded(simulator, scene, root));  // bit-identical costs across processes' threads
+}
+
+// Never answers its first job: a worker that hangs.
+class HangingOnce final : public Simulator {
+ public:
+  explicit HangingOnce(std::uint64_t seed) : inner_(seed) {}
+  Outcome simulate(const Job& job) const override {
+    if (!hung_.exchange(true)) std::this_thread::sleep_for(std::chrono::seconds(4));
+    return inner_.simulate(job);
+  }
+  Outcome settle(const Configuration& c) const override { return inner_.settle(c); }
+
+ private:
+  SyntheticSimulator inner_;
+  mutable std::atomic<bool> hung_{false};
+};
+
+TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(5);
+  const Configuration root = synthetic_configuration(4);
+  ZmqContext context;
+  WorkPlaneSettings settings{"sda", "plan-3"};
+  settings.job_deadline = 0.5;  // far shorter than the 4 s hang
+  ZmqDispatcher dispatcher(context, "inproc://farm-hang", bundle_scene(kScene, scene), settings);
+  Workers hanging(context, dispatcher.endpoint(), 1, [](const Scene&) { return std::make_unique<HangingOnce>(5); });
+  Workers healthy(context, dispatcher.endpoint(), 1, synthetic(5));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_GE(dispatcher.counters().requeued, 1);
+}
+
+// Stops a job as exceeds_budget when its live budget is below its cost of 1.5, else finishes it.
+class LiveBudgetProbe final : public Simulator {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    o.child = without(job.configuration, job.active);
+    o.costs.weighted_swept_volume = 1.5;
+    if (job.live_budget && job.live_budget() < 1.5) o.status = OutcomeStatus::exceeds_budget;
+    return o;
+  }
+  Outcome settle(const Configuration& c) const override {
+    Outcome o;
+    o.child = c;
+    return o;
+  }
+};
+
+TEST(Farm, ARerunToTheEndIsDeafToLiveBounds) {
+  // The farm has heard a limit of 2 for the plan; a job whose path so far plus bound is 1 then
+  // has a live budget of 1, below its cost. An ordinary job stops on it; a rerun to the end
+  // (live_bounds false, as the planner sends when a budget did not cut) must not.
+  const Scene scene = load_scene(kScene);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-live", bundle_scene(kScene, scene),
+                           WorkPlaneSettings{"sda", "plan-l"});
+  auto bounds = std::make_shared<LiveBounds>();
+  bounds->update("plan-l", 2.0);
+  Workers worker(
+      context, dispatcher.endpoint(), 1, [](const Scene&) { return std::make_unique<LiveBudgetProbe>(); }, "sda",
+      bounds);
+  Job job;
+  job.configuration = synthetic_configuration(3);
+  job.active = job.configuration.objects[0];
+  job.budget_offset = 1.0;
+  job.id = 1;
+  dispatcher.submit(job);
+  job.id = 2;
+  job.live_bounds = false;
+  dispatcher.submit(job);
+  std::map<std::int64_t, OutcomeStatus> status;
+  for (int i = 0; i < 2; ++i) {
+    const Outcome o = dispatcher.wait_any();
+    status[o.job_id] = o.status;
+  }
+  EXPECT_EQ(status[1], OutcomeStatus::exceeds_budget);
+  EXPECT_EQ(status[2], OutcomeStatus::ok);
+}
+
+TEST(Farm, GarbageAndOtherFarmsAreCountedAndIgnored) {
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(9);
+  const Configuration root = synthetic_configuration(4);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-garbage", bundle_scene(kScene, scene), {"sda", "plan-4"});
+  // A peer that sends nonsense: a bad type, a bad payload, the wrong number of frames.
+  zmq::socket_t rogue(native(context), zmq::socket_type::dealer);
+  rogue.connect(dispatcher.endpoint());
+  rogue.send(zmq::str_buffer("hello"), zmq::send_flags::sndmore);
+  rogue.send(zmq::str_buffer("world"), zmq::send_flags::none);
+  rogue.send(zmq::str_buffer("request"), zmq::send_flags::sndmore);
+  rogue.send(zmq::str_buffer("\x01\x02\x03"), zmq::send_flags::none);
+  rogue.send(zmq::str_buffer("lonely"), zmq::send_flags::none);
+  Workers other_farm(context, dispatcher.endpoint(), 1, synthetic(9), "another-farm");
+  Workers ours(context, dispatcher.endpoint(), 1, synthetic(9));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_GE(dispatcher.counters().malformed, 3);
+  EXPECT_GE(dispatcher.counters().foreign, 1);
+  EXPECT_EQ(other_farm[0].counters().jobs, 0);
+}
+
+TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
+  // A peer that registers as a one-thread worker and swallows every job it is sent, while its
+  // requests keep saying it holds none: those jobs were lost, and must be redone elsewhere.
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(11);
+  const Configuration root = synthetic_configuration(4);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-lossy", bundle_scene(kScene, scene), {"sda", "plan-5"});
+  std::atomic<bool> stop{false};
+  std::atomic<int> swallowed{0};
+  std::thread lossy([&] {
+    zmq::socket_t s(native(context), zmq::socket_type::dealer);
+    s.set(zmq::sockopt::routing_id, "lossy");
+    s.connect(dispatcher.endpoint());
+    while (!stop) {
+      work_request_t m;
+      m.farm_id = "sda";
+      m.worker_id = "lossy";
+      m.threads = 1;
+      m.free_slots = 1;
+      m.num_jobs = 0;
+      const auto bytes = encode(m);
+      const std::array<zmq::const_buffer, 2> frames{zmq::str_buffer("request"), zmq::buffer(bytes)};
+      zmq::send_multipart(s, frames);
+      std::vector<zmq::message_t> parts;
+      zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, std::chrono::milliseconds(200)) > 0)
+        while (zmq::recv_multipart(s, std::back_inserter(parts), zmq::recv_flags::dontwait)) {
+          if (parts[0].to_string() == "job") ++swallowed;
+          parts.clear();
+        }
+    }
+  });
+  Workers healthy(context, dispatcher.endpoint(), 1, synthetic(11));
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  stop = true;
+  lossy.join();
+  expect_same_plan(farm, embedded(sim, scene, root));
+  EXPECT_GT(swallowed, 0);
+  EXPECT_GE(dispatcher.counters().requeued, swallowed);
+}
+
+}  // namespace
+}  // namespace sda

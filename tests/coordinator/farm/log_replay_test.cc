@@ -1,0 +1,94 @@
+// Tests coordinator/farm/log_replay.h on LCM log files written here with lcm::LogFile, as
+// lcm-logger writes them.
+#include "coordinator/farm/log_replay.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <lcm/lcm-cpp.hpp>
+#include <string>
+#include <vector>
+
+#include "common/farm/lcm_bus.h"
+#include "common/farm/wire.h"
+#include "sda/cache_entry_t.hpp"
+#include "sda/plan_summary_t.hpp"
+
+namespace sda {
+namespace {
+
+class LogWriter {
+ public:
+  explicit LogWriter(const std::string& path) : log_(path, "w") {}
+  template <typename Message>
+  void write(const char* channel, const Message& m) {
+    std::vector<std::uint8_t> bytes = encode(m);
+    lcm::LogEvent e;
+    e.eventnum = next_;
+    e.timestamp = 1000000 + 1000 * next_++;
+    e.channel = channel;
+    e.datalen = static_cast<int32_t>(bytes.size());
+    e.data = bytes.data();
+    log_.writeEvent(&e);
+  }
+
+ private:
+  lcm::LogFile log_;
+  int64_t next_ = 0;
+};
+
+Configuration two_objects() {
+  Configuration c;
+  c.objects = {0, 1};
+  c.poses.resize(2);
+  c.poses[1].position = {0.5, 0, 0};
+  return c;
+}
+
+cache_entry_t entry(const Configuration& c, int active, OutcomeStatus status, double cost, const std::string& worker) {
+  Outcome o;
+  o.status = status;
+  o.costs.weighted_swept_volume = cost;
+  o.child = without(c, active);
+  o.worker = worker;
+  cache_entry_t m;
+  m.farm_id = "sda";
+  m.plan_id = "p";
+  m.configuration = to_wire(c);
+  m.active = active;
+  m.outcome = to_wire(o, {"sda", "p", 0, 0}, worker);
+  return m;
+}
+
+TEST(LogReplay, AStepIsTheCompleteOutcomeNotTheBudgetStoppedOne) {
+  // The first removal was stopped at a budget on one worker and run to the end on another; the
+  // plan used the complete outcome, so the replay shows that one.
+  const std::string path = (std::filesystem::temp_directory_path() / "sda-log-replay-test.lcmlog").string();
+  {
+    LogWriter log(path);
+    log.write(kCacheChannel, entry(two_objects(), 0, OutcomeStatus::exceeds_budget, 1.2, "worker-a"));
+    log.write(kCacheChannel, entry(two_objects(), 0, OutcomeStatus::ok, 1.0004, "worker-b"));
+    plan_summary_t summary;
+    summary.farm_id = "sda";
+    summary.plan_id = "p";
+    summary.scene_name = "two";
+    summary.object_names = {"a", "b"};
+    summary.objects = {0, 1};
+    summary.step_costs = {1.0004, 0};
+    summary.num_steps = 2;
+    summary.cost = 1.0004;
+    log.write(kPlanChannel, summary);
+  }
+  const Replay r = replay_log(path);
+  std::remove(path.c_str());
+  ASSERT_TRUE(r.finished);
+  ASSERT_EQ(r.steps.size(), 2u);
+  ASSERT_TRUE(r.steps[0].found);
+  EXPECT_EQ(r.steps[0].outcome.status, OutcomeStatus::ok);
+  EXPECT_EQ(r.steps[0].outcome.worker, "worker-b");
+  EXPECT_FALSE(r.steps[1].simulated);
+}
+
+}  // namespace
+}  // namespace sda

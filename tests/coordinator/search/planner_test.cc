@@ -1,0 +1,273 @@
+// Tests coordinator/search/planner.h against exhaustive enumeration, on the synthetic simulator.
+#include "coordinator/search/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "common/search/sampling_simulator.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "worker/synthetic/synthetic_simulator.h"
+
+namespace sda {
+namespace {
+
+struct Ranked {
+  double cost;
+  std::vector<int> order;
+  bool operator<(const Ranked& o) const { return cost < o.cost || (cost == o.cost && order < o.order); }
+};
+
+// Every removal order, simulated step by step with no cache and no pruning; finite ones only.
+void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
+               std::vector<Ranked>& out, const SamplingSettings& sampling = {}) {
+  if (c.objects.size() == 1) {
+    order.push_back(c.objects[0]);
+    out.push_back({cost, order});
+    return;
+  }
+  for (int active : c.objects) {
+    Job job;
+    job.configuration = c;
+    job.active = active;
+    job.cost = kind;
+    job.sampling = sampling;
+    const Outcome o = sim.simulate(job);
+    if (has_infinite_cost(o.status)) continue;
+    std::vector<int> next = order;
+    next.push_back(active);
+    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling);
+  }
+}
+
+std::vector<Ranked> exhaustive_top(const Simulator& sim, CostKind kind, const Configuration& root, int k,
+                                   const SamplingSettings& sampling = {}) {
+  std::vector<Ranked> all;
+  enumerate(sim, kind, root, 0, {}, all, sampling);
+  std::sort(all.begin(), all.end());
+  if (static_cast<int>(all.size()) > k) all.resize(k);
+  return all;
+}
+
+Plan plan_with(const Simulator& sim, const Configuration& root, PlannerSettings settings, int threads) {
+  ThreadPoolDispatcher dispatcher(sim, threads);
+  const Scene scene;  // the synthetic simulator needs no scene
+  return Planner(scene, dispatcher, settings).plan(root);
+}
+
+void expect_adds_up(const SearchStatistics& s, int objects) {
+  EXPECT_EQ(s.full_tree, full_tree_size(objects));
+  EXPECT_EQ(s.nodes_accounted(), s.full_tree)
+      << "root " << s.root << " simulated " << s.simulated << " known " << s.known_subtree << " bound " << s.bound
+      << " moved " << s.active_moved << " out " << s.out_of_workspace << " planning " << s.planning_failure;
+  EXPECT_GE(s.simulations_run, s.simulated);
+  EXPECT_EQ(s.simulations_run - s.simulations_unnecessary, s.simulated);
+}
+
+TEST(SearchStatistics, FullTreeSizeIsTheSumOfPermutationPrefixes) {
+  // Σ n!/i!: n = 4 gives 1 + 4 + 12 + 24 = 41 (the paper's Fig. 3); n = 6 gives 1 + 6 + 30 + 120 + 360 + 720.
+  EXPECT_EQ(full_tree_size(1), 1);
+  EXPECT_EQ(full_tree_size(4), 41);
+  EXPECT_EQ(full_tree_size(6), 1237);
+}
+
+TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
+  int with_cache_hits = 0, with_failures = 0;
+  for (int instance = 0; instance < 200; ++instance) {
+    const int n = 3 + instance % 4;
+    const CostKind kind = instance % 3 == 2 ? CostKind::path_length : CostKind::weighted_swept_volume;
+    const SyntheticSimulator sim(1000 + instance);
+    const Configuration root = synthetic_configuration(n);
+    const std::vector<Ranked> expected = exhaustive_top(sim, kind, root, 2);
+    for (SearchMode mode : {SearchMode::paper, SearchMode::best}) {
+      PlannerSettings settings;
+      settings.mode = mode;
+      settings.cost = kind;
+      settings.top_k = 2;
+      const Plan plan = plan_with(sim, root, settings, 1);
+      SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)));
+      ASSERT_EQ(plan.ranked.size(), expected.size());
+      for (std::size_t r = 0; r < expected.size(); ++r) {
+        EXPECT_EQ(plan.ranked[r].cost, expected[r].cost);
+        EXPECT_EQ(plan.ranked[r].order, expected[r].order);
+        double sum = 0;
+        for (const auto& step : plan.ranked[r].steps) sum += step.cost;
+        EXPECT_DOUBLE_EQ(sum, plan.ranked[r].cost);
+      }
+      expect_adds_up(plan.statistics, n);
+      with_cache_hits += plan.statistics.known_subtree > 0;
+      with_failures +=
+          plan.statistics.active_moved + plan.statistics.out_of_workspace + plan.statistics.planning_failure > 0;
+    }
+  }
+  // The instances must exercise what they test.
+  EXPECT_GT(with_cache_hits, 20);
+  EXPECT_GT(with_failures, 100);
+}
+
+TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
+  // Each node's cost is the mean over 3 samples (synthetic: costs hash the perturbed poses), so
+  // the bound and the cache must work on that statistic for the plan to stay exact.
+  int cache_hits = 0;
+  for (int instance = 0; instance < 40; ++instance) {
+    const SyntheticSimulator synthetic(7000 + instance, 0.05);
+    const SamplingSimulator sim(synthetic);
+    SamplingSettings sampling;
+    sampling.samples = 3;
+    sampling.noise = {0.003, 0.02};
+    sampling.seed = instance;
+    const Configuration root = synthetic_configuration(3 + instance % 3);
+    const auto expected = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 2, sampling);
+    PlannerSettings settings;
+    settings.sampling = sampling;
+    const Plan plan = plan_with(sim, root, settings, 2);
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    ASSERT_EQ(plan.ranked.size(), expected.size());
+    for (std::size_t r = 0; r < expected.size(); ++r) {
+      EXPECT_EQ(plan.ranked[r].order, expected[r].order);
+      EXPECT_DOUBLE_EQ(plan.ranked[r].cost, expected[r].cost);
+    }
+    cache_hits += plan.statistics.known_subtree > 0;
+  }
+  EXPECT_GT(cache_hits, 0);  // the cache was exercised on the statistic (2 of these 40 hit it)
+}
+
+// Synthetic: every step costs exactly 1, but a job with a finite budget reports exceeds_budget
+// at exactly its budget — a simulator whose running cost passes the budget by a rounding error.
+class BudgetAtTheEdgeSimulator final : public Simulator {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    o.child = without(job.configuration, job.active);
+    o.costs.weighted_swept_volume = 1;
+    if (std::isfinite(job.budget) && job.budget <= 1) {
+      o.status = OutcomeStatus::exceeds_budget;
+      o.costs.weighted_swept_volume = job.budget;
+    }
+    return o;
+  }
+  Outcome settle(const Configuration& c) const override {
+    Outcome o;
+    o.child = c;
+    return o;
+  }
+};
+
+TEST(Planner, ABudgetExceededOnlyByRoundingIsSimulatedToTheEndOnce) {
+  // Every order ties at n − 1. Before the fix the planner asked for the same budgeted job again
+  // and again, forever (seen on logistics scene 1, where every step costs 1.0000).
+  const BudgetAtTheEdgeSimulator sim;
+  const Plan plan = plan_with(sim, synthetic_configuration(4), PlannerSettings{}, 2);
+  ASSERT_EQ(plan.ranked.size(), 2u);
+  EXPECT_EQ(plan.ranked[0].cost, 3.0);
+  EXPECT_EQ(plan.ranked[0].order, (std::vector<int>{0, 1, 2, 3}));  // ties: lexicographic
+  EXPECT_EQ(plan.ranked[1].order, (std::vector<int>{0, 1, 3, 2}));
+  expect_adds_up(plan.statistics, 4);
+  EXPECT_LE(plan.statistics.simulations_run, 2 * full_tree_size(4));
+}
+
+TEST(Planner, TheTreeHoldsEveryNodeReachedWithItsParentFirstAndTheBestPath) {
+  for (int instance = 0; instance < 20; ++instance) {
+    const SyntheticSimulator sim(3000 + instance);
+    const Plan plan = plan_with(sim, synthetic_configuration(4 + instance % 2), PlannerSettings{}, 1);
+    if (plan.ranked.empty()) continue;
+    std::set<std::vector<int>> seen{{}};
+    for (const auto& n : plan.tree) {
+      ASSERT_FALSE(n.path.empty());
+      EXPECT_TRUE(seen.count(std::vector<int>(n.path.begin(), n.path.end() - 1))) << "parent after child";
+      EXPECT_TRUE(seen.insert(n.path).second) << "node twice";
+    }
+    const auto& best = plan.ranked[0].order;
+    for (std::size_t depth = 1; depth <= best.size(); ++depth) {
+      const std::vector<int> prefix(best.begin(), best.begin() + depth);
+      const auto it =
+          std::find_if(plan.tree.begin(), plan.tree.end(), [&](const TreeNode& n) { return n.path == prefix; });
+      ASSERT_NE(it, plan.tree.end()) << "best path node missing at depth " << depth;
+      EXPECT_EQ(it->outcome, depth == best.size() ? "last" : it->outcome == "cached" ? "cached" : "simulated");
+    }
+  }
+}
+
+TEST(Planner, TopKMatchesExhaustiveTopK) {
+  for (int instance = 0; instance < 20; ++instance) {
+    const SyntheticSimulator sim(5000 + instance, 0.05);
+    const Configuration root = synthetic_configuration(5);
+    const auto expected = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 5);
+    PlannerSettings settings;
+    settings.top_k = 5;
+    const Plan plan = plan_with(sim, root, settings, 1);
+    ASSERT_EQ(plan.ranked.size(), expected.size());
+    for (std::size_t r = 0; r < expected.size(); ++r) EXPECT_EQ(plan.ranked[r].order, expected[r].order) << r;
+  }
+}
+
+TEST(Planner, ThePlanDoesNotDependOnTheNumberOfSimulators) {
+  for (int instance = 0; instance < 30; ++instance) {
+    const int n = 4 + instance % 3;
+    const SyntheticSimulator sim(9000 + instance);
+    const Configuration root = synthetic_configuration(n);
+    for (SearchMode mode : {SearchMode::paper, SearchMode::best}) {
+      PlannerSettings settings;
+      settings.mode = mode;
+      const Plan one = plan_with(sim, root, settings, 1);
+      for (int threads : {2, 4}) {
+        const Plan many = plan_with(sim, root, settings, threads);
+        SCOPED_TRACE("instance " + std::to_string(instance) + " threads " + std::to_string(threads));
+        ASSERT_EQ(many.ranked.size(), one.ranked.size());
+        for (std::size_t r = 0; r < one.ranked.size(); ++r) {
+          EXPECT_EQ(many.ranked[r].order, one.ranked[r].order);
+          EXPECT_EQ(many.ranked[r].cost, one.ranked[r].cost);
+        }
+        EXPECT_EQ(many.statistics.simulated, one.statistics.simulated);
+        expect_adds_up(many.statistics, n);
+      }
+    }
+  }
+}
+
+TEST(Planner, TheBoundPrunesMoreThanThePapersRule) {
+  // Not a speed assertion: the admissible bound can only cut branches the paper's rule keeps,
+  // so over many instances mode best needs no more simulations in total.
+  std::int64_t paper = 0, best = 0;
+  for (int instance = 0; instance < 20; ++instance) {
+    const SyntheticSimulator sim(700 + instance);
+    const Configuration root = synthetic_configuration(6);
+    PlannerSettings settings;
+    settings.mode = SearchMode::paper;
+    paper += plan_with(sim, root, settings, 1).statistics.simulated;
+    settings.mode = SearchMode::best;
+    best += plan_with(sim, root, settings, 1).statistics.simulated;
+  }
+  EXPECT_LT(best, paper);
+}
+
+TEST(Planner, NoFiniteSequenceGivesAnEmptyPlan) {
+  const SyntheticSimulator sim(1, 1.0);  // every step fails
+  const Plan plan = plan_with(sim, synthetic_configuration(4), PlannerSettings{}, 2);
+  EXPECT_TRUE(plan.ranked.empty());
+  expect_adds_up(plan.statistics, 4);
+  EXPECT_EQ(plan.statistics.simulated, 4);  // the root's children fail: nothing below is tried
+}
+
+TEST(SimilarityCache, SimilarConfigurationsShareOutcomes) {
+  Configuration a = synthetic_configuration(3), b = a, far = a, other = a;
+  b.poses[1].position.x() += 0.001;  // 1 mm: within the 5 mm tolerance
+  b.poses[2].orientation = quaternion_from_rpy({0, 0, deg_to_rad(1)});
+  far.poses[1].position.x() += 0.02;
+  other.objects = {0, 1, 3};
+  SimilarityCache cache;
+  Outcome o;
+  o.costs.swept_volume = 1.5;
+  cache.store(a, 1, o);
+  ASSERT_NE(cache.find(b, 1), nullptr);
+  EXPECT_EQ(cache.find(b, 1)->costs.swept_volume, 1.5);
+  EXPECT_EQ(cache.find(b, 2), nullptr);      // another active object
+  EXPECT_EQ(cache.find(far, 1), nullptr);    // 2 cm away
+  EXPECT_EQ(cache.find(other, 1), nullptr);  // other objects
+}
+
+}  // namespace
+}  // namespace sda

@@ -1,0 +1,333 @@
+// Tests worker/simbody/simbody_simulator.h with real Simbody: what removing an object does to the others.
+#include "worker/simbody/simbody_simulator.h"
+#include "common/search/perceived_configuration.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "common/scene/scene_loader.h"
+
+namespace sda {
+namespace {
+
+Scene scene_file(const std::string& relative) { return load_scene(std::string(SDA_SOURCE_DIR) + "/" + relative); }
+
+Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
+
+Outcome remove(const Scene& scene, const std::string& name, bool trajectories = false) {
+  const SimbodySimulator simulator(scene);
+  const Outcome settled = simulator.settle(perceived_configuration(scene));
+  EXPECT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
+  Job job;
+  job.configuration = settled.child;
+  job.active = scene.object_index(name);
+  job.record_trajectories = trajectories;
+  return simulator.simulate(job);
+}
+
+TEST(SimbodySimulator, StackSettlesWhereItStands) {
+  // Three cartons resting flush on each other and the floor are in equilibrium: settling moves
+  // them by no more than the contact springs' compression (stiff: well under a millimetre).
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const SimbodySimulator simulator(scene);
+  const Outcome settled = simulator.settle(perceived_configuration(scene));
+  ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
+  for (std::size_t i = 0; i < settled.child.poses.size(); ++i)
+    EXPECT_LT((settled.child.poses[i].position - scene.objects[i].pose.position).norm(), 2e-3);
+}
+
+TEST(SimbodySimulator, RemovingTheTopCartonLeavesTheOthersAlone) {
+  // Lifting the top carton off and pulling it out touches nothing else: the cartons below feel
+  // only the loss of its weight (a spring rebound of fractions of a millimetre), so c_w ≈ 1.
+  const Outcome out = remove(scene_file("scenes/examples/three_cartons.yaml"), "top");
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  EXPECT_LT(out.costs.weighted_swept_volume, 1.1);
+  EXPECT_LT(out.costs.pose_shift, 0.005);
+  EXPECT_EQ(out.child.objects.size(), 2u);
+}
+
+TEST(SimbodySimulator, RemovingTheBottomCartonDropsTheOthers) {
+  // Pulling the bottom carton out from under two others takes their support away: they drop
+  // ~0.3 m (c_w with z weighted 2 is then far above 2) or ride out of the workspace on it.
+  const Outcome out = remove(scene_file("scenes/examples/three_cartons.yaml"), "bottom");
+  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.costs.weighted_swept_volume > 2)
+      << to_string(out.status) << " c_w " << out.costs.weighted_swept_volume;
+}
+
+const std::string kWedged = R"(name: wedged
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: lip, box: {size: [0.05, 1.0, 0.35]}, pose: {xyz: [0.37, 0, 0.175]}}
+  - {name: lid, box: {size: [1.0, 1.0, 0.05]}, pose: {xyz: [0.6, 0, 0.335]}}
+workspace: {min: [-0.5, -0.6, -0.02], max: [1.2, 0.6, 1.0]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 2, pose: {xyz: [0.6, 0, 0.15]}}
+)";
+
+TEST(SimbodySimulator, WedgedBoxIsAPlanningFailure) {
+  // A lip in front covers the whole access face and a lid lies 1 cm above the box: the paddle
+  // cannot reach the front face without passing through the lip, nor the top through the lid.
+  const Outcome out = remove(scene_text(kWedged), "box");
+  EXPECT_EQ(out.status, OutcomeStatus::planning_failure);
+  EXPECT_NE(out.message.find("access: the gripper hits 'lip'"), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("top: the gripper hits 'lid'"), std::string::npos) << out.message;
+}
+
+TEST(SimbodySimulator, ReleaseDoesNotThrowTheActiveObject) {
+  // The path ends at rest and the paddle never touches the active object, so after the grasp
+  // lets go only gravity acts: the carton falls straight down. In its first 0.1 s (a 5 cm fall,
+  // before it lands) it may not move sideways by more than a millimetre.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const Outcome out = remove(scene, "top", true);
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  const auto& traj = out.trajectories[scene.object_index("top")].poses;
+  const std::size_t release = static_cast<std::size_t>(out.release_time / out.record_interval) + 1;
+  ASSERT_LT(release + 10, traj.size());
+  const Eigen::Vector3d sideways = traj[release + 10].position - traj[release].position;
+  EXPECT_LT(std::hypot(sideways.x(), sideways.y()), 1e-3);
+  EXPECT_LT(sideways.z(), -0.02);  // it is falling: ½ g t² ≈ 4.9 cm after 0.1 s
+}
+
+TEST(SimbodySimulator, GraspedObjectMovesRigidlyWithTheGripper) {
+  // From the grasp to the release the carton is held where it was grasped: its offset from the
+  // translating gripper and its orientation stay fixed (to rounding), while the gripper carries
+  // it well over a metre out of the container.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const Outcome out = remove(scene, "top", true);
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  const auto& carton = out.trajectories[scene.object_index("top")].poses;
+  const auto& gripper = out.gripper_trajectory;
+  const auto first = static_cast<std::size_t>(out.grasp_time / out.record_interval) + 1;
+  const auto last = static_cast<std::size_t>(out.release_time / out.record_interval);
+  ASSERT_LT(last, carton.size());
+  const Eigen::Vector3d offset = carton[first].position - gripper[first].position;
+  for (std::size_t k = first; k <= last; ++k) {
+    EXPECT_LT((carton[k].position - gripper[k].position - offset).norm(), 1e-9) << "sample " << k;
+    EXPECT_LT(carton[k].orientation.angularDistance(carton[first].orientation), 1e-9) << "sample " << k;
+  }
+  EXPECT_GT((gripper[last].position - gripper[first].position).norm(), 1.0);
+}
+
+TEST(SimbodySimulator, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
+  // Each call builds its own system; Simbody is deterministic, so the same job must give the
+  // same bits every time, on any thread, while another simulation runs beside it.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const SimbodySimulator simulator(scene);
+  Job job;
+  job.configuration = perceived_configuration(scene);
+  job.active = scene.object_index("middle");
+  const Outcome first = simulator.simulate(job);
+  Outcome a, b;
+  std::thread ta([&] { a = simulator.simulate(job); });
+  std::thread tb([&] { b = simulator.simulate(job); });
+  ta.join();
+  tb.join();
+  for (const Outcome* o : {&a, &b}) {
+    EXPECT_EQ(o->status, first.status);
+    EXPECT_EQ(o->costs.weighted_swept_volume, first.costs.weighted_swept_volume);
+    EXPECT_EQ(o->costs.path_length, first.costs.path_length);
+    EXPECT_EQ(o->stats.steps, first.stats.steps);
+    ASSERT_EQ(o->child.poses.size(), first.child.poses.size());
+    for (std::size_t i = 0; i < first.child.poses.size(); ++i) {
+      EXPECT_EQ(o->child.poses[i].position, first.child.poses[i].position);
+      EXPECT_EQ(o->child.poses[i].orientation.coeffs(), first.child.poses[i].orientation.coeffs());
+    }
+  }
+}
+
+TEST(SimbodySimulator, BudgetStopsTheSimulationEarlyWithALowerBound) {
+  // Removing the middle carton disturbs the top one a lot (c_w ≫ 1.5); with a budget of 1.5
+  // the run stops as soon as the running c_w passes it, which only ever grows.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const SimbodySimulator simulator(scene);
+  Job job;
+  job.configuration = perceived_configuration(scene);
+  job.active = scene.object_index("middle");
+  job.budget = 1.5;
+  const Outcome out = simulator.simulate(job);
+  ASSERT_EQ(out.status, OutcomeStatus::exceeds_budget) << to_string(out.status);
+  EXPECT_GT(out.costs.weighted_swept_volume, 1.5);
+  job.budget = std::numeric_limits<double>::infinity();
+  const Outcome full = simulator.simulate(job);
+  EXPECT_LT(out.stats.simulated_time, full.stats.simulated_time);
+}
+
+}  // namespace
+}  // namespace sda
+
+namespace sda {
+namespace {
+
+const std::string kFloorScene = R"(name: floor-scene
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
+workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+)";
+
+TEST(SimbodyPhysics, PyramidBridgeStaysWhenTakenFirstAndDropsWhenABaseGoes) {
+  // A 0.6 m beam bridges two cubes 0.3 m apart (centres 0.32 m apart). Taken first, nothing
+  // else is touched (c_w ≈ 1). Pulling a base out removes one of the beam's two supports; its
+  // centre of mass is then over empty space and it tips down by up to 0.3 m: with z weighted 2
+  // that is far above c_w 2 (or it leaves the workspace).
+  const Scene pyramid = scene_text(kFloorScene + R"(
+  - {name: left, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, -0.16, 0.15]}}
+  - {name: right, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.16, 0.15]}}
+  - {name: bridge, box: {size: [0.3, 0.62, 0.1]}, mass: 2, pose: {xyz: [0.6, 0, 0.35]}}
+)");
+  const Outcome bridge_first = remove(pyramid, "bridge");
+  ASSERT_EQ(bridge_first.status, OutcomeStatus::ok) << bridge_first.message;
+  EXPECT_LT(bridge_first.costs.weighted_swept_volume, 1.1);
+  const Outcome base_first = remove(pyramid, "left");
+  EXPECT_TRUE(base_first.status == OutcomeStatus::out_of_workspace || base_first.costs.weighted_swept_volume > 2)
+      << to_string(base_first.status) << " c_w " << base_first.costs.weighted_swept_volume;
+}
+
+const std::string kShelf = R"(name: shelf
+environment:
+  - {name: board, box: {size: [0.5, 1.0, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}
+workspace: {min: [-0.4, -0.6, 0.9], max: [0.8, 0.6, 1.6]}
+access: {direction: [-1, 0, 0]}
+objects:
+)";
+
+std::string box_on_shelf(double overhang) {
+  // The board's front edge is at x = 0.2; a 0.3 m long box whose front overhangs it by `overhang`.
+  return kShelf + "  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [" +
+         std::to_string(0.2 + 0.15 - overhang) + ", 0, 1.1]}}\n";
+}
+
+TEST(SimbodyPhysics, BoxOverhangingAShelfEdgeStaysBelowHalfAndFallsAbove) {
+  // A uniform box tips over an edge when its centre of mass passes it: at half its length
+  // (0.15 m here). Contact on a meshed board tips a little early (docs/simulation.md: 0.13–0.14 m
+  // at this resolution), so test well inside each side: 0.08 m stays, 0.22 m falls.
+  const Scene stays = scene_text(box_on_shelf(0.08));
+  const SimbodySimulator s1(stays);
+  const Outcome rest = s1.settle(perceived_configuration(stays));
+  EXPECT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
+  EXPECT_LT((rest.child.poses[0].position - stays.objects[0].pose.position).norm(), 0.005);
+  const Scene falls = scene_text(box_on_shelf(0.22));
+  const SimbodySimulator s2(falls);
+  const Outcome fall = s2.settle(perceived_configuration(falls));
+  EXPECT_EQ(fall.status, OutcomeStatus::unstable_start) << "moved only to " << fall.child.poses[0].position.transpose();
+  EXPECT_NE(fall.message.find("'box' left the workspace while settling"), std::string::npos) << fall.message;
+}
+
+TEST(SimbodyPhysics, CanInFrontOfTheBoxIsPushedIntoIt) {
+  // The paddle (z 1.05–1.15 at the box's mid-height) sweeps in from the open side towards the
+  // box; a 12 cm can standing squarely in that corridor is pushed ahead of it into the box,
+  // which it then shoves: the can moves, or the active object is pushed before the grasp.
+  const Scene scene = scene_text(kShelf + R"(
+  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.45, 0, 1.1]}}
+  - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.24, 0.03, 1.06]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.status == OutcomeStatus::active_moved ||
+              out.costs.pose_shift > 0.02)
+      << to_string(out.status) << " pose shift " << out.costs.pose_shift;
+}
+
+TEST(SimbodyPhysics, CanAtTheShelfsSideEdgeInTheApproachPathFallsOff) {
+  // The paddle spans y ±0.08; a can of radius 0.033 at y = 0.105 overlaps it by 8 mm, so the
+  // paddle's corner strikes it off-centre. The contact normal, from the corner towards the can's
+  // axis, points mostly sideways (+y), and the board's side edge is only 2.5 cm away (y = 0.13):
+  // the can is knocked off the shelf and leaves the workspace, whose floor is above the ground.
+  const Scene scene = scene_text(R"(name: shelf-side
+environment:
+  - {name: board, box: {size: [0.5, 0.26, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}
+workspace: {min: [-0.4, -0.6, 0.9], max: [0.8, 0.6, 1.6]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 1.1]}}
+  - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.25, 0.105, 1.06]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << out.message << " pose shift " << out.costs.pose_shift;
+  EXPECT_NE(out.message.find("'can'"), std::string::npos) << out.message;
+}
+
+TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
+  // A 10 cm cube stands between the open side and the active box's front face (x 0.2–0.3,
+  // face at x = 0.4). The paddle must end touching that face, so it sweeps through the cube's
+  // place: the cube is pushed at least 0.1 m, or jammed into the active box and pushes it.
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.25, 0, 0.05]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_TRUE(out.status == OutcomeStatus::active_moved || out.costs.pose_shift > 0.05)
+      << to_string(out.status) << " pose shift " << out.costs.pose_shift;
+}
+
+TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
+  // A 0.5 m panel leans at 15° on the box's top edge (its inner face through y = 0.15,
+  // z = 0.3). Without the box its weight's moment about the bottom edge is unbalanced: it falls
+  // flat, its top dropping ~0.45 m and turning 75°, far above c_w 2.
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
+)");
+  const Outcome out = remove(scene, "box");
+  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.costs.weighted_swept_volume > 2)
+      << to_string(out.status) << " c_w " << out.costs.weighted_swept_volume;
+}
+
+constexpr double kSlope = 15 * M_PI / 180;
+
+// A can standing on a 15° slope through the origin.
+std::string can_on_slope(double radius, double length) {
+  const double half = length / 2;
+  std::ostringstream y;
+  y << "name: slope\nenvironment:\n  - {name: slope, plane: {normal: [" << std::sin(kSlope) << ", 0, "
+    << std::cos(kSlope)
+    << "], offset: 0}}\nworkspace: {min: [-1, -1, -1], max: [1, 1, 1]}\naccess: {direction: [-1, 0, 0]}\nobjects:\n"
+    << "  - {name: can, cylinder: {radius: " << radius << ", length: " << length << "}, mass: 0.4, pose: {xyz: ["
+    << half * std::sin(kSlope) << ", 0, " << half * std::cos(kSlope) << "], rpy_deg: [0, 15, 0]}}\n";
+  return y.str();
+}
+
+// Angle [°] between the can's axis and the slope's normal after settling.
+double tilt_after_settling(const std::string& scene_yaml) {
+  const Scene scene = scene_text(scene_yaml);
+  const Outcome settled = SimbodySimulator(scene).settle(perceived_configuration(scene));
+  const Eigen::Vector3d normal(std::sin(kSlope), 0, std::cos(kSlope));
+  const Eigen::Vector3d axis = settled.child.poses[0].orientation * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(axis.dot(normal), -1.0, 1.0)) * 180 / M_PI;
+}
+
+TEST(SimbodyPhysics, ShortCanStandsOnASlopeWhereATallOneTips) {
+  // A can tips once the vertical through its centre of mass leaves its base, at
+  // atan(r / (L/2)): 33.7° for r 4 cm, L 12 cm; 11.3° for r 2 cm, L 20 cm. Friction 0.6 holds
+  // both on 15° (slip at 31°), so the first stands and the second falls. The model tips early
+  // (measured: the short can between 20° and 24°, with this mesh and with Simbody's own), and a
+  // cap of plain fan triangles would carry it at 2/3 r only: 15° keeps clear of both.
+  // Regularised friction creeps (docs/simulation.md), so this checks the tilt, not rest.
+  EXPECT_LT(tilt_after_settling(can_on_slope(0.04, 0.12)), 3.0);
+  EXPECT_GT(tilt_after_settling(can_on_slope(0.02, 0.2)), 45.0);
+}
+
+TEST(SimbodyPhysics, MeshObjectsTouchAndRest) {
+  // A mesh carton (the unit cube file scaled to 0.2 m) on a box carton rests where it is put and
+  // leaves when taken: mesh–mesh and mesh–plane contact both carry load.
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: base, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: top, mesh: {file: unit_cube.stl, scale: 0.2}, mass: 1, pose: {xyz: [0.6, 0, 0.4]}}
+)");
+  const SimbodySimulator simulator(scene);
+  const Outcome rest = simulator.settle(perceived_configuration(scene));
+  ASSERT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
+  EXPECT_LT(std::abs(rest.child.poses[1].position.z() - 0.4), 0.005);  // held up by the base
+  const Outcome out = remove(scene, "top");
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  EXPECT_LT(out.costs.weighted_swept_volume, 1.1);
+}
+
+}  // namespace
+}  // namespace sda

@@ -1,0 +1,229 @@
+#include "worker/simbody/simbody_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "common/scene/mass_properties.h"
+#include "worker/simbody/contact_meshes.h"
+
+namespace sda {
+namespace {
+
+using namespace SimTK;
+
+Vec3 to_simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+Transform to_simtk(const Pose& p) {
+  const Eigen::Quaterniond& q = p.orientation;
+  return {Rotation(Quaternion(q.w(), q.x(), q.y(), q.z())), to_simtk(p.position)};
+}
+
+Pose from_simtk(const Transform& x) {
+  const Quaternion q = x.R().convertRotationToQuaternion();
+  Pose p;
+  p.position = {x.p()[0], x.p()[1], x.p()[2]};
+  p.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  return p;
+}
+
+PolygonalMesh to_simtk(const TriangleMesh& mesh) {
+  PolygonalMesh out;
+  for (const auto& v : mesh.vertices) out.addVertex(to_simtk(v));
+  for (const auto& t : mesh.triangles) {
+    Array_<int> face;
+    for (int i : t) face.push_back(i);
+    out.addFace(face);
+  }
+  return out;
+}
+
+ContactMaterial material(double stiffness, double friction, const SimulationSettings& s) {
+  return {stiffness, s.dissipation, friction, friction * s.dynamic_friction_ratio, 0};
+}
+
+}  // namespace
+
+SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuration, const SimulationSettings& settings,
+                           const GraspPlan* grasp, int active)
+    : matter_(system_), forces_(system_), tracker_(system_), contact_(system_, tracker_) {
+  contact_.setTransitionVelocity(settings.transition_velocity);
+  Force::UniformGravity(forces_, matter_, Vec3(0, 0, -9.81));
+  static_clique_ = ContactSurface::createNewContactClique();
+  int active_slot = -1;
+  for (std::size_t i = 0; i < configuration.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[configuration.objects[i]];
+    add_object(object, settings);
+    start_poses_.push_back(configuration.poses[i]);
+    if (configuration.objects[i] == active) active_slot = static_cast<int>(i);
+  }
+  add_environment(scene, settings);  // after the objects: half-spaces join the box cliques
+  if (grasp) add_gripper(scene, *grasp, active_slot, settings);
+}
+
+void SimbodyWorld::add_object(const SceneObject& object, const SimulationSettings& settings) {
+  const Eigen::Matrix3d inertia = unit_inertia(object.shape);
+  const UnitInertia unit(inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2));
+  Body::Rigid body(MassProperties(object.mass, Vec3(0), unit));
+  const ContactCliqueId clique = ContactSurface::createNewContactClique();
+  object_cliques_.push_back(clique);
+  const ContactMaterial foundation = material(settings.foundation_stiffness, object.friction, settings);
+  if (const auto* box = std::get_if<BoxShape>(&object.shape)) {
+    // Two surfaces (docs/simulation.md): a Brick for exact corner support on half-spaces, and a
+    // mesh for every other pair (Simbody tracks no Brick–Brick or Brick–Mesh contact).
+    const Vec3 half = to_simtk(box->size / 2);
+    body.addContactSurface(Transform(), ContactSurface(ContactGeometry::Brick(half),
+                                                       material(settings.brick_stiffness, object.friction, settings)));
+    const auto mesh = PolygonalMesh::createBrickMesh(half, settings.box_mesh_resolution);
+    body.addContactSurface(
+        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
+                         .joinClique(clique));
+    box_cliques_.push_back(clique);
+  } else if (const auto* can = std::get_if<CylinderShape>(&object.shape)) {
+    // An 18-gon rolls like a can (a 12-gon rolls like a polygon). Simbody's own cylinder mesh of
+    // that outline has 360 faces for a 12 cm can; can_mesh has 216 (contact_meshes.h).
+    const int segments = std::max(1, static_cast<int>(std::lround(can->length / settings.can_segment_length)));
+    const auto mesh = can_mesh(can->radius, can->length / 2, settings.can_sides, segments);
+    body.addContactSurface(
+        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
+                         .joinClique(clique));
+  } else {
+    const auto& mesh = std::get<MeshShape>(object.shape).mesh;
+    body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(to_simtk(mesh)), foundation,
+                                                       settings.foundation_thickness)
+                                            .joinClique(clique));
+  }
+  bodies_.emplace_back(matter_.Ground(), Transform(), body, Transform());
+}
+
+void SimbodyWorld::add_environment(const Scene& scene, const SimulationSettings& settings) {
+  Body& ground = matter_.Ground().updBody();
+  for (const auto& part : scene.environment) {
+    if (const auto* plane = std::get_if<PlaneShape>(&part.geometry)) {
+      // A HalfSpace fills x > 0 of its frame with outward normal −x: turn −x onto the normal.
+      const Transform at(Rotation(UnitVec3(to_simtk(-plane->normal)), XAxis), to_simtk(plane->normal * plane->offset));
+      ContactSurface surface(ContactGeometry::HalfSpace(), material(settings.brick_stiffness, part.friction, settings));
+      surface.joinClique(static_clique_);
+      for (auto c : box_cliques_) surface.joinClique(c);  // boxes meet planes through their Brick only
+      ground.addContactSurface(at, surface);
+    } else {
+      const PolygonalMesh mesh =
+          std::holds_alternative<BoxShape>(part.geometry)
+              ? brick_mesh(to_simtk(std::get<BoxShape>(part.geometry).size / 2), settings.environment_face_size)
+              : to_simtk(std::get<MeshShape>(part.geometry).mesh);
+      ground.addContactSurface(to_simtk(part.pose),
+                               ContactSurface(ContactGeometry::TriangleMesh(mesh),
+                                              material(settings.foundation_stiffness, part.friction, settings),
+                                              settings.foundation_thickness)
+                                   .joinClique(static_clique_));
+    }
+  }
+}
+
+namespace {
+
+// Drives the gripper's translation along its planned path.
+class PathMotion : public Motion::Custom::Implementation {
+ public:
+  explicit PathMotion(GripperPath path) : path_(std::move(path)) {}
+  Implementation* clone() const override { return new PathMotion(*this); }
+  Motion::Level getLevel(const State&) const override { return Motion::Position; }
+  void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
+    copy(path_.position(s.getTime()), nq, q);
+  }
+  void calcPrescribedPositionDot(const State& s, int nq, Real* q) const override {
+    copy(path_.velocity(s.getTime()), nq, q);
+  }
+  void calcPrescribedPositionDotDot(const State& s, int nq, Real* q) const override {
+    copy(path_.acceleration(s.getTime()), nq, q);
+  }
+
+ private:
+  static void copy(const Eigen::Vector3d& v, int n, Real* out) {
+    for (int i = 0; i < n && i < 3; ++i) out[i] = v[i];
+  }
+  GripperPath path_;
+};
+
+// Drives a grasped object: its planned pose, translated with the gripper from the grasp on.
+// A Free mobiliser's q is the orientation quaternion, then the position.
+class CarriedMotion : public Motion::Custom::Implementation {
+ public:
+  CarriedMotion(GripperPath path, const Pose& planned, const Eigen::Vector3d& grasp_position)
+      : path_(std::move(path)), planned_(planned), grasp_position_(grasp_position) {}
+  Implementation* clone() const override { return new CarriedMotion(*this); }
+  Motion::Level getLevel(const State&) const override { return Motion::Position; }
+  void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
+    const Eigen::Quaterniond& r = planned_.orientation;
+    const Eigen::Vector3d p = planned_.position + path_.position(s.getTime()) - grasp_position_;
+    write(nq, q, {r.w(), r.x(), r.y(), r.z()}, p);
+  }
+  void calcPrescribedPositionDot(const State& s, int nq, Real* qdot) const override {
+    write(nq, qdot, {0, 0, 0, 0}, path_.velocity(s.getTime()));
+  }
+  void calcPrescribedPositionDotDot(const State& s, int nq, Real* qdotdot) const override {
+    write(nq, qdotdot, {0, 0, 0, 0}, path_.acceleration(s.getTime()));
+  }
+
+ private:
+  static void write(int nq, Real* out, const Eigen::Vector4d& rotation, const Eigen::Vector3d& position) {
+    if (nq != 7) throw std::logic_error("a carried object needs a quaternion Free mobiliser (7 q)");
+    for (int i = 0; i < 4; ++i) out[i] = rotation[i];
+    for (int i = 0; i < 3; ++i) out[4 + i] = position[i];
+  }
+  GripperPath path_;
+  Pose planned_;
+  Eigen::Vector3d grasp_position_;
+};
+
+}  // namespace
+
+void SimbodyWorld::add_gripper(const Scene& scene, const GraspPlan& grasp, int active_slot,
+                               const SimulationSettings& settings) {
+  const Vec3 half = to_simtk(scene.gripper.box.size / 2);
+  Body::Rigid body(MassProperties(1.0, Vec3(0), UnitInertia::brick(half)));
+  const Eigen::Quaterniond& q = grasp.paddle_orientation;
+  ContactSurface paddle(ContactGeometry::TriangleMesh(PolygonalMesh::createBrickMesh(half, 2)),
+                        material(settings.foundation_stiffness, kDefaultFriction, settings),
+                        settings.foundation_thickness);
+  // Never the environment (the plan avoids it) nor the active object: that contact pushed the
+  // object before the grasp and threw it at release (docs/simulation.md).
+  paddle.joinClique(static_clique_).joinClique(object_cliques_[active_slot]);
+  body.addContactSurface(Transform(Rotation(Quaternion(q.w(), q.x(), q.y(), q.z())), Vec3(0)), paddle);
+  gripper_ = std::make_unique<MobilizedBody::Translation>(matter_.Ground(), Transform(), body, Transform());
+  Motion::Custom(*gripper_, new PathMotion(grasp.path));
+  gripper_start_ = grasp.path.position(0);
+  // While grasped, the object moves with the gripper, held where it was planned to be grasped.
+  // Prescribing its motion is what a weld to a prescribed gripper does, without the constraint
+  // solve (that was 10 % of the wall time while carrying).
+  carried_ = std::make_unique<Motion::Custom>(
+      bodies_[active_slot], new CarriedMotion(grasp.path, start_poses_[active_slot], grasp.grasp_position));
+  carried_->setDisabledByDefault(true);
+}
+
+State SimbodyWorld::initial_state() {
+  State state = system_.realizeTopology();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) bodies_[i].setQToFitTransform(state, to_simtk(start_poses_[i]));
+  if (gripper_) gripper_->setQToFitTranslation(state, to_simtk(gripper_start_));
+  return state;
+}
+
+std::vector<Pose> SimbodyWorld::object_poses(const State& state) const {
+  std::vector<Pose> poses;
+  for (const auto& b : bodies_) poses.push_back(from_simtk(b.getBodyTransform(state)));
+  return poses;
+}
+
+Pose SimbodyWorld::gripper_pose(const State& state) const {
+  return gripper_ ? from_simtk(gripper_->getBodyTransform(state)) : Pose{};
+}
+
+void SimbodyWorld::set_grasped(State& state, bool grasped) const {
+  if (!carried_) return;
+  if (grasped)
+    carried_->enable(state);
+  else
+    carried_->disable(state);
+}
+
+}  // namespace sda

@@ -1,0 +1,58 @@
+// Every numerical setting of a simulation, with the values measured stable here
+// (docs/simulation.md). Outcomes are chaotic in these: fix them per plan and record them.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sda {
+
+struct SimulationSettings {
+  // Integration (SemiExplicitEuler2, error-controlled).
+  double accuracy = 1e-3;
+  // Left free, the error control grew steps past what the stiff contacts allow and had 28 % of
+  // them rejected, shrinking by up to 4× (6-object container: 4,640 attempts for 3,317 steps).
+  // Capped at 2.5 ms every step passed the same error test, and 4 steps fill a recording interval.
+  double max_step = 2.5e-3;       // [s]
+  double record_interval = 0.01;  // [s]: 100 Hz pose recording
+  // Contact.
+  double foundation_stiffness = 3e5;          // elastic foundation [Pa], meshes
+  double foundation_thickness = 0.01;         // [m]
+  double brick_stiffness = 3e5;               // box corners on planes [N/m]
+  double dissipation = 2.0;                   // Hunt–Crossley [s/m]; the brick contact needs ≥ 2
+  double dynamic_friction_ratio = 5.0 / 6.0;  // μd = ratio · μs (0.6 → 0.5)
+  double transition_velocity = 1e-2;          // friction regularisation [m/s]
+  int box_mesh_resolution = 2;                // createBrickMesh resolution for objects
+  int can_sides = 18;                         // cans: an 18-gon prism (contact_meshes.h)...
+  double can_segment_length = 0.04;           // [m] ...in rings of side faces this long
+  double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
+  // Gripper trajectories.
+  double standoff = 0.03;         // [m] the approach starts this far clear of every object
+  double lift = 0.03;             // [m] lifted straight up after the grasp, before extraction
+  double exit_margin = 0.05;      // [m] carried this far beyond the workspace before release
+  double min_segment_time = 0.3;  // [s] shortest segment, so that short moves stay gentle
+  // Once the carried object is clear_margin past every other object in its corridor, it moves
+  // through free space: a robot goes fast there, and nothing else can be touched.
+  double clear_margin = 0.05;     // [m]
+  double free_space_speed = 1.0;  // [m/s] peak; a quintic over 0.8 m then peaks at 2 m/s²
+  // Tolerances.
+  double active_moved_distance = 0.01;  // [m] active object displaced more before the grasp
+  double active_moved_angle = 0.087;    // [rad] (5°)
+  double path_clearance = 0.002;        // [m] gripper/carried object may touch the environment by this
+  // Stopping.
+  double rest_window = 0.2;            // [s] at rest: no body moved more than below over this window
+  double rest_distance = 1e-3;         // [m]
+  double rest_angle = 0.01;            // [rad]
+  double max_settle_time = 3.0;        // [s] after the release (or for settling)
+  double budget_check_interval = 0.1;  // [s] how often the running cost is compared with the budget
+  double unstable_distance = 0.05;     // [m] settling that moves an object more than this: unstable_start
+  // Calm actions take 250–500 steps per simulated second; an object squeezed between the
+  // prescribed gripper and a wall drove it to 120,000 (8 µs steps, 140 s of wall time for 3 s).
+  double max_step_rate = 10000;  // [steps/s] more: simulation_failed (stalled integrator)
+};
+
+// Every setting by name with its unit, for reports.
+std::vector<std::pair<std::string, double>> settings_table(const SimulationSettings& settings);
+
+}  // namespace sda
