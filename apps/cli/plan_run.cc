@@ -21,8 +21,8 @@ Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
 
 Outcome PlanRun::settle_root() const { return settle_perceived(simulator, scene); }
 
-void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context,
-                        const PlanOutputs& outputs, std::ostream& out) {
+void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
+                        std::ostream& out) {
   print_plan_summary(run.scene, run.settings, plan, out);
   if (outputs.report.empty() && outputs.html.empty()) return;
   const std::string json = plan_report_json(run.scene, run.settings, plan, context);

@@ -44,8 +44,8 @@ struct PlanOutputs {
 };
 
 // Prints the summary to `out`, and writes the report and the page that `outputs` asks for.
-void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context,
-                        const PlanOutputs& outputs, std::ostream& out);
+void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
+                        std::ostream& out);
 
 // kExitOk when the plan has a sequence, kExitNo when none avoids an infinite-cost step.
 int plan_exit_code(const Plan& plan);

@@ -47,21 +47,23 @@ struct Case {
 };
 
 std::vector<Case> shapes() {
-  // A box has 8 corners: 120 poses × 8 stay on the exact path. The others take the support
-  // path; the tolerance is the worst measured over these cases (3.0 %, ellipsoid), rounded up.
-  return {{"box", hull_points(BoxShape{Eigen::Vector3d(0.4, 0.3, 0.2)}), 1e-9},
+  // The tolerance is the worst measured over these cases (3.0 %, ellipsoid), rounded up.
+  return {{"box", hull_points(BoxShape{Eigen::Vector3d(0.4, 0.3, 0.2)}), 0.035},
           {"can", hull_points(CylinderShape{0.04, 0.12}), 0.035},
           {"ellipsoid mesh", ellipsoid_points(300, 7), 0.035}};
 }
 
 TEST(SweptVolume, FastPathStaysCloseToTheExactHull) {
   // The support-point hull is inside the exact one (every point it uses is an input point), so
-  // it can only under-estimate.
+  // it can only under-estimate. 600 poses put even the box's 8 corners (4,800 points) past
+  // kExactSweepPoints, so every case runs the support path, not the exact one it is compared with.
+  constexpr int kPoses = 600;
   for (const Case& c : shapes()) {
     const SweepGenerator generator(c.points);
+    ASSERT_GT(generator.vertices().size() * kPoses, kExactSweepPoints) << c.name;
     for (std::uint32_t seed : {1u, 2u, 3u}) {
       for (double turns : {0.05, 0.25, 1.0}) {
-        const auto poses = tumbling(120, turns, seed);
+        const auto poses = tumbling(kPoses, turns, seed);
         const double exact = swept_volume_exact(generator, poses);
         const double fast = swept_volume(generator, poses);
         EXPECT_LE(fast, exact * (1 + 1e-9)) << c.name;
@@ -70,6 +72,16 @@ TEST(SweptVolume, FastPathStaysCloseToTheExactHull) {
         EXPECT_NEAR(swept_volume(generator, poses, &kPaperPoseWeights) / exact_w, 1.0, c.tolerance) << c.name;
       }
     }
+  }
+}
+
+TEST(SweptVolume, WithinTheExactBudgetTheResultIsTheExactHull) {
+  // 120 poses × 8 box corners = 960 points: the exact path, which must agree with the reference
+  // to rounding; the support path would fall short of it by a measurable fraction.
+  const SweepGenerator generator(hull_points(BoxShape{Eigen::Vector3d(0.4, 0.3, 0.2)}));
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    const auto poses = tumbling(120, 0.25, seed);
+    EXPECT_NEAR(swept_volume(generator, poses) / swept_volume_exact(generator, poses), 1.0, 1e-9);
   }
 }
 

@@ -20,6 +20,20 @@ Configuration two_objects() {
   return c;
 }
 
+// Same objects, and every pose the same to the last bit: the wire carries doubles as they are.
+void expect_same_poses(const std::vector<Pose>& back, const std::vector<Pose>& sent) {
+  ASSERT_EQ(back.size(), sent.size());
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    EXPECT_EQ(back[i].position, sent[i].position) << "pose " << i;
+    EXPECT_EQ(back[i].orientation.coeffs(), sent[i].orientation.coeffs()) << "pose " << i;
+  }
+}
+
+void expect_same_configuration(const Configuration& back, const Configuration& sent) {
+  EXPECT_EQ(back.objects, sent.objects);
+  expect_same_poses(back.poses, sent.poses);
+}
+
 TEST(Wire, JobRoundTripThroughBytes) {
   Job job;
   job.id = 42;
@@ -30,6 +44,8 @@ TEST(Wire, JobRoundTripThroughBytes) {
   job.budget_offset = 2.5;
   job.live_bounds = false;  // the default is true
   job.priority = 3;
+  job.weights = {1, 2, 3, 4, 5, 6};  // not the paper's default
+  job.record_trajectories = true;    // the default is false
   job.sampling.samples = 4;
   job.sampling.noise = {0.003, 0.01};
   job.sampling.seed = 0xfeedfacecafebeefULL;  // above 2^63: travels as int64 and back
@@ -47,14 +63,16 @@ TEST(Wire, JobRoundTripThroughBytes) {
   EXPECT_EQ(back.budget, 1.25);
   EXPECT_EQ(back.budget_offset, 2.5);
   EXPECT_FALSE(back.live_bounds);
+  EXPECT_EQ(back.priority, 3);
+  EXPECT_EQ(back.weights, job.weights);
+  EXPECT_TRUE(back.record_trajectories);
   EXPECT_EQ(back.sampling.samples, 4);
   EXPECT_EQ(back.sampling.noise.position, 0.003);
   EXPECT_EQ(back.sampling.noise.rotation, 0.01);
   EXPECT_EQ(back.sampling.seed, 0xfeedfacecafebeefULL);
   EXPECT_EQ(back.sampling.statistic, SampleStatistic::quantile);
   EXPECT_EQ(back.sampling.quantile, 0.75);
-  EXPECT_EQ(back.configuration.objects, job.configuration.objects);
-  EXPECT_TRUE(back.configuration.poses[1].orientation.isApprox(job.configuration.poses[1].orientation, 1e-15));
+  expect_same_configuration(back.configuration, job.configuration);
 }
 
 TEST(Wire, InfiniteBudgetTravelsAsNone) {
@@ -74,13 +92,28 @@ TEST(Wire, OutcomeRoundTrip) {
   o.grasp = "top";
   o.message = "'can' left the workspace";
   o.stats = {6.5, 1.2, 3000};
+  o.grasp_time = 1.25;
+  o.release_time = 4.5;
+  o.trajectories = {{1, two_objects().poses}};
   const auto bytes = encode(to_wire(o, {}, "host:1:worker"));
   const Outcome back = from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome"));
   EXPECT_EQ(back.job_id, 9);
   EXPECT_EQ(back.status, OutcomeStatus::out_of_workspace);
+  EXPECT_EQ(back.costs.pose_shift, 0.1);
+  EXPECT_EQ(back.costs.path_length, 0.2);
+  EXPECT_EQ(back.costs.swept_volume, 1.5);
   EXPECT_EQ(back.costs.weighted_swept_volume, 1.7);
+  expect_same_configuration(back.child, o.child);
+  EXPECT_EQ(back.grasp, "top");
+  EXPECT_EQ(back.grasp_time, 1.25);
+  EXPECT_EQ(back.release_time, 4.5);
   EXPECT_EQ(back.message, o.message);
+  EXPECT_EQ(back.stats.simulated_time, 6.5);
+  EXPECT_EQ(back.stats.wall_time, 1.2);
   EXPECT_EQ(back.stats.steps, 3000);
+  EXPECT_EQ(back.worker, "host:1:worker");
+  // Trajectories stay with the worker (docs/farm.md): a farm's outcomes carry costs, not motion.
+  EXPECT_TRUE(back.trajectories.empty());
 }
 
 TEST(Wire, TruncatedOrGarbageBytesAreRefused) {

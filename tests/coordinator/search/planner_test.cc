@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "common/search/sampling_simulator.h"
@@ -73,7 +74,9 @@ TEST(SearchStatistics, FullTreeSizeIsTheSumOfPermutationPrefixes) {
   EXPECT_EQ(full_tree_size(6), 1237);
 }
 
-TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
+// Runs the 200-instance comparison with the cache on or off: the README's claim is exactness
+// without the cache; with it, the synthetic simulator makes reuse exact by design.
+void expect_exhaustive_top_two_on_200_instances(bool use_cache) {
   int with_cache_hits = 0, with_failures = 0;
   for (int instance = 0; instance < 200; ++instance) {
     const int n = 3 + instance % 4;
@@ -86,8 +89,10 @@ TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
       settings.mode = mode;
       settings.cost = kind;
       settings.top_k = 2;
+      settings.use_cache = use_cache;
       const Plan plan = plan_with(sim, root, settings, 1);
-      SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)));
+      SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)) +
+                   (use_cache ? " cache on" : " cache off"));
       ASSERT_EQ(plan.ranked.size(), expected.size());
       for (std::size_t r = 0; r < expected.size(); ++r) {
         EXPECT_EQ(plan.ranked[r].cost, expected[r].cost);
@@ -102,10 +107,20 @@ TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
           plan.statistics.active_moved + plan.statistics.out_of_workspace + plan.statistics.planning_failure > 0;
     }
   }
-  // The instances must exercise what they test.
-  EXPECT_GT(with_cache_hits, 20);
+  // The instances must exercise what they test: with the cache, reuse; without, none.
+  if (use_cache) {
+    EXPECT_GT(with_cache_hits, 20);
+  } else {
+    EXPECT_EQ(with_cache_hits, 0);
+  }
   EXPECT_GT(with_failures, 100);
 }
+
+TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
+  expect_exhaustive_top_two_on_200_instances(true);
+}
+
+TEST(Planner, WithoutTheCacheBothModesFindTheExhaustiveTopTwo) { expect_exhaustive_top_two_on_200_instances(false); }
 
 TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
   // Each node's cost is the mean over 3 samples (synthetic: costs hash the perturbed poses), so
@@ -131,7 +146,9 @@ TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
     }
     cache_hits += plan.statistics.known_subtree > 0;
   }
-  EXPECT_GT(cache_hits, 0);  // the cache was exercised on the statistic (2 of these 40 hit it)
+  // The cache was exercised on the statistic: 2 of these 40 instances hit it. Fewer means the
+  // cache no longer recognises sampled configurations; more, that it reuses what it should not.
+  EXPECT_EQ(cache_hits, 2);
 }
 
 // Synthetic: every step costs exactly 1, but a job with a finite budget reports exceeds_budget
@@ -244,12 +261,124 @@ TEST(Planner, TheBoundPrunesMoreThanThePapersRule) {
   EXPECT_LT(best, paper);
 }
 
+// Synthetic: each failure reason is tied to a pair of objects, so which reason cuts a node is
+// known without simulating. Removing 0 while 1 is there: active_moved; 2 while 3 is there:
+// out_of_workspace; 3 while 0 is there: planning_failure. Every other step costs 1 + active/10.
+class FailureByObjectSimulator final : public Simulator {
+ public:
+  static OutcomeStatus status_of(const std::vector<int>& objects, int active) {
+    const auto has = [&](int o) { return std::find(objects.begin(), objects.end(), o) != objects.end(); };
+    if (active == 0 && has(1)) return OutcomeStatus::active_moved;
+    if (active == 2 && has(3)) return OutcomeStatus::out_of_workspace;
+    if (active == 3 && has(0)) return OutcomeStatus::planning_failure;
+    return OutcomeStatus::ok;
+  }
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    o.child = without(job.configuration, job.active);
+    o.status = status_of(job.configuration.objects, job.active);
+    o.costs.weighted_swept_volume = 1 + job.active / 10.0;
+    return o;
+  }
+  Outcome settle(const Configuration& c) const override {
+    Outcome o;
+    o.child = c;
+    return o;
+  }
+};
+
+// Walks the whole tree: every node below a failed one counts under that failure's reason.
+void count_by_reason(const std::vector<int>& objects, std::map<OutcomeStatus, std::int64_t>& below,
+                     std::int64_t& simulated) {
+  if (objects.size() < 2) return;
+  for (int active : objects) {
+    ++simulated;
+    std::vector<int> rest;
+    for (int o : objects)
+      if (o != active) rest.push_back(o);
+    const OutcomeStatus status = FailureByObjectSimulator::status_of(objects, active);
+    if (status != OutcomeStatus::ok)
+      below[status] += full_tree_size(static_cast<int>(rest.size())) - 1;
+    else
+      count_by_reason(rest, below, simulated);
+  }
+}
+
+TEST(Planner, EachPrunedNodeIsCountedUnderTheReasonThatCutIt) {
+  // top_k above the number of sequences and no cache: nothing is cut by the bound or reused, so
+  // every node is simulated or below a failure, and the enumeration gives each count exactly.
+  const FailureByObjectSimulator sim;
+  const Configuration root = synthetic_configuration(5);
+  std::map<OutcomeStatus, std::int64_t> below;
+  std::int64_t simulated = 0;
+  count_by_reason(root.objects, below, simulated);
+  ASSERT_GT(below[OutcomeStatus::active_moved], 0);
+  ASSERT_GT(below[OutcomeStatus::out_of_workspace], 0);
+  ASSERT_GT(below[OutcomeStatus::planning_failure], 0);
+  ASSERT_NE(below[OutcomeStatus::active_moved], below[OutcomeStatus::out_of_workspace]);
+  for (SearchMode mode : {SearchMode::paper, SearchMode::best}) {
+    PlannerSettings settings;
+    settings.mode = mode;
+    settings.top_k = 1000;
+    settings.use_cache = false;
+    const SearchStatistics s = plan_with(sim, root, settings, 2).statistics;
+    SCOPED_TRACE(to_string(mode));
+    EXPECT_EQ(s.simulated, simulated);
+    EXPECT_EQ(s.active_moved, below[OutcomeStatus::active_moved]);
+    EXPECT_EQ(s.out_of_workspace, below[OutcomeStatus::out_of_workspace]);
+    EXPECT_EQ(s.planning_failure, below[OutcomeStatus::planning_failure]);
+    EXPECT_EQ(s.bound, 0);
+    EXPECT_EQ(s.known_subtree, 0);
+    EXPECT_EQ(s.other_failure, 0);
+    expect_adds_up(s, 5);
+  }
+}
+
 TEST(Planner, NoFiniteSequenceGivesAnEmptyPlan) {
   const SyntheticSimulator sim(1, 1.0);  // every step fails
   const Plan plan = plan_with(sim, synthetic_configuration(4), PlannerSettings{}, 2);
   EXPECT_TRUE(plan.ranked.empty());
   expect_adds_up(plan.statistics, 4);
   EXPECT_EQ(plan.statistics.simulated, 4);  // the root's children fail: nothing below is tried
+}
+
+// Three objects on the lattice, object 1 moved by `dx` along x and turned by `yaw` about z.
+Configuration moved(double dx, double yaw) {
+  Configuration c = synthetic_configuration(3);
+  c.poses[1].position.x() += dx;
+  c.poses[1].orientation = c.poses[1].orientation * quaternion_from_rpy({0, 0, yaw});
+  return c;
+}
+
+TEST(SimilarityCache, TheToleranceIsFiveMillimetresAndTwoDegrees) {
+  // The defaults (similarity_cache.h): 5 mm and 2° (0.035 rad). Probed on either side of each.
+  SimilarityCache cache;
+  Outcome o;
+  cache.store(moved(0, 0), 1, o);
+  EXPECT_NE(cache.find(moved(0.0049, 0), 1), nullptr);
+  EXPECT_EQ(cache.find(moved(0.0051, 0), 1), nullptr);
+  EXPECT_NE(cache.find(moved(-0.0049, 0), 1), nullptr);
+  EXPECT_NE(cache.find(moved(0, deg_to_rad(1.9)), 1), nullptr);
+  EXPECT_EQ(cache.find(moved(0, deg_to_rad(2.1)), 1), nullptr);  // rejected on the angle alone
+  EXPECT_EQ(cache.find(moved(0, deg_to_rad(180)), 1), nullptr);
+  EXPECT_EQ(cache.find(moved(0.0049, deg_to_rad(2.1)), 1), nullptr);
+}
+
+TEST(SimilarityCache, StoringASimilarConfigurationReplacesItsEntry) {
+  SimilarityCache cache;
+  Outcome first, second;
+  first.costs.swept_volume = 1.5;
+  second.costs.swept_volume = 2.5;
+  cache.store(moved(0, 0), 1, first);
+  cache.store(moved(0.002, 0), 1, second);  // similar: replaces
+  EXPECT_EQ(cache.size(), 1u);
+  ASSERT_NE(cache.find(moved(0, 0), 1), nullptr);
+  EXPECT_EQ(cache.find(moved(0, 0), 1)->costs.swept_volume, 2.5);
+  cache.store(moved(0.02, 0), 1, first);  // 2 cm away: a second entry
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(cache.find(moved(0.02, 0), 1)->costs.swept_volume, 1.5);
+  EXPECT_EQ(cache.find(moved(0, 0), 1)->costs.swept_volume, 2.5);
 }
 
 TEST(SimilarityCache, SimilarConfigurationsShareOutcomes) {

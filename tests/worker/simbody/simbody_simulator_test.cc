@@ -44,18 +44,23 @@ TEST(SimbodySimulator, RemovingTheTopCartonLeavesTheOthersAlone) {
   // Lifting the top carton off and pulling it out touches nothing else: the cartons below feel
   // only the loss of its weight (a spring rebound of fractions of a millimetre), so c_w ≈ 1.
   const Outcome out = remove(scene_file("scenes/examples/three_cartons.yaml"), "top");
+  // Settling creep is under 0.4 mm (docs/simulation.md); 1 mm of shift on these 0.3 m cartons
+  // would already read c_w ≈ 1.003. Measured: c_w 1.0002, pose shift under 0.1 mm.
   ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
-  EXPECT_LT(out.costs.weighted_swept_volume, 1.1);
-  EXPECT_LT(out.costs.pose_shift, 0.005);
+  EXPECT_GE(out.costs.weighted_swept_volume, 1.0);
+  EXPECT_LT(out.costs.weighted_swept_volume, 1.002);
+  EXPECT_LT(out.costs.pose_shift, 0.001);
   EXPECT_EQ(out.child.objects.size(), 2u);
 }
 
 TEST(SimbodySimulator, RemovingTheBottomCartonDropsTheOthers) {
-  // Pulling the bottom carton out from under two others takes their support away: they drop
-  // ~0.3 m (c_w with z weighted 2 is then far above 2) or ride out of the workspace on it.
+  // The gripper pulls the bottom carton out along a quintic whose peak acceleration stays below
+  // μ g (0.6 · 9.81 m/s²), so static friction carries the middle carton (and the top one on it)
+  // along with it, out of the container: the step ends when the middle one leaves the workspace.
   const Outcome out = remove(scene_file("scenes/examples/three_cartons.yaml"), "bottom");
-  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.costs.weighted_swept_volume > 2)
-      << to_string(out.status) << " c_w " << out.costs.weighted_swept_volume;
+  EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << to_string(out.status);
+  EXPECT_NE(out.message.find("'middle' left the workspace"), std::string::npos) << out.message;
+  EXPECT_GT(out.costs.pose_shift, 0.3);  // carried past the container's open side
 }
 
 const std::string kWedged = R"(name: wedged
@@ -116,27 +121,42 @@ TEST(SimbodySimulator, GraspedObjectMovesRigidlyWithTheGripper) {
 TEST(SimbodySimulator, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
   // Each call builds its own system; Simbody is deterministic, so the same job must give the
   // same bits every time, on any thread, while another simulation runs beside it.
+  // The job is the top carton's full removal: approach, grasp, carry, release and rest, with
+  // trajectories, so every phase and every field is compared.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
   const SimbodySimulator simulator(scene);
   Job job;
   job.configuration = perceived_configuration(scene);
-  job.active = scene.object_index("middle");
+  job.active = scene.object_index("top");
+  job.record_trajectories = true;
   const Outcome first = simulator.simulate(job);
+  ASSERT_EQ(first.status, OutcomeStatus::ok) << first.message;
+  ASSERT_GT(first.stats.simulated_time, first.release_time);  // it ran past the release
   Outcome a, b;
   std::thread ta([&] { a = simulator.simulate(job); });
   std::thread tb([&] { b = simulator.simulate(job); });
   ta.join();
   tb.join();
+  const auto same_poses = [](const std::vector<Pose>& x, const std::vector<Pose>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].position != y[i].position || x[i].orientation.coeffs() != y[i].orientation.coeffs()) return false;
+    return true;
+  };
   for (const Outcome* o : {&a, &b}) {
     EXPECT_EQ(o->status, first.status);
-    EXPECT_EQ(o->costs.weighted_swept_volume, first.costs.weighted_swept_volume);
+    EXPECT_EQ(o->costs.pose_shift, first.costs.pose_shift);
     EXPECT_EQ(o->costs.path_length, first.costs.path_length);
+    EXPECT_EQ(o->costs.swept_volume, first.costs.swept_volume);
+    EXPECT_EQ(o->costs.weighted_swept_volume, first.costs.weighted_swept_volume);
     EXPECT_EQ(o->stats.steps, first.stats.steps);
-    ASSERT_EQ(o->child.poses.size(), first.child.poses.size());
-    for (std::size_t i = 0; i < first.child.poses.size(); ++i) {
-      EXPECT_EQ(o->child.poses[i].position, first.child.poses[i].position);
-      EXPECT_EQ(o->child.poses[i].orientation.coeffs(), first.child.poses[i].orientation.coeffs());
-    }
+    EXPECT_EQ(o->stats.simulated_time, first.stats.simulated_time);
+    EXPECT_EQ(o->child.objects, first.child.objects);
+    EXPECT_TRUE(same_poses(o->child.poses, first.child.poses));
+    ASSERT_EQ(o->trajectories.size(), first.trajectories.size());
+    for (std::size_t i = 0; i < first.trajectories.size(); ++i)
+      EXPECT_TRUE(same_poses(o->trajectories[i].poses, first.trajectories[i].poses)) << "trajectory " << i;
+    EXPECT_TRUE(same_poses(o->gripper_trajectory, first.gripper_trajectory));
   }
 }
 
@@ -184,10 +204,13 @@ TEST(SimbodyPhysics, PyramidBridgeStaysWhenTakenFirstAndDropsWhenABaseGoes) {
 )");
   const Outcome bridge_first = remove(pyramid, "bridge");
   ASSERT_EQ(bridge_first.status, OutcomeStatus::ok) << bridge_first.message;
-  EXPECT_LT(bridge_first.costs.weighted_swept_volume, 1.1);
+  EXPECT_LT(bridge_first.costs.weighted_swept_volume, 1.002);  // measured 1.0003: settling creep only
   const Outcome base_first = remove(pyramid, "left");
-  EXPECT_TRUE(base_first.status == OutcomeStatus::out_of_workspace || base_first.costs.weighted_swept_volume > 2)
-      << to_string(base_first.status) << " c_w " << base_first.costs.weighted_swept_volume;
+  // The beam tips off the right cube and lands on the floor: its centre drops from 0.35 m to
+  // about 0.05-0.15 m, so the pose shift is at least 0.2 m and c_w far above 2.
+  ASSERT_EQ(base_first.status, OutcomeStatus::ok) << base_first.message;
+  EXPECT_GT(base_first.costs.pose_shift, 0.2);
+  EXPECT_GT(base_first.costs.weighted_swept_volume, 2);
 }
 
 const std::string kShelf = R"(name: shelf
@@ -228,10 +251,11 @@ TEST(SimbodyPhysics, CanInFrontOfTheBoxIsPushedIntoIt) {
   - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.45, 0, 1.1]}}
   - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.24, 0.03, 1.06]}}
 )");
+  // The paddle drives the can into the box's front face before it gets there itself, so the box
+  // is shoved more than 1 cm before the grasp (active_moved), and the can with it.
   const Outcome out = remove(scene, "box");
-  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.status == OutcomeStatus::active_moved ||
-              out.costs.pose_shift > 0.02)
-      << to_string(out.status) << " pose shift " << out.costs.pose_shift;
+  EXPECT_EQ(out.status, OutcomeStatus::active_moved) << to_string(out.status) << ": " << out.message;
+  EXPECT_GT(out.costs.pose_shift, 0.01) << "the can did not move";
 }
 
 TEST(SimbodyPhysics, CanAtTheShelfsSideEdgeInTheApproachPathFallsOff) {
@@ -261,9 +285,12 @@ TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
   - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
   - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.25, 0, 0.05]}}
 )");
+  // Measured: the cube ends wedged between the paddle and the box and is carried out with them,
+  // so the step ends as it leaves the workspace. Either way it moved far more than 0.1 m.
   const Outcome out = remove(scene, "box");
-  EXPECT_TRUE(out.status == OutcomeStatus::active_moved || out.costs.pose_shift > 0.05)
-      << to_string(out.status) << " pose shift " << out.costs.pose_shift;
+  EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << to_string(out.status) << ": " << out.message;
+  EXPECT_NE(out.message.find("'cube'"), std::string::npos) << out.message;
+  EXPECT_GT(out.costs.pose_shift, 0.1);
 }
 
 TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
@@ -274,9 +301,14 @@ TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
   - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
   - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
 )");
+  // Falling flat moves its centre from z 0.24 m to about 0.01 m and sideways by about 0.2 m:
+  // a pose shift of at least 0.2 m, whether it then rests or is dragged out with the box
+  // (measured: out of the workspace, 'panel' named).
   const Outcome out = remove(scene, "box");
-  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.costs.weighted_swept_volume > 2)
-      << to_string(out.status) << " c_w " << out.costs.weighted_swept_volume;
+  EXPECT_TRUE(out.status == OutcomeStatus::out_of_workspace || out.status == OutcomeStatus::ok)
+      << to_string(out.status) << ": " << out.message;
+  EXPECT_GT(out.costs.pose_shift, 0.2);
+  EXPECT_GT(out.costs.weighted_swept_volume, 2);
 }
 
 constexpr double kSlope = 15 * M_PI / 180;
@@ -326,7 +358,7 @@ TEST(SimbodyPhysics, MeshObjectsTouchAndRest) {
   EXPECT_LT(std::abs(rest.child.poses[1].position.z() - 0.4), 0.005);  // held up by the base
   const Outcome out = remove(scene, "top");
   ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
-  EXPECT_LT(out.costs.weighted_swept_volume, 1.1);
+  EXPECT_LT(out.costs.weighted_swept_volume, 1.002);  // measured 1.0000: the base is left alone
 }
 
 }  // namespace
