@@ -24,8 +24,7 @@ wait_for() {  # wait_for CHANNEL LOG COUNT: until the log holds COUNT messages o
 }
 stop_all() { for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done; wait 2>/dev/null; pids=(); }
 
-"$build/apps/sda/sda" plan "$scene" --workers 2 --quiet > "$out/embedded.txt" 2>&1
-best() { grep '^best sequence' "$1"; }
+"$build/apps/sda/sda" plan "$scene" --workers 2 --quiet --report "$out/embedded.json" > "$out/embedded.txt" 2>&1
 
 # 1. Lossy control plane, and a worker joining mid-plan.
 export SDA_TEST_LCM_DROP=0.2
@@ -33,7 +32,7 @@ export SDA_TEST_LCM_DROP=0.2
 pids+=($!)
 "${netns[@]}" "${worker_cmd[@]}" --worker-id early > "$out/early.txt" 2>&1 &
 pids+=($!)
-"${netns[@]}" "${coordinator_cmd[@]}" > "$out/lossy.txt" 2> "$out/lossy-coordinator.txt" &
+"${netns[@]}" "${coordinator_cmd[@]}" --report "$out/lossy.json" > "$out/lossy.txt" 2> "$out/lossy-coordinator.txt" &
 coordinator=$!
 pids+=($coordinator)
 wait_for SDA_CACHE "$out/lossy.lcmlog" 2 || echo "no outcome logged in time"
@@ -44,7 +43,7 @@ code=$?
 stop_all
 unset SDA_TEST_LCM_DROP
 check "lossy: coordinator exit 0" "[ $code -eq 0 ]"
-check "lossy: same plan as sda plan" "[ \"\$(best '$out/lossy.txt')\" = \"\$(best '$out/embedded.txt')\" ]"
+check "lossy: same plan as sda plan" "same_plan '$out/lossy.json' '$out/embedded.json'"
 check "lossy: messages were really dropped" "grep -q 'LCM messages dropped (SDA_TEST_LCM_DROP)' '$out/early.txt' '$out/late.txt'"
 check "joined mid-plan: the late worker simulated" "grep -Eq 'stopped after [1-9][0-9]* jobs' '$out/late.txt'"
 
@@ -65,11 +64,11 @@ sleep 0.3  # let the logger write what it has
 kill -INT "$logger"
 wait "$logger" 2>/dev/null
 check "killed: the first coordinator did not finish" "! grep -q '^best sequence' '$out/first.txt'"
-"${netns[@]}" "${coordinator_cmd[@]}" --warm-start "$out/first.lcmlog" > "$out/second.txt" 2> "$out/second-coordinator.txt"
+"${netns[@]}" "${coordinator_cmd[@]}" --warm-start "$out/first.lcmlog" --report "$out/second.json" > "$out/second.txt" 2> "$out/second-coordinator.txt"
 code=$?
 stop_all
 check "restarted: exit 0" "[ $code -eq 0 ]"
-check "restarted: same plan as sda plan" "[ \"\$(best '$out/second.txt')\" = \"\$(best '$out/embedded.txt')\" ]"
+check "restarted: same plan as sda plan" "same_plan '$out/second.json' '$out/embedded.json'"
 preloaded=$(sed -n 's/.*warm start from .*: \([0-9]*\) outcomes of this scene.*/\1/p' "$out/second-coordinator.txt")
 check "restarted: the logged outcomes were read" "[ \"${preloaded:-0}\" -ge 4 ]"
 run_first=$(sed -n 's/^simulations run \([0-9]*\),.*/\1/p' "$out/embedded.txt")

@@ -10,29 +10,31 @@ require_netns
 scene="$root/scenes/benchmark/container4.yaml"
 setup_netns_farm kill
 
+# Each worker unpacks scenes under its own TMPDIR in $out, so no folder of an earlier run (or a
+# reused pid) can look like this victim's.
 for i in 1 2; do
-  ip netns exec "$ns" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --threads 1 --worker-id "w$i" > "$out/w$i.txt" 2>&1 &
+  mkdir -p "$out/tmp$i"
+  TMPDIR="$out/tmp$i" ip netns exec "$ns" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --threads 1 --worker-id "w$i" > "$out/w$i.txt" 2>&1 &
   pids+=($!)
 done
 victim=${pids[0]}
 ip netns exec "$ns" "$build/apps/sda-coordinator/sda-coordinator" "$scene" --lcm-url "$url" --bind "tcp://127.0.0.1:*" \
-  --worker-timeout 2 > "$out/farm.txt" 2> "$out/coordinator.txt" &
+  --worker-timeout 2 --report "$out/farm.json" > "$out/farm.txt" 2> "$out/coordinator.txt" &
 coordinator=$!
 pids+=($coordinator)
 
 # Readiness, not a sleep: kill the victim once it has taken a job (its first outcome is not
 # needed; the coordinator logs nothing per job, so watch the worker's scene folder appear).
-for _ in $(seq 1 600); do
-  ls /tmp/sda-worker-"$victim" >/dev/null 2>&1 && break
-  sleep 0.05
-done
+victim_has_a_scene() { [ -d "$out/tmp1/sda-worker-$victim" ]; }
+wait_until 60 "the first worker to receive the scene" victim_has_a_scene
+ready=$?
 kill -9 "$victim"
 wait "$coordinator"
 code=$?
 
-"$build/apps/sda/sda" plan "$scene" --workers 2 --quiet > "$out/embedded.txt" 2>&1
+"$build/apps/sda/sda" plan "$scene" --workers 2 --quiet --report "$out/embedded.json" > "$out/embedded.txt" 2>&1
+check "the victim was killed while it held work" "[ $ready -eq 0 ]"
 check "coordinator exit 0" "[ $code -eq 0 ]"
-check "same best sequence and cost as sda plan" \
-  "[ \"\$(grep '^best sequence' '$out/farm.txt')\" = \"\$(grep '^best sequence' '$out/embedded.txt')\" ]"
+check "the same plan as sda plan: orders and every cost" "same_plan '$out/farm.json' '$out/embedded.json'"
 check "the killed worker's job was redone" "grep -Eq 'work plane: .* [1-9][0-9]* redone' '$out/farm.txt'"
 finish "$out"

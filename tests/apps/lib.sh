@@ -35,3 +35,31 @@ cleanup_netns_farm() {
   ip netns del "$ns" 2>/dev/null
   if [ -n "${SDA_KEEP:-}" ]; then echo "kept $out"; else rm -rf "$out"; fi
 }
+
+# plan_of REPORT: the plan in a JSON report, one line per ranked sequence: its order, its cost
+# and every step's four costs, as the report wrote them (full precision). Empty if unreadable.
+plan_of() {
+  node -e '
+    const r = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+    for (const s of r.ranked)
+      console.log(JSON.stringify([s.order, s.cost, s.steps.map((t) => [t.object, t.status, t.costs])]));
+  ' "$1" 2>/dev/null
+}
+# same_plan A B: both reports hold a plan, and the same one, order and costs exactly.
+same_plan() {
+  local a b
+  a="$(plan_of "$1")"
+  b="$(plan_of "$2")"
+  [ -n "$a" ] && [ "$a" = "$b" ]
+}
+
+# wait_until SECONDS DESCRIPTION COMMAND...: polls COMMAND every 50 ms until it succeeds; after
+# SECONDS says what it waited for and returns 1.
+wait_until() {
+  local seconds="$1" what="$2"
+  shift 2
+  local tries=$((seconds * 20))
+  for _ in $(seq 1 "$tries"); do "$@" && return 0; sleep 0.05; done
+  echo "gave up after $seconds s waiting for $what"
+  return 1
+}

@@ -12,13 +12,14 @@ timeout 300 "$root/scripts/local-cluster" --workers 2 --out "$out" "$root/scenes
 code=$?
 check "exit code 0" "[ $code -eq 0 ]"
 check "plan top → middle → bottom" "grep -q 'best sequence top → middle → bottom' '$out/plan.txt'"
-check "report written" "grep -q '\"order\"' '$out/report.json'"
+sda="${SDA_BUILD_DIR:-$root/build}/apps/sda/sda"
+"$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --quiet --report "$out/embedded.json" > "$out/embedded.txt" 2>&1
+check "the same plan as sda plan: orders and every cost" "same_plan '$out/report.json' '$out/embedded.json'"
 for channel in SDA_HEARTBEAT SDA_CACHE SDA_PLAN; do
   check "log holds $channel" "grep -a -q $channel '$out/farm.lcmlog'"
 done
 check "no namespace left" "! ip netns list | grep -q sda-cluster"
 # Replay: the log alone gives back the plan and its timeline.
-sda="${SDA_BUILD_DIR:-$root/build}/apps/sda/sda"
 "$sda" replay "$out/farm.lcmlog" --report "$out/replay.json" > "$out/replay.txt" 2>&1
 check "replay: exit code 0" "[ $? -eq 0 ]"
 check "replay: the same best sequence" "grep -A1 'best sequence, cost' '$out/replay.txt' | grep -q '1. top .* ok, access grasp, simulated by worker-'"
@@ -29,7 +30,7 @@ check "replay: report written" "python3 -c 'import json,sys; r=json.load(open(sy
 timeout 300 "$root/scripts/local-cluster" --workers 1 --out "$out/warm" "$root/scenes/examples/three_cartons.yaml" \
   -- --warm-start "$out/farm.lcmlog" > "$out/warm-stdout.txt" 2>&1
 check "warm start: exit code 0" "[ $? -eq 0 ]"
-check "warm start: same plan" "[ \"\$(grep '^best sequence' '$out/plan.txt')\" = \"\$(grep '^best sequence' '$out/warm/plan.txt')\" ]"
+check "warm start: same plan" "same_plan '$out/report.json' '$out/warm/report.json'"
 check "warm start: nothing simulated again" "grep -q 'simulations run 0,' '$out/warm/plan.txt'"
 check "warm start: the log's outcomes were read" "grep -q 'warm start from .*: [1-9][0-9]* outcomes of this scene' '$out/warm/coordinator.txt'"
 finish "$out" "$out/warm"

@@ -91,12 +91,15 @@ TEST(FarmProcesses, HeartbeatsTellHowBusyEachProcessIs) {
   LcmBus bus("memq://");
   ZmqContext context;
   std::mutex mutex;
-  int worker_max = 0, coordinator_max = 0, worker_last = -1;
+  std::condition_variable beat;
+  int worker_max = 0, coordinator_max = 0;
+  bool plan_done = false, idle_after_plan = false;
   bus.subscribe<heartbeat_t>(kHeartbeatChannel, [&](const heartbeat_t& m) {
     std::lock_guard<std::mutex> lock(mutex);
     if (m.role == heartbeat_t::ROLE_WORKER) {
       worker_max = std::max(worker_max, m.busy);
-      worker_last = m.busy;
+      if (plan_done && m.busy == 0) idle_after_plan = true;
+      beat.notify_all();
     } else {
       coordinator_max = std::max(coordinator_max, m.busy);
     }
@@ -117,7 +120,13 @@ TEST(FarmProcesses, HeartbeatsTellHowBusyEachProcessIs) {
   std::atomic<bool> stop{false};
   std::thread worker_thread([&] { worker.run(stop); });
   coordinator.plan(synthetic_configuration(3));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // idle heartbeats after the plan
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    plan_done = true;
+    // The worker beats every 20 ms; under load on 2 cores give it up to 10 s to say it is idle.
+    EXPECT_TRUE(beat.wait_for(lock, std::chrono::seconds(10), [&] { return idle_after_plan; }))
+        << "no worker heartbeat said 0 jobs within 10 s of the plan's end";
+  }
   stop = true;
   worker_thread.join();
 
@@ -125,7 +134,6 @@ TEST(FarmProcesses, HeartbeatsTellHowBusyEachProcessIs) {
   EXPECT_GE(worker_max, 1);
   EXPECT_LE(worker_max, 2);
   EXPECT_GE(coordinator_max, 1);
-  EXPECT_EQ(worker_last, 0);
 }
 
 TEST(FarmProcesses, AdvertisedEndpointNamesThisHost) {

@@ -5,12 +5,15 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <thread>
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
+#include "common/farm/lcm_bus.h"
 #include "common/farm/scene_bundle.h"
 #include "common/farm/wire.h"
 #include "common/farm/zmq_native.h"
@@ -19,7 +22,9 @@
 #include "common/search/thread_pool_dispatcher.h"
 #include "coordinator/farm/zmq_dispatcher.h"
 #include "coordinator/search/planner.h"
+#include "sda/bound_t.hpp"
 #include "worker/farm/farm_worker.h"
+#include "worker/farm/worker_process.h"
 #include "worker/simbody/simbody_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
@@ -245,6 +250,155 @@ TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
   expect_same_plan(farm, embedded(sim, scene, root));
   EXPECT_GT(swallowed, 0);
   EXPECT_GE(dispatcher.counters().requeued, swallowed);
+}
+
+// A hand-driven worker on a DEALER socket: what a peer can send, frame by frame.
+class RawPeer {
+ public:
+  RawPeer(ZmqContext& context, const std::string& endpoint) : socket_(native(context), zmq::socket_type::dealer) {
+    socket_.set(zmq::sockopt::routing_id, "raw-peer");
+    socket_.connect(endpoint);
+  }
+  // Asks for one job, saying it holds the scene already.
+  void request(const std::string& scene_hash) {
+    work_request_t m;
+    m.farm_id = "sda";
+    m.worker_id = "raw-peer";
+    m.threads = 1;
+    m.free_slots = 1;
+    m.num_jobs = 0;
+    m.scene_hash = scene_hash;
+    send("request", encode(m));
+  }
+  // The next job sent to it, within 10 s; asks again every 100 ms meanwhile.
+  Job next_job(const std::string& scene_hash) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (std::chrono::steady_clock::now() < deadline) {
+      request(scene_hash);
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, std::chrono::milliseconds(100)) <= 0) continue;
+      std::vector<zmq::message_t> parts;
+      while (zmq::recv_multipart(socket_, std::back_inserter(parts), zmq::recv_flags::dontwait)) {
+        if (parts.size() == 2 && parts[0].to_string() == "job")
+          return from_wire(decode<job_t>(parts[1].data(), parts[1].size(), "job"));
+        parts.clear();
+      }
+    }
+    throw std::runtime_error("no job reached the peer within 10 s");
+  }
+  // An outcome for `job_id` of `plan`, costing `cost`.
+  void outcome(std::int64_t job_id, const Configuration& child, double cost, const std::string& plan) {
+    Outcome o;
+    o.job_id = job_id;
+    o.child = child;
+    o.costs = {0, 0, cost, cost};
+    send("outcome", encode(to_wire(o, {"sda", plan, 0, now_utime()}, "raw-peer")));
+  }
+
+ private:
+  void send(const char* type, const std::vector<std::uint8_t>& bytes) {
+    const std::array<zmq::const_buffer, 2> frames{zmq::buffer(std::string_view(type)), zmq::buffer(bytes)};
+    zmq::send_multipart(socket_, frames);
+  }
+  zmq::socket_t socket_;
+};
+
+TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
+  const Scene scene = load_scene(kScene);
+  const SceneBundle bundle = bundle_scene(kScene, scene);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-duplicates", bundle, {"sda", "plan-d"});
+  Job job;
+  job.configuration = synthetic_configuration(3);
+  job.active = job.configuration.objects[0];
+  job.id = 1;
+  const Configuration child = without(job.configuration, job.active);
+  std::thread peer_thread([&] {
+    RawPeer peer(context, dispatcher.endpoint());
+    const Job first = peer.next_job(bundle.hash);
+    peer.outcome(first.id, child, 9.0, "another-plan");  // foreign: not this plan's
+    peer.outcome(999, child, 9.0, "plan-d");             // stale: job 999 was never out
+    peer.outcome(first.id, child, 1.25, "plan-d");       // the outcome
+    const Job second = peer.next_job(bundle.hash);
+    peer.outcome(first.id, child, 7.0, "plan-d");  // duplicate: job 1 is done
+    peer.outcome(second.id, child, 1.5, "plan-d");
+  });
+  dispatcher.submit(job);
+  const Outcome first = dispatcher.wait_any();
+  job.id = 2;
+  dispatcher.submit(job);
+  const Outcome second = dispatcher.wait_any();
+  peer_thread.join();
+  EXPECT_EQ(first.job_id, 1);
+  EXPECT_EQ(first.costs.weighted_swept_volume, 1.25);  // neither the foreign 9 nor the later 7
+  EXPECT_EQ(second.job_id, 2);
+  EXPECT_EQ(second.costs.weighted_swept_volume, 1.5);
+  const WorkPlaneCounters c = dispatcher.counters();
+  EXPECT_EQ(c.outcomes, 2);
+  EXPECT_EQ(c.foreign, 1);
+  EXPECT_EQ(c.stale, 1);
+  EXPECT_EQ(c.duplicates, 1);
+  EXPECT_EQ(c.malformed, 0);
+}
+
+// Reports the live budget it sees: waits (up to 10 s) for the farm's bound to reach it, and
+// returns that budget as the step's cost.
+class LiveBudgetReporter final : public Simulator {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    o.child = without(job.configuration, job.active);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (job.live_budget && !std::isfinite(job.live_budget()) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    o.costs.weighted_swept_volume = job.live_budget ? job.live_budget() : -1;
+    return o;
+  }
+  Outcome settle(const Configuration& c) const override {
+    Outcome o;
+    o.child = c;
+    return o;
+  }
+};
+
+TEST(Farm, ABoundOnTheControlPlaneReachesRunningJobsAsTheirLiveBudget) {
+  // The whole path: an SDA_BOUND message on LCM, the worker process's subscription, LiveBounds,
+  // the job's live budget inside the simulator. Limit 5 − the job's offset 2 = a budget of 3.
+  const Scene scene = load_scene(kScene);
+  LcmBus bus("memq://");
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-bound-path", bundle_scene(kScene, scene), {"sda", "plan-bp"});
+  WorkerProcessSettings ws;
+  ws.coordinator = dispatcher.endpoint();
+  ws.worker.threads = 1;
+  ws.worker.request_interval = 0.05;
+  WorkerProcess worker(context, bus, ws, [](const Scene&) { return std::make_unique<LiveBudgetReporter>(); });
+  std::atomic<bool> stop{false};
+  std::thread worker_thread([&] { worker.run(stop); });
+  std::thread bound_thread([&] {  // until heard: the subscription starts inside run()
+    for (int i = 0; i < 500 && !stop; ++i) {
+      bound_t m;
+      m.utime = now_utime();
+      m.farm_id = "sda";
+      m.plan_id = i % 2 ? "plan-bp" : "another-plan";  // the other plan's bound must not apply
+      m.limit = i % 2 ? 5.0 : 0.5;
+      m.best = m.limit;
+      bus.publish(kBoundChannel, m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  Job job;
+  job.id = 1;
+  job.configuration = synthetic_configuration(3);
+  job.active = job.configuration.objects[0];
+  job.budget_offset = 2.0;
+  dispatcher.submit(job);
+  const Outcome o = dispatcher.wait_any();
+  stop = true;
+  bound_thread.join();
+  worker_thread.join();
+  EXPECT_EQ(o.costs.weighted_swept_volume, 3.0);
 }
 
 }  // namespace
