@@ -336,7 +336,7 @@ TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
   const WorkPlaneCounters c = dispatcher.counters();
   EXPECT_EQ(c.outcomes, 2);
   EXPECT_EQ(c.foreign, 1);
-  EXPECT_EQ(c.stale, 1);
+  EXPECT_EQ(c.stale, 2);  // two, against one duplicate: a swap of the two counters shows
   EXPECT_EQ(c.duplicates, 1);
   EXPECT_EQ(c.malformed, 0);
 }
