@@ -23,6 +23,7 @@
 #include "coordinator/farm/zmq_dispatcher.h"
 #include "coordinator/search/planner.h"
 #include "sda/bound_t.hpp"
+#include "tests/doubles/settles_as_given.h"
 #include "worker/farm/farm_worker.h"
 #include "worker/farm/worker_process.h"
 #include "worker/simbody/simbody_simulator.h"
@@ -139,7 +140,7 @@ TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
 }
 
 // Stops a job as exceeds_budget when its live budget is below its cost of 1.5, else finishes it.
-class LiveBudgetProbe final : public Simulator {
+class LiveBudgetProbe final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
     Outcome o;
@@ -147,11 +148,6 @@ class LiveBudgetProbe final : public Simulator {
     o.child = without(job.configuration, job.active);
     o.costs.weighted_swept_volume = 1.5;
     if (job.live_budget && job.live_budget() < 1.5) o.status = OutcomeStatus::exceeds_budget;
-    return o;
-  }
-  Outcome settle(const Configuration& c) const override {
-    Outcome o;
-    o.child = c;
     return o;
   }
 };
@@ -317,7 +313,8 @@ TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
     RawPeer peer(context, dispatcher.endpoint());
     const Job first = peer.next_job(bundle.hash);
     peer.outcome(first.id, child, 9.0, "another-plan");  // foreign: not this plan's
-    peer.outcome(999, child, 9.0, "plan-d");             // stale: job 999 was never out
+    peer.outcome(998, child, 9.0, "plan-d");             // stale: job 998 was never out
+    peer.outcome(999, child, 9.0, "plan-d");             // and 999
     peer.outcome(first.id, child, 1.25, "plan-d");       // the outcome
     const Job second = peer.next_job(bundle.hash);
     peer.outcome(first.id, child, 7.0, "plan-d");  // duplicate: job 1 is done
@@ -343,7 +340,7 @@ TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
 
 // Reports the live budget it sees: waits (up to 10 s) for the farm's bound to reach it, and
 // returns that budget as the step's cost.
-class LiveBudgetReporter final : public Simulator {
+class LiveBudgetReporter final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
     Outcome o;
@@ -353,11 +350,6 @@ class LiveBudgetReporter final : public Simulator {
     while (job.live_budget && !std::isfinite(job.live_budget()) && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     o.costs.weighted_swept_volume = job.live_budget ? job.live_budget() : -1;
-    return o;
-  }
-  Outcome settle(const Configuration& c) const override {
-    Outcome o;
-    o.child = c;
     return o;
   }
 };

@@ -10,6 +10,7 @@
 
 #include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
+#include "tests/doubles/settles_as_given.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
 namespace sda {
@@ -153,7 +154,7 @@ TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
 
 // Synthetic: every step costs exactly 1, but a job with a finite budget reports exceeds_budget
 // at exactly its budget — a simulator whose running cost passes the budget by a rounding error.
-class BudgetAtTheEdgeSimulator final : public Simulator {
+class BudgetAtTheEdgeSimulator final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
     Outcome o;
@@ -164,11 +165,6 @@ class BudgetAtTheEdgeSimulator final : public Simulator {
       o.status = OutcomeStatus::exceeds_budget;
       o.costs.weighted_swept_volume = job.budget;
     }
-    return o;
-  }
-  Outcome settle(const Configuration& c) const override {
-    Outcome o;
-    o.child = c;
     return o;
   }
 };
@@ -264,7 +260,7 @@ TEST(Planner, TheBoundPrunesMoreThanThePapersRule) {
 // Synthetic: each failure reason is tied to a pair of objects, so which reason cuts a node is
 // known without simulating. Removing 0 while 1 is there: active_moved; 2 while 3 is there:
 // out_of_workspace; 3 while 0 is there: planning_failure. Every other step costs 1 + active/10.
-class FailureByObjectSimulator final : public Simulator {
+class FailureByObjectSimulator final : public SettlesAsGiven {
  public:
   static OutcomeStatus status_of(const std::vector<int>& objects, int active) {
     const auto has = [&](int o) { return std::find(objects.begin(), objects.end(), o) != objects.end(); };
@@ -279,11 +275,6 @@ class FailureByObjectSimulator final : public Simulator {
     o.child = without(job.configuration, job.active);
     o.status = status_of(job.configuration.objects, job.active);
     o.costs.weighted_swept_volume = 1 + job.active / 10.0;
-    return o;
-  }
-  Outcome settle(const Configuration& c) const override {
-    Outcome o;
-    o.child = c;
     return o;
   }
 };
