@@ -1,5 +1,8 @@
 #include "apps/cli/plan_run.h"
 
+#include <atomic>
+#include <csignal>
+
 #include "apps/cli/exit_codes.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
@@ -36,7 +39,27 @@ void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContex
   }
 }
 
-int plan_exit_code(const Plan& plan) { return plan.ranked.empty() ? kExitNo : kExitOk; }
+int plan_exit_code(const Plan& plan) {
+  if (plan.status == PlanStatus::time_limit || plan.status == PlanStatus::interrupted) return kExitUnproven;
+  return plan.ranked.empty() ? kExitNo : kExitOk;
+}
+
+namespace {
+std::atomic<bool> stop_requested{false};
+// The first signal asks the search to stop and write what it has; a second one ends the process.
+void on_stop_signal(int signal) {
+  if (stop_requested.exchange(true)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+}
+}  // namespace
+
+const std::atomic<bool>& stop_on_signals() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  return stop_requested;
+}
 
 std::string command_line(const std::string& program, const std::vector<std::string>& args) {
   std::string line = program;

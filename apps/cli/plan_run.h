@@ -3,6 +3,7 @@
 // dispatcher) → print → report.
 #pragma once
 
+#include <atomic>
 #include <boost/program_options.hpp>
 #include <ostream>
 #include <string>
@@ -47,8 +48,13 @@ struct PlanOutputs {
 void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
                         std::ostream& out);
 
-// kExitOk when the plan has a sequence, kExitNo when none avoids an infinite-cost step.
+// kExitUnproven when the search stopped at its time limit or on a signal; else kExitOk when the
+// plan has a sequence, kExitNo when none avoids an infinite-cost step.
 int plan_exit_code(const Plan& plan);
+
+// Makes SIGINT and SIGTERM set the flag returned (for PlannerSettings::interrupt) instead of
+// ending the process, so that a stopped search still writes its report.
+const std::atomic<bool>& stop_on_signals();
 
 // `program` followed by `args`, as the report records the command.
 std::string command_line(const std::string& program, const std::vector<std::string>& args);

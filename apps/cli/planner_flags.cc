@@ -1,5 +1,6 @@
 #include "apps/cli/planner_flags.h"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "common/search/pose_sampling.h"
@@ -25,7 +26,11 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
       "POS,ROT: standard deviations of the perturbation, metres per axis and degrees")(
       "seed", po::value(&flags.seed)->default_value(0), "seed of every perturbation")(
       "statistic", po::value(&flags.statistic)->default_value("mean"),
-      "a node's cost over its samples: mean, or qQ for a quantile, e.g. q0.9");
+      "a node's cost over its samples: mean, or qQ for a quantile, e.g. q0.9")(
+      "gap", po::value(&flags.gap)->default_value(0),
+      "stop once the best sequence is within this fraction of the proven lower bound (0: prove the optimum)")(
+      "time-limit", po::value(&flags.time_limit)->default_value(0),
+      "[s] stop after this long with the best sequence so far and its proven gap (0: no limit)");
 }
 
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {
@@ -66,6 +71,11 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
     s.sampling.statistic = SampleStatistic::quantile;
     s.sampling.quantile = q;
   }
+  if (!(flags.gap >= 0 && flags.gap < 1)) throw UsageError("--gap must be in [0, 1), e.g. 0.01 for 1 %");
+  if (!(flags.time_limit >= 0) || !std::isfinite(flags.time_limit))
+    throw UsageError("--time-limit must be a number of seconds, 0 for none");
+  s.gap = flags.gap;
+  if (flags.time_limit > 0) s.time_limit = flags.time_limit;
   return s;
 }
 

@@ -27,6 +27,9 @@ struct PlannerFlags {
   std::string pose_noise = "0,0";
   std::uint64_t seed = 0;
   std::string statistic = "mean";
+  // Termination.
+  double gap = 0;
+  double time_limit = 0;  // [s]; 0: none
 };
 
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags);

@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
     return cli::kExitError;
   }
   if (vm.count("help")) {
-    std::cout << options << "\nexit codes: 0 a plan was found, 1 none without an infinite-cost step, 2 error\n";
+    std::cout << options
+              << "\nexit codes: 0 a plan was found (optimal, or within --gap), 1 none without an infinite-cost step,\n"
+                 "2 error, 3 stopped by --time-limit or a signal (the best so far, with its proven gap)\n";
     return cli::kExitOk;
   }
   if (!vm.count("scene")) {
@@ -57,7 +59,8 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> args(argv + 1, argv + argc);
   return cli::run_guarded("sda-coordinator", [&] {
-    const cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);
+    cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);
+    run.settings.interrupt = &cli::stop_on_signals();
     if (farm.work.plan_id.empty()) farm.work.plan_id = run.scene.name + "-" + std::to_string(std::time(nullptr));
     const Outcome settled = run.settle_root();  // the root settles here; the workers do the rest
     LcmBus bus(cli::lcm_url(url));

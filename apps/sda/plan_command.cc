@@ -36,10 +36,14 @@ void show_progress(const PlanProgress& p) {
   const double done = p.full_tree > 0 ? static_cast<double>(p.simulated + p.pruned + 1) / p.full_tree : 0;
   const std::string best = std::isfinite(p.best_cost) ? std::to_string(p.best_cost).substr(0, 6) : "-";
   const std::string estimate = done > 0.02 ? duration(p.elapsed * (1 - done) / done) : "?";
+  const std::string gap = std::isfinite(p.best_cost) && p.best_cost > 0
+                              ? std::to_string(100 * (p.best_cost - p.lower_bound) / p.best_cost).substr(0, 5) + "%"
+                              : "-";
   std::fprintf(
-      stderr, "\r  simulated %lld  pruned %lld  in flight %lld  best %s  elapsed %s  tree %.0f%% (≤ %s left)   ",
+      stderr,
+      "\r  simulated %lld  pruned %lld  in flight %lld  best %s  gap %s  elapsed %s  tree %.0f%% (≤ %s left)   ",
       static_cast<long long>(p.simulated), static_cast<long long>(p.pruned), static_cast<long long>(p.in_flight),
-      best.c_str(), duration(p.elapsed).c_str(), 100 * done, estimate.c_str());
+      best.c_str(), gap.c_str(), duration(p.elapsed).c_str(), 100 * done, estimate.c_str());
 }
 
 }  // namespace
@@ -64,8 +68,10 @@ int plan_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   if (vm.count("help")) {
-    std::cout << options
-              << "\nexit codes: 0 a plan was found, 1 every removal order has an infinite-cost step, 2 error\n";
+    std::cout
+        << options
+        << "\nexit codes: 0 a plan was found (optimal, or within --gap), 1 every removal order has an infinite-cost\n"
+           "step, 2 error, 3 stopped by --time-limit or a signal (the best so far, with its proven gap)\n";
     return kExitOk;
   }
   if (!vm.count("scene")) {
@@ -79,6 +85,7 @@ int plan_command(const std::vector<std::string>& args) {
   return run_guarded("sda plan", [&] {
     PlanRun run(vm["scene"].as<std::string>(), vm, flags);
     if (!html.empty()) run.settings.record_trajectories = true;
+    run.settings.interrupt = &stop_on_signals();
     const Outcome settled = run.settle_root();
     const SamplingSimulator sampling(run.simulator);
     ThreadPoolDispatcher dispatcher(sampling, workers);

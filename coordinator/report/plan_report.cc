@@ -170,6 +170,7 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   row(" - object out of workspace", s.out_of_workspace);
   row(" - planning failure", s.planning_failure);
   if (s.other_failure) row(" - unstable or diverged", s.other_failure);
+  if (s.unexplored) row("not reached (search stopped)", s.unexplored);
   std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n",
                 std::string(to_string(settings.cost)).c_str(), settings.threshold,
                 static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
@@ -183,6 +184,17 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
     out << line;
   }
   out << "\n";
+  if (plan.status == PlanStatus::optimal) {
+    out << (plan.ranked.empty() ? "search ended: no finite sequence exists\n"
+                                : "search ended: the best sequence is optimal\n");
+  } else {
+    const double gap = plan.gap();
+    std::snprintf(
+        line, sizeof line, "search stopped (%s): lower bound %.4f, gap %s\n",
+        std::string(to_string(plan.status)).c_str(), plan.lower_bound,
+        std::isfinite(gap) ? (std::to_string(100 * gap).substr(0, 6) + " %").c_str() : "unknown (no sequence yet)");
+    out << line;
+  }
 }
 
 std::string plan_report_json(const Scene& scene, const PlannerSettings& settings, const Plan& plan,
@@ -251,6 +263,12 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"settle_simulated_time", context.settle.stats.simulated_time},
         {"settle_wall_time", context.settle.stats.wall_time}}},
       {"ranked", ranked},
+      {"termination",
+       {{"status", std::string(to_string(plan.status))},
+        {"lower_bound", std::isfinite(plan.lower_bound) ? json(plan.lower_bound) : json(nullptr)},
+        {"gap", std::isfinite(plan.gap()) ? json(plan.gap()) : json(nullptr)},
+        {"requested_gap", settings.gap},
+        {"time_limit", std::isfinite(settings.time_limit) ? json(settings.time_limit) : json(nullptr)}}},
       {"statistics", statistics},
       {"tree", tree},
       {"timings",

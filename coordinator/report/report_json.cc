@@ -23,6 +23,7 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"object_out_of_workspace", s.out_of_workspace},
           {"planning_failure", s.planning_failure},
           {"unstable_or_diverged", s.other_failure},
+          {"unexplored", s.unexplored},
           {"significant_movement", s.significant},
           {"simulations_run", s.simulations_run},
           {"simulations_unnecessary", s.simulations_unnecessary},

@@ -5,11 +5,33 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace sda {
 
 std::string_view to_string(SearchMode mode) { return mode == SearchMode::paper ? "paper" : "best"; }
+
+std::string_view to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::optimal:
+      return "optimal";
+    case PlanStatus::gap_reached:
+      return "gap_reached";
+    case PlanStatus::time_limit:
+      return "time_limit";
+    case PlanStatus::interrupted:
+      return "interrupted";
+  }
+  return "?";
+}
+
+double Plan::gap() const {
+  if (ranked.empty()) return std::numeric_limits<double>::infinity();
+  const double best = ranked.front().cost;
+  if (lower_bound >= best) return 0;
+  return best > 0 ? (best - lower_bound) / best : std::numeric_limits<double>::infinity();
+}
 
 namespace {
 
@@ -24,6 +46,14 @@ struct Node {
   std::vector<PlanStep> steps;
   bool under_reused = false;  // below a node whose outcome came from the cache
 };
+
+// Thrown by the search's stop check to unwind the recursion; caught in Search::run.
+struct SearchStopped {
+  PlanStatus status;
+};
+
+// Adds without passing int64's range: node counts of trees over 21+ objects saturate.
+std::int64_t saturating_add(std::int64_t a, std::int64_t b) { return a > kTreeSizeCap - b ? kTreeSizeCap : a + b; }
 
 // A child of the node being expanded: removing `active`, with its outcome once known.
 struct Child {
@@ -47,16 +77,26 @@ class Search {
     start_ = Clock::now();
     const int n = static_cast<int>(root.objects.size());
     stats_.full_tree = full_tree_size(n);
+    root_bound_ = lower_bound(root.objects.size());
     stats_.root = 1;
     Node node;
     node.configuration = root;
-    if (n == 1) {
-      record({root.objects[0]}, 0, {last_step(root.objects[0])});
-    } else if (n > 1) {
-      expand(node);
+    PlanStatus status = PlanStatus::optimal;
+    try {
+      if (n == 1) {
+        record({root.objects[0]}, 0, {last_step(root.objects[0])});
+      } else if (n > 1) {
+        expand(node);
+      }
+    } catch (const SearchStopped& stopped) {
+      status = stopped.status;
     }
     drain();
     Plan plan;
+    plan.status = status;
+    // Ended: nothing is open, and the best sequence is the bound (infinity: none exists).
+    plan.lower_bound = status == PlanStatus::optimal ? best() : stopped_lower_bound_;
+    stats_.unexplored = std::max<std::int64_t>(0, stats_.full_tree - stats_.nodes_accounted());
     plan.ranked = ranked_;
     stats_.cache_entries = static_cast<std::int64_t>(cache_.size());
     plan.statistics = stats_;
@@ -100,7 +140,11 @@ class Search {
         return step_cost(a->outcome) < step_cost(b->outcome);  // equal costs keep object order
       });
     }
+    Frame frame{node.cost, k, &order, 0};
+    const FrameOnStack on_stack(frames_, frame);
     for (std::size_t i = 0; i < order.size(); ++i) {
+      frame.current = i;
+      check_termination();
       if (cut(node.cost + lower_bound(k))) {
         // Everything left of this node is cut: each remaining child and its subtree.
         for (std::size_t j = i; j < order.size(); ++j) {
@@ -119,6 +163,64 @@ class Search {
   }
 
   double step_cost(const Outcome& o) const { return o.cost(settings_.cost); }
+
+  // A node being expanded, for the global lower bound: its children in visiting order, of which
+  // `current` is being visited and those after it are still open.
+  struct Frame {
+    double cost;
+    std::size_t k;
+    const std::vector<Child*>* order;
+    std::size_t current;
+  };
+  // Pushes a frame for the scope of one expansion, popped on every way out (stops included).
+  class FrameOnStack {
+   public:
+    FrameOnStack(std::vector<const Frame*>& frames, const Frame& frame) : frames_(frames) { frames_.push_back(&frame); }
+    ~FrameOnStack() { frames_.pop_back(); }
+    FrameOnStack(const FrameOnStack&) = delete;
+    FrameOnStack& operator=(const FrameOnStack&) = delete;
+
+   private:
+    std::vector<const Frame*>& frames_;
+  };
+
+  double best() const { return ranked_.empty() ? kInfinity : ranked_.front().cost; }
+
+  // No removal order costs less: the least of the best sequence and, over every open node, its
+  // cost so far plus the admissible bound on the rest. A child being visited is represented by
+  // the frame above it, if it has one; the deepest frame's current child by its own bound.
+  double global_lower_bound() const {
+    double bound = best();
+    if (frames_.empty()) bound = std::min(bound, root_bound_);  // the root's children not asked for yet
+    for (std::size_t f = 0; f < frames_.size(); ++f) {
+      const Frame& frame = *frames_[f];
+      const bool deepest = f + 1 == frames_.size();
+      for (std::size_t j = deepest ? frame.current : frame.current + 1; j < frame.order->size(); ++j) {
+        const Child& c = *(*frame.order)[j];
+        if (c.have && has_infinite_cost(c.outcome.status)) continue;
+        const double value =
+            c.have ? frame.cost + step_cost(c.outcome) + lower_bound(frame.k - 1) : frame.cost + lower_bound(frame.k);
+        bound = std::min(bound, value);
+      }
+    }
+    return bound;
+  }
+
+  // Throws SearchStopped when the settings' termination condition holds.
+  void check_termination() {
+    std::optional<PlanStatus> stop;
+    if (settings_.interrupt && settings_.interrupt->load()) {
+      stop = PlanStatus::interrupted;
+    } else if (elapsed() >= settings_.time_limit) {
+      stop = PlanStatus::time_limit;
+    } else if (settings_.gap > 0 && !ranked_.empty()) {
+      const double bound = global_lower_bound();
+      if (best() - bound <= settings_.gap * best()) stop = PlanStatus::gap_reached;
+    }
+    if (!stop) return;
+    stopped_lower_bound_ = global_lower_bound();
+    throw SearchStopped{*stop};
+  }
 
   // Finds the child's outcome in the cache, or asks for its simulation.
   void request(const Node& node, Child& c) {
@@ -229,6 +331,8 @@ class Search {
 
   Outcome wait_for(std::int64_t job) {
     while (!arrived_.count(job)) {
+      if ((settings_.interrupt && settings_.interrupt->load()) || elapsed() >= settings_.time_limit)
+        check_termination();
       Outcome o = dispatcher_.wait_any();
       --in_flight_;
       ++stats_.simulations_run;
@@ -297,17 +401,17 @@ class Search {
   void prune(const Node& under, std::int64_t nodes, const std::string& reason) {
     if (nodes == 0) return;
     if (under.under_reused)
-      stats_.known_subtree += nodes;
+      stats_.known_subtree = saturating_add(stats_.known_subtree, nodes);
     else if (reason == "bound")
-      stats_.bound += nodes;
+      stats_.bound = saturating_add(stats_.bound, nodes);
     else if (reason == "active_moved")
-      stats_.active_moved += nodes;
+      stats_.active_moved = saturating_add(stats_.active_moved, nodes);
     else if (reason == "out_of_workspace")
-      stats_.out_of_workspace += nodes;
+      stats_.out_of_workspace = saturating_add(stats_.out_of_workspace, nodes);
     else if (reason == "planning_failure")
-      stats_.planning_failure += nodes;
+      stats_.planning_failure = saturating_add(stats_.planning_failure, nodes);
     else
-      stats_.other_failure += nodes;
+      stats_.other_failure = saturating_add(stats_.other_failure, nodes);
   }
 
   void record(const std::vector<int>& order, double cost, const std::vector<PlanStep>& steps) {
@@ -345,7 +449,8 @@ class Search {
     p.pruned = stats_.pruned();
     p.in_flight = in_flight_;
     p.full_tree = stats_.full_tree;
-    p.best_cost = ranked_.empty() ? kInfinity : ranked_.front().cost;
+    p.best_cost = best();
+    p.lower_bound = global_lower_bound();
     p.elapsed = elapsed();
     hooks_.progress(p);
   }
@@ -366,6 +471,9 @@ class Search {
   std::int64_t used_ = 0;
   double first_sequence_time_ = -1;
   Clock::time_point start_;
+  std::vector<const Frame*> frames_;  // the expansions under way, root first
+  double stopped_lower_bound_ = 0;
+  double root_bound_ = 0;
 };
 
 }  // namespace

@@ -8,7 +8,9 @@
 // only ever reuses outcomes it has consumed. The plan is the same for any number of simulators.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "common/scene/scene.h"
@@ -26,6 +28,16 @@ enum class SearchMode {
 
 std::string_view to_string(SearchMode mode);
 
+// Why a search stopped, as OMPL's PlannerStatus or a MIP solver's status says it.
+enum class PlanStatus {
+  optimal,      // the search ended: the best sequence is proven optimal
+  gap_reached,  // (best − lower bound) / best ≤ the settings' gap
+  time_limit,   // stopped at the time limit: the best found so far, with its proven gap
+  interrupted,  // stopped on request (SIGINT, SIGTERM): likewise
+};
+
+std::string_view to_string(PlanStatus status);
+
 struct PlannerSettings {
   SearchMode mode = SearchMode::best;
   CostKind cost = CostKind::weighted_swept_volume;
@@ -36,6 +48,12 @@ struct PlannerSettings {
   SimilarityTolerance tolerance;
   bool record_trajectories = false;
   SamplingSettings sampling;  // robust planning: each node's cost is a statistic over K samples
+  // Termination. The search stops when the best sequence is within `gap` of the proven lower
+  // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or
+  // once *interrupt (borrowed, may be null) is true. The gap speaks of the best sequence only.
+  double gap = 0;
+  double time_limit = std::numeric_limits<double>::infinity();  // [s]
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct PlanStep {
@@ -54,8 +72,9 @@ struct RankedSequence {
 
 struct PlanProgress {
   std::int64_t simulated = 0, pruned = 0, in_flight = 0, full_tree = 0;
-  double best_cost = 0;  // infinity until a sequence is complete
-  double elapsed = 0;    // [s]
+  double best_cost = 0;    // infinity until a sequence is complete
+  double lower_bound = 0;  // no sequence costs less (proven)
+  double elapsed = 0;      // [s]
 };
 
 // One node of the search tree as the search met it, for pictures of the tree (sda tree, sda view).
@@ -73,6 +92,12 @@ struct Plan {
   SearchStatistics statistics;
   double wall_time = 0;               // [s]
   double time_to_first_sequence = 0;  // [s], or −1 when none was found
+  PlanStatus status = PlanStatus::optimal;
+  // No removal order costs less than this: the best sequence's cost once optimal, infinity when
+  // the search proved that no finite sequence exists.
+  double lower_bound = 0;
+  // (best − lower bound) / best: 0 when optimal, infinity while no sequence is known.
+  double gap() const;
 };
 
 // What a Planner calls back as the search goes on; any may be empty.

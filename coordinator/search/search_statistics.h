@@ -2,10 +2,13 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 namespace sda {
 
 // Nodes of the full tree over n objects: Σ_{i=1..n} n!/i! (the root has n objects, a leaf one).
+// From 21 objects on that exceeds int64: it saturates at kTreeSizeCap.
+inline constexpr std::int64_t kTreeSizeCap = std::numeric_limits<std::int64_t>::max();
 std::int64_t full_tree_size(int objects);
 
 struct SearchStatistics {
@@ -19,6 +22,7 @@ struct SearchStatistics {
   std::int64_t out_of_workspace = 0;  // under a node where an object left the workspace
   std::int64_t planning_failure = 0;  // under a node with no reachable grasp
   std::int64_t other_failure = 0;     // under a node that could not settle or diverged
+  std::int64_t unexplored = 0;        // not reached: the search stopped before (gap, time, interrupt)
   // For reference: simulated nodes whose (finite) cost is above the threshold.
   std::int64_t significant = 0;
   // Work done, including speculation for parallel simulators.
@@ -29,7 +33,7 @@ struct SearchStatistics {
   std::int64_t pruned() const {
     return known_subtree + bound + active_moved + out_of_workspace + planning_failure + other_failure;
   }
-  std::int64_t nodes_accounted() const { return root + simulated + pruned(); }
+  std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored; }
 };
 
 }  // namespace sda

@@ -38,5 +38,28 @@ expect plan-report-json 0 '"order": \[' -- cat "$report"
 expect plan-report-versions 0 '"simbody": "3.7' -- cat "$report"
 expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
 expect plan-bad-workers 2 "workers must be at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
+expect plan-report-optimal 0 '"status": "optimal"' -- cat "$report"
+expect plan-bad-gap 2 "--gap must be in \[0, 1\)" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --gap 2
+expect plan-bad-time-limit 2 "--time-limit must be a number of seconds" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --time-limit -1
+# Stopped searches still write their report, say why, and exit 3.
+expect plan-time-limit 3 "search stopped \(time_limit\)" -- "$sda" plan "$root/scenes/benchmark/container4.yaml" --workers 2 --time-limit 0.001 --report "$report"
+expect plan-time-limit-report 0 '"status": "time_limit"' -- cat "$report"
 rm -f "$report"
+"$sda" plan "$root/scenes/benchmark/container6.yaml" --workers 2 --quiet --report "$report" > "$report.out" 2>&1 &
+plan=$!
+# Once "planning" is printed the handler is in place (it is installed before the settle), and
+# a signal at any moment after stops the search at its next check.
+for _ in $(seq 1 600); do grep -q "^planning" "$report.out" 2>/dev/null && break; sleep 0.05; done
+grep -q "^planning" "$report.out" || echo "sda plan did not start planning within 30 s"
+kill -INT "$plan"
+wait "$plan"
+code=$?
+if [ "$code" -eq 3 ] && grep -q "search stopped (interrupted)" "$report.out" && grep -q '"status": "interrupted"' "$report"; then
+  echo "ok   plan-interrupted"
+else
+  echo "FAIL plan-interrupted: exit $code (want 3), output:"
+  sed 's/^/    /' "$report.out"
+  failures=$((failures + 1))
+fi
+rm -f "$report" "$report.out"
 [ "$failures" -eq 0 ] || exit 1

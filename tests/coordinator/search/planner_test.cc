@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <set>
@@ -73,6 +74,10 @@ TEST(SearchStatistics, FullTreeSizeIsTheSumOfPermutationPrefixes) {
   EXPECT_EQ(full_tree_size(1), 1);
   EXPECT_EQ(full_tree_size(4), 41);
   EXPECT_EQ(full_tree_size(6), 1237);
+  // Σ 20!/i! = ⌊e · 20!⌋ − 20! still fits int64; 21 objects (8.8e19) do not, and saturate.
+  EXPECT_EQ(full_tree_size(20), 4180411311071440001);
+  EXPECT_EQ(full_tree_size(21), kTreeSizeCap);
+  EXPECT_EQ(full_tree_size(40), kTreeSizeCap);
 }
 
 // Runs the 200-instance comparison with the cache on or off: the README's claim is exactness
@@ -323,6 +328,88 @@ TEST(Planner, EachPrunedNodeIsCountedUnderTheReasonThatCutIt) {
     EXPECT_EQ(s.known_subtree, 0);
     EXPECT_EQ(s.other_failure, 0);
     expect_adds_up(s, 5);
+  }
+}
+
+// The certificate of a stopped search, against the exhaustive optimum: the lower bound never
+// exceeds it, the best found is never below it, and every node is accounted for.
+void expect_valid_certificate(const Plan& plan, const std::vector<Ranked>& exhaustive, int objects) {
+  const double optimum = exhaustive.empty() ? INFINITY : exhaustive[0].cost;
+  EXPECT_LE(plan.lower_bound, optimum * (1 + 1e-12));
+  if (!plan.ranked.empty()) {
+    EXPECT_GE(plan.ranked[0].cost, optimum);
+  }
+  if (plan.status == PlanStatus::optimal && !plan.ranked.empty()) {
+    EXPECT_EQ(plan.ranked[0].cost, optimum);
+    EXPECT_EQ(plan.gap(), 0);
+  }
+  EXPECT_EQ(plan.statistics.nodes_accounted(), full_tree_size(objects));
+}
+
+TEST(Planner, AGapStopsTheSearchEarlyWithAValidCertificate) {
+  // 5 %: stop once the best sequence is within 5 % of the proven lower bound.
+  std::int64_t exact_simulations = 0, gap_simulations = 0;
+  int stopped_by_gap = 0;
+  for (int instance = 0; instance < 60; ++instance) {
+    const SyntheticSimulator sim(4000 + instance, 0.05);
+    const Configuration root = synthetic_configuration(6);
+    const auto exhaustive = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 1);
+    PlannerSettings settings;
+    settings.top_k = 1;
+    exact_simulations += plan_with(sim, root, settings, 1).statistics.simulated;
+    settings.gap = 0.05;
+    const Plan plan = plan_with(sim, root, settings, 1);
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    expect_valid_certificate(plan, exhaustive, 6);
+    gap_simulations += plan.statistics.simulated;
+    if (plan.status == PlanStatus::gap_reached) {
+      ++stopped_by_gap;
+      EXPECT_LE(plan.gap(), 0.05);
+      EXPECT_GT(plan.statistics.unexplored, 0);
+    } else {
+      EXPECT_EQ(plan.status, PlanStatus::optimal);
+    }
+  }
+  EXPECT_GT(stopped_by_gap, 30);                 // the gap is what stopped most of them
+  EXPECT_LT(gap_simulations, exact_simulations);  // and it saved simulations
+}
+
+TEST(Planner, ATimeLimitStopsTheSearchAndSaysSo) {
+  // A limit of 0 s: stopped at the first check, before any sequence, with the root's bound.
+  const SyntheticSimulator sim(77);
+  const Configuration root = synthetic_configuration(5);
+  PlannerSettings settings;
+  settings.time_limit = 0;
+  const Plan plan = plan_with(sim, root, settings, 2);
+  EXPECT_EQ(plan.status, PlanStatus::time_limit);
+  expect_valid_certificate(plan, exhaustive_top(sim, CostKind::weighted_swept_volume, root, 1), 5);
+  EXPECT_GT(plan.statistics.unexplored, 0);
+  EXPECT_TRUE(std::isinf(plan.gap()) || plan.gap() >= 0);
+}
+
+TEST(Planner, AnInterruptStopsTheSearchWithTheBestSoFar) {
+  for (int instance = 0; instance < 20; ++instance) {
+    const SyntheticSimulator sim(6100 + instance, 0.05);
+    const Configuration root = synthetic_configuration(6);
+    std::atomic<bool> interrupt{false};
+    PlannerSettings settings;
+    settings.interrupt = &interrupt;
+    ThreadPoolDispatcher dispatcher(sim, 2);
+    const Scene scene;
+    Planner planner(scene, dispatcher, settings);
+    // As SIGINT would, once the search has a sequence and has simulated 40 nodes.
+    planner.on_progress([&](const PlanProgress& p) {
+      if (std::isfinite(p.best_cost) && p.simulated >= 40) interrupt = true;
+    });
+    const Plan plan = planner.plan(root);
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    const auto exhaustive = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 1);
+    expect_valid_certificate(plan, exhaustive, 6);
+    if (interrupt) {
+      EXPECT_EQ(plan.status, PlanStatus::interrupted);
+      EXPECT_FALSE(plan.ranked.empty());
+      EXPECT_GE(plan.gap(), 0);
+    }
   }
 }
 
