@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 
 #include "apps/cli/exit_codes.h"
 #include "common/scene/scene_loader.h"
@@ -13,7 +14,38 @@ namespace sda::cli {
 
 PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm,
                  const PlannerFlags& flags)
-    : file(scene_file), scene(load_scene(scene_file)), settings(planner_settings(scene, vm, flags)), simulator(scene) {}
+    : file(scene_file),
+      scene(load_scene(scene_file)),
+      settings(planner_settings(scene, vm, flags)),
+      simulator(scene),
+      local(vm.count("local") ? std::make_unique<LocalSimulator>(scene, simulator, simulator.settings()) : nullptr) {}
+
+std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
+  auto table = sda::settings_table(simulator.settings());
+  table.emplace_back("locality", local ? 1 : 0);
+  if (local) {
+    const LocalitySettings l;
+    table.emplace_back("locality_margin_m", l.margin);
+    table.emplace_back("locality_rest_distance_m", l.rest_distance);
+    table.emplace_back("locality_rest_angle_rad", l.rest_angle);
+    table.emplace_back("locality_max_widenings", l.max_widenings);
+  }
+  return table;
+}
+
+std::string PlanRun::locality_summary() const {
+  if (!local) return "";
+  const LocalSimulator::Counters c = local->counters();
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "locality: %lld of %lld removals certified with fewer objects, %.1f objects simulated per removal "
+                "of %.1f, %lld widenings, %lld whole\n",
+                static_cast<long long>(c.local), static_cast<long long>(c.jobs),
+                c.jobs ? static_cast<double>(c.objects) / c.jobs : 0.0,
+                c.jobs ? static_cast<double>(c.configuration_objects) / c.jobs : 0.0,
+                static_cast<long long>(c.widenings), static_cast<long long>(c.whole));
+  return line;
+}
 
 Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
   Outcome settled = simulator.settle(perceived_configuration(scene));

@@ -13,6 +13,7 @@
 #include "coordinator/report/plan_report.h"
 #include "coordinator/search/planner.h"
 #include "worker/simbody/simbody_simulator.h"
+#include "worker/simulation/local_simulator.h"
 
 namespace sda::cli {
 
@@ -20,7 +21,8 @@ namespace sda::cli {
 // simulator borrows the scene.
 class PlanRun {
  public:
-  // Throws SceneError for a bad scene file and UsageError for a bad flag.
+  // Throws SceneError for a bad scene file and UsageError for a bad flag. `--local` wraps the
+  // simulator in locality.
   PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm, const PlannerFlags& flags);
   PlanRun(const PlanRun&) = delete;
   PlanRun& operator=(const PlanRun&) = delete;
@@ -31,7 +33,15 @@ class PlanRun {
   const std::string file;
   const Scene scene;
   PlannerSettings settings;
-  const SimbodySimulator simulator;  // settles the root; in-process runs also simulate with it
+  const SimbodySimulator simulator;             // settles the root; in-process runs also simulate with it
+  const std::unique_ptr<LocalSimulator> local;  // with --local
+
+  // What in-process runs simulate with: the simulator, or locality around it.
+  const Simulator& engine() const { return local ? static_cast<const Simulator&>(*local) : simulator; }
+  // The simulation settings for the report, locality's included.
+  std::vector<std::pair<std::string, double>> settings_table() const;
+  // "locality: …" for the summary, or "" without it.
+  std::string locality_summary() const;
 };
 
 // The scene's perceived configuration, settled by `simulator`. Throws UsageError, naming the

@@ -132,7 +132,7 @@ int experiment_command(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < setups.size(); ++i) {
       const Scene& scene = setups[i]->scene;
       names.push_back(scene.name);
-      const SamplingSimulator sampling(setups[i]->simulator);
+      const SamplingSimulator sampling(setups[i]->engine());
       ThreadPoolDispatcher dispatcher(sampling, workers);
       for (int run = 0; run < runs; ++run) {
         const std::uint64_t seed = mix_seed(text_seed(flags.seed, scene.name), static_cast<std::uint64_t>(run));

@@ -87,7 +87,7 @@ int plan_command(const std::vector<std::string>& args) {
     if (!html.empty()) run.settings.record_trajectories = true;
     run.settings.interrupt = &stop_on_signals();
     const Outcome settled = run.settle_root();
-    const SamplingSimulator sampling(run.simulator);
+    const SamplingSimulator sampling(run.engine());
     ThreadPoolDispatcher dispatcher(sampling, workers);
     Planner planner(run.scene, dispatcher, run.settings);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
@@ -100,9 +100,10 @@ int plan_command(const std::vector<std::string>& args) {
     ReportContext context;
     context.command = command_line("sda plan", args);
     context.simulators = workers;
-    context.simulation_settings = settings_table(run.simulator.settings());
+    context.simulation_settings = run.settings_table();
     context.settle = settled;
     write_plan_outputs(run, plan, context, {report, html}, std::cout);
+    std::cout << run.locality_summary();
     return plan_exit_code(plan);
   });
 }

@@ -22,6 +22,17 @@ std::string_view to_string(OutcomeStatus status) {
   return "?";
 }
 
+Configuration merged(const Configuration& a, const Configuration& b) {
+  Configuration m;
+  std::size_t i = 0, j = 0;
+  while (i < a.objects.size() || j < b.objects.size()) {
+    const bool from_a = j == b.objects.size() || (i < a.objects.size() && a.objects[i] < b.objects[j]);
+    m.objects.push_back(from_a ? a.objects[i] : b.objects[j]);
+    m.poses.push_back(from_a ? a.poses[i++] : b.poses[j++]);
+  }
+  return m;
+}
+
 Configuration without(const Configuration& configuration, int object) {
   Configuration out;
   for (std::size_t i = 0; i < configuration.objects.size(); ++i)

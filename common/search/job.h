@@ -24,6 +24,8 @@ struct Configuration {
 
 // The configuration with `object` taken out, every other pose unchanged.
 Configuration without(const Configuration& configuration, int object);
+// Both configurations' objects together, ascending; they must not share an object.
+Configuration merged(const Configuration& a, const Configuration& b);
 
 struct Job {
   std::int64_t id = 0;
@@ -45,6 +47,9 @@ struct Job {
   // the statistic of their costs (SamplingSimulator).
   SamplingSettings sampling;
   std::int64_t priority = 0;  // dispatch hint, higher first: the search waits on deep nodes first
+  // Objects left out of the simulation but not of the scene (locality): the grasp planner still
+  // plans around them, so the gripper's path is the one the whole configuration gives.
+  Configuration context;
 };
 
 // An expected result of the work, not an error: every status but ok and exceeds_budget makes
@@ -71,6 +76,8 @@ struct SimulationStats {
   double simulated_time = 0;  // [s]
   double wall_time = 0;       // [s]
   std::int64_t steps = 0;     // integrator steps
+  int objects_simulated = 0;  // with locality, the objects in the last simulation run; else 0
+  int local_runs = 0;         // with locality, simulations run for this job (1 + widenings); else 0
 };
 
 struct Outcome {

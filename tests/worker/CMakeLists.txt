@@ -17,3 +17,9 @@ sda_add_test(paper_scenes_test
   SOURCES simbody/paper_scenes_test.cc
   LIBS sda::worker_simbody sda::coordinator_search
   LABELS worker)
+
+# Locality over real Simbody: certified local removals against the whole configuration.
+sda_add_test(locality_test
+  SOURCES simulation/local_simulator_test.cc
+  LIBS sda::worker_simbody sda::coordinator_search
+  LABELS worker simbody)

@@ -259,7 +259,9 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
   for (int slot : slots.passive) out.child.objects.push_back(job.configuration.objects[slot]);
 
   // Paper Alg. 2, line 3: plan T1 and T2. No reachable grasp ends the step here.
-  const std::vector<GraspPlan> grasps = plan_grasps(*scene_, job.configuration, job.active, settings_);
+  const Configuration& around =
+      job.context.objects.empty() ? job.configuration : merged(job.configuration, job.context);
+  const std::vector<GraspPlan> grasps = plan_grasps(*scene_, around, job.active, settings_);
   const auto grasp = std::find_if(grasps.begin(), grasps.end(), [](const GraspPlan& g) { return g.feasible; });
   if (grasp == grasps.end()) {
     out.status = OutcomeStatus::planning_failure;

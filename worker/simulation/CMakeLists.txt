@@ -1,5 +1,6 @@
-# What a physics engine needs beyond the scene: numerical settings, gripper trajectories and grasp
-# candidates checked against the static environment. Pure geometry, no engine.
-add_library(sda_worker_simulation grasp_planner.cc gripper_path.cc simulation_settings.cc)
+# What a physics engine needs beyond the scene: numerical settings, gripper trajectories, grasp
+# candidates checked against the static environment, and locality (simulating only what a
+# removal can reach) over any engine. Pure geometry, no engine.
+add_library(sda_worker_simulation grasp_planner.cc gripper_path.cc local_simulator.cc simulation_settings.cc)
 add_library(sda::worker_simulation ALIAS sda_worker_simulation)
 target_link_libraries(sda_worker_simulation PUBLIC sda::common_search PRIVATE sda::options)

@@ -370,7 +370,7 @@ TEST(Planner, AGapStopsTheSearchEarlyWithAValidCertificate) {
       EXPECT_EQ(plan.status, PlanStatus::optimal);
     }
   }
-  EXPECT_GT(stopped_by_gap, 30);                 // the gap is what stopped most of them
+  EXPECT_GT(stopped_by_gap, 30);                  // the gap is what stopped most of them
   EXPECT_LT(gap_simulations, exact_simulations);  // and it saved simulations
 }
 

@@ -1,0 +1,136 @@
+// Tests worker/simulation/local_simulator.h on real Simbody: the influence set, certified local
+// removals against the whole configuration, and a disturbance that travels widening the set.
+#include "worker/simulation/local_simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/search/planner.h"
+#include "worker/simbody/simbody_simulator.h"
+
+namespace sda {
+namespace {
+
+Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
+
+// Two stacks of two cartons 1 m apart in a wide container: removing from one cannot reach the other.
+const std::string kTwoPiles = R"(name: two-piles
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -0.85}}
+workspace: {min: [-0.3, -1.2, -0.02], max: [0.9, 1.2, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: a_bottom, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, -0.5, 0.15]}}
+  - {name: a_top, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, -0.5, 0.45]}}
+  - {name: b_bottom, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.5, 0.15]}}
+  - {name: b_top, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.5, 0.45]}}
+)";
+
+Job removal(const Configuration& c, int active) {
+  Job job;
+  job.configuration = c;
+  job.active = active;
+  return job;
+}
+
+TEST(Locality, TheInfluenceSetIsThePileTheRemovalReaches) {
+  // Taking a pile's top carton touches the carton under it (which holds it up) and nothing of
+  // the other pile, 1 m away; taking a bottom carton reaches the one on it.
+  const Scene scene = scene_text(kTwoPiles);
+  const Configuration c = perceived_configuration(scene);
+  const SimulationSettings settings;
+  EXPECT_EQ(influence_set(scene, c, scene.object_index("a_top"), settings, 0.02),
+            std::vector<int>{scene.object_index("a_bottom")});
+  EXPECT_EQ(influence_set(scene, c, scene.object_index("b_bottom"), settings, 0.02),
+            std::vector<int>{scene.object_index("b_top")});
+}
+
+TEST(Locality, LocalRemovalsCostWhatTheWholeSceneCosts) {
+  // Every first removal, certified locally, against the same removal in the whole scene. The
+  // other pile rests in the whole scene, moving micrometres (docs/simulation.md): the costs
+  // agree to 1e-4, and the statuses exactly.
+  const Scene scene = scene_text(kTwoPiles);
+  const SimbodySimulator whole(scene);
+  const LocalSimulator local(scene, whole, whole.settings());
+  const Configuration root = whole.settle(perceived_configuration(scene)).child;
+  for (int active : root.objects) {
+    const Outcome a = whole.simulate(removal(root, active));
+    const Outcome b = local.simulate(removal(root, active));
+    SCOPED_TRACE(scene.objects[active].name);
+    EXPECT_EQ(b.status, a.status) << b.message << " / " << a.message;
+    EXPECT_LT(b.stats.objects_simulated, 4);  // the other pile was left out
+    if (a.status == OutcomeStatus::ok) {
+      EXPECT_NEAR(b.costs.weighted_swept_volume, a.costs.weighted_swept_volume, 1e-4);
+      EXPECT_NEAR(b.costs.swept_volume, a.costs.swept_volume, 1e-4);
+      EXPECT_NEAR(b.costs.pose_shift, a.costs.pose_shift, 1e-4);
+    }
+    ASSERT_EQ(b.child.objects, a.child.objects);
+    for (std::size_t i = 0; i < a.child.poses.size(); ++i)
+      EXPECT_LT((b.child.poses[i].position - a.child.poses[i].position).norm(), 1e-3) << "object " << i;
+  }
+  EXPECT_EQ(local.counters().local, 4);
+}
+
+TEST(Locality, TwoSeparatedPilesGetThePlanOfTheWholeScene) {
+  // Tops before bottoms in each pile; the local plan costs what the whole scene's does (to the
+  // resting jitter of the pile left out), and respects the same order within each pile.
+  const Scene scene = scene_text(kTwoPiles);
+  const SimbodySimulator whole(scene);
+  const LocalSimulator local(scene, whole, whole.settings());
+  const Configuration root = whole.settle(perceived_configuration(scene)).child;
+  auto plan = [&](const Simulator& sim) {
+    ThreadPoolDispatcher dispatcher(sim, 2);
+    return Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  };
+  const Plan a = plan(whole), b = plan(local);
+  ASSERT_FALSE(a.ranked.empty());
+  ASSERT_FALSE(b.ranked.empty());
+  EXPECT_NEAR(b.ranked[0].cost, a.ranked[0].cost, 1e-3);
+  const auto& order = b.ranked[0].order;
+  const auto at = [&](const char* name) {
+    return std::find(order.begin(), order.end(), scene.object_index(name)) - order.begin();
+  };
+  EXPECT_LT(at("a_top"), at("a_bottom"));
+  EXPECT_LT(at("b_top"), at("b_bottom"));
+}
+
+TEST(Locality, ADisturbanceThatTravelsWidensTheSet) {
+  // A 0.5 m panel leans on the box's top edge (as in simbody_simulator_test.cc); a cube stands
+  // 0.3 m in front of the panel, beside the gripper's corridor and 0.3 m from everything. Friction
+  // at the box's edge drags the panel along as the box is pulled out (measured: it leaves the
+  // workspace with it), through the cube's place: the certificate must see the panel travel
+  // there and widen the set to the cube, and the outcome must then be the whole scene's.
+  const Scene scene = scene_text(R"(name: travelling
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
+workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
+  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.1, 0.3, 0.05]}}
+)");
+  const SimbodySimulator whole(scene);
+  const LocalSimulator local(scene, whole, whole.settings());
+  const Configuration root = whole.settle(perceived_configuration(scene)).child;
+  const int box = scene.object_index("box");
+  EXPECT_EQ(influence_set(scene, root, box, whole.settings(), 0.02), std::vector<int>{scene.object_index("panel")});
+  const Outcome a = whole.simulate(removal(root, box));
+  const Outcome b = local.simulate(removal(root, box));
+  EXPECT_EQ(b.stats.local_runs, 2) << "the panel's travel was not noticed";
+  EXPECT_EQ(b.stats.objects_simulated, 3);
+  EXPECT_EQ(local.counters().widenings, 1);
+  EXPECT_EQ(b.status, a.status) << b.message << " / " << a.message;
+  // Once widened it is the whole scene: the same simulation, to the bit.
+  ASSERT_EQ(b.child.objects, a.child.objects);
+  for (std::size_t i = 0; i < a.child.poses.size(); ++i) EXPECT_EQ(b.child.poses[i].position, a.child.poses[i].position);
+}
+
+}  // namespace
+}  // namespace sda

@@ -1,0 +1,201 @@
+#include "worker/simulation/local_simulator.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+
+#include "common/scene/shape.h"
+#include "worker/simulation/grasp_planner.h"
+
+namespace sda {
+namespace {
+
+constexpr double kCorridorSampleSpacing = 0.01;  // [m] between samples of the gripper's path
+
+Eigen::AlignedBox3d box_of(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : points) box.extend(p);
+  return box;
+}
+
+// World bounding boxes of a configuration's objects, by slot.
+std::vector<Eigen::AlignedBox3d> boxes_of(const Scene& scene, const Configuration& c) {
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (std::size_t i = 0; i < c.objects.size(); ++i)
+    boxes.push_back(box_of(transformed(hull_points(scene.objects[c.objects[i]].shape), c.poses[i])));
+  return boxes;
+}
+
+bool within(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, double margin) {
+  return a.exteriorDistance(b) < margin;
+}
+
+// `below` holds `above` up: it lies under it (its top no higher than above's bottom, within
+// margin) and overlaps it horizontally.
+bool holds_up(const Eigen::AlignedBox3d& below, const Eigen::AlignedBox3d& above, double margin) {
+  if (below.max().z() > above.min().z() + margin) return false;
+  if (above.min().z() - below.max().z() > margin) return false;
+  for (int k = 0; k < 2; ++k)
+    if (below.max()[k] <= above.min()[k] || below.min()[k] >= above.max()[k]) return false;
+  return true;
+}
+
+// Adds, transitively, every slot that holds a slot of `set` up.
+void add_support(const std::vector<Eigen::AlignedBox3d>& boxes, double margin, std::vector<bool>& set) {
+  for (bool added = true; added;) {
+    added = false;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      if (set[i]) continue;
+      for (std::size_t j = 0; j < boxes.size() && !set[i]; ++j)
+        if (set[j] && holds_up(boxes[i], boxes[j], margin)) set[i] = added = true;
+    }
+  }
+}
+
+int slot_of(const Configuration& c, int object) {
+  const auto it = std::find(c.objects.begin(), c.objects.end(), object);
+  return it == c.objects.end() ? -1 : static_cast<int>(it - c.objects.begin());
+}
+
+}  // namespace
+
+std::vector<int> influence_set(const Scene& scene, const Configuration& configuration, int active,
+                               const SimulationSettings& settings, double margin) {
+  const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene, configuration);
+  const int x = slot_of(configuration, active);
+  std::vector<bool> set(boxes.size(), false);
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (static_cast<int>(i) != x && within(boxes[i], boxes[x], margin)) set[i] = true;
+  // The corridor: the paddle all along its path, and the carried object from the grasp on.
+  const std::vector<GraspPlan> grasps = plan_grasps(scene, configuration, active, settings);
+  const auto grasp = std::find_if(grasps.begin(), grasps.end(), [](const GraspPlan& g) { return g.feasible; });
+  if (grasp != grasps.end()) {
+    const auto paddle = hull_points(scene.gripper.box);
+    const double length = grasp->path.duration() * std::max(scene.gripper.speed, settings.free_space_speed);
+    const int samples = std::max(2, static_cast<int>(length / kCorridorSampleSpacing));
+    for (int s = 0; s <= samples; ++s) {
+      const double t = grasp->release_time * s / samples;
+      const Eigen::Vector3d at = grasp->path.position(t);
+      Pose paddle_pose;
+      paddle_pose.position = at;
+      paddle_pose.orientation = grasp->paddle_orientation;
+      const Eigen::AlignedBox3d swept = box_of(transformed(paddle, paddle_pose));
+      Eigen::AlignedBox3d carried;  // empty before the grasp
+      if (t > grasp->grasp_time) carried = boxes[x].translated(at - grasp->grasp_position);
+      for (std::size_t i = 0; i < boxes.size(); ++i)
+        if (!set[i] && static_cast<int>(i) != x &&
+            (within(boxes[i], swept, margin) || (!carried.isEmpty() && within(boxes[i], carried, margin))))
+          set[i] = true;
+    }
+  }
+  add_support(boxes, margin, set);
+  std::vector<int> objects;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (set[i] && static_cast<int>(i) != x) objects.push_back(configuration.objects[i]);
+  return objects;
+}
+
+LocalSimulator::LocalSimulator(const Scene& scene, const Simulator& inner, SimulationSettings simulation,
+                               LocalitySettings locality)
+    : scene_(scene), inner_(inner), simulation_(simulation), locality_(locality) {}
+
+void LocalSimulator::grow(const Configuration& configuration, const std::vector<int>& seeds,
+                          std::vector<bool>& set) const {
+  const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene_, configuration);
+  for (int seed : seeds)
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      if (within(boxes[i], boxes[seed], locality_.margin)) set[i] = true;
+  add_support(boxes, locality_.margin, set);
+}
+
+Outcome LocalSimulator::simulate(const Job& job) const {
+  const Configuration& c = job.configuration;
+  const int n = static_cast<int>(c.objects.size());
+  const int x = slot_of(c, job.active);
+  ++jobs_;
+  configuration_objects_ += n;
+  if (x < 0) return inner_.simulate(job);  // the inner simulator reports the bad job
+  std::vector<bool> set(n, false);
+  set[x] = true;
+  for (int object : influence_set(scene_, c, job.active, simulation_, locality_.margin)) set[slot_of(c, object)] = true;
+  const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene_, c);
+
+  for (int run = 0;; ++run) {
+    if (std::all_of(set.begin(), set.end(), [](bool b) { return b; }) || run > locality_.max_widenings) {
+      if (run > 0) ++whole_;
+      Outcome whole = inner_.simulate(job);
+      whole.stats.objects_simulated = n;
+      whole.stats.local_runs = run + 1;
+      objects_ += n;
+      return whole;
+    }
+    Job local = job;
+    local.configuration = {};
+    local.context = {};
+    for (int i = 0; i < n; ++i) {
+      Configuration& into = set[i] ? local.configuration : local.context;
+      into.objects.push_back(c.objects[i]);
+      into.poses.push_back(c.poses[i]);
+    }
+    local.context = merged(local.context, job.context);
+    Outcome out = inner_.simulate(local);
+
+    // The certificate. (a) Boundary objects (simulated, within margin of a left-out one) ended
+    // at rest. (b) No object that moved came, between where it started and where it ended,
+    // within margin of a left-out one: a disturbance that travels (a falling panel, a rolling
+    // can) must not reach what was left out.
+    std::vector<int> reached;  // slots to grow the set around
+    for (std::size_t k = 0; k < out.child.objects.size(); ++k) {
+      const int slot = slot_of(c, out.child.objects[k]);
+      const Pose& from = c.poses[slot];
+      const Pose& to = out.child.poses[k];
+      if ((to.position - from.position).norm() <= locality_.rest_distance &&
+          to.orientation.angularDistance(from.orientation) <= locality_.rest_angle)
+        continue;
+      const Eigen::AlignedBox3d travelled =
+          boxes[slot].merged(box_of(transformed(hull_points(scene_.objects[c.objects[slot]].shape), to)));
+      for (int i = 0; i < n; ++i)
+        if (!set[i] && (within(boxes[slot], boxes[i], locality_.margin) ||
+                        within(travelled, boxes[i], locality_.margin))) {
+          reached.push_back(slot);
+          set[i] = true;  // what it reached joins the set
+        }
+    }
+    if (!reached.empty()) {
+      ++widenings_;
+      grow(c, reached, set);
+      continue;
+    }
+
+    // Certified: the left-out objects stayed where they were, at rest.
+    Configuration left_out;
+    for (int i = 0; i < n; ++i)
+      if (!set[i]) {
+        left_out.objects.push_back(c.objects[i]);
+        left_out.poses.push_back(c.poses[i]);
+      }
+    out.child = merged(out.child, left_out);
+    if (!left_out.objects.empty()) {
+      out.costs.swept_volume = std::max(out.costs.swept_volume, 1.0);
+      out.costs.weighted_swept_volume = std::max(out.costs.weighted_swept_volume, 1.0);
+    }
+    if (job.record_trajectories && !out.trajectories.empty()) {
+      const std::size_t samples = out.trajectories.front().poses.size();
+      for (std::size_t i = 0; i < left_out.objects.size(); ++i)
+        out.trajectories.push_back({left_out.objects[i], std::vector<Pose>(samples, left_out.poses[i])});
+      std::sort(out.trajectories.begin(), out.trajectories.end(),
+                [](const ObjectTrajectory& a, const ObjectTrajectory& b) { return a.object < b.object; });
+    }
+    const int simulated = static_cast<int>(local.configuration.objects.size());
+    out.stats.objects_simulated = simulated;
+    out.stats.local_runs = run + 1;
+    objects_ += simulated;
+    if (simulated < n) ++local_;
+    return out;
+  }
+}
+
+LocalSimulator::Counters LocalSimulator::counters() const {
+  return {jobs_, local_, widenings_, whole_, objects_, configuration_objects_};
+}
+
+}  // namespace sda
