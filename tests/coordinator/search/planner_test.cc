@@ -383,6 +383,11 @@ TEST(Planner, ATimeLimitStopsTheSearchAndSaysSo) {
   const Plan plan = plan_with(sim, root, settings, 2);
   EXPECT_EQ(plan.status, PlanStatus::time_limit);
   expect_valid_certificate(plan, exhaustive_top(sim, CostKind::weighted_swept_volume, root, 1), 5);
+  // Nothing was known yet but the bound itself: 5 objects leave 4 steps with passive objects,
+  // each c_w ≥ 1. In mode paper there is no bound, so all it can prove is 0.
+  EXPECT_EQ(plan.lower_bound, 4.0);
+  settings.mode = SearchMode::paper;
+  EXPECT_EQ(plan_with(sim, root, settings, 2).lower_bound, 0.0);
   EXPECT_GT(plan.statistics.unexplored, 0);
   EXPECT_TRUE(std::isinf(plan.gap()) || plan.gap() >= 0);
 }
