@@ -184,6 +184,9 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
     out << line;
   }
   out << "\n";
+  if (s.warm_start_entries > 0)
+    out << "warm start: " << s.warm_start_reused << " of " << s.warm_start_entries
+        << " preloaded outcomes reused, not simulated again\n";
   if (plan.status == PlanStatus::optimal) {
     out << (plan.ranked.empty() ? "search ended: no finite sequence exists\n"
                                 : "search ended: the best sequence is optimal\n");

@@ -27,7 +27,9 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"significant_movement", s.significant},
           {"simulations_run", s.simulations_run},
           {"simulations_unnecessary", s.simulations_unnecessary},
-          {"cache_entries", s.cache_entries}};
+          {"cache_entries", s.cache_entries},
+          {"warm_start_entries", s.warm_start_entries},
+          {"warm_start_reused", s.warm_start_reused}};
 }
 
 }  // namespace sda

@@ -70,7 +70,9 @@ class Search {
       : scene_(scene), dispatcher_(dispatcher), settings_(settings), hooks_(hooks), cache_(settings.tolerance) {}
 
   void preload(const Configuration& configuration, int active, const Outcome& outcome) {
-    if (settings_.use_cache) cache_.store(configuration, active, outcome);
+    if (!settings_.use_cache) return;
+    cache_.store(configuration, active, outcome);
+    warm_start_.store(configuration, active, outcome);
   }
 
   Plan run(const Configuration& root) {
@@ -99,6 +101,8 @@ class Search {
     stats_.unexplored = std::max<std::int64_t>(0, stats_.full_tree - stats_.nodes_accounted());
     plan.ranked = ranked_;
     stats_.cache_entries = static_cast<std::int64_t>(cache_.size());
+    stats_.warm_start_entries = static_cast<std::int64_t>(warm_start_.size());
+    stats_.warm_start_reused = static_cast<std::int64_t>(warm_start_used_.size());
     plan.statistics = stats_;
     plan.tree = std::move(tree_);
     plan.wall_time = elapsed();
@@ -304,6 +308,8 @@ class Search {
       return false;
     c.outcome = *hit;
     c.have = c.from_cache = true;
+    // Entries never change once preloaded, so their addresses name them.
+    if (const Outcome* logged = warm_start_.find(node.configuration, c.active)) warm_start_used_.insert(logged);
     return true;
   }
 
@@ -460,6 +466,8 @@ class Search {
   const PlannerSettings& settings_;
   const PlannerHooks& hooks_;
   SimilarityCache cache_;
+  SimilarityCache warm_start_;                // the preloaded outcomes alone, to count their reuse
+  std::set<const Outcome*> warm_start_used_;  // those of them the search took
   SearchStatistics stats_;
   std::vector<TreeNode> tree_;
   std::vector<RankedSequence> ranked_;

@@ -29,6 +29,9 @@ struct SearchStatistics {
   std::int64_t simulations_run = 0;
   std::int64_t simulations_unnecessary = 0;  // run, but their outcome was never used
   std::int64_t cache_entries = 0;
+  // A warm start: outcomes preloaded (distinct configurations), and how many the search reused.
+  std::int64_t warm_start_entries = 0;
+  std::int64_t warm_start_reused = 0;
 
   std::int64_t pruned() const {
     return known_subtree + bound + active_moved + out_of_workspace + planning_failure + other_failure;

@@ -71,8 +71,11 @@ check "restarted: exit 0" "[ $code -eq 0 ]"
 check "restarted: same plan as sda plan" "same_plan '$out/second.json' '$out/embedded.json'"
 preloaded=$(sed -n 's/.*warm start from .*: \([0-9]*\) outcomes of this scene.*/\1/p' "$out/second-coordinator.txt")
 check "restarted: the logged outcomes were read" "[ \"${preloaded:-0}\" -ge 4 ]"
-run_first=$(sed -n 's/^simulations run \([0-9]*\),.*/\1/p' "$out/embedded.txt")
-run_second=$(sed -n 's/^simulations run \([0-9]*\),.*/\1/p' "$out/second.txt")
-check "restarted: nothing logged simulated again (${run_second:-?} + ${preloaded:-?} logged vs ${run_first:-?} in one go)" \
-  "[ \$((run_second + preloaded)) -le \$((run_first + 2)) ] && [ \"$run_second\" -lt \"$run_first\" ]"
+# Nothing logged simulated again: every distinct outcome the log holds was taken from it. The
+# killed run followed the same search path, so the restarted search meets each of them.
+reuse=$(node -e 'const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).statistics;
+  console.log(s.warm_start_reused + " " + s.warm_start_entries)' "$out/second.json" 2>/dev/null)
+read -r reused entries <<<"${reuse:-0 0}"
+check "restarted: every logged outcome reused, none simulated again ($reused of $entries)" \
+  "[ \"$entries\" -ge 4 ] && [ \"$reused\" -eq \"$entries\" ]"
 finish "$out"

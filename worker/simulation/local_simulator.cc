@@ -154,8 +154,8 @@ Outcome LocalSimulator::simulate(const Job& job) const {
       const Eigen::AlignedBox3d travelled =
           boxes[slot].merged(box_of(transformed(hull_points(scene_.objects[c.objects[slot]].shape), to)));
       for (int i = 0; i < n; ++i)
-        if (!set[i] && (within(boxes[slot], boxes[i], locality_.margin) ||
-                        within(travelled, boxes[i], locality_.margin))) {
+        if (!set[i] &&
+            (within(boxes[slot], boxes[i], locality_.margin) || within(travelled, boxes[i], locality_.margin))) {
           reached.push_back(slot);
           set[i] = true;  // what it reached joins the set
         }

@@ -30,7 +30,7 @@
 namespace sda {
 
 struct LocalitySettings {
-  double margin = 0.02;        // [m] "within reach": bounding boxes closer than this
+  double margin = 0.02;         // [m] "within reach": bounding boxes closer than this
   double rest_distance = 2e-3;  // [m] a boundary object that moved more was disturbed
   double rest_angle = 0.02;     // [rad]
   int max_widenings = 4;        // then the whole configuration is simulated
@@ -52,11 +52,11 @@ class LocalSimulator final : public Simulator {
   Outcome settle(const Configuration& configuration) const override { return inner_.settle(configuration); }
 
   struct Counters {
-    std::int64_t jobs = 0;        // simulated through this wrapper
-    std::int64_t local = 0;       // of which certified with fewer objects than the configuration
-    std::int64_t widenings = 0;   // reruns with a wider set
-    std::int64_t whole = 0;       // of which fell back to the whole configuration
-    std::int64_t objects = 0;     // Σ objects in the accepted simulations
+    std::int64_t jobs = 0;                   // simulated through this wrapper
+    std::int64_t local = 0;                  // of which certified with fewer objects than the configuration
+    std::int64_t widenings = 0;              // reruns with a wider set
+    std::int64_t whole = 0;                  // of which fell back to the whole configuration
+    std::int64_t objects = 0;                // Σ objects in the accepted simulations
     std::int64_t configuration_objects = 0;  // Σ objects in the jobs' configurations
   };
   Counters counters() const;

@@ -418,6 +418,38 @@ TEST(Planner, AnInterruptStopsTheSearchWithTheBestSoFar) {
   }
 }
 
+TEST(Planner, AWarmStartReusesEveryPreloadedOutcomeAndSimulatesTheRest) {
+  // As a coordinator restarted from its log: the first run's first 15 used outcomes are
+  // preloaded. The same search meets every one of them, takes each from the cache, and
+  // simulates exactly the nodes the first run simulated beyond them.
+  for (int instance = 0; instance < 20; ++instance) {
+    const SyntheticSimulator sim(8100 + instance, 0.05);
+    const Configuration root = synthetic_configuration(5);
+    ThreadPoolDispatcher pool(sim, 1);
+    const Scene scene;
+    struct Logged {
+      Configuration configuration;
+      int active;
+      Outcome outcome;
+    };
+    std::vector<Logged> log;
+    Planner first(scene, pool, PlannerSettings{});
+    first.on_outcome([&](const Configuration& c, int active, const Outcome& o) {
+      if (log.size() < 15) log.push_back({c, active, o});
+    });
+    const Plan full = first.plan(root);
+    Planner second(scene, pool, PlannerSettings{});
+    for (const auto& e : log) second.preload(e.configuration, e.active, e.outcome);
+    const Plan warm = second.plan(root);
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    ASSERT_EQ(warm.ranked.size(), full.ranked.size());
+    for (std::size_t r = 0; r < full.ranked.size(); ++r) EXPECT_EQ(warm.ranked[r].order, full.ranked[r].order);
+    EXPECT_EQ(warm.statistics.warm_start_entries, static_cast<std::int64_t>(log.size()));
+    EXPECT_EQ(warm.statistics.warm_start_reused, warm.statistics.warm_start_entries);
+    EXPECT_EQ(warm.statistics.simulated + warm.statistics.warm_start_reused, full.statistics.simulated);
+  }
+}
+
 TEST(Planner, NoFiniteSequenceGivesAnEmptyPlan) {
   const SyntheticSimulator sim(1, 1.0);  // every step fails
   const Plan plan = plan_with(sim, synthetic_configuration(4), PlannerSettings{}, 2);

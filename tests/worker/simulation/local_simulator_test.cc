@@ -129,7 +129,8 @@ objects:
   EXPECT_EQ(b.status, a.status) << b.message << " / " << a.message;
   // Once widened it is the whole scene: the same simulation, to the bit.
   ASSERT_EQ(b.child.objects, a.child.objects);
-  for (std::size_t i = 0; i < a.child.poses.size(); ++i) EXPECT_EQ(b.child.poses[i].position, a.child.poses[i].position);
+  for (std::size_t i = 0; i < a.child.poses.size(); ++i)
+    EXPECT_EQ(b.child.poses[i].position, a.child.poses[i].position);
 }
 
 }  // namespace
