@@ -160,6 +160,7 @@ void FarmCoordinator::publish_progress(const PlanProgress& p) {
   m.in_flight = p.in_flight;
   m.workers = dispatcher_.workers();
   m.best_cost = or_negative(p.best_cost);
+  m.lower_bound = or_negative(p.lower_bound);
   m.elapsed = p.elapsed;
   bus_.publish(kProgressChannel, m);
 }
@@ -197,6 +198,8 @@ void FarmCoordinator::publish_summary(const Plan& plan) {
   }
   summary.num_steps = static_cast<std::int32_t>(summary.object_names.size());
   summary.cost = plan.ranked.empty() ? -1 : plan.ranked[0].cost;
+  summary.status = std::string(to_string(plan.status));
+  summary.lower_bound = or_negative(plan.lower_bound);
   summary.simulated = plan.statistics.simulated;
   summary.full_tree = plan.statistics.full_tree;
   summary.wall_time = plan.wall_time;

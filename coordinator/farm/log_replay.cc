@@ -278,6 +278,8 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id) {
   r.scene = summary.scene_name;
   r.farm_id = summary.farm_id;
   r.cost = summary.cost;
+  r.status = summary.status;
+  r.lower_bound = summary.lower_bound;
   r.simulated = summary.simulated;
   r.full_tree = summary.full_tree;
   r.wall_time = summary.wall_time;
@@ -291,6 +293,11 @@ std::string replay_summary(const Replay& r) {
   char line[256];
   out << "plan " << r.plan_id << " of farm " << r.farm_id << (r.scene.empty() ? "" : ", scene " + r.scene) << "\n";
   if (!r.finished) out << "  the log ends before the plan did\n";
+  if (r.finished && !r.status.empty() && r.status != "optimal") {
+    std::snprintf(line, sizeof line, "  the search stopped (%s) with a proven lower bound of %.4f\n", r.status.c_str(),
+                  r.lower_bound);
+    out << line;
+  }
   if (r.finished) {
     if (r.cost < 0) {
       out << "  no finite removal order\n";
@@ -381,6 +388,8 @@ std::string replay_report_json(const Replay& r, const std::string& log_file) {
       {"finished", r.finished},
       {"ranked", r.cost >= 0 ? json::array({{{"rank", 1}, {"order", order}, {"cost", r.cost}, {"steps", steps}}})
                              : json::array()},
+      {"termination",
+       {{"status", r.status}, {"lower_bound", r.lower_bound >= 0 ? json(r.lower_bound) : json(nullptr)}}},
       {"statistics",
        {{"full_tree", r.full_tree},
         {"simulated", r.simulated},

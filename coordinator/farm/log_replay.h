@@ -39,7 +39,9 @@ struct Replay {
   std::string farm_id, plan_id, scene;
   bool finished = false;  // a plan summary was logged
   std::vector<ReplayStep> steps;
-  double cost = -1;  // < 0: no finite sequence (or not finished)
+  double cost = -1;         // < 0: no finite sequence (or not finished)
+  std::string status;       // how the search stopped: optimal | gap_reached | time_limit | interrupted
+  double lower_bound = -1;  // proven; < 0 when infinite or unknown
   std::int64_t simulated = 0, full_tree = 0, cache_entries = 0;
   double wall_time = 0;                // [s] as the coordinator measured it
   double time_to_first_sequence = -1;  // [s] first bound with a complete sequence

@@ -78,6 +78,8 @@ TEST(LogReplay, AStepIsTheCompleteOutcomeNotTheBudgetStoppedOne) {
     summary.step_costs = {1.0004, 0};
     summary.num_steps = 2;
     summary.cost = 1.0004;
+    summary.status = "time_limit";  // a farm stopped early: the replay must say so
+    summary.lower_bound = 1.0;
     log.write(kPlanChannel, summary);
   }
   const Replay r = replay_log(path);
@@ -88,6 +90,11 @@ TEST(LogReplay, AStepIsTheCompleteOutcomeNotTheBudgetStoppedOne) {
   EXPECT_EQ(r.steps[0].outcome.status, OutcomeStatus::ok);
   EXPECT_EQ(r.steps[0].outcome.worker, "worker-b");
   EXPECT_FALSE(r.steps[1].simulated);
+  EXPECT_EQ(r.status, "time_limit");
+  EXPECT_EQ(r.lower_bound, 1.0);
+  EXPECT_NE(replay_summary(r).find("the search stopped (time_limit) with a proven lower bound of 1.0000"),
+            std::string::npos)
+      << replay_summary(r);
 }
 
 }  // namespace
