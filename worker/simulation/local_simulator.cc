@@ -62,6 +62,7 @@ std::vector<int> influence_set(const Scene& scene, const Configuration& configur
                                const SimulationSettings& settings, double margin) {
   const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene, configuration);
   const int x = slot_of(configuration, active);
+  if (x < 0) return {};  // not in the configuration: nothing to reach
   std::vector<bool> set(boxes.size(), false);
   for (std::size_t i = 0; i < boxes.size(); ++i)
     if (static_cast<int>(i) != x && within(boxes[i], boxes[x], margin)) set[i] = true;
