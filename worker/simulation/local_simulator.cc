@@ -56,13 +56,21 @@ int slot_of(const Configuration& c, int object) {
   return it == c.objects.end() ? -1 : static_cast<int>(it - c.objects.begin());
 }
 
-}  // namespace
+// Adds to `set` every slot within margin of a slot in `seeds`, and then everything below that
+// holds any slot of `set` up.
+void grow(const std::vector<Eigen::AlignedBox3d>& boxes, const std::vector<int>& seeds, double margin,
+          std::vector<bool>& set) {
+  for (int seed : seeds)
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      if (within(boxes[i], boxes[seed], margin)) set[i] = true;
+  add_support(boxes, margin, set);
+}
 
-std::vector<int> influence_set(const Scene& scene, const Configuration& configuration, int active,
-                               const SimulationSettings& settings, double margin) {
-  const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene, configuration);
-  const int x = slot_of(configuration, active);
-  if (x < 0) return {};  // not in the configuration: nothing to reach
+// The influence set of removing slot x, by slot (x itself not marked), from the slots' boxes.
+std::vector<bool> influence_slots(const Scene& scene, const Configuration& configuration, int x,
+                                  const std::vector<Eigen::AlignedBox3d>& boxes, const SimulationSettings& settings,
+                                  double margin) {
+  const int active = configuration.objects[x];
   std::vector<bool> set(boxes.size(), false);
   for (std::size_t i = 0; i < boxes.size(); ++i)
     if (static_cast<int>(i) != x && within(boxes[i], boxes[x], margin)) set[i] = true;
@@ -89,24 +97,27 @@ std::vector<int> influence_set(const Scene& scene, const Configuration& configur
     }
   }
   add_support(boxes, margin, set);
+  set[x] = false;
+  return set;
+}
+
+}  // namespace
+
+std::vector<int> influence_set(const Scene& scene, const Configuration& configuration, int active,
+                               const SimulationSettings& settings, double margin) {
+  const int x = slot_of(configuration, active);
+  if (x < 0) return {};  // not in the configuration: nothing to reach
+  const std::vector<bool> set =
+      influence_slots(scene, configuration, x, boxes_of(scene, configuration), settings, margin);
   std::vector<int> objects;
-  for (std::size_t i = 0; i < boxes.size(); ++i)
-    if (set[i] && static_cast<int>(i) != x) objects.push_back(configuration.objects[i]);
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set[i]) objects.push_back(configuration.objects[i]);
   return objects;
 }
 
 LocalSimulator::LocalSimulator(const Scene& scene, const Simulator& inner, SimulationSettings simulation,
                                LocalitySettings locality)
     : scene_(scene), inner_(inner), simulation_(simulation), locality_(locality) {}
-
-void LocalSimulator::grow(const Configuration& configuration, const std::vector<int>& seeds,
-                          std::vector<bool>& set) const {
-  const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene_, configuration);
-  for (int seed : seeds)
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      if (within(boxes[i], boxes[seed], locality_.margin)) set[i] = true;
-  add_support(boxes, locality_.margin, set);
-}
 
 Outcome LocalSimulator::simulate(const Job& job) const {
   const Configuration& c = job.configuration;
@@ -115,10 +126,9 @@ Outcome LocalSimulator::simulate(const Job& job) const {
   ++jobs_;
   configuration_objects_ += n;
   if (x < 0) return inner_.simulate(job);  // the inner simulator reports the bad job
-  std::vector<bool> set(n, false);
-  set[x] = true;
-  for (int object : influence_set(scene_, c, job.active, simulation_, locality_.margin)) set[slot_of(c, object)] = true;
   const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene_, c);
+  std::vector<bool> set = influence_slots(scene_, c, x, boxes, simulation_, locality_.margin);
+  set[x] = true;
 
   for (int run = 0;; ++run) {
     if (std::all_of(set.begin(), set.end(), [](bool b) { return b; }) || run > locality_.max_widenings) {
@@ -163,7 +173,7 @@ Outcome LocalSimulator::simulate(const Job& job) const {
     }
     if (!reached.empty()) {
       ++widenings_;
-      grow(c, reached, set);
+      grow(boxes, reached, locality_.margin, set);
       continue;
     }
 

@@ -62,10 +62,6 @@ class LocalSimulator final : public Simulator {
   Counters counters() const;
 
  private:
-  // Adds to `set` every object of `configuration` within margin of an object in `seeds`, and
-  // then everything below that holds any object of `set` up.
-  void grow(const Configuration& configuration, const std::vector<int>& seeds, std::vector<bool>& set) const;
-
   const Scene& scene_;
   const Simulator& inner_;
   SimulationSettings simulation_;
