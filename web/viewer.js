@@ -213,7 +213,7 @@
   const outcomeColours = {
     simulated: '#4caf50', cached: '#5b8def', bound: '#b0b4bb', last: '#d9f0d3',
     active_moved: '#f0a030', out_of_workspace: '#e0453a', planning_failure: '#9b59b6',
-    unstable_start: '#8d6e63', simulation_failed: '#555555', exceeds_budget: '#b0b4bb',
+    unstable_start: '#8d6e63', simulation_failed: '#555555', gripper_blocked: '#8c6bb1', exceeds_budget: '#b0b4bb',
   };
   function drawTree() {
     const svg = document.getElementById('tree');

@@ -114,6 +114,7 @@ int predict_command(const std::vector<std::string>& args) {
                 << ", \"weighted_swept_volume\": " << json_number(c.weighted_swept_volume)
                 << "}, \"stats\": {\"simulated_time\": " << json_number(out.stats.simulated_time)
                 << ", \"wall_time\": " << json_number(out.stats.wall_time) << ", \"steps\": " << out.stats.steps
+                << ", \"peak_gripper_force\": " << json_number(out.stats.peak_gripper_force)
                 << ", \"settle_wall_time\": " << json_number(settled.stats.wall_time) << "}}\n";
     } else {
       std::printf("remove '%s' from %s: %s%s%s\n", active.c_str(), scene.name.c_str(),
@@ -129,6 +130,7 @@ int predict_command(const std::vector<std::string>& args) {
       std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
                   out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
                   static_cast<long long>(out.stats.steps), settled.stats.wall_time);
+      std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
     }
     return accepted ? kExitOk : kExitNo;
   });

@@ -152,7 +152,7 @@ outcome_t to_wire(const Outcome& o, const WireHeader& header, const std::string&
 }
 
 Outcome from_wire(const outcome_t& m) {
-  if (m.status < outcome_t::STATUS_OK || m.status > outcome_t::STATUS_SIMULATION_FAILED)
+  if (m.status < outcome_t::STATUS_OK || m.status > outcome_t::STATUS_GRIPPER_BLOCKED)
     throw WireError("outcome of job " + std::to_string(m.job_id) + ": unknown status " + std::to_string(m.status));
   Outcome o;
   o.job_id = m.job_id;

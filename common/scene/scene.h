@@ -41,6 +41,10 @@ struct Access {
 struct GripperSpec {
   BoxShape box{Eigen::Vector3d(0.04, 0.16, 0.10)};  // the paddle that touches the objects [m]
   double speed = 0.25;                              // cruise speed along its paths [m/s]
+  // A robot's arm stops when the contact force on its gripper passes a limit. Above the weight of
+  // a 20 kg carton with room for pushing loose objects; a shove into a jammed pile reaches
+  // thousands of newtons (docs/simulation.md).
+  double force_limit = 250;  // [N]
 };
 
 struct SceneObject {

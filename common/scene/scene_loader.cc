@@ -207,10 +207,11 @@ class SceneParser {
   }
 
   void gripper(const YAML::Node& node, GripperSpec& g) {
-    if (!in_.expect_map(node, "gripper", {"box", "speed"})) return;
+    if (!in_.expect_map(node, "gripper", {"box", "speed", "force_limit"})) return;
     if (node["box"])
       if (auto b = box(node["box"], "gripper.box")) g.box = *b;
     if (auto s = in_.positive(node, "speed", "gripper", false)) g.speed = *s;
+    if (auto f = in_.positive(node, "force_limit", "gripper", false)) g.force_limit = *f;
   }
 
   void objects(const YAML::Node& root, Scene& scene) {

@@ -18,6 +18,8 @@ std::string_view to_string(OutcomeStatus status) {
       return "unstable_start";
     case OutcomeStatus::simulation_failed:
       return "simulation_failed";
+    case OutcomeStatus::gripper_blocked:
+      return "gripper_blocked";
   }
   return "?";
 }

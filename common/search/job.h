@@ -62,6 +62,7 @@ enum class OutcomeStatus {
   planning_failure,   // no grasp candidate is reachable without the gripper hitting the environment
   unstable_start,     // the configuration does not rest: objects moved far while settling
   simulation_failed,  // the integrator gave up (diverged); reported, never a crash
+  gripper_blocked,    // the contact force on the gripper passed the scene's gripper.force_limit
 };
 
 std::string_view to_string(OutcomeStatus status);
@@ -78,6 +79,7 @@ struct SimulationStats {
   std::int64_t steps = 0;     // integrator steps
   int objects_simulated = 0;  // with locality, the objects in the last simulation run; else 0
   int local_runs = 0;         // with locality, simulations run for this job (1 + widenings); else 0
+  double peak_gripper_force = 0;  // [N] the largest net contact force on the gripper at a sample
 };
 
 struct Outcome {

@@ -96,7 +96,8 @@ std::string tree_dot(const std::string& report_json) {
                                                              {"out_of_workspace", "#f46d43"},
                                                              {"planning_failure", "#c2a5cf"},
                                                              {"unstable_start", "#bf9b7a"},
-                                                             {"simulation_failed", "#969696"}};
+                                                             {"simulation_failed", "#969696"},
+                                                             {"gripper_blocked", "#8c6bb1"}};
   std::vector<std::string> best;
   if (!report["ranked"].empty()) best = report["ranked"][0]["order"].get<std::vector<std::string>>();
   auto id = [](const std::vector<std::string>& path) {

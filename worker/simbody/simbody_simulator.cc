@@ -44,11 +44,19 @@ class Run {
     integrator_.initialize(world.initial_state());
   }
 
-  // Throws std::runtime_error when the integrator gives up.
+  // Throws std::runtime_error when the integrator gives up. stepTo returns once without
+  // advancing after initialize (StartOfContinuousInterval, i.e. after every grasp and release),
+  // and may return early at an internal step limit: it is called until the time is reached.
   const SimTK::State& step_to(double t) {
-    integrator_.stepTo(t);
-    if (integrator_.isSimulationOver())
-      throw std::runtime_error(integrator_.getTerminationReasonString(integrator_.getTerminationReason()));
+    constexpr int kMaxCalls = 8;
+    for (int call = 0; integrator_.getTime() < t; ++call) {
+      if (call == kMaxCalls)
+        throw std::runtime_error("the integrator did not reach t = " + std::to_string(t) + " s in " +
+                                 std::to_string(kMaxCalls) + " calls");
+      integrator_.stepTo(t);
+      if (integrator_.isSimulationOver())
+        throw std::runtime_error(integrator_.getTerminationReasonString(integrator_.getTerminationReason()));
+    }
     return integrator_.getState();
   }
   // Restarts integration from the current state with the grasp switched (initialize realises
@@ -114,6 +122,7 @@ class Removal {
         world_(scene, job.configuration, settings, &grasp, job.active),
         costs_(std::move(generators), job.weights),
         rest_samples_(static_cast<int>(std::lround(settings.rest_window / settings.record_interval))),
+        blocked_samples_(static_cast<int>(std::lround(settings.blocked_time / settings.record_interval))),
         budget_every_(
             std::max(1, static_cast<int>(std::lround(settings.budget_check_interval / settings.record_interval)))),
         // Only costs that never decrease can prove a budget exceeded before the end.
@@ -170,6 +179,14 @@ class Removal {
 
   // The stop conditions after sample k (time t), in order; the first that holds ends the removal.
   bool stops_at(const Run& run, std::int64_t k, double t) {
+    // A robot stops once it feels the limit for longer than an impact lasts, before it can
+    // push anything further.
+    over_limit_ = force_ > scene_.gripper.force_limit ? over_limit_ + 1 : 0;
+    if (over_limit_ > blocked_samples_)
+      return stop(OutcomeStatus::gripper_blocked, "the gripper was blocked: " + std::to_string(std::lround(force_)) +
+                                                      " N on it, past its " +
+                                                      std::to_string(std::lround(scene_.gripper.force_limit)) +
+                                                      " N limit");
     // Pushed out of tolerance already: it will not be where the grasp expects it.
     if (!grasped_ && displaced(last_[slots_.active]))
       return stop(OutcomeStatus::active_moved, "the active object was pushed before the grasp");
@@ -197,6 +214,8 @@ class Removal {
 
   void sample(const SimTK::State& state) {
     last_ = world_.object_poses(state);
+    force_ = world_.gripper_contact_force(state, grasped_ && !released_);
+    out_.stats.peak_gripper_force = std::max(out_.stats.peak_gripper_force, force_);
     std::vector<Pose> passive;
     for (int slot : slots_.passive) passive.push_back(last_[slot]);
     costs_.add(passive);
@@ -234,10 +253,13 @@ class Removal {
   SimbodyWorld world_;
   CostTracker costs_;
   const int rest_samples_;
+  const int blocked_samples_;
   const int budget_every_;
   const bool has_budget_;
   std::deque<std::vector<Pose>> window_;  // the passive objects' poses over the rest window
   std::vector<Pose> last_;                // every object's pose at the last sample
+  double force_ = 0;                      // [N] the net contact force on the gripper there
+  int over_limit_ = 0;                    // samples in a row, up to the last, with force_ past the limit
   bool grasped_ = false, released_ = false;
 };
 

@@ -199,6 +199,7 @@ void SimbodyWorld::add_gripper(const Scene& scene, const GraspPlan& grasp, int a
   carried_ = std::make_unique<Motion::Custom>(
       bodies_[active_slot], new CarriedMotion(grasp.path, start_poses_[active_slot], grasp.grasp_position));
   carried_->setDisabledByDefault(true);
+  active_body_ = bodies_[active_slot].getMobilizedBodyIndex();
 }
 
 State SimbodyWorld::initial_state() {
@@ -216,6 +217,29 @@ std::vector<Pose> SimbodyWorld::object_poses(const State& state) const {
 
 Pose SimbodyWorld::gripper_pose(const State& state) const {
   return gripper_ ? from_simtk(gripper_->getBodyTransform(state)) : Pose{};
+}
+
+double SimbodyWorld::gripper_contact_force(const State& state, bool grasped) const {
+  if (!gripper_) return 0;
+  system_.realize(state, Stage::Velocity);  // contact forces are known from here on
+  const MobilizedBodyIndex paddle = gripper_->getMobilizedBodyIndex();
+  const ContactSnapshot& contacts = tracker_.getActiveContacts(state);
+  Vec3 net(0);
+  for (int i = 0; i < contact_.getNumContactForces(state); ++i) {
+    const ContactForce& force = contact_.getContactForce(state, i);
+    const Contact& contact = contacts.getContactById(force.getContactId());
+    if (contact.isEmpty()) continue;
+    const MobilizedBodyIndex body1 = tracker_.getMobilizedBody(contact.getSurface1()).getMobilizedBodyIndex();
+    const MobilizedBodyIndex body2 = tracker_.getMobilizedBody(contact.getSurface2()).getMobilizedBodyIndex();
+    auto held = [&](MobilizedBodyIndex b) { return b == paddle || (grasped && b == active_body_); };
+    if (held(body1) == held(body2)) continue;  // neither, or the paddle on what it carries
+    const Vec3& on_surface2 = force.getForceOnSurface2()[1];
+    if (held(body2))
+      net += on_surface2;
+    else
+      net -= on_surface2;
+  }
+  return net.norm();
 }
 
 void SimbodyWorld::set_grasped(State& state, bool grasped) const {

@@ -26,6 +26,9 @@ class SimbodyWorld {
   Pose gripper_pose(const SimTK::State& state) const;
   // Grasp (the active object moves with the gripper) or release.
   void set_grasped(SimTK::State& state, bool grasped) const;
+  // Magnitude of the net contact force on the gripper [N]: on its paddle, and while grasped on
+  // the carried object too, as a wrist force sensor would feel it. 0 without a gripper.
+  double gripper_contact_force(const SimTK::State& state, bool grasped) const;
 
  private:
   void add_environment(const Scene& scene, const SimulationSettings& settings);
@@ -43,6 +46,7 @@ class SimbodyWorld {
   std::vector<SimTK::MobilizedBody::Free> bodies_;
   std::vector<Pose> start_poses_;
   std::unique_ptr<SimTK::MobilizedBody::Translation> gripper_;
+  SimTK::MobilizedBodyIndex active_body_;           // the grasped object's body, when there is a gripper
   std::unique_ptr<SimTK::Motion::Custom> carried_;  // the active object's motion while grasped
   Eigen::Vector3d gripper_start_ = Eigen::Vector3d::Zero();
 };

@@ -24,6 +24,7 @@ std::vector<std::pair<std::string, double>> settings_table(const SimulationSetti
           {"free_space_speed_m_per_s", s.free_space_speed},
           {"active_moved_distance_m", s.active_moved_distance},
           {"active_moved_angle_rad", s.active_moved_angle},
+          {"blocked_time_s", s.blocked_time},
           {"path_clearance_m", s.path_clearance},
           {"rest_window_s", s.rest_window},
           {"rest_distance_m", s.rest_distance},

@@ -39,6 +39,11 @@ struct SimulationSettings {
   // Tolerances.
   double active_moved_distance = 0.01;  // [m] active object displaced more before the grasp
   double active_moved_angle = 0.087;    // [rad] (5°)
+  // The gripper is blocked when the force on it stays past the scene's gripper.force_limit at
+  // every sample over this long. The paddle striking an object, or an object striking what it
+  // carries, is a spike of one or two 10 ms samples (16 N for a 0.5 kg block met at 0.2 m/s);
+  // pushing into a jammed pile keeps rising.
+  double blocked_time = 0.02;  // [s]
   double path_clearance = 0.002;        // [m] gripper/carried object may touch the environment by this
   // Stopping.
   double rest_window = 0.2;            // [s] at rest: no body moved more than below over this window

@@ -83,6 +83,19 @@ TEST(Wire, InfiniteBudgetTravelsAsNone) {
   EXPECT_TRUE(std::isinf(from_wire(to_wire(job, {}, "")).budget));
 }
 
+TEST(Wire, EveryOutcomeStatusCrosses) {
+  for (const OutcomeStatus status :
+       {OutcomeStatus::ok, OutcomeStatus::exceeds_budget, OutcomeStatus::active_moved, OutcomeStatus::out_of_workspace,
+        OutcomeStatus::planning_failure, OutcomeStatus::unstable_start, OutcomeStatus::simulation_failed,
+        OutcomeStatus::gripper_blocked}) {
+    Outcome o;
+    o.status = status;
+    o.child = two_objects();
+    const auto bytes = encode(to_wire(o, {}, "host:1:worker"));
+    EXPECT_EQ(from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome")).status, status) << to_string(status);
+  }
+}
+
 TEST(Wire, OutcomeRoundTrip) {
   Outcome o;
   o.job_id = 9;

@@ -58,12 +58,13 @@ TEST(SceneLoader, ValidSceneLoadsWithDefaults) {
   EXPECT_EQ(s.planner.weights, kPaperPoseWeights);
   EXPECT_EQ(s.planner.threshold, 2.0);
   EXPECT_EQ(s.gripper.speed, 0.25);
+  EXPECT_EQ(s.gripper.force_limit, 250);
   EXPECT_EQ(s.object_index("can"), 1);
   EXPECT_EQ(s.object_index("nope"), -1);
 }
 
 TEST(SceneLoader, PlannerAndGripperOverrides) {
-  const Scene s = parse(with_objects(kOneBox) + R"(gripper: {box: {size: [0.05, 0.2, 0.1]}, speed: 0.1}
+  const Scene s = parse(with_objects(kOneBox) + R"(gripper: {box: {size: [0.05, 0.2, 0.1]}, speed: 0.1, force_limit: 80}
 planner: {cost: path_length, weights: [1, 1, 3, 1, 1, 1], threshold: 0.05}
 )");
   EXPECT_EQ(s.planner.cost, CostKind::path_length);
@@ -71,6 +72,7 @@ planner: {cost: path_length, weights: [1, 1, 3, 1, 1, 1], threshold: 0.05}
   EXPECT_EQ(s.planner.threshold, 0.05);
   EXPECT_EQ(s.gripper.speed, 0.1);
   EXPECT_EQ(s.gripper.box.size.y(), 0.2);
+  EXPECT_EQ(s.gripper.force_limit, 80);
 }
 
 TEST(SceneLoader, QuaternionPosesAreNormalised) {
@@ -134,6 +136,8 @@ TEST(SceneLoader, NonPositiveSizesAndMasses) {
       error_of(with_objects("  - {name: c, cylinder: {radius: 0, length: 0.1}, mass: 1, pose: {xyz: [0, 0, 0.1]}}\n")),
       HasSubstr("objects[0].cylinder.radius: must be positive"));
   EXPECT_THAT(error_of(with_objects(kOneBox) + "gripper: {speed: 0}\n"), HasSubstr("gripper.speed: must be positive"));
+  EXPECT_THAT(error_of(with_objects(kOneBox) + "gripper: {force_limit: -5}\n"),
+              HasSubstr("gripper.force_limit: must be positive"));
 }
 
 TEST(SceneLoader, DuplicateNames) {

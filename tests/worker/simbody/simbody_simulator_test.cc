@@ -291,6 +291,45 @@ TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
   EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << to_string(out.status) << ": " << out.message;
   EXPECT_NE(out.message.find("'cube'"), std::string::npos) << out.message;
   EXPECT_GT(out.costs.pose_shift, 0.1);
+  // Nothing here is jammed: friction on the 0.5 kg cube (2.5 N) and the box's weight while it is
+  // lifted (39 N) stay far below the default 250 N limit, so the gripper is not stopped.
+  EXPECT_LT(out.stats.peak_gripper_force, 250);
+}
+
+// A 20 cm block stands between the open side and a box pressed against the back wall, across
+// the paddle's whole height (z 0.10-0.20); the gripper stops at `limit` newtons.
+Outcome shove_into_jammed_pile(const std::string& limit) {
+  const Scene scene = scene_text(R"(name: jammed
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
+workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
+access: {direction: [-1, 0, 0]}
+gripper: {force_limit: )" + limit + R"(}
+objects:
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.8, 0, 0.15]}}
+  - {name: block, box: {size: [0.1, 0.1, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 0.1]}}
+)");
+  return remove(scene, "box");
+}
+
+TEST(SimbodyPhysics, AGripperShovingIntoAJammedPileIsBlocked) {
+  // Sliding the block costs friction, μd·m·g = 0.5 · 1 · 9.81 = 4.9 N (measured 11 N on the
+  // paddle), until it meets the box. From there it meets the wall, not friction: the force grows with the paddle's travel
+  // into the block (3e5 Pa foundations) and passes the default 250 N, and stays there, before
+  // the paddle reaches the box. A robot stops; the status is gripper_blocked, the cost infinite.
+  const Outcome blocked = shove_into_jammed_pile("250");
+  EXPECT_EQ(blocked.status, OutcomeStatus::gripper_blocked) << to_string(blocked.status) << ": " << blocked.message;
+  EXPECT_NE(blocked.message.find("past its 250 N limit"), std::string::npos) << blocked.message;
+  EXPECT_GT(blocked.stats.peak_gripper_force, 250);
+  EXPECT_LT(blocked.stats.simulated_time, blocked.grasp_time) << "a blocked approach ends before the grasp";
+  EXPECT_TRUE(std::isinf(blocked.cost(CostKind::weighted_swept_volume)));
+  // It is the limit that stops it: a gripper ten times as strong shoves on, past 250 N, until
+  // the box behind the block is pushed before the grasp.
+  const Outcome shoved = shove_into_jammed_pile("2500");
+  EXPECT_NE(shoved.status, OutcomeStatus::gripper_blocked) << shoved.message;
+  EXPECT_GT(shoved.stats.peak_gripper_force, 250);
+  EXPECT_GT(shoved.stats.simulated_time, blocked.stats.simulated_time);
 }
 
 TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
