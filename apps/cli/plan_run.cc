@@ -1,10 +1,16 @@
 #include "apps/cli/plan_run.h"
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 
 #include "apps/cli/exit_codes.h"
+#include "common/search/sampling_simulator.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/search/pile_merge.h"
+#include "worker/simulation/independent_piles.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/util/text_file.h"
@@ -18,7 +24,8 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
       scene(load_scene(scene_file)),
       settings(planner_settings(scene, vm, flags)),
       simulator(scene),
-      local(vm.count("local") ? std::make_unique<LocalSimulator>(scene, simulator, simulator.settings()) : nullptr) {}
+      local(vm.count("local") ? std::make_unique<LocalSimulator>(scene, simulator, simulator.settings()) : nullptr),
+      piles(vm.count("piles") > 0) {}
 
 std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
   auto table = sda::settings_table(simulator.settings());
@@ -45,6 +52,50 @@ std::string PlanRun::locality_summary() const {
                 c.jobs ? static_cast<double>(c.configuration_objects) / c.jobs : 0.0,
                 static_cast<long long>(c.widenings), static_cast<long long>(c.whole));
   return line;
+}
+
+namespace {
+
+Plan plan_with(const PlanRun& run, const Simulator& simulator, PlannerSettings settings, const Configuration& root,
+               int workers, const std::function<void(const PlanProgress&)>& progress) {
+  const SamplingSimulator sampling(simulator);
+  ThreadPoolDispatcher dispatcher(sampling, workers);
+  Planner planner(run.scene, dispatcher, settings);
+  if (progress) planner.on_progress(progress);
+  return planner.plan(root);
+}
+
+}  // namespace
+
+Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
+               const std::function<void(const PlanProgress&)>& progress, std::string& note) {
+  note.clear();
+  const std::vector<std::vector<int>> piles =
+      run.piles ? independent_piles(run.scene, root, run.simulator.settings(), LocalitySettings{}.margin)
+                : std::vector<std::vector<int>>{};
+  if (piles.size() < 2) return plan_with(run, run.engine(), run.settings, root, workers, progress);
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Plan> plans;
+  std::vector<Configuration> roots;
+  for (const auto& pile : piles) {
+    Configuration others;
+    for (const auto& other : piles)
+      if (&other != &pile) others = merged(others, restricted(root, other));
+    const PileSimulator pile_simulator(run.scene, run.engine(), others);
+    PlannerSettings settings = run.settings;
+    settings.time_limit -= std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    settings.time_limit = std::max(settings.time_limit, 0.0);
+    roots.push_back(restricted(root, pile));
+    plans.push_back(plan_with(run, pile_simulator, settings, roots.back(), workers, progress));
+    if (!pile_simulator.independent()) {
+      note = "piles: planned whole, since " + pile_simulator.breach() + "\n";
+      return plan_with(run, run.engine(), run.settings, root, workers, progress);
+    }
+  }
+  Plan plan = merge_pile_plans(plans, roots, run.settings.cost, run.settings.top_k);
+  plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return plan;
 }
 
 Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {

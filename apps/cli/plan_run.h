@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <boost/program_options.hpp>
 #include <ostream>
 #include <string>
@@ -35,6 +36,7 @@ class PlanRun {
   PlannerSettings settings;
   const SimbodySimulator simulator;             // settles the root; in-process runs also simulate with it
   const std::unique_ptr<LocalSimulator> local;  // with --local
+  const bool piles;                             // --piles
 
   // What in-process runs simulate with: the simulator, or locality around it.
   const Simulator& engine() const { return local ? static_cast<const Simulator&>(*local) : simulator; }
@@ -43,6 +45,13 @@ class PlanRun {
   // "locality: …" for the summary, or "" without it.
   std::string locality_summary() const;
 };
+
+// Plans `root` with `workers` simulator threads. With --piles and more than one independent
+// pile, each pile is planned alone (its own Planner, the time limit shared) and the plans are
+// merged; should a simulation break the piles' independence, the whole configuration is planned
+// instead and `note` says why. `progress` may be empty.
+Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
+               const std::function<void(const PlanProgress&)>& progress, std::string& note);
 
 // The scene's perceived configuration, settled by `simulator`. Throws UsageError, naming the
 // scene file, when it does not come to rest.

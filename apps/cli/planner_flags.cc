@@ -21,6 +21,7 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
       "no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "record-trajectories", "keep every step's pose trajectories in the outcomes")(
       "local", "simulate each removal with only the objects it can reach, certified (docs/simulation.md)")(
+      "piles", "plan independent piles apart and merge the plans, certified (docs/search.md)")(
       "samples", po::value(&flags.samples)->default_value(1),
       "robust planning: simulate each node K times (as perceived, then K-1 with perturbed poses)")(
       "pose-noise", po::value(&flags.pose_noise)->default_value("0,0"),

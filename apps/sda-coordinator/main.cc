@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
   return cli::run_guarded("sda-coordinator", [&] {
     if (vm.count("local"))
       throw cli::UsageError("--local runs in sda plan only: the farm's workers do not simulate locally yet");
+    if (vm.count("piles"))
+      throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
     cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);
     run.settings.interrupt = &cli::stop_on_signals();
     if (farm.work.plan_id.empty()) farm.work.plan_id = run.scene.name + "-" + std::to_string(std::time(nullptr));

@@ -13,8 +13,6 @@
 #include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
-#include "common/search/sampling_simulator.h"
-#include "common/search/thread_pool_dispatcher.h"
 
 namespace po = boost::program_options;
 
@@ -87,15 +85,12 @@ int plan_command(const std::vector<std::string>& args) {
     if (!html.empty()) run.settings.record_trajectories = true;
     run.settings.interrupt = &stop_on_signals();
     const Outcome settled = run.settle_root();
-    const SamplingSimulator sampling(run.engine());
-    ThreadPoolDispatcher dispatcher(sampling, workers);
-    Planner planner(run.scene, dispatcher, run.settings);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
-    if (live) planner.on_progress(show_progress);
     std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
               << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"
               << (workers > 1 ? "s" : "") << "\n";
-    const Plan plan = planner.plan(settled.child);
+    std::string piles_note;
+    const Plan plan = plan_root(run, settled.child, workers, live ? show_progress : nullptr, piles_note);
     if (live) std::fprintf(stderr, "\n");
     ReportContext context;
     context.command = command_line("sda plan", args);
@@ -103,7 +98,7 @@ int plan_command(const std::vector<std::string>& args) {
     context.simulation_settings = run.settings_table();
     context.settle = settled;
     write_plan_outputs(run, plan, context, {report, html}, std::cout);
-    std::cout << run.locality_summary();
+    std::cout << run.locality_summary() << piles_note;
     return plan_exit_code(plan);
   });
 }

@@ -93,6 +93,7 @@ json trajectory_json(const Scene& scene, const Outcome& o) {
 
 json step_json(const Scene& scene, const PlanStep& step) {
   json j = {{"object", scene.objects[step.object].name}, {"cost", number(step.cost)}, {"simulated", step.simulated}};
+  if (step.last_of_pile) j["last_of_pile"] = true;
   if (!step.simulated) return j;
   const Outcome& o = step.outcome;
   j["status"] = std::string(to_string(o.status));
@@ -125,6 +126,9 @@ void print_sequence(const Scene& scene, const PlannerSettings& settings, const R
       std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)\n", i + 1,
                     scene.objects[s.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), s.cost,
                     std::string(to_string(s.outcome.status)).c_str(), s.outcome.grasp.c_str());
+    else if (s.last_of_pile)
+      std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  last of its pile, the others out of reach\n", i + 1,
+                    scene.objects[s.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), s.cost);
     else
       std::snprintf(line, sizeof line, "  %zu. %-14s last object, nothing left to disturb\n", i + 1,
                     scene.objects[s.object].name.c_str());
@@ -148,6 +152,11 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
                 static_cast<long long>(s.full_tree), std::string(to_string(settings.mode)).c_str(),
                 settings.use_cache ? "on" : "off");
   out << line;
+  if (!plan.piles.empty()) {
+    out << "independent piles: " << plan.piles.size() << ", planned apart and merged:";
+    for (std::size_t g = 0; g < plan.piles.size(); ++g) out << (g ? " |" : "") << " " << names(scene, plan.piles[g]);
+    out << "\n";
+  }
   if (settings.sampling.samples > 1) {
     const auto& k = settings.sampling;
     std::snprintf(
@@ -171,6 +180,7 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   row(" - planning failure", s.planning_failure);
   if (s.other_failure) row(" - unstable or diverged", s.other_failure);
   if (s.unexplored) row("not reached (search stopped)", s.unexplored);
+  if (s.by_piles) row("interleavings of independent piles", s.by_piles);
   std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n",
                 std::string(to_string(settings.cost)).c_str(), settings.threshold,
                 static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
@@ -231,7 +241,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
   }
   const SearchStatistics& s = plan.statistics;
   const json statistics = statistics_json(s);
-  const json report = {
+  json report = {
       {"sdafarm", versions_json()},
       {"command", context.command},
       {"scene",
@@ -279,6 +289,15 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
        {{"wall_time", plan.wall_time},
         {"time_to_first_sequence",
          plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
+  if (!plan.piles.empty()) {
+    json piles = json::array();
+    for (const auto& pile : plan.piles) {
+      json pile_names = json::array();
+      for (int i : pile) pile_names.push_back(scene.objects[i].name);
+      piles.push_back(pile_names);
+    }
+    report["piles"] = piles;
+  }
   return report.dump(2);
 }
 

@@ -24,6 +24,7 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"planning_failure", s.planning_failure},
           {"unstable_or_diverged", s.other_failure},
           {"unexplored", s.unexplored},
+          {"by_piles", s.by_piles},
           {"significant_movement", s.significant},
           {"simulations_run", s.simulations_run},
           {"simulations_unnecessary", s.simulations_unnecessary},

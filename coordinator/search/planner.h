@@ -61,6 +61,9 @@ struct PlanStep {
   double cost = 0;        // this step's cost under the plan's cost kind
   bool simulated = true;  // false for the last object, removed with nothing left to disturb
   Outcome outcome;
+  // With independent piles: the last object of its pile, not simulated; only other piles,
+  // which it cannot reach, are left (pile_merge.h).
+  bool last_of_pile = false;
 };
 
 // Ties are broken by the removal order's object indices, lexicographically.
@@ -96,6 +99,8 @@ struct Plan {
   // No removal order costs less than this: the best sequence's cost once optimal, infinity when
   // the search proved that no finite sequence exists.
   double lower_bound = 0;
+  // Planned by independent piles: each pile's objects; empty when planned whole.
+  std::vector<std::vector<int>> piles;
   // (best − lower bound) / best: 0 when optimal, infinity while no sequence is known.
   double gap() const;
 };

@@ -23,6 +23,7 @@ struct SearchStatistics {
   std::int64_t planning_failure = 0;  // under a node with no reachable grasp
   std::int64_t other_failure = 0;     // under a node that could not settle or diverged
   std::int64_t unexplored = 0;        // not reached: the search stopped before (gap, time, interrupt)
+  std::int64_t by_piles = 0;          // interleavings of independent piles: their costs follow from the piles'
   // For reference: simulated nodes whose (finite) cost is above the threshold.
   std::int64_t significant = 0;
   // Work done, including speculation for parallel simulators.
@@ -36,7 +37,7 @@ struct SearchStatistics {
   std::int64_t pruned() const {
     return known_subtree + bound + active_moved + out_of_workspace + planning_failure + other_failure;
   }
-  std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored; }
+  std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored + by_piles; }
 };
 
 }  // namespace sda

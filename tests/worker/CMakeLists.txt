@@ -20,6 +20,6 @@ sda_add_test(paper_scenes_test
 
 # Locality over real Simbody: certified local removals against the whole configuration.
 sda_add_test(locality_test
-  SOURCES simulation/local_simulator_test.cc
+  SOURCES simulation/local_simulator_test.cc simulation/independent_piles_test.cc
   LIBS sda::worker_simbody sda::coordinator_search
   LABELS worker simbody)

@@ -5,29 +5,12 @@
 
 #include "common/scene/shape.h"
 #include "worker/simulation/grasp_planner.h"
+#include "worker/simulation/object_boxes.h"
 
 namespace sda {
 namespace {
 
 constexpr double kCorridorSampleSpacing = 0.01;  // [m] between samples of the gripper's path
-
-Eigen::AlignedBox3d box_of(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::AlignedBox3d box;
-  for (const auto& p : points) box.extend(p);
-  return box;
-}
-
-// World bounding boxes of a configuration's objects, by slot.
-std::vector<Eigen::AlignedBox3d> boxes_of(const Scene& scene, const Configuration& c) {
-  std::vector<Eigen::AlignedBox3d> boxes;
-  for (std::size_t i = 0; i < c.objects.size(); ++i)
-    boxes.push_back(box_of(transformed(hull_points(scene.objects[c.objects[i]].shape), c.poses[i])));
-  return boxes;
-}
-
-bool within(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, double margin) {
-  return a.exteriorDistance(b) < margin;
-}
 
 // `below` holds `above` up: it lies under it (its top no higher than above's bottom, within
 // margin) and overlaps it horizontally.
@@ -51,10 +34,6 @@ void add_support(const std::vector<Eigen::AlignedBox3d>& boxes, double margin, s
   }
 }
 
-int slot_of(const Configuration& c, int object) {
-  const auto it = std::find(c.objects.begin(), c.objects.end(), object);
-  return it == c.objects.end() ? -1 : static_cast<int>(it - c.objects.begin());
-}
 
 // Adds to `set` every slot within margin of a slot in `seeds`, and then everything below that
 // holds any slot of `set` up.
@@ -87,7 +66,8 @@ std::vector<bool> influence_slots(const Scene& scene, const Configuration& confi
       Pose paddle_pose;
       paddle_pose.position = at;
       paddle_pose.orientation = grasp->paddle_orientation;
-      const Eigen::AlignedBox3d swept = box_of(transformed(paddle, paddle_pose));
+      Eigen::AlignedBox3d swept;
+      for (const auto& p : transformed(paddle, paddle_pose)) swept.extend(p);
       Eigen::AlignedBox3d carried;  // empty before the grasp
       if (t > grasp->grasp_time) carried = boxes[x].translated(at - grasp->grasp_position);
       for (std::size_t i = 0; i < boxes.size(); ++i)
@@ -108,7 +88,7 @@ std::vector<int> influence_set(const Scene& scene, const Configuration& configur
   const int x = slot_of(configuration, active);
   if (x < 0) return {};  // not in the configuration: nothing to reach
   const std::vector<bool> set =
-      influence_slots(scene, configuration, x, boxes_of(scene, configuration), settings, margin);
+      influence_slots(scene, configuration, x, object_boxes(scene, configuration), settings, margin);
   std::vector<int> objects;
   for (std::size_t i = 0; i < set.size(); ++i)
     if (set[i]) objects.push_back(configuration.objects[i]);
@@ -126,7 +106,7 @@ Outcome LocalSimulator::simulate(const Job& job) const {
   ++jobs_;
   configuration_objects_ += n;
   if (x < 0) return inner_.simulate(job);  // the inner simulator reports the bad job
-  const std::vector<Eigen::AlignedBox3d> boxes = boxes_of(scene_, c);
+  const std::vector<Eigen::AlignedBox3d> boxes = object_boxes(scene_, c);
   std::vector<bool> set = influence_slots(scene_, c, x, boxes, simulation_, locality_.margin);
   set[x] = true;
 
@@ -163,7 +143,7 @@ Outcome LocalSimulator::simulate(const Job& job) const {
           to.orientation.angularDistance(from.orientation) <= locality_.rest_angle)
         continue;
       const Eigen::AlignedBox3d travelled =
-          boxes[slot].merged(box_of(transformed(hull_points(scene_.objects[c.objects[slot]].shape), to)));
+          boxes[slot].merged(object_box(scene_, c.objects[slot], to));
       for (int i = 0; i < n; ++i)
         if (!set[i] &&
             (within(boxes[slot], boxes[i], locality_.margin) || within(travelled, boxes[i], locality_.margin))) {

@@ -1,0 +1,182 @@
+#include "coordinator/search/pile_merge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <set>
+
+namespace sda {
+namespace {
+
+// What an object that does not move adds to a step's cost (common/costs/costs.h).
+double resting_cost(CostKind cost) {
+  return cost == CostKind::swept_volume || cost == CostKind::weighted_swept_volume ? 1.0 : 0.0;
+}
+
+int weakness(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::optimal:
+      return 0;
+    case PlanStatus::gap_reached:
+      return 1;
+    case PlanStatus::time_limit:
+      return 2;
+    case PlanStatus::interrupted:
+      return 3;
+  }
+  return 3;
+}
+
+std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
+  return a > kTreeSizeCap - b ? kTreeSizeCap : a + b;
+}
+
+void add(SearchStatistics& into, const SearchStatistics& s) {
+  into.simulated = saturating_add(into.simulated, s.simulated);
+  into.known_subtree = saturating_add(into.known_subtree, s.known_subtree);
+  into.bound = saturating_add(into.bound, s.bound);
+  into.active_moved = saturating_add(into.active_moved, s.active_moved);
+  into.out_of_workspace = saturating_add(into.out_of_workspace, s.out_of_workspace);
+  into.planning_failure = saturating_add(into.planning_failure, s.planning_failure);
+  into.other_failure = saturating_add(into.other_failure, s.other_failure);
+  into.unexplored = saturating_add(into.unexplored, s.unexplored);
+  into.significant += s.significant;
+  into.simulations_run += s.simulations_run;
+  into.simulations_unnecessary += s.simulations_unnecessary;
+  into.cache_entries += s.cache_entries;
+  into.warm_start_entries += s.warm_start_entries;
+  into.warm_start_reused += s.warm_start_reused;
+}
+
+
+// One merged sequence from one ranked sequence per pile.
+RankedSequence interleave(const std::vector<const RankedSequence*>& chosen, const std::vector<Configuration>& roots,
+                          CostKind cost) {
+  const double u = resting_cost(cost);
+  const std::size_t piles = chosen.size();
+  std::size_t total = 0;
+  for (const auto* seq : chosen) total += seq->steps.size();
+  std::vector<std::size_t> next(piles, 0);
+  std::vector<Configuration> remaining = roots;  // each pile's objects and their current poses
+  RankedSequence out;
+  for (std::size_t n = 0; n < total; ++n) {
+    std::size_t g = piles;
+    for (std::size_t p = 0; p < piles; ++p)
+      if (next[p] < chosen[p]->steps.size() &&
+          (g == piles || chosen[p]->steps[next[p]].object < chosen[g]->steps[next[g]].object))
+        g = p;
+    PlanStep step = chosen[g]->steps[next[g]++];
+    // The other piles, untouched, stay in the step's result at their current poses.
+    Configuration others;
+    for (std::size_t p = 0; p < piles; ++p)
+      if (p != g) others = merged(others, remaining[p]);
+    const bool scene_last = n + 1 == total;
+    if (!step.simulated && !scene_last) {
+      step.last_of_pile = true;
+      step.cost = u;
+      step.outcome = Outcome{};
+      step.outcome.costs.swept_volume = step.outcome.costs.weighted_swept_volume = u;
+    }
+    if (step.simulated || step.last_of_pile) {
+      if (step.simulated) remaining[g] = step.outcome.child;
+      step.outcome.child = merged(step.last_of_pile ? Configuration{} : step.outcome.child, others);
+      if (step.last_of_pile) remaining[g] = {};
+      if (!step.outcome.trajectories.empty()) {
+        const std::size_t samples = step.outcome.trajectories.front().poses.size();
+        for (std::size_t i = 0; i < others.objects.size(); ++i)
+          step.outcome.trajectories.push_back({others.objects[i], std::vector<Pose>(samples, others.poses[i])});
+        std::sort(step.outcome.trajectories.begin(), step.outcome.trajectories.end(),
+                  [](const ObjectTrajectory& a, const ObjectTrajectory& b) { return a.object < b.object; });
+      }
+    }
+    out.order.push_back(step.object);
+    out.cost += step.cost;
+    out.steps.push_back(std::move(step));
+  }
+  return out;
+}
+
+// The top_k best choices of one ranked sequence per pile, by summed cost: best-first over
+// index vectors, each ranked list being sorted.
+std::vector<std::vector<std::size_t>> best_choices(const std::vector<Plan>& plans, int top_k) {
+  using Choice = std::vector<std::size_t>;
+  auto total = [&](const Choice& c) {
+    double sum = 0;
+    for (std::size_t g = 0; g < c.size(); ++g) sum += plans[g].ranked[c[g]].cost;
+    return sum;
+  };
+  auto later = [&](const Choice& a, const Choice& b) {
+    const double ta = total(a), tb = total(b);
+    return ta != tb ? ta > tb : a > b;
+  };
+  std::priority_queue<Choice, std::vector<Choice>, decltype(later)> open(later);
+  std::set<Choice> seen;
+  const Choice first(plans.size(), 0);
+  open.push(first);
+  seen.insert(first);
+  std::vector<Choice> out;
+  while (!open.empty() && static_cast<int>(out.size()) < top_k) {
+    const Choice c = open.top();
+    open.pop();
+    out.push_back(c);
+    for (std::size_t g = 0; g < c.size(); ++g) {
+      Choice d = c;
+      if (++d[g] < plans[g].ranked.size() && seen.insert(d).second) open.push(d);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Plan merge_pile_plans(const std::vector<Plan>& plans, const std::vector<Configuration>& roots, CostKind cost,
+                      int top_k) {
+  const double u = resting_cost(cost);
+  const double joins = plans.empty() ? 0 : u * static_cast<double>(plans.size() - 1);
+  Plan out;
+  int objects = 0;
+  double lower_bound = joins;
+  bool all_have_sequences = true;
+  double first_sequence = 0;
+  for (std::size_t g = 0; g < plans.size(); ++g) {
+    const Plan& p = plans[g];
+    objects += static_cast<int>(roots[g].objects.size());
+    out.piles.push_back(roots[g].objects);
+    add(out.statistics, p.statistics);
+    out.wall_time += p.wall_time;
+    if (weakness(p.status) > weakness(out.status)) out.status = p.status;
+    lower_bound += p.lower_bound;
+    all_have_sequences = all_have_sequences && !p.ranked.empty();
+    first_sequence = p.time_to_first_sequence < 0 || first_sequence < 0 ? -1 : first_sequence + p.time_to_first_sequence;
+  }
+  out.lower_bound = lower_bound;
+  out.time_to_first_sequence = all_have_sequences ? first_sequence : -1;
+  out.statistics.root = 1;
+  out.statistics.full_tree = full_tree_size(objects);
+  const std::int64_t covered = out.statistics.nodes_accounted();
+  out.statistics.by_piles = out.statistics.full_tree > covered ? out.statistics.full_tree - covered : 0;
+
+  if (all_have_sequences)
+    for (const auto& choice : best_choices(plans, top_k)) {
+      std::vector<const RankedSequence*> chosen;
+      for (std::size_t g = 0; g < plans.size(); ++g) chosen.push_back(&plans[g].ranked[choice[g]]);
+      out.ranked.push_back(interleave(chosen, roots, cost));
+    }
+
+  // The tree: each pile's below the best sequences of the piles before it.
+  std::vector<int> prefix;
+  for (std::size_t g = 0; g < plans.size(); ++g) {
+    for (const TreeNode& node : plans[g].tree) {
+      if (g > 0 && node.path.empty()) continue;  // one root
+      TreeNode hung = node;
+      hung.path.insert(hung.path.begin(), prefix.begin(), prefix.end());
+      out.tree.push_back(std::move(hung));
+    }
+    if (plans[g].ranked.empty()) break;
+    for (int object : plans[g].ranked.front().order) prefix.push_back(object);
+  }
+  return out;
+}
+
+}  // namespace sda

@@ -1,0 +1,128 @@
+// Tests worker/simulation/independent_piles.h and coordinator/search/pile_merge.h on real
+// Simbody: which objects form piles, a plan made pile by pile against the whole scene's, and a
+// disturbance that travels from one pile to another breaking the certificate.
+#include "worker/simulation/independent_piles.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/search/pile_merge.h"
+#include "coordinator/search/planner.h"
+#include "worker/simbody/simbody_simulator.h"
+
+namespace sda {
+namespace {
+
+Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
+
+// Two stacks of two cartons 1 m apart and, at the back of the left one, a third carton touching it.
+const std::string kTwoPiles = R"(name: two-piles
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -0.85}}
+workspace: {min: [-0.3, -1.2, -0.02], max: [0.9, 1.2, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: a_bottom, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.4, -0.5, 0.15]}}
+  - {name: a_top, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.4, -0.5, 0.45]}}
+  - {name: b_bottom, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.5, 0.15]}}
+  - {name: b_top, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.5, 0.45]}}
+  - {name: a_back, box: {size: [0.2, 0.3, 0.3]}, mass: 2, pose: {xyz: [0.705, -0.5, 0.15]}}
+)";
+
+std::vector<std::string> names(const Scene& scene, const std::vector<int>& objects) {
+  std::vector<std::string> out;
+  for (int i : objects) out.push_back(scene.objects[i].name);
+  return out;
+}
+
+TEST(IndependentPiles, ObjectsThatCanReachEachOtherShareAPile) {
+  // The left stack and the carton behind it touch (their boxes are within the 2 cm margin) and
+  // the gripper reaches a_back only through the stack; the right stack is 0.7 m away.
+  const Scene scene = scene_text(kTwoPiles);
+  const auto piles = independent_piles(scene, perceived_configuration(scene), SimulationSettings{}, 0.02);
+  ASSERT_EQ(piles.size(), 2u);
+  EXPECT_EQ(names(scene, piles[0]), (std::vector<std::string>{"a_bottom", "a_top", "a_back"}));
+  EXPECT_EQ(names(scene, piles[1]), (std::vector<std::string>{"b_bottom", "b_top"}));
+}
+
+TEST(IndependentPiles, PlanningPileByPileGivesTheWholeScenesPlan) {
+  // Whole scene against piles planned apart and merged (pile_merge.h): the same best cost, up to
+  // the micrometre jitter of the resting pile in the whole scene, the same order within each
+  // pile, and the merge rule's join: the first pile's last object costs c_w = 1.
+  const Scene scene = scene_text(kTwoPiles);
+  const SimbodySimulator simulator(scene);
+  const Configuration root = simulator.settle(perceived_configuration(scene)).child;
+  PlannerSettings settings;
+  ThreadPoolDispatcher whole_dispatcher(simulator, 2);
+  const Plan whole = Planner(scene, whole_dispatcher, settings).plan(root);
+  ASSERT_FALSE(whole.ranked.empty());
+
+  const auto piles = independent_piles(scene, root, simulator.settings(), 0.02);
+  ASSERT_EQ(piles.size(), 2u);
+  std::vector<Plan> plans;
+  std::vector<Configuration> roots;
+  for (std::size_t g = 0; g < piles.size(); ++g) {
+    const PileSimulator pile(scene, simulator, restricted(root, piles[1 - g]));
+    ThreadPoolDispatcher dispatcher(pile, 2);
+    roots.push_back(restricted(root, piles[g]));
+    plans.push_back(Planner(scene, dispatcher, settings).plan(roots.back()));
+    EXPECT_TRUE(pile.independent()) << pile.breach();
+  }
+  const Plan merged_plan = merge_pile_plans(plans, roots, settings.cost, settings.top_k);
+  ASSERT_FALSE(merged_plan.ranked.empty());
+  EXPECT_EQ(merged_plan.status, PlanStatus::optimal);
+  EXPECT_NEAR(merged_plan.ranked[0].cost, whole.ranked[0].cost, 1e-3);
+  EXPECT_NEAR(merged_plan.ranked[0].cost, plans[0].ranked[0].cost + plans[1].ranked[0].cost + 1, 1e-12);
+  for (const auto& pile : piles) {
+    auto within_pile = [&](const std::vector<int>& order) {
+      std::vector<int> out;
+      for (int i : order)
+        if (std::count(pile.begin(), pile.end(), i)) out.push_back(i);
+      return out;
+    };
+    EXPECT_EQ(names(scene, within_pile(merged_plan.ranked[0].order)), names(scene, within_pile(whole.ranked[0].order)));
+  }
+  const auto joins = std::count_if(merged_plan.ranked[0].steps.begin(), merged_plan.ranked[0].steps.end(),
+                                   [](const PlanStep& s) { return s.last_of_pile; });
+  EXPECT_EQ(joins, 1);
+  EXPECT_LT(merged_plan.statistics.simulations_run, whole.statistics.simulations_run);
+  EXPECT_EQ(merged_plan.statistics.nodes_accounted(), merged_plan.statistics.full_tree);
+}
+
+TEST(IndependentPiles, ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate) {
+  // The scene of Locality.ADisturbanceThatTravelsWidensTheSet, the cube 3 cm further out
+  // (y 0.28-0.38), beyond the 2 cm margin of the paddle's band (y 0.095-0.255) on its way to the
+  // panel: no influence set reaches it, and it is its own pile. The panel leaning on the box is
+  // still dragged out with it, past the cube: the box's removal must be caught reaching it.
+  const Scene scene = scene_text(R"(name: travelling
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
+workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
+  - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
+  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.1, 0.33, 0.05]}}
+)");
+  const SimbodySimulator simulator(scene);
+  const Configuration root = simulator.settle(perceived_configuration(scene)).child;
+  const auto piles = independent_piles(scene, root, simulator.settings(), 0.02);
+  ASSERT_EQ(piles.size(), 2u);
+  EXPECT_EQ(names(scene, piles[1]), std::vector<std::string>{"cube"});
+  const PileSimulator pile(scene, simulator, restricted(root, piles[1]));
+  Job job;
+  job.configuration = restricted(root, piles[0]);
+  job.active = scene.object_index("box");
+  pile.simulate(job);
+  EXPECT_FALSE(pile.independent());
+  EXPECT_NE(pile.breach().find("moved 'panel' within reach of 'cube'"), std::string::npos) << pile.breach();
+}
+
+}  // namespace
+}  // namespace sda
