@@ -46,11 +46,11 @@ std::string PlanRun::locality_summary() const {
   char line[256];
   std::snprintf(line, sizeof line,
                 "locality: %lld of %lld removals certified with fewer objects, %.1f objects simulated per removal "
-                "of %.1f, %lld widenings, %lld whole\n",
+                "of %.1f, %lld widenings, %lld whole, %lld simulations reused from the local cache\n",
                 static_cast<long long>(c.local), static_cast<long long>(c.jobs),
                 c.jobs ? static_cast<double>(c.objects) / c.jobs : 0.0,
                 c.jobs ? static_cast<double>(c.configuration_objects) / c.jobs : 0.0,
-                static_cast<long long>(c.widenings), static_cast<long long>(c.whole));
+                static_cast<long long>(c.widenings), static_cast<long long>(c.whole), static_cast<long long>(c.reused));
   return line;
 }
 

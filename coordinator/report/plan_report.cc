@@ -285,6 +285,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"time_limit", std::isfinite(settings.time_limit) ? json(settings.time_limit) : json(nullptr)}}},
       {"statistics", statistics},
       {"tree", tree},
+      {"tree_nodes_left_out", plan.tree_nodes_left_out},
       {"timings",
        {{"wall_time", plan.wall_time},
         {"time_to_first_sequence",

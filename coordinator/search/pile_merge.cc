@@ -11,7 +11,7 @@ namespace {
 
 // What an object that does not move adds to a step's cost (common/costs/costs.h).
 double resting_cost(CostKind cost) {
-  return cost == CostKind::swept_volume || cost == CostKind::weighted_swept_volume ? 1.0 : 0.0;
+  return is_volume_cost(cost) ? 1.0 : 0.0;
 }
 
 int weakness(PlanStatus status) {
@@ -173,6 +173,7 @@ Plan merge_pile_plans(const std::vector<Plan>& plans, const std::vector<Configur
       hung.path.insert(hung.path.begin(), prefix.begin(), prefix.end());
       out.tree.push_back(std::move(hung));
     }
+    out.tree_nodes_left_out += plans[g].tree_nodes_left_out;
     if (plans[g].ranked.empty()) break;
     for (int object : plans[g].ranked.front().order) prefix.push_back(object);
   }

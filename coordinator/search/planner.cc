@@ -105,6 +105,7 @@ class Search {
     stats_.warm_start_reused = static_cast<std::int64_t>(warm_start_used_.size());
     plan.statistics = stats_;
     plan.tree = std::move(tree_);
+    plan.tree_nodes_left_out = tree_nodes_left_out_;
     plan.wall_time = elapsed();
     plan.time_to_first_sequence = first_sequence_time_;
     return plan;
@@ -384,7 +385,7 @@ class Search {
       const int last = child_node.configuration.objects.front();
       child_node.removed.push_back(last);
       child_node.steps.push_back(last_step(last));
-      tree_.push_back({child_node.removed, "last", 0.0});
+      keep_tree_node({child_node.removed, "last", 0.0});
       record(child_node.removed, child_node.cost, child_node.steps);
     } else {
       expand(child_node);
@@ -394,7 +395,15 @@ class Search {
   void tree_node(const Node& parent, int active, const std::string& outcome, double cost) {
     std::vector<int> path = parent.removed;
     path.push_back(active);
-    tree_.push_back({std::move(path), outcome, cost});
+    keep_tree_node({std::move(path), outcome, cost});
+  }
+
+  // The report's picture of the tree is bounded; the search is not.
+  void keep_tree_node(TreeNode node) {
+    if (tree_.size() < settings_.max_tree_nodes)
+      tree_.push_back(std::move(node));
+    else
+      ++tree_nodes_left_out_;
   }
 
   PlanStep last_step(int object) const {
@@ -470,6 +479,7 @@ class Search {
   std::set<const Outcome*> warm_start_used_;  // those of them the search took
   SearchStatistics stats_;
   std::vector<TreeNode> tree_;
+  std::int64_t tree_nodes_left_out_ = 0;
   std::vector<RankedSequence> ranked_;
   std::map<std::int64_t, Outcome> arrived_;                 // outcomes received, not yet consumed
   std::map<std::vector<double>, std::int64_t> prefetched_;  // exact (configuration, active) → job

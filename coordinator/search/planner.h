@@ -54,6 +54,9 @@ struct PlannerSettings {
   double gap = 0;
   double time_limit = std::numeric_limits<double>::infinity();  // [s]
   const std::atomic<bool>* interrupt = nullptr;
+  // Nodes kept in Plan::tree for the report and its pictures: a 12-carton proof reached 346,049,
+  // a 107 MB report and 840 MB of memory to write it. The search itself is not limited.
+  std::size_t max_tree_nodes = 20000;
 };
 
 struct PlanStep {
@@ -91,7 +94,9 @@ struct TreeNode {
 
 struct Plan {
   std::vector<RankedSequence> ranked;  // finite sequences, best first, at most top_k
-  std::vector<TreeNode> tree;          // every node the search reached, in the order it did
+  std::vector<TreeNode> tree;          // the nodes the search reached, in the order it did, up to
+                                       // the settings' max_tree_nodes
+  std::int64_t tree_nodes_left_out = 0;  // reached beyond that
   SearchStatistics statistics;
   double wall_time = 0;               // [s]
   double time_to_first_sequence = 0;  // [s], or −1 when none was found

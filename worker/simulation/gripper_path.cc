@@ -21,6 +21,16 @@ const GripperPath::Segment* GripperPath::at(double t, double& tau) const {
   return &s;
 }
 
+std::vector<double> GripperPath::fingerprint() const {
+  std::vector<double> out(start_.data(), start_.data() + 3);
+  for (const auto& s : segments_) {
+    out.insert(out.end(), s.to.data(), s.to.data() + 3);
+    out.push_back(s.begin);
+    out.push_back(s.end);
+  }
+  return out;
+}
+
 Eigen::Vector3d GripperPath::position(double t) const {
   double u = 0;
   const Segment* s = at(t, u);

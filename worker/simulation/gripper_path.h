@@ -20,6 +20,8 @@ class GripperPath {
   Eigen::Vector3d velocity(double t) const;
   Eigen::Vector3d acceleration(double t) const;
   double duration() const { return segments_.empty() ? 0 : segments_.back().end; }
+  // Every waypoint and segment time, in order: equal for equal paths, to the bit.
+  std::vector<double> fingerprint() const;
 
  private:
   struct Segment {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "common/costs/cost_tracker.h"
 #include "common/scene/shape.h"
 #include "worker/simulation/grasp_planner.h"
 #include "worker/simulation/object_boxes.h"
@@ -81,6 +82,22 @@ std::vector<bool> influence_slots(const Scene& scene, const Configuration& confi
   return set;
 }
 
+// What fixes the gripper's motion for removing `active` from `around`: the chosen grasp's
+// orientation and path. Empty when no grasp is feasible.
+std::vector<double> grasp_fingerprint(const Scene& scene, const Configuration& around, int active,
+                                      const SimulationSettings& settings) {
+  const std::vector<GraspPlan> grasps = plan_grasps(scene, around, active, settings);
+  const auto grasp = std::find_if(grasps.begin(), grasps.end(), [](const GraspPlan& g) { return g.feasible; });
+  if (grasp == grasps.end()) return {};
+  std::vector<double> key = grasp->path.fingerprint();
+  const auto& q = grasp->paddle_orientation.coeffs();
+  key.insert(key.end(), q.data(), q.data() + 4);
+  key.insert(key.end(), grasp->grasp_position.data(), grasp->grasp_position.data() + 3);
+  key.push_back(grasp->grasp_time);
+  key.push_back(grasp->release_time);
+  return key;
+}
+
 }  // namespace
 
 std::vector<int> influence_set(const Scene& scene, const Configuration& configuration, int active,
@@ -109,11 +126,16 @@ Outcome LocalSimulator::simulate(const Job& job) const {
   const std::vector<Eigen::AlignedBox3d> boxes = object_boxes(scene_, c);
   std::vector<bool> set = influence_slots(scene_, c, x, boxes, simulation_, locality_.margin);
   set[x] = true;
+  const std::vector<double> path =
+      locality_.cache_entries == 0 || job.record_trajectories
+          ? std::vector<double>{}
+          : grasp_fingerprint(scene_, job.context.objects.empty() ? c : merged(c, job.context), job.active,
+                              simulation_);
 
   for (int run = 0;; ++run) {
     if (std::all_of(set.begin(), set.end(), [](bool b) { return b; }) || run > locality_.max_widenings) {
       if (run > 0) ++whole_;
-      Outcome whole = inner_.simulate(job);
+      Outcome whole = simulate_cached(job, path);
       whole.stats.objects_simulated = n;
       whole.stats.local_runs = run + 1;
       objects_ += n;
@@ -128,7 +150,7 @@ Outcome LocalSimulator::simulate(const Job& job) const {
       into.poses.push_back(c.poses[i]);
     }
     local.context = merged(local.context, job.context);
-    Outcome out = inner_.simulate(local);
+    Outcome out = simulate_cached(local, path);
 
     // The certificate. (a) Boundary objects (simulated, within margin of a left-out one) ended
     // at rest. (b) No object that moved came, between where it started and where it ended,
@@ -185,8 +207,37 @@ Outcome LocalSimulator::simulate(const Job& job) const {
   }
 }
 
+Outcome LocalSimulator::simulate_cached(const Job& run, const std::vector<double>& path) const {
+  if (path.empty()) return inner_.simulate(run);
+  std::vector<double> key = path;
+  key.push_back(run.active);
+  key.insert(key.end(), run.weights.begin(), run.weights.end());
+  for (std::size_t i = 0; i < run.configuration.objects.size(); ++i) {
+    const Pose& p = run.configuration.poses[i];
+    key.push_back(run.configuration.objects[i]);
+    key.insert(key.end(), p.position.data(), p.position.data() + 3);
+    key.insert(key.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
+  }
+  {
+    const std::lock_guard<std::mutex> lock(cache_mutex_);
+    const auto hit = cache_.find(key);
+    if (hit != cache_.end() && !(is_monotone_cost(run.cost) && hit->second.costs.value(run.cost) > run.budget)) {
+      ++reused_;
+      Outcome out = hit->second;
+      out.job_id = run.id;
+      return out;
+    }
+  }
+  Outcome out = inner_.simulate(run);
+  if (out.status != OutcomeStatus::exceeds_budget) {
+    const std::lock_guard<std::mutex> lock(cache_mutex_);
+    if (cache_.size() < locality_.cache_entries) cache_.emplace(std::move(key), out);
+  }
+  return out;
+}
+
 LocalSimulator::Counters LocalSimulator::counters() const {
-  return {jobs_, local_, widenings_, whole_, objects_, configuration_objects_};
+  return {jobs_, local_, widenings_, whole_, objects_, configuration_objects_, reused_};
 }
 
 }  // namespace sda

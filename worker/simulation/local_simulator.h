@@ -17,10 +17,20 @@
 // had (micrometres; see docs/simulation.md). Otherwise the set grows by what was reached, and
 // the objects within `margin` of the movers (and their support), and the job runs again: at
 // most `max_widenings` times, then on the whole configuration.
+//
+// The local cache. A simulation's result depends only on what it was given: the simulated
+// objects and their poses, the gripper's path and the cost weights. Those are its key, to the
+// bit, so a removal whose neighbourhood is the same in another branch of the search (only
+// far-away objects differ) is not simulated again: the stored outcome is exactly what the
+// simulation would return, and the certificate is checked again against the new left-out objects.
+// A budget-stopped outcome is not stored, and a stored one is reused for a budget only when its
+// cost is within it (so the simulation would not have stopped early either).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include "common/scene/scene.h"
@@ -34,6 +44,7 @@ struct LocalitySettings {
   double rest_distance = 2e-3;  // [m] a boundary object that moved more was disturbed
   double rest_angle = 0.02;     // [rad]
   int max_widenings = 4;        // then the whole configuration is simulated
+  std::size_t cache_entries = 200000;  // outcomes kept by the local cache; 0 turns it off
 };
 
 // Indices into Scene::objects of the influence set of removing `active` (not including it),
@@ -58,6 +69,7 @@ class LocalSimulator final : public Simulator {
     std::int64_t whole = 0;                  // of which fell back to the whole configuration
     std::int64_t objects = 0;                // Σ objects in the accepted simulations
     std::int64_t configuration_objects = 0;  // Σ objects in the jobs' configurations
+    std::int64_t reused = 0;                 // simulations answered by the local cache
   };
   Counters counters() const;
 
@@ -66,8 +78,13 @@ class LocalSimulator final : public Simulator {
   const Simulator& inner_;
   SimulationSettings simulation_;
   LocalitySettings locality_;
+  // The inner simulation of `run`, or its stored outcome. `path` is the grasp's fingerprint.
+  Outcome simulate_cached(const Job& run, const std::vector<double>& path) const;
+
   mutable std::atomic<std::int64_t> jobs_{0}, local_{0}, widenings_{0}, whole_{0}, objects_{0},
-      configuration_objects_{0};
+      configuration_objects_{0}, reused_{0};
+  mutable std::mutex cache_mutex_;
+  mutable std::map<std::vector<double>, Outcome> cache_;
 };
 
 }  // namespace sda

@@ -209,6 +209,23 @@ TEST(Planner, TheTreeHoldsEveryNodeReachedWithItsParentFirstAndTheBestPath) {
   }
 }
 
+TEST(Planner, TheReportsTreeIsCappedAndTheSearchIsNot) {
+  // A cap of 10 nodes keeps the first 10 the search reached and counts the rest; the plan is the
+  // uncapped one's.
+  const SyntheticSimulator sim(3001);
+  const Plan whole = plan_with(sim, synthetic_configuration(5), PlannerSettings{}, 1);
+  PlannerSettings capped_settings;
+  capped_settings.max_tree_nodes = 10;
+  const Plan capped = plan_with(sim, synthetic_configuration(5), capped_settings, 1);
+  ASSERT_GT(whole.tree.size(), 10u);
+  EXPECT_EQ(whole.tree_nodes_left_out, 0);
+  ASSERT_EQ(capped.tree.size(), 10u);
+  EXPECT_EQ(capped.tree_nodes_left_out, static_cast<std::int64_t>(whole.tree.size()) - 10);
+  for (std::size_t i = 0; i < 10; ++i) EXPECT_EQ(capped.tree[i].path, whole.tree[i].path);
+  ASSERT_EQ(capped.ranked.size(), whole.ranked.size());
+  for (std::size_t r = 0; r < whole.ranked.size(); ++r) EXPECT_EQ(capped.ranked[r].order, whole.ranked[r].order);
+}
+
 TEST(Planner, TopKMatchesExhaustiveTopK) {
   for (int instance = 0; instance < 20; ++instance) {
     const SyntheticSimulator sim(5000 + instance, 0.05);

@@ -76,6 +76,37 @@ TEST(Locality, LocalRemovalsCostWhatTheWholeSceneCosts) {
   EXPECT_EQ(local.counters().local, 4);
 }
 
+TEST(Locality, TheSameNeighbourhoodInAnotherBranchIsReusedToTheBit) {
+  // Taking a_top with the other pile whole, then with b_top gone: a_top's influence set (a_bottom)
+  // and the gripper's path are the same, so the second removal comes from the local cache. It
+  // must equal, to the bit, what simulating it afresh gives (a simulator without a cache).
+  const Scene scene = scene_text(kTwoPiles);
+  const SimbodySimulator whole(scene);
+  const LocalSimulator cached(scene, whole, whole.settings());
+  LocalitySettings no_cache;
+  no_cache.cache_entries = 0;
+  const LocalSimulator fresh(scene, whole, whole.settings(), no_cache);
+  const Configuration root = whole.settle(perceived_configuration(scene)).child;
+  const int a_top = scene.object_index("a_top");
+  cached.simulate(removal(root, a_top));
+  const Configuration later = without(root, scene.object_index("b_top"));
+  const Outcome reused = cached.simulate(removal(later, a_top));
+  EXPECT_EQ(cached.counters().reused, 1);
+  const Outcome simulated = fresh.simulate(removal(later, a_top));
+  EXPECT_EQ(fresh.counters().reused, 0);
+  EXPECT_EQ(reused.status, simulated.status);
+  EXPECT_EQ(reused.costs.weighted_swept_volume, simulated.costs.weighted_swept_volume);
+  EXPECT_EQ(reused.costs.pose_shift, simulated.costs.pose_shift);
+  ASSERT_EQ(reused.child.objects, simulated.child.objects);
+  for (std::size_t i = 0; i < simulated.child.poses.size(); ++i)
+    EXPECT_EQ(reused.child.poses[i].position, simulated.child.poses[i].position) << "object " << i;
+  // With a_bottom 0.1 mm away from where it was, the neighbourhood differs: no reuse.
+  Configuration moved = root;
+  moved.poses[static_cast<std::size_t>(scene.object_index("a_bottom"))].position.y() += 1e-4;
+  cached.simulate(removal(moved, a_top));
+  EXPECT_EQ(cached.counters().reused, 1) << "a different neighbourhood was taken from the cache";
+}
+
 TEST(Locality, TwoSeparatedPilesGetThePlanOfTheWholeScene) {
   // Tops before bottoms in each pile; the local plan costs what the whole scene's does (to the
   // resting jitter of the pile left out), and respects the same order within each pile.

@@ -1,0 +1,130 @@
+// Search parallelism: does the planner keep N simulators busy? Records the outcomes of a real
+// plan (Simbody with locality, 2 threads, --gap/--time-limit of the recording), then replays the
+// plan for each N with a replay simulator: every job answered after a fixed delay, by its
+// recorded outcome, or, for a job the recording lacks, by the synthetic simulator's (a pure
+// function of the job, no physics; named in the output). Every N sees the same answers, so the
+// plan must be the same. Efficiency = busy simulator time / (N · wall time).
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/search/planner.h"
+#include "worker/simbody/simbody_simulator.h"
+#include "worker/simulation/local_simulator.h"
+#include "worker/synthetic/synthetic_simulator.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<double> key_of(const sda::Configuration& c, int active) {
+  std::vector<double> key{static_cast<double>(active)};
+  for (std::size_t i = 0; i < c.objects.size(); ++i) {
+    key.push_back(c.objects[i]);
+    key.insert(key.end(), c.poses[i].position.data(), c.poses[i].position.data() + 3);
+    key.insert(key.end(), c.poses[i].orientation.coeffs().data(), c.poses[i].orientation.coeffs().data() + 4);
+  }
+  return key;
+}
+
+class ReplaySimulator final : public sda::Simulator {
+ public:
+  ReplaySimulator(const std::map<std::vector<double>, sda::Outcome>& recorded, double delay)
+      : recorded_(recorded), synthetic_(1, 0.1, 0), delay_(delay) {}
+  sda::Outcome simulate(const sda::Job& job) const override {
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
+    const auto hit = recorded_.find(key_of(job.configuration, job.active));
+    if (hit == recorded_.end()) {
+      ++synthetic_jobs_;
+      return synthetic_.simulate(job);
+    }
+    sda::Outcome out = hit->second;
+    out.job_id = job.id;
+    return out;
+  }
+  sda::Outcome settle(const sda::Configuration& c) const override { return synthetic_.settle(c); }
+  std::int64_t synthetic_jobs() const { return synthetic_jobs_; }
+
+ private:
+  const std::map<std::vector<double>, sda::Outcome>& recorded_;
+  sda::SyntheticSimulator synthetic_;
+  double delay_;
+  mutable std::atomic<std::int64_t> synthetic_jobs_{0};
+};
+
+std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
+  if (plan.ranked.empty()) return "(none)";
+  std::string s;
+  for (int i : plan.ranked[0].order) s += (s.empty() ? "" : " ") + scene.objects[i].name;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scene_file = "scenes/benchmark/block12.yaml";
+  double record_gap = 0.01, record_time = 300, replay_gap = 0, delay = 0.02, replay_time = 600;
+  std::vector<int> counts = {1, 2, 8, 64, 256};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i], value = argv[i + 1];
+    if (flag == "--scene") scene_file = value;
+    else if (flag == "--record-gap") record_gap = std::stod(value);
+    else if (flag == "--record-time") record_time = std::stod(value);
+    else if (flag == "--gap") replay_gap = std::stod(value);
+    else if (flag == "--time-limit") replay_time = std::stod(value);
+    else if (flag == "--delay") delay = std::stod(value);
+    else {
+      std::fprintf(stderr, "parallelism_benchmark: unknown flag %s\n", flag.c_str());
+      return 2;
+    }
+  }
+  const sda::Scene scene = sda::load_scene(scene_file);
+  const sda::SimbodySimulator simbody(scene);
+  const sda::LocalSimulator local(scene, simbody, simbody.settings());
+  const sda::Configuration root = simbody.settle(sda::perceived_configuration(scene)).child;
+
+  std::map<std::vector<double>, sda::Outcome> recorded;
+  std::mutex mutex;
+  {
+    sda::PlannerSettings settings;
+    settings.gap = record_gap;
+    settings.time_limit = record_time;
+    sda::ThreadPoolDispatcher dispatcher(local, 2);
+    sda::Planner planner(scene, dispatcher, settings);
+    planner.on_outcome([&](const sda::Configuration& c, int active, const sda::Outcome& o) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (o.status != sda::OutcomeStatus::exceeds_budget) recorded.emplace(key_of(c, active), o);
+    });
+    const auto start = Clock::now();
+    const sda::Plan plan = planner.plan(root);
+    std::printf("recorded %zu outcomes of %s in %.0f s (Simbody, --local, 2 threads, gap %g, %s)\n", recorded.size(),
+                scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), record_gap,
+                std::string(sda::to_string(plan.status)).c_str());
+  }
+  std::printf("replay: %.0f ms per job, gap %g, time limit %g s\n", delay * 1000, replay_gap, replay_time);
+  std::printf("%6s %9s %10s %9s %11s %10s  %s\n", "N", "wall s", "jobs run", "synthetic", "efficiency", "best",
+              "best order");
+  for (int n : counts) {
+    const ReplaySimulator replay(recorded, delay);
+    sda::PlannerSettings settings;
+    settings.gap = replay_gap;
+    settings.time_limit = replay_time;
+    sda::ThreadPoolDispatcher dispatcher(replay, n);
+    sda::Planner planner(scene, dispatcher, settings);
+    const auto start = Clock::now();
+    const sda::Plan plan = planner.plan(root);
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    const auto jobs = plan.statistics.simulations_run;
+    std::printf("%6d %9.2f %10lld %9lld %11.3f %10.4f  %s\n", n, wall, static_cast<long long>(jobs),
+                static_cast<long long>(replay.synthetic_jobs()), static_cast<double>(jobs) * delay / (n * wall),
+                plan.ranked.empty() ? 0.0 : plan.ranked[0].cost, order_of(scene, plan).c_str());
+    std::fflush(stdout);
+  }
+}
