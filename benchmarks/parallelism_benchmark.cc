@@ -24,8 +24,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<double> key_of(const sda::Configuration& c, int active) {
-  std::vector<double> key{static_cast<double>(active)};
+// A job as the search asks for it: the configuration to the bit, the object, and the budget (a
+// budget-stopped outcome answers only the budget it was stopped by).
+std::vector<double> key_of(const sda::Configuration& c, int active, double budget) {
+  std::vector<double> key{static_cast<double>(active), budget};
   for (std::size_t i = 0; i < c.objects.size(); ++i) {
     key.push_back(c.objects[i]);
     key.insert(key.end(), c.poses[i].position.data(), c.poses[i].position.data() + 3);
@@ -34,13 +36,32 @@ std::vector<double> key_of(const sda::Configuration& c, int active) {
   return key;
 }
 
+// Records every outcome the wrapped simulator returns.
+class RecordingSimulator final : public sda::Simulator {
+ public:
+  RecordingSimulator(const sda::Simulator& inner, std::map<std::vector<double>, sda::Outcome>& recorded)
+      : inner_(inner), recorded_(recorded) {}
+  sda::Outcome simulate(const sda::Job& job) const override {
+    sda::Outcome out = inner_.simulate(job);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    recorded_.emplace(key_of(job.configuration, job.active, job.budget), out);
+    return out;
+  }
+  sda::Outcome settle(const sda::Configuration& c) const override { return inner_.settle(c); }
+
+ private:
+  const sda::Simulator& inner_;
+  std::map<std::vector<double>, sda::Outcome>& recorded_;
+  mutable std::mutex mutex_;
+};
+
 class ReplaySimulator final : public sda::Simulator {
  public:
   ReplaySimulator(const std::map<std::vector<double>, sda::Outcome>& recorded, double delay)
       : recorded_(recorded), synthetic_(1, 0.1, 0), delay_(delay) {}
   sda::Outcome simulate(const sda::Job& job) const override {
     std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
-    const auto hit = recorded_.find(key_of(job.configuration, job.active));
+    const auto hit = recorded_.find(key_of(job.configuration, job.active, job.budget));
     if (hit == recorded_.end()) {
       ++synthetic_jobs_;
       return synthetic_.simulate(job);
@@ -91,17 +112,13 @@ int main(int argc, char** argv) {
   const sda::Configuration root = simbody.settle(sda::perceived_configuration(scene)).child;
 
   std::map<std::vector<double>, sda::Outcome> recorded;
-  std::mutex mutex;
   {
+    const RecordingSimulator recording(local, recorded);
     sda::PlannerSettings settings;
     settings.gap = record_gap;
     settings.time_limit = record_time;
-    sda::ThreadPoolDispatcher dispatcher(local, 2);
+    sda::ThreadPoolDispatcher dispatcher(recording, 2);
     sda::Planner planner(scene, dispatcher, settings);
-    planner.on_outcome([&](const sda::Configuration& c, int active, const sda::Outcome& o) {
-      const std::lock_guard<std::mutex> lock(mutex);
-      if (o.status != sda::OutcomeStatus::exceeds_budget) recorded.emplace(key_of(c, active), o);
-    });
     const auto start = Clock::now();
     const sda::Plan plan = planner.plan(root);
     std::printf("recorded %zu outcomes of %s in %.0f s (Simbody, --local, 2 threads, gap %g, %s)\n", recorded.size(),

@@ -134,6 +134,7 @@ std::string table1_markdown(const std::vector<std::string>& scenes, const std::v
   row(" - active object moved", share(&SearchStatistics::active_moved), 1, "%", true);
   row(" - object out of workspace", share(&SearchStatistics::out_of_workspace), 1, "%", true);
   row(" - planning failure", share(&SearchStatistics::planning_failure), 1, "%", true);
+  row(" - gripper blocked (ours)", share(&SearchStatistics::gripper_blocked), 1, "%", true);
   row(" - unstable or diverged (ours)", share(&SearchStatistics::other_failure), 1, "%", true);
   row(
       "non-pruned nodes with significant movement",
@@ -187,8 +188,8 @@ std::string histogram_svg(const std::string& scene, const std::vector<Experiment
 std::string runs_csv(const std::vector<ExperimentRun>& runs) {
   std::ostringstream out;
   out << "scene,run,seed,planned,first,first_cost,first_per_node,second,second_cost,second_per_node,full_tree,"
-         "simulated,pruned,known_subtree,cost_exceeds,active_moved,out_of_workspace,planning_failure,other_failure,"
-         "significant,simulations_run,wall_time_s,message\n";
+         "simulated,pruned,known_subtree,cost_exceeds,active_moved,out_of_workspace,planning_failure,gripper_blocked,"
+         "other_failure,significant,simulations_run,wall_time_s,message\n";
   for (const auto& r : runs) {
     const auto& s = r.statistics;
     out << csv_field(r.scene) << ',' << r.run << ',' << r.seed << ',' << (r.planned ? 1 : 0) << ','
@@ -196,7 +197,7 @@ std::string runs_csv(const std::vector<ExperimentRun>& runs) {
         << csv_number(r.first_per_node, 6) << ',' << csv_field(sequence_label(r.second)) << ','
         << csv_number(r.second_cost, 6) << ',' << csv_number(r.second_per_node, 6) << ',' << s.full_tree << ','
         << s.simulated << ',' << s.pruned() << ',' << s.known_subtree << ',' << s.bound << ',' << s.active_moved << ','
-        << s.out_of_workspace << ',' << s.planning_failure << ',' << s.other_failure << ',' << s.significant << ','
+        << s.out_of_workspace << ',' << s.planning_failure << ',' << s.gripper_blocked << ',' << s.other_failure << ',' << s.significant << ','
         << s.simulations_run << ',' << csv_number(r.wall_time, 3) << ',' << csv_field(r.message) << '\n';
   }
   return out.str();

@@ -154,7 +154,10 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   out << line;
   if (!plan.piles.empty()) {
     out << "independent piles: " << plan.piles.size() << ", planned apart and merged:";
-    for (std::size_t g = 0; g < plan.piles.size(); ++g) out << (g ? " |" : "") << " " << names(scene, plan.piles[g]);
+    for (std::size_t g = 0; g < plan.piles.size(); ++g) {
+      out << (g ? " |" : "");
+      for (int i : plan.piles[g]) out << " " << scene.objects[i].name;
+    }
     out << "\n";
   }
   if (settings.sampling.samples > 1) {
@@ -178,6 +181,7 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   row(" - active object moved", s.active_moved);
   row(" - object out of workspace", s.out_of_workspace);
   row(" - planning failure", s.planning_failure);
+  if (s.gripper_blocked) row(" - gripper blocked", s.gripper_blocked);
   if (s.other_failure) row(" - unstable or diverged", s.other_failure);
   if (s.unexplored) row("not reached (search stopped)", s.unexplored);
   if (s.by_piles) row("interleavings of independent piles", s.by_piles);

@@ -22,6 +22,7 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"active_object_moved", s.active_moved},
           {"object_out_of_workspace", s.out_of_workspace},
           {"planning_failure", s.planning_failure},
+          {"gripper_blocked", s.gripper_blocked},
           {"unstable_or_diverged", s.other_failure},
           {"unexplored", s.unexplored},
           {"by_piles", s.by_piles},

@@ -39,6 +39,7 @@ void add(SearchStatistics& into, const SearchStatistics& s) {
   into.active_moved = saturating_add(into.active_moved, s.active_moved);
   into.out_of_workspace = saturating_add(into.out_of_workspace, s.out_of_workspace);
   into.planning_failure = saturating_add(into.planning_failure, s.planning_failure);
+  into.gripper_blocked = saturating_add(into.gripper_blocked, s.gripper_blocked);
   into.other_failure = saturating_add(into.other_failure, s.other_failure);
   into.unexplored = saturating_add(into.unexplored, s.unexplored);
   into.significant += s.significant;

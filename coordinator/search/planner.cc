@@ -423,6 +423,8 @@ class Search {
       stats_.active_moved = saturating_add(stats_.active_moved, nodes);
     else if (reason == "out_of_workspace")
       stats_.out_of_workspace = saturating_add(stats_.out_of_workspace, nodes);
+    else if (reason == "gripper_blocked")
+      stats_.gripper_blocked = saturating_add(stats_.gripper_blocked, nodes);
     else if (reason == "planning_failure")
       stats_.planning_failure = saturating_add(stats_.planning_failure, nodes);
     else

@@ -21,6 +21,7 @@ struct SearchStatistics {
   std::int64_t active_moved = 0;      // under a node whose active object was pushed away
   std::int64_t out_of_workspace = 0;  // under a node where an object left the workspace
   std::int64_t planning_failure = 0;  // under a node with no reachable grasp
+  std::int64_t gripper_blocked = 0;   // under a node where the gripper felt its force limit
   std::int64_t other_failure = 0;     // under a node that could not settle or diverged
   std::int64_t unexplored = 0;        // not reached: the search stopped before (gap, time, interrupt)
   std::int64_t by_piles = 0;          // interleavings of independent piles: their costs follow from the piles'
@@ -35,7 +36,8 @@ struct SearchStatistics {
   std::int64_t warm_start_reused = 0;
 
   std::int64_t pruned() const {
-    return known_subtree + bound + active_moved + out_of_workspace + planning_failure + other_failure;
+    return known_subtree + bound + active_moved + out_of_workspace + planning_failure + gripper_blocked +
+           other_failure;
   }
   std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored + by_piles; }
 };

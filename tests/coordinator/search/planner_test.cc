@@ -248,7 +248,7 @@ TEST(Planner, ThePlanDoesNotDependOnTheNumberOfSimulators) {
       PlannerSettings settings;
       settings.mode = mode;
       const Plan one = plan_with(sim, root, settings, 1);
-      for (int threads : {2, 4}) {
+      for (int threads : {2, 4, 64}) {
         const Plan many = plan_with(sim, root, settings, threads);
         SCOPED_TRACE("instance " + std::to_string(instance) + " threads " + std::to_string(threads));
         ASSERT_EQ(many.ranked.size(), one.ranked.size());
