@@ -13,6 +13,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "worker/simbody/simbody_simulator.h"
+#include "worker/simulation/local_simulator.h"
 
 namespace po = boost::program_options;
 
@@ -55,6 +56,7 @@ int predict_command(const std::vector<std::string>& args) {
       "cost", po::value(&cost_name), "cost to judge by (default: the scene's planner.cost)")(
       "threshold", po::value(&threshold), "accept at or below this cost (default: the scene's planner.threshold)")(
       "trajectory", po::value(&trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
+      "local", "simulate with only the objects the removal can reach, certified (docs/simulation.md)")(
       "json", "print the result as JSON");
   po::variables_map vm;
   try {
@@ -98,7 +100,8 @@ int predict_command(const std::vector<std::string>& args) {
     job.cost = cost;
     job.weights = scene.planner.weights;
     job.record_trajectories = !trajectory.empty();
-    const Outcome out = simulator.simulate(job);
+    const LocalSimulator local(scene, simulator, simulator.settings());
+    const Outcome out = vm.count("local") ? local.simulate(job) : simulator.simulate(job);
     if (!trajectory.empty()) write_trajectory_csv(scene, out, trajectory);
     const double value = out.cost(cost);
     const bool accepted = out.status == OutcomeStatus::ok && value <= threshold;
@@ -131,6 +134,9 @@ int predict_command(const std::vector<std::string>& args) {
                   out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
                   static_cast<long long>(out.stats.steps), settled.stats.wall_time);
       std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
+      if (vm.count("local"))
+        std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated,
+                    job.configuration.objects.size(), out.stats.local_runs, out.stats.local_runs == 1 ? "" : "s");
     }
     return accepted ? kExitOk : kExitNo;
   });
