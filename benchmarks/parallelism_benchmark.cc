@@ -24,10 +24,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A job as the search asks for it: the configuration to the bit, the object, and the budget (a
-// budget-stopped outcome answers only the budget it was stopped by).
-std::vector<double> key_of(const sda::Configuration& c, int active, double budget) {
-  std::vector<double> key{static_cast<double>(active), budget};
+struct Recorded {
+  double budget;  // the job's
+  sda::Outcome outcome;
+};
+// Every outcome of each removal, with the budget it ran under.
+using Recording = std::map<std::vector<double>, std::vector<Recorded>>;
+
+// What a simulation of `job` may return, from the recording: a complete outcome is valid for any
+// budget; a budget-stopped one for a budget no larger than the one it was stopped by.
+const sda::Outcome* answer(const Recording& recording, const sda::Job& job, const std::vector<double>& key) {
+  const auto hit = recording.find(key);
+  if (hit == recording.end()) return nullptr;
+  const sda::Outcome* stopped = nullptr;
+  for (const auto& r : hit->second) {
+    if (r.outcome.status != sda::OutcomeStatus::exceeds_budget) return &r.outcome;
+    if (job.budget <= r.budget) stopped = &r.outcome;
+  }
+  return stopped;
+}
+
+// A removal: the configuration to the bit and the object.
+std::vector<double> key_of(const sda::Configuration& c, int active) {
+  std::vector<double> key{static_cast<double>(active)};
   for (std::size_t i = 0; i < c.objects.size(); ++i) {
     key.push_back(c.objects[i]);
     key.insert(key.end(), c.poses[i].position.data(), c.poses[i].position.data() + 3);
@@ -39,34 +58,34 @@ std::vector<double> key_of(const sda::Configuration& c, int active, double budge
 // Records every outcome the wrapped simulator returns.
 class RecordingSimulator final : public sda::Simulator {
  public:
-  RecordingSimulator(const sda::Simulator& inner, std::map<std::vector<double>, sda::Outcome>& recorded)
+  RecordingSimulator(const sda::Simulator& inner, Recording& recorded)
       : inner_(inner), recorded_(recorded) {}
   sda::Outcome simulate(const sda::Job& job) const override {
     sda::Outcome out = inner_.simulate(job);
     const std::lock_guard<std::mutex> lock(mutex_);
-    recorded_.emplace(key_of(job.configuration, job.active, job.budget), out);
+    recorded_[key_of(job.configuration, job.active)].push_back({job.budget, out});
     return out;
   }
   sda::Outcome settle(const sda::Configuration& c) const override { return inner_.settle(c); }
 
  private:
   const sda::Simulator& inner_;
-  std::map<std::vector<double>, sda::Outcome>& recorded_;
+  Recording& recorded_;
   mutable std::mutex mutex_;
 };
 
 class ReplaySimulator final : public sda::Simulator {
  public:
-  ReplaySimulator(const std::map<std::vector<double>, sda::Outcome>& recorded, double delay)
+  ReplaySimulator(const Recording& recorded, double delay)
       : recorded_(recorded), synthetic_(1, 0.1, 0), delay_(delay) {}
   sda::Outcome simulate(const sda::Job& job) const override {
     std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
-    const auto hit = recorded_.find(key_of(job.configuration, job.active, job.budget));
-    if (hit == recorded_.end()) {
+    const sda::Outcome* recorded = answer(recorded_, job, key_of(job.configuration, job.active));
+    if (!recorded) {
       ++synthetic_jobs_;
       return synthetic_.simulate(job);
     }
-    sda::Outcome out = hit->second;
+    sda::Outcome out = *recorded;
     out.job_id = job.id;
     return out;
   }
@@ -74,7 +93,7 @@ class ReplaySimulator final : public sda::Simulator {
   std::int64_t synthetic_jobs() const { return synthetic_jobs_; }
 
  private:
-  const std::map<std::vector<double>, sda::Outcome>& recorded_;
+  const Recording& recorded_;
   sda::SyntheticSimulator synthetic_;
   double delay_;
   mutable std::atomic<std::int64_t> synthetic_jobs_{0};
@@ -111,7 +130,7 @@ int main(int argc, char** argv) {
   const sda::LocalSimulator local(scene, simbody, simbody.settings());
   const sda::Configuration root = simbody.settle(sda::perceived_configuration(scene)).child;
 
-  std::map<std::vector<double>, sda::Outcome> recorded;
+  Recording recorded;
   {
     const RecordingSimulator recording(local, recorded);
     sda::PlannerSettings settings;
@@ -121,7 +140,7 @@ int main(int argc, char** argv) {
     sda::Planner planner(scene, dispatcher, settings);
     const auto start = Clock::now();
     const sda::Plan plan = planner.plan(root);
-    std::printf("recorded %zu outcomes of %s in %.0f s (Simbody, --local, 2 threads, gap %g, %s)\n", recorded.size(),
+    std::printf("recorded %zu removals of %s in %.0f s (Simbody, --local, 2 threads, gap %g, %s)\n", recorded.size(),
                 scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), record_gap,
                 std::string(sda::to_string(plan.status)).c_str());
   }
