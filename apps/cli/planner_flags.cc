@@ -52,6 +52,7 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.threshold = vm.count("threshold") ? flags.threshold : scene.planner.threshold;
   s.use_cache = !vm.count("no-cache");
   s.record_trajectories = vm.count("record-trajectories") > 0;
+  s.local = vm.count("local") > 0;
   if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
   s.sampling.samples = flags.samples;
   try {

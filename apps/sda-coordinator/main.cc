@@ -59,8 +59,6 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> args(argv + 1, argv + argc);
   return cli::run_guarded("sda-coordinator", [&] {
-    if (vm.count("local"))
-      throw cli::UsageError("--local runs in sda plan only: the farm's workers do not simulate locally yet");
     if (vm.count("piles"))
       throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
     cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);

@@ -10,6 +10,7 @@
 #include "common/search/sampling_simulator.h"
 #include "worker/farm/worker_process.h"
 #include "worker/simbody/simbody_simulator.h"
+#include "worker/simulation/local_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
 namespace po = boost::program_options;
@@ -56,7 +57,9 @@ int main(int argc, char** argv) {
     ZmqContext context;
     // Jobs of a robust plan carry their sampling; the wrapper runs their samples.
     SimulatorFactory factory = [](const Scene& scene) {
-      return std::make_unique<SamplingSimulator>(std::make_unique<SimbodySimulator>(scene));
+      auto simbody = std::make_unique<SimbodySimulator>(scene);
+      const SimulationSettings settings = simbody->settings();
+      return std::make_unique<SamplingSimulator>(std::make_unique<LocalWhenAsked>(scene, std::move(simbody), settings));
     };
     if (vm.count("synthetic"))
       factory = [synthetic_ms](const Scene&) {

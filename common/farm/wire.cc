@@ -82,6 +82,7 @@ job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene
   m.budget_offset = job.budget_offset;
   m.live_bounds = job.live_bounds;
   m.record_trajectories = job.record_trajectories;
+  m.local = job.local;
   m.priority = job.priority;
   m.samples = job.sampling.samples;
   m.position_noise = job.sampling.noise.position;
@@ -111,6 +112,7 @@ Job from_wire(const job_t& m) {
   job.budget_offset = m.budget_offset;
   job.live_bounds = m.live_bounds;
   job.record_trajectories = m.record_trajectories;
+  job.local = m.local;
   job.priority = m.priority;
   const std::string which = "job " + std::to_string(m.job_id);
   if (m.samples < 0 || m.samples > kMaxSamples)

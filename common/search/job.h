@@ -43,6 +43,9 @@ struct Job {
   // budget was passed by less than the rounding of its own cut test.
   bool live_bounds = true;
   bool record_trajectories = false;
+  // The simulator may simulate only the objects the removal can reach, certified
+  // (worker/simulation/local_simulator.h): how a farm's workers are asked for locality.
+  bool local = false;
   // K > 1: simulate K copies, the first as given, the others with perturbed poses, and report
   // the statistic of their costs (SamplingSimulator).
   SamplingSettings sampling;

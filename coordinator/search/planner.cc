@@ -251,6 +251,7 @@ class Search {
     job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
     job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
+    job.local = settings_.local;
     job.sampling = settings_.sampling;
     job.priority = priority;
     dispatcher_.submit(job);

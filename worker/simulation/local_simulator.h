@@ -30,6 +30,7 @@
 #include <atomic>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -85,6 +86,23 @@ class LocalSimulator final : public Simulator {
       configuration_objects_{0}, reused_{0};
   mutable std::mutex cache_mutex_;
   mutable std::map<std::vector<double>, Outcome> cache_;
+};
+
+// A worker's simulator: the engine, with locality around it for the jobs that ask (Job::local).
+class LocalWhenAsked final : public Simulator {
+ public:
+  // `scene` is borrowed; `settings` must be the engine's.
+  LocalWhenAsked(const Scene& scene, std::unique_ptr<Simulator> engine, SimulationSettings settings)
+      : engine_(std::move(engine)), local_(scene, *engine_, settings) {}
+
+  Outcome simulate(const Job& job) const override {
+    return job.local ? local_.simulate(job) : engine_->simulate(job);
+  }
+  Outcome settle(const Configuration& configuration) const override { return engine_->settle(configuration); }
+
+ private:
+  std::unique_ptr<Simulator> engine_;
+  LocalSimulator local_;
 };
 
 }  // namespace sda

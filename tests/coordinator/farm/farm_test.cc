@@ -27,6 +27,7 @@
 #include "worker/farm/farm_worker.h"
 #include "worker/farm/worker_process.h"
 #include "worker/simbody/simbody_simulator.h"
+#include "worker/simulation/local_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
 namespace sda {
@@ -107,6 +108,41 @@ TEST(Farm, SimbodyPlanOverZeroMqEqualsTheEmbeddedPlan) {
   const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
   ASSERT_FALSE(farm.ranked.empty());
   expect_same_plan(farm, embedded(simulator, scene, root));  // bit-identical costs across processes' threads
+}
+
+TEST(Farm, WorkersSimulateLocallyWhenTheJobsAskAndGiveTheEmbeddedLocalPlan) {
+  // Two stacks 1 m apart: with locality each removal simulates its own stack only.
+  // Workers that honour Job::local give, to the bit, the plan of sda plan --local; and not the
+  // whole-scene plan, whose resting stack jitters by micrometres (docs/simulation.md).
+  const std::string file = std::string(SDA_TEST_DATA_DIR) + "/two_stacks.yaml";
+  const Scene scene = load_scene(file);
+  const SimbodySimulator simulator(scene);
+  const LocalSimulator local(scene, simulator, simulator.settings());
+  const Configuration root = simulator.settle(perceived_configuration(scene)).child;
+  PlannerSettings settings;
+  settings.local = true;
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-local", bundle_scene(file, scene), {"sda", "plan-local"});
+  Workers workers(context, dispatcher.endpoint(), 2, [](const Scene& s) {
+    auto engine = std::make_unique<SimbodySimulator>(s);
+    const SimulationSettings engine_settings = engine->settings();
+    return std::make_unique<LocalWhenAsked>(s, std::move(engine), engine_settings);
+  });
+  const Plan farm = Planner(scene, dispatcher, settings).plan(root);
+  ASSERT_FALSE(farm.ranked.empty());
+  expect_same_plan(farm, embedded(local, scene, root));
+  // The first step leaves the other stack exactly where it was only when it was left out; a
+  // whole-scene simulation moves every resting object by micrometres.
+  auto unmoved = [&](const Plan& plan) {
+    const Outcome& first = plan.ranked[0].steps[0].outcome;
+    int n = 0;
+    for (std::size_t i = 0; i < first.child.objects.size(); ++i)
+      for (std::size_t j = 0; j < root.objects.size(); ++j)
+        if (root.objects[j] == first.child.objects[i] && root.poses[j].position == first.child.poses[i].position) ++n;
+    return n;
+  };
+  EXPECT_EQ(unmoved(farm), 2) << "the workers did not simulate locally";
+  EXPECT_EQ(unmoved(embedded(simulator, scene, root)), 0);
 }
 
 // Never answers its first job: a worker that hangs.
