@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
@@ -105,6 +106,63 @@ TEST(Locality, TheSameNeighbourhoodInAnotherBranchIsReusedToTheBit) {
   moved.poses[static_cast<std::size_t>(scene.object_index("a_bottom"))].position.y() += 1e-4;
   cached.simulate(removal(moved, a_top));
   EXPECT_EQ(cached.counters().reused, 1) << "a different neighbourhood was taken from the cache";
+}
+
+// A random row of cartons on the floor against the back wall: each slot 0.4 m wide holds a
+// carton of random size, and on it, half the time, a smaller one. Seeded: the same every run.
+std::string random_row(unsigned seed, int slots) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> depth(0.2, 0.4), width(0.15, 0.3), height(0.15, 0.3), unit(0, 1);
+  std::string yaml = R"(name: random-row
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -0.85}}
+workspace: {min: [-0.3, -1.5, -0.02], max: [0.9, 1.5, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+)";
+  int n = 0;
+  for (int slot = 0; slot < slots; ++slot) {
+    const double y = -0.6 + 0.4 * slot + (unit(random) - 0.5) * 0.05;
+    const double d = depth(random), w = width(random), h = height(random);
+    auto carton = [&](double dd, double ww, double hh, double z) {
+      yaml += "  - {name: c" + std::to_string(n++) + ", box: {size: [" + std::to_string(dd) + ", " + std::to_string(ww) +
+              ", " + std::to_string(hh) + "]}, mass: 2, pose: {xyz: [" + std::to_string(0.845 - dd / 2) + ", " +
+              std::to_string(y) + ", " + std::to_string(z) + "]}}\n";
+    };
+    carton(d, w, h, h / 2);
+    if (unit(random) < 0.5) {
+      const double h2 = height(random) * 0.8;
+      carton(d * 0.8, w * 0.8, h2, h + h2 / 2);
+    }
+  }
+  return yaml;
+}
+
+TEST(Locality, OnRandomRowsLocalAndWholeSceneRemovalsAgree) {
+  // Every first removal of two random rows, local against whole scene. What locality leaves
+  // out is objects far from the removal, and in a whole-scene run those may go on creeping
+  // (regularised friction: "at rest" after settling allows up to 5 mm/s). Measured on these rows:
+  // c_w up to 0.9 % higher whole than local. So: statuses equal; the local cost never above the
+  // whole scene's (it only drops far motion), and at most 1.5 % below.
+  for (unsigned seed : {11u, 12u}) {
+    const Scene scene = scene_text(random_row(seed, 3));
+    const SimbodySimulator whole(scene);
+    const LocalSimulator local(scene, whole, whole.settings());
+    const Configuration root = whole.settle(perceived_configuration(scene)).child;
+    for (int active : root.objects) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", " + scene.objects[active].name);
+      const Outcome a = whole.simulate(removal(root, active));
+      const Outcome b = local.simulate(removal(root, active));
+      EXPECT_EQ(b.status, a.status) << b.message << " / " << a.message;
+      if (a.status != OutcomeStatus::ok || b.status != OutcomeStatus::ok) continue;
+      EXPECT_LE(b.costs.weighted_swept_volume, a.costs.weighted_swept_volume + 1e-4);
+      EXPECT_GE(b.costs.weighted_swept_volume, a.costs.weighted_swept_volume - 1.5e-2);
+      EXPECT_LE(b.costs.swept_volume, a.costs.swept_volume + 1e-4);
+      EXPECT_GE(b.costs.swept_volume, a.costs.swept_volume - 1.5e-2);
+    }
+    EXPECT_GT(local.counters().local, 0) << "no removal was simulated with fewer objects";
+  }
 }
 
 TEST(Locality, TwoSeparatedPilesGetThePlanOfTheWholeScene) {
