@@ -54,10 +54,18 @@ std::vector<std::uint8_t> encode(const Message& message) {
   return bytes;
 }
 
+// The generated decoders throw on some malformed lengths (a string of length 0 asks for a
+// string of SIZE_MAX bytes): those become WireError too, which every receiver counts and drops.
 template <class Message>
 Message decode(const void* data, std::size_t size, const char* what) {
   Message message;
-  if (size > 0x7fffffff || message.decode(data, 0, static_cast<int>(size)) != static_cast<int>(size))
+  int decoded = -1;
+  try {
+    if (size <= 0x7fffffff) decoded = message.decode(data, 0, static_cast<int>(size));
+  } catch (const std::exception& e) {
+    throw WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes): " + e.what());
+  }
+  if (decoded != static_cast<int>(size))
     throw WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes)");
   return message;
 }

@@ -1,5 +1,6 @@
 // Tests common/farm/wire.h: jobs and outcomes survive the wire, and malformed messages are refused.
 #include "common/farm/wire.h"
+#include "sda/bound_t.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -139,6 +140,21 @@ TEST(Wire, TruncatedOrGarbageBytesAreRefused) {
   EXPECT_THROW(decode<job_t>(garbage.data(), garbage.size(), "job"), WireError);
   bytes.push_back(0);  // one byte too many is not one message either
   EXPECT_THROW(decode<job_t>(bytes.data(), bytes.size(), "job"), WireError);
+}
+
+TEST(Wire, AStringOfLengthZeroIsMalformedNotACrash) {
+  // LCM writes a string as its length including the terminating NUL, so 0 is impossible; the
+  // generated decoder then asks std::string for SIZE_MAX bytes and throws std::length_error,
+  // which used to end a worker (issue 14). It must be a WireError, which receivers count.
+  bound_t bound;
+  bound.farm_id = "sda";
+  bound.plan_id = "p";
+  auto bytes = encode(bound);
+  // 8 bytes of fingerprint, 8 of utime, then farm_id's int32 length (big-endian).
+  ASSERT_EQ(bytes[19], 4);  // "sda" + NUL
+  bytes[19] = 0;
+  EXPECT_THAT([&] { decode<bound_t>(bytes.data(), bytes.size(), "bound"); },
+              ::testing::ThrowsMessage<WireError>(HasSubstr("malformed bound message")));
 }
 
 TEST(Wire, InvalidContentIsRefusedWithItsReason) {
