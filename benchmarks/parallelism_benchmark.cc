@@ -47,11 +47,7 @@ const sda::Outcome* answer(const Recording& recording, const sda::Job& job, cons
 // A removal: the configuration to the bit and the object.
 std::vector<double> key_of(const sda::Configuration& c, int active) {
   std::vector<double> key{static_cast<double>(active)};
-  for (std::size_t i = 0; i < c.objects.size(); ++i) {
-    key.push_back(c.objects[i]);
-    key.insert(key.end(), c.poses[i].position.data(), c.poses[i].position.data() + 3);
-    key.insert(key.end(), c.poses[i].orientation.coeffs().data(), c.poses[i].orientation.coeffs().data() + 4);
-  }
+  sda::append_exact(key, c);
   return key;
 }
 

@@ -1,5 +1,7 @@
 #include "common/search/job.h"
 
+#include <algorithm>
+
 namespace sda {
 
 std::string_view to_string(OutcomeStatus status) {
@@ -33,6 +35,25 @@ Configuration merged(const Configuration& a, const Configuration& b) {
     m.poses.push_back(from_a ? a.poses[i++] : b.poses[j++]);
   }
   return m;
+}
+
+void append_exact(std::vector<double>& key, const Configuration& configuration) {
+  for (std::size_t i = 0; i < configuration.objects.size(); ++i) {
+    const Pose& p = configuration.poses[i];
+    key.push_back(configuration.objects[i]);
+    key.insert(key.end(), p.position.data(), p.position.data() + 3);
+    key.insert(key.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
+  }
+}
+
+void add_resting_objects(Outcome& outcome, const Configuration& resting) {
+  outcome.child = merged(outcome.child, resting);
+  if (outcome.trajectories.empty()) return;
+  const std::size_t samples = outcome.trajectories.front().poses.size();
+  for (std::size_t i = 0; i < resting.objects.size(); ++i)
+    outcome.trajectories.push_back({resting.objects[i], std::vector<Pose>(samples, resting.poses[i])});
+  std::sort(outcome.trajectories.begin(), outcome.trajectories.end(),
+            [](const ObjectTrajectory& a, const ObjectTrajectory& b) { return a.object < b.object; });
 }
 
 Configuration without(const Configuration& configuration, int object) {

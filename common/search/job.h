@@ -26,6 +26,8 @@ struct Configuration {
 Configuration without(const Configuration& configuration, int object);
 // Both configurations' objects together, ascending; they must not share an object.
 Configuration merged(const Configuration& a, const Configuration& b);
+// Appends every object index and pose to `key`, to the bit: keys for exact matches.
+void append_exact(std::vector<double>& key, const Configuration& configuration);
 
 struct Job {
   std::int64_t id = 0;
@@ -103,5 +105,9 @@ struct Outcome {
   // The cost the planner uses: infinite for failed steps.
   double cost(CostKind kind) const;
 };
+
+// Adds objects that stayed where they were to an outcome: to its child, and, when it has
+// trajectories, as a constant trajectory each. Their resting cost is the caller's to add.
+void add_resting_objects(Outcome& outcome, const Configuration& resting);
 
 }  // namespace sda

@@ -28,10 +28,6 @@ int weakness(PlanStatus status) {
   return 3;
 }
 
-std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
-  return a > kTreeSizeCap - b ? kTreeSizeCap : a + b;
-}
-
 void add(SearchStatistics& into, const SearchStatistics& s) {
   into.simulated = saturating_add(into.simulated, s.simulated);
   into.known_subtree = saturating_add(into.known_subtree, s.known_subtree);
@@ -73,24 +69,16 @@ RankedSequence interleave(const std::vector<const RankedSequence*>& chosen, cons
     for (std::size_t p = 0; p < piles; ++p)
       if (p != g) others = merged(others, remaining[p]);
     const bool scene_last = n + 1 == total;
-    if (!step.simulated && !scene_last) {
+    if (step.simulated) {
+      remaining[g] = step.outcome.child;
+    } else if (!scene_last) {
       step.last_of_pile = true;
       step.cost = u;
       step.outcome = Outcome{};
       step.outcome.costs.swept_volume = step.outcome.costs.weighted_swept_volume = u;
+      remaining[g] = {};
     }
-    if (step.simulated || step.last_of_pile) {
-      if (step.simulated) remaining[g] = step.outcome.child;
-      step.outcome.child = merged(step.last_of_pile ? Configuration{} : step.outcome.child, others);
-      if (step.last_of_pile) remaining[g] = {};
-      if (!step.outcome.trajectories.empty()) {
-        const std::size_t samples = step.outcome.trajectories.front().poses.size();
-        for (std::size_t i = 0; i < others.objects.size(); ++i)
-          step.outcome.trajectories.push_back({others.objects[i], std::vector<Pose>(samples, others.poses[i])});
-        std::sort(step.outcome.trajectories.begin(), step.outcome.trajectories.end(),
-                  [](const ObjectTrajectory& a, const ObjectTrajectory& b) { return a.object < b.object; });
-      }
-    }
+    if (step.simulated || step.last_of_pile) add_resting_objects(step.outcome, others);
     out.order.push_back(step.object);
     out.cost += step.cost;
     out.steps.push_back(std::move(step));

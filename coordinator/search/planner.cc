@@ -52,9 +52,6 @@ struct SearchStopped {
   PlanStatus status;
 };
 
-// Adds without passing int64's range: node counts of trees over 21+ objects saturate.
-std::int64_t saturating_add(std::int64_t a, std::int64_t b) { return a > kTreeSizeCap - b ? kTreeSizeCap : a + b; }
-
 // A child of the node being expanded: removing `active`, with its outcome once known.
 struct Child {
   int active = -1;
@@ -292,11 +289,7 @@ class Search {
   // The configuration's exact bits and the active object: prefetched jobs are matched exactly.
   static std::vector<double> exact_key(const Configuration& c, int active) {
     std::vector<double> key{static_cast<double>(active)};
-    for (std::size_t i = 0; i < c.objects.size(); ++i) {
-      const Pose& p = c.poses[i];
-      key.insert(key.end(), {static_cast<double>(c.objects[i]), p.position.x(), p.position.y(), p.position.z(),
-                             p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()});
-    }
+    append_exact(key, c);
     return key;
   }
 

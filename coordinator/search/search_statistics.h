@@ -10,6 +10,10 @@ namespace sda {
 // From 21 objects on that exceeds int64: it saturates at kTreeSizeCap.
 inline constexpr std::int64_t kTreeSizeCap = std::numeric_limits<std::int64_t>::max();
 std::int64_t full_tree_size(int objects);
+// Adds without passing int64's range: node counts of trees over 21+ objects saturate.
+inline std::int64_t saturating_add(std::int64_t a, std::int64_t b) {
+  return a > kTreeSizeCap - b ? kTreeSizeCap : a + b;
+}
 
 struct SearchStatistics {
   std::int64_t full_tree = 0;

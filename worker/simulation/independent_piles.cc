@@ -48,26 +48,27 @@ Configuration restricted(const Configuration& configuration, const std::vector<i
 
 PileSimulator::PileSimulator(const Scene& scene, const Simulator& inner, Configuration others,
                              LocalitySettings locality)
-    : scene_(scene), inner_(inner), others_(std::move(others)), locality_(locality) {}
+    : scene_(scene),
+      inner_(inner),
+      others_(std::move(others)),
+      other_boxes_(object_boxes(scene, others_)),
+      locality_(locality) {}
 
 Outcome PileSimulator::simulate(const Job& job) const {
   Job pile_job = job;
   pile_job.context = merged(job.context, others_);
   Outcome out = inner_.simulate(pile_job);
-  const std::vector<Eigen::AlignedBox3d> other_boxes = object_boxes(scene_, others_);
   for (std::size_t k = 0; k < out.child.objects.size(); ++k) {
     const int object = out.child.objects[k];
     const int slot = slot_of(job.configuration, object);
     if (slot < 0) continue;
     const Pose& from = job.configuration.poses[slot];
     const Pose& to = out.child.poses[k];
-    if ((to.position - from.position).norm() <= locality_.rest_distance &&
-        to.orientation.angularDistance(from.orientation) <= locality_.rest_angle)
-      continue;
+    if (stayed_at_rest(from, to, locality_)) continue;
     const Eigen::AlignedBox3d start = object_box(scene_, object, from);
     const Eigen::AlignedBox3d travelled = start.merged(object_box(scene_, object, to));
-    for (std::size_t i = 0; i < other_boxes.size(); ++i)
-      if (within(start, other_boxes[i], locality_.margin) || within(travelled, other_boxes[i], locality_.margin)) {
+    for (std::size_t i = 0; i < other_boxes_.size(); ++i)
+      if (within(start, other_boxes_[i], locality_.margin) || within(travelled, other_boxes_[i], locality_.margin)) {
         if (independent_.exchange(false)) {
           const std::lock_guard<std::mutex> lock(breach_mutex_);
           breach_ = "removing '" + scene_.objects[job.active].name + "' moved '" + scene_.objects[object].name +

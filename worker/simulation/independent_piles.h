@@ -9,6 +9,7 @@
 // PileSimulator checks on every simulation.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <atomic>
 #include <mutex>
 #include <string>
@@ -48,6 +49,7 @@ class PileSimulator final : public Simulator {
   const Scene& scene_;
   const Simulator& inner_;
   Configuration others_;
+  std::vector<Eigen::AlignedBox3d> other_boxes_;  // their world boxes, by slot
   LocalitySettings locality_;
   mutable std::atomic<bool> independent_{true};
   mutable std::mutex breach_mutex_;

@@ -161,9 +161,7 @@ Outcome LocalSimulator::simulate(const Job& job) const {
       const int slot = slot_of(c, out.child.objects[k]);
       const Pose& from = c.poses[slot];
       const Pose& to = out.child.poses[k];
-      if ((to.position - from.position).norm() <= locality_.rest_distance &&
-          to.orientation.angularDistance(from.orientation) <= locality_.rest_angle)
-        continue;
+      if (stayed_at_rest(from, to, locality_)) continue;
       const Eigen::AlignedBox3d travelled =
           boxes[slot].merged(object_box(scene_, c.objects[slot], to));
       for (int i = 0; i < n; ++i)
@@ -186,17 +184,10 @@ Outcome LocalSimulator::simulate(const Job& job) const {
         left_out.objects.push_back(c.objects[i]);
         left_out.poses.push_back(c.poses[i]);
       }
-    out.child = merged(out.child, left_out);
+    add_resting_objects(out, left_out);
     if (!left_out.objects.empty()) {
       out.costs.swept_volume = std::max(out.costs.swept_volume, 1.0);
       out.costs.weighted_swept_volume = std::max(out.costs.weighted_swept_volume, 1.0);
-    }
-    if (job.record_trajectories && !out.trajectories.empty()) {
-      const std::size_t samples = out.trajectories.front().poses.size();
-      for (std::size_t i = 0; i < left_out.objects.size(); ++i)
-        out.trajectories.push_back({left_out.objects[i], std::vector<Pose>(samples, left_out.poses[i])});
-      std::sort(out.trajectories.begin(), out.trajectories.end(),
-                [](const ObjectTrajectory& a, const ObjectTrajectory& b) { return a.object < b.object; });
     }
     const int simulated = static_cast<int>(local.configuration.objects.size());
     out.stats.objects_simulated = simulated;
@@ -212,12 +203,7 @@ Outcome LocalSimulator::simulate_cached(const Job& run, const std::vector<double
   std::vector<double> key = path;
   key.push_back(run.active);
   key.insert(key.end(), run.weights.begin(), run.weights.end());
-  for (std::size_t i = 0; i < run.configuration.objects.size(); ++i) {
-    const Pose& p = run.configuration.poses[i];
-    key.push_back(run.configuration.objects[i]);
-    key.insert(key.end(), p.position.data(), p.position.data() + 3);
-    key.insert(key.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
-  }
+  append_exact(key, run.configuration);
   {
     const std::lock_guard<std::mutex> lock(cache_mutex_);
     const auto hit = cache_.find(key);

@@ -48,6 +48,12 @@ struct LocalitySettings {
   std::size_t cache_entries = 200000;  // outcomes kept by the local cache; 0 turns it off
 };
 
+// Whether an object that went from `from` to `to` moved no more than the rest tolerances.
+inline bool stayed_at_rest(const Pose& from, const Pose& to, const LocalitySettings& locality) {
+  return (to.position - from.position).norm() <= locality.rest_distance &&
+         to.orientation.angularDistance(from.orientation) <= locality.rest_angle;
+}
+
 // Indices into Scene::objects of the influence set of removing `active` (not including it),
 // ascending. `settings` gives the grasp candidates' paths.
 std::vector<int> influence_set(const Scene& scene, const Configuration& configuration, int active,

@@ -7,17 +7,15 @@
 
 #include <algorithm>
 
-#include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "coordinator/search/pile_merge.h"
 #include "coordinator/search/planner.h"
+#include "tests/worker/simulation/locality_scenes.h"
 #include "worker/simbody/simbody_simulator.h"
 
 namespace sda {
 namespace {
-
-Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
 
 // Two stacks of two cartons 1 m apart and, at the back of the left one, a third carton touching it.
 const std::string kTwoPiles = R"(name: two-piles
@@ -99,17 +97,8 @@ TEST(IndependentPiles, ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate)
   // (y 0.28-0.38), beyond the 2 cm margin of the paddle's band (y 0.095-0.255) on its way to the
   // panel: no influence set reaches it, and it is its own pile. The panel leaning on the box is
   // still dragged out with it, past the cube: the box's removal must be caught reaching it.
-  const Scene scene = scene_text(R"(name: travelling
-environment:
-  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
-  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
-workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
-access: {direction: [-1, 0, 0]}
-objects:
-  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
-  - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
-  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.1, 0.33, 0.05]}}
-)");
+  const Scene scene = panel_dragged_past_a_cube(0.33);
+
   const SimbodySimulator simulator(scene);
   const Configuration root = simulator.settle(perceived_configuration(scene)).child;
   const auto piles = independent_piles(scene, root, simulator.settings(), 0.02);

@@ -7,30 +7,14 @@
 #include <algorithm>
 #include <random>
 
-#include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "coordinator/search/planner.h"
+#include "tests/worker/simulation/locality_scenes.h"
 #include "worker/simbody/simbody_simulator.h"
 
 namespace sda {
 namespace {
-
-Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
-
-// Two stacks of two cartons 1 m apart in a wide container: removing from one cannot reach the other.
-const std::string kTwoPiles = R"(name: two-piles
-environment:
-  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
-  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -0.85}}
-workspace: {min: [-0.3, -1.2, -0.02], max: [0.9, 1.2, 1.5]}
-access: {direction: [-1, 0, 0]}
-objects:
-  - {name: a_bottom, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, -0.5, 0.15]}}
-  - {name: a_top, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, -0.5, 0.45]}}
-  - {name: b_bottom, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.5, 0.15]}}
-  - {name: b_top, box: {size: [0.4, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0.5, 0.45]}}
-)";
 
 Job removal(const Configuration& c, int active) {
   Job job;
@@ -42,7 +26,7 @@ Job removal(const Configuration& c, int active) {
 TEST(Locality, TheInfluenceSetIsThePileTheRemovalReaches) {
   // Taking a pile's top carton touches the carton under it (which holds it up) and nothing of
   // the other pile, 1 m away; taking a bottom carton reaches the one on it.
-  const Scene scene = scene_text(kTwoPiles);
+  const Scene scene = two_stacks();
   const Configuration c = perceived_configuration(scene);
   const SimulationSettings settings;
   EXPECT_EQ(influence_set(scene, c, scene.object_index("a_top"), settings, 0.02),
@@ -55,7 +39,7 @@ TEST(Locality, LocalRemovalsCostWhatTheWholeSceneCosts) {
   // Every first removal, certified locally, against the same removal in the whole scene. The
   // other pile rests in the whole scene, moving micrometres (docs/simulation.md): the costs
   // agree to 1e-4, and the statuses exactly.
-  const Scene scene = scene_text(kTwoPiles);
+  const Scene scene = two_stacks();
   const SimbodySimulator whole(scene);
   const LocalSimulator local(scene, whole, whole.settings());
   const Configuration root = whole.settle(perceived_configuration(scene)).child;
@@ -81,7 +65,7 @@ TEST(Locality, TheSameNeighbourhoodInAnotherBranchIsReusedToTheBit) {
   // Taking a_top with the other pile whole, then with b_top gone: a_top's influence set (a_bottom)
   // and the gripper's path are the same, so the second removal comes from the local cache. It
   // must equal, to the bit, what simulating it afresh gives (a simulator without a cache).
-  const Scene scene = scene_text(kTwoPiles);
+  const Scene scene = two_stacks();
   const SimbodySimulator whole(scene);
   const LocalSimulator cached(scene, whole, whole.settings());
   LocalitySettings no_cache;
@@ -168,7 +152,7 @@ TEST(Locality, OnRandomRowsLocalAndWholeSceneRemovalsAgree) {
 TEST(Locality, TwoSeparatedPilesGetThePlanOfTheWholeScene) {
   // Tops before bottoms in each pile; the local plan costs what the whole scene's does (to the
   // resting jitter of the pile left out), and respects the same order within each pile.
-  const Scene scene = scene_text(kTwoPiles);
+  const Scene scene = two_stacks();
   const SimbodySimulator whole(scene);
   const LocalSimulator local(scene, whole, whole.settings());
   const Configuration root = whole.settle(perceived_configuration(scene)).child;
@@ -194,17 +178,8 @@ TEST(Locality, ADisturbanceThatTravelsWidensTheSet) {
   // at the box's edge drags the panel along as the box is pulled out (measured: it leaves the
   // workspace with it), through the cube's place: the certificate must see the panel travel
   // there and widen the set to the cube, and the outcome must then be the whole scene's.
-  const Scene scene = scene_text(R"(name: travelling
-environment:
-  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
-  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
-workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
-access: {direction: [-1, 0, 0]}
-objects:
-  - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
-  - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
-  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.1, 0.3, 0.05]}}
-)");
+  const Scene scene = panel_dragged_past_a_cube(0.3);
+
   const SimbodySimulator whole(scene);
   const LocalSimulator local(scene, whole, whole.settings());
   const Configuration root = whole.settle(perceived_configuration(scene)).child;
