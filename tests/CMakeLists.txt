@@ -16,6 +16,7 @@ add_subdirectory(smoke)
 add_subdirectory(common)
 add_subdirectory(worker)
 add_subdirectory(coordinator)
+add_subdirectory(fuzz)
 
 add_test(NAME sda_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sda_cli_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sda_cli PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL=memq://")

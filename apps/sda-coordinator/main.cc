@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     const WorkPlaneCounters c = coordinator.counters();
     std::cout << "work plane: " << c.jobs_sent << " jobs sent, " << c.outcomes << " outcomes, " << c.requeued
               << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
-              << c.malformed << " malformed\n";
+              << c.malformed << " malformed, " << c.not_leased << " from a worker not leased the job, " << c.implausible
+              << " implausible\n";
     if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
     return cli::plan_exit_code(plan);
   });

@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
     worker.run(stop);
     std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs for " << worker.coordinators().size()
               << " coordinator(s)\n";
+    const WorkerProcess::Refused r = worker.refused();
+    std::cerr << "sda-worker: refused " << r.lcm_malformed << " malformed LCM messages, " << r.work_malformed
+              << " malformed work-plane frames, " << r.bad_endpoints << " unusable coordinator endpoints; "
+              << r.work_loop_failures << " work loops restarted\n";
     if (bus.dropped()) std::cerr << "sda-worker: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
     return cli::kExitOk;
   });

@@ -32,7 +32,11 @@ class LcmBus {
 
   template <class Message>
   void publish(const std::string& channel, const Message& message) {
-    const auto bytes = encode(message);
+    publish_bytes(channel, encode(message));
+  }
+
+  // Bytes as they are, well-formed or not: what a log replays, or what a test's attacker sends.
+  void publish_bytes(const std::string& channel, const std::vector<std::uint8_t>& bytes) {
     std::lock_guard<std::mutex> lock(publish_mutex_);
     lcm_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
   }

@@ -1,5 +1,7 @@
 #include "common/farm/wire.h"
 
+#include "common/scene/scene_limits.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -103,7 +105,8 @@ Job from_wire(const job_t& m) {
     throw WireError("job " + std::to_string(m.job_id) + ": unknown cost " + std::to_string(m.cost));
   job.cost = static_cast<CostKind>(m.cost);
   for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(m.weights[i]) || m.weights[i] < 0) throw WireError("job: weights must be finite and ≥ 0");
+    if (!(m.weights[i] >= kWeightRange.min && m.weights[i] <= kWeightRange.max))
+      throw WireError("job: weights must be in " + describe(kWeightRange));
     job.weights[i] = m.weights[i];
   }
   if (std::isnan(m.budget)) throw WireError("job: budget is NaN");

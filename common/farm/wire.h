@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/farm/scene_bundle.h"
+#include "common/farm/wire_schema.h"
 #include "common/search/job.h"
 #include "sda/job_t.hpp"
 #include "sda/outcome_t.hpp"
@@ -54,19 +55,26 @@ std::vector<std::uint8_t> encode(const Message& message) {
   return bytes;
 }
 
-// The generated decoders throw on some malformed lengths (a string of length 0 asks for a
-// string of SIZE_MAX bytes): those become WireError too, which every receiver counts and drops.
+// The generated decoders trust every length and count: wire_schema::check() bounds them first.
+// What they still throw becomes WireError too, which every receiver counts and drops.
 template <class Message>
 Message decode(const void* data, std::size_t size, const char* what) {
+  const auto malformed = [&](const std::string& why) {
+    return WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes): " + why);
+  };
+  const wire_schema::Layout* layout = wire_schema::layout(Message::getTypeName());
+  if (!layout) throw malformed(std::string("no wire layout for ") + Message::getTypeName());
+  if (size > 0x7fffffff) throw malformed("larger than 2 GiB");
+  if (std::string error = wire_schema::check(*layout, static_cast<const std::uint8_t*>(data), size); !error.empty())
+    throw malformed(error);
   Message message;
   int decoded = -1;
   try {
-    if (size <= 0x7fffffff) decoded = message.decode(data, 0, static_cast<int>(size));
+    decoded = message.decode(data, 0, static_cast<int>(size));
   } catch (const std::exception& e) {
-    throw WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes): " + e.what());
+    throw malformed(e.what());
   }
-  if (decoded != static_cast<int>(size))
-    throw WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes)");
+  if (decoded != static_cast<int>(size)) throw malformed(decoded < 0 ? "not a " + std::string(Message::getTypeName()) : "trailing bytes");
   return message;
 }
 

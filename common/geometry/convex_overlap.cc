@@ -1,7 +1,11 @@
 #include "common/geometry/convex_overlap.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_set>
 
 #include "common/geometry/convex_hull.h"
 
@@ -16,13 +20,33 @@ Eigen::Vector3d canonical(Eigen::Vector3d u) {
   return u;
 }
 
-void add_unique(std::vector<Eigen::Vector3d>& directions, const Eigen::Vector3d& d) {
-  if (d.norm() < 1e-12) return;
-  const Eigen::Vector3d u = canonical(d);
-  for (const auto& e : directions)
-    if ((e - u).squaredNorm() < 1e-18) return;
-  directions.push_back(u);
-}
+// The distinct directions of a polytope, kept in order of first appearance. Directions equal to
+// 1e-9 are one: looked up by their rounded components, so a hull of 100k faces costs 100k
+// lookups (a search through the list made a 200k-triangle mesh take 79 s).
+class DirectionSet {
+ public:
+  explicit DirectionSet(std::vector<Eigen::Vector3d>& directions) : directions_(directions) {
+    for (const auto& d : directions_) seen_.insert(cell(d));
+  }
+  void add(const Eigen::Vector3d& d) {
+    if (d.norm() < 1e-12) return;
+    const Eigen::Vector3d u = canonical(d);
+    if (seen_.insert(cell(u)).second) directions_.push_back(u);
+  }
+
+ private:
+  using Cell = std::array<std::int64_t, 3>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      return std::hash<std::int64_t>()(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+    }
+  };
+  static Cell cell(const Eigen::Vector3d& u) {
+    return {std::llround(u.x() * 1e9), std::llround(u.y() * 1e9), std::llround(u.z() * 1e9)};
+  }
+  std::vector<Eigen::Vector3d>& directions_;
+  std::unordered_set<Cell, CellHash> seen_;
+};
 
 // Overlap of the two projections on `axis`; negative when there is a gap.
 double overlap_along(const ConvexPolytope& a, const ConvexPolytope& b, const Eigen::Vector3d& axis) {
@@ -46,14 +70,15 @@ ConvexPolytope convex_polytope(const std::vector<Eigen::Vector3d>& points) {
   ConvexPolytope p;
   const ConvexHull hull = convex_hull(points);
   p.vertices = hull.vertices;
+  DirectionSet normals(p.face_normals), edges(p.edge_directions);
   for (const auto& t : hull.triangles) {
     const auto& a = hull.vertices[t[0]];
     const auto& b = hull.vertices[t[1]];
     const auto& c = hull.vertices[t[2]];
-    add_unique(p.face_normals, (b - a).cross(c - a));
-    add_unique(p.edge_directions, b - a);
-    add_unique(p.edge_directions, c - b);
-    add_unique(p.edge_directions, a - c);
+    normals.add((b - a).cross(c - a));
+    edges.add(b - a);
+    edges.add(c - b);
+    edges.add(a - c);
   }
   for (const auto& v : p.vertices) p.bounds.extend(v);
   return p;
@@ -62,13 +87,14 @@ ConvexPolytope convex_polytope(const std::vector<Eigen::Vector3d>& points) {
 ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   ConvexPolytope p;
   p.vertices = {a, b, c};
-  add_unique(p.face_normals, (b - a).cross(c - a));
-  add_unique(p.edge_directions, b - a);
-  add_unique(p.edge_directions, c - b);
-  add_unique(p.edge_directions, a - c);
+  DirectionSet normals(p.face_normals), edges(p.edge_directions);
+  normals.add((b - a).cross(c - a));
+  edges.add(b - a);
+  edges.add(c - b);
+  edges.add(a - c);
   // A triangle's in-plane edge normals separate it from things beside it.
   for (const auto& e : std::vector<Eigen::Vector3d>(p.edge_directions))
-    for (const auto& n : std::vector<Eigen::Vector3d>(p.face_normals)) add_unique(p.face_normals, e.cross(n));
+    for (const auto& n : std::vector<Eigen::Vector3d>(p.face_normals)) normals.add(e.cross(n));
   for (const auto& v : p.vertices) p.bounds.extend(v);
   return p;
 }

@@ -55,4 +55,14 @@ void translate(TriangleMesh& mesh, const Eigen::Vector3d& offset) {
   for (auto& v : mesh.vertices) v += offset;
 }
 
+double max_extent(const TriangleMesh& mesh) {
+  if (mesh.vertices.empty()) return 0;
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return (hi - lo).maxCoeff();
+}
+
 }  // namespace sda

@@ -21,5 +21,7 @@ int count_open_edges(const TriangleMesh& mesh);
 // Reverses every triangle's winding (turns an inside-out surface the right way round).
 void flip_winding(TriangleMesh& mesh);
 void translate(TriangleMesh& mesh, const Eigen::Vector3d& offset);
+// The largest edge of the vertices' axis-aligned bounding box [m]; 0 for no vertices.
+double max_extent(const TriangleMesh& mesh);
 
 }  // namespace sda

@@ -6,6 +6,7 @@ add_library(sda_common_scene
   scene.cc
   scene_checks.cc
   scene_error.cc
+  scene_limits.cc
   scene_loader.cc
   scene_summary.cc
   shape.cc

@@ -3,14 +3,57 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "common/scene/scene_limits.h"
+
 namespace sda {
+namespace {
+
+std::runtime_error refused(const std::filesystem::path& file, const std::string& why) {
+  return std::runtime_error("mesh file " + file.string() + " " + why);
+}
+
+// A PLY header names its element counts, and assimp reserves memory for them before reading
+// one: refuse counts past the caps, or past the file's size (every element takes a byte).
+void check_ply_header(const std::filesystem::path& file, std::uintmax_t size) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  for (int lines = 0; lines < 200 && std::getline(in, line); ++lines) {
+    if (line.rfind("end_header", 0) == 0) return;
+    std::istringstream words(line);
+    std::string keyword, name, count;
+    words >> keyword >> name >> count;
+    if (keyword != "element") continue;
+    if (count.empty() || count.size() > 12 || !std::all_of(count.begin(), count.end(), ::isdigit))
+      throw refused(file, "has a PLY element '" + name + "' with count '" + count + "'");
+    const std::uintmax_t n = std::stoull(count);
+    const std::uintmax_t cap = name == "vertex" ? kMaxMeshVertices : kMaxMeshTriangles;
+    if (n > cap || n > size)
+      throw refused(file, "claims " + count + " " + name + " elements in " + std::to_string(size) +
+                              " bytes (at most " + std::to_string(cap) + ")");
+  }
+  throw refused(file, "has no PLY end_header in its first 200 lines");
+}
+
+}  // namespace
 
 TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
-  if (!std::filesystem::is_regular_file(file))
-    throw std::runtime_error("mesh file " + file.string() + " does not exist or is not a file");
+  if (!std::filesystem::is_regular_file(file)) throw refused(file, "does not exist or is not a file");
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension != ".obj" && extension != ".stl" && extension != ".ply")
+    throw refused(file, "is not .obj, .stl or .ply");
+  const std::uintmax_t size = std::filesystem::file_size(file);
+  if (size > kMaxMeshFileBytes)
+    throw refused(file, "is " + std::to_string(size) + " bytes, more than " + std::to_string(kMaxMeshFileBytes));
+  if (extension == ".ply") check_ply_header(file, size);
   Assimp::Importer importer;
   // Keep only geometry: normals, colours and materials play no part in contact or cost.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
@@ -19,7 +62,7 @@ TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
                                                               aiProcess_RemoveComponent | aiProcess_SortByPType |
                                                               aiProcess_FindDegenerates);
   if (scene == nullptr)
-    throw std::runtime_error("mesh file " + file.string() + " could not be read: " + importer.GetErrorString());
+    throw refused(file, std::string("could not be read: ") + importer.GetErrorString());
 
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -27,6 +70,9 @@ TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
     const int base = static_cast<int>(mesh.vertices.size());
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw refused(file, "has a vertex that is not finite (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                ", " + std::to_string(p.z) + ")");
       mesh.vertices.emplace_back(scale * p.x, scale * p.y, scale * p.z);
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
@@ -36,7 +82,10 @@ TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
                                 base + static_cast<int>(face.mIndices[2])});
     }
   }
-  if (mesh.triangles.empty()) throw std::runtime_error("mesh file " + file.string() + " holds no triangles");
+  if (mesh.triangles.empty()) throw refused(file, "holds no triangles");
+  if (mesh.triangles.size() > kMaxMeshTriangles)
+    throw refused(file, "holds " + std::to_string(mesh.triangles.size()) + " triangles, more than " +
+                            std::to_string(kMaxMeshTriangles));
   return mesh;
 }
 

@@ -8,6 +8,7 @@
 #include "common/scene/mesh_file.h"
 #include "common/scene/scene_checks.h"
 #include "common/scene/yaml_reader.h"
+#include "common/util/relative_path.h"
 
 namespace sda {
 namespace {
@@ -17,8 +18,8 @@ std::string item(const std::string& list, std::size_t i) { return list + "[" + s
 // Reads one scene's YAML tree into a Scene, recording problems instead of stopping at the first.
 class SceneParser {
  public:
-  SceneParser(const std::string& source, std::filesystem::path base_dir)
-      : in_(source), base_dir_(std::move(base_dir)) {}
+  SceneParser(const std::string& source, std::filesystem::path base_dir, MeshFiles meshes)
+      : in_(source), base_dir_(std::move(base_dir)), meshes_(meshes) {}
 
   Scene parse(const YAML::Node& root) {
     Scene scene;
@@ -57,53 +58,62 @@ class SceneParser {
       return p;
     }
     if (!in_.expect_map(node, key, {"xyz", "rpy_deg", "quat_wxyz"})) return p;
-    p.position = in_.vec3(node, "xyz", key, true).value_or(Eigen::Vector3d::Zero());
+    p.position = in_.vec3_in(node, "xyz", key, kCoordinateRange, true).value_or(Eigen::Vector3d::Zero());
     if (node["rpy_deg"] && node["quat_wxyz"]) in_.problem(node, key, "give either rpy_deg or quat_wxyz, not both");
     if (auto rpy = in_.vec3(node, "rpy_deg", key, false))
       p.orientation = quaternion_from_rpy({deg_to_rad(rpy->x()), deg_to_rad(rpy->y()), deg_to_rad(rpy->z())});
     if (auto q = in_.numbers(node, "quat_wxyz", key, 4, false)) {
-      const Eigen::Quaterniond quat((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
-      if (quat.norm() < 1e-9)
+      const Eigen::Vector4d wxyz((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
+      if (wxyz.stableNorm() < 1e-9) {  // stableNorm: [1e300, 0, 0, 0] must not overflow to inf
         in_.problem(node["quat_wxyz"], join_path(key, "quat_wxyz"), "must not be zero");
-      else
-        p.orientation = quat.normalized();
+      } else {
+        const Eigen::Vector4d u = wxyz.stableNormalized();
+        p.orientation = Eigen::Quaterniond(u[0], u[1], u[2], u[3]);
+      }
     }
     return p;
   }
 
-  std::optional<BoxShape> box(const YAML::Node& node, const std::string& path) {
+  std::optional<BoxShape> box(const YAML::Node& node, const std::string& path, const Range& edges) {
     if (!in_.expect_map(node, path, {"size"})) return std::nullopt;
-    auto size = in_.vec3(node, "size", path, true);
+    auto size = in_.vec3_in(node, "size", path, edges, true);
     if (!size) return std::nullopt;
-    if ((size->array() <= 0).any()) {
-      in_.problem(node["size"], join_path(path, "size"), "every edge length must be positive");
-      return std::nullopt;
-    }
     return BoxShape{*size};
   }
 
   std::optional<CylinderShape> cylinder(const YAML::Node& node, const std::string& path) {
     if (!in_.expect_map(node, path, {"radius", "length"})) return std::nullopt;
-    auto r = in_.positive(node, "radius", path, true);
-    auto l = in_.positive(node, "length", path, true);
+    auto r = in_.in_range(node, "radius", path, kLengthRange, true);
+    auto l = in_.in_range(node, "length", path, kLengthRange, true);
     if (!r || !l) return std::nullopt;
     return CylinderShape{*r, *l};
   }
 
   // A closed, outward mesh moved to its volume centroid; `centroid` receives the offset so the
   // caller can keep the object where the file put it.
-  std::optional<MeshShape> mesh(const YAML::Node& node, const std::string& path, Eigen::Vector3d& centroid) {
+  std::optional<MeshShape> mesh(const YAML::Node& node, const std::string& path, const Range& extents,
+                                Eigen::Vector3d& centroid) {
     if (!in_.expect_map(node, path, {"file", "scale"})) return std::nullopt;
     auto file = in_.text(node, "file", path, true);
-    const double scale = in_.positive(node, "scale", path, false).value_or(1.0);
+    const double scale = in_.in_range(node, "scale", path, kMeshScaleRange, false).value_or(1.0);
     if (!file) return std::nullopt;
     MeshShape shape{*file, scale, {}};
     const YAML::Node at = node["file"];
     const std::string key = join_path(path, "file");
+    if (meshes_ == MeshFiles::inside_base_dir && !stays_inside(*file)) {
+      // Otherwise a bundle could have a worker open any local file, and say whether it loaded.
+      in_.problem(at, key, "'" + *file + "' is outside the scene's folder (absolute, or with ..)");
+      return std::nullopt;
+    }
     try {
       shape.mesh = load_mesh_file(base_dir_ / *file, scale);
     } catch (const std::exception& e) {
       in_.problem(at, key, e.what());
+      return std::nullopt;
+    }
+    if (const double extent = max_extent(shape.mesh); !(extent <= extents.max)) {
+      in_.problem(at, key, "mesh is " + std::to_string(extent) + " m across at scale " + std::to_string(scale) +
+                               "; sizes must be in " + describe(extents));
       return std::nullopt;
     }
     if (const int open = count_open_edges(shape.mesh); open > 0) {
@@ -140,22 +150,22 @@ class SceneParser {
       const std::string key = join_path(path, "plane");
       if (!in_.expect_map(node["plane"], key, {"normal", "offset"})) return;
       auto normal = in_.vec3(node["plane"], "normal", key, true);
-      auto offset = in_.number(node["plane"], "offset", key, false);
+      auto offset = in_.in_range(node["plane"], "offset", key, kCoordinateRange, false);
       if (!normal) return;
-      if (normal->norm() < 1e-9) {
+      if (normal->stableNorm() < 1e-9) {
         in_.problem(node["plane"]["normal"], join_path(key, "normal"), "must not be zero");
         return;
       }
       if (node["pose"])
         in_.problem(node["pose"], join_path(path, "pose"), "a plane is given in world coordinates; remove the pose");
-      part.geometry = PlaneShape{normal->normalized(), offset.value_or(0.0)};
+      part.geometry = PlaneShape{normal->stableNormalized(), offset.value_or(0.0)};
     } else if (node["box"]) {
-      auto b = box(node["box"], join_path(path, "box"));
+      auto b = box(node["box"], join_path(path, "box"), kEnvironmentLengthRange);
       if (!b) return;
       part.geometry = *b;
     } else {
       Eigen::Vector3d centroid;
-      auto m = mesh(node["mesh"], join_path(path, "mesh"), centroid);
+      auto m = mesh(node["mesh"], join_path(path, "mesh"), kEnvironmentLengthRange, centroid);
       if (!m) return;
       part.pose.position += part.pose.orientation * centroid;
       part.geometry = std::move(*m);
@@ -164,12 +174,7 @@ class SceneParser {
   }
 
   double friction(const YAML::Node& node, const std::string& path) {
-    auto f = in_.number(node, "friction", path, false);
-    if (f && *f < 0) {
-      in_.problem(node["friction"], join_path(path, "friction"), "must not be negative");
-      return kDefaultFriction;
-    }
-    return f.value_or(kDefaultFriction);
+    return in_.in_range(node, "friction", path, kFrictionRange, false).value_or(kDefaultFriction);
   }
 
   void workspace(const YAML::Node& root, Workspace& w) {
@@ -179,11 +184,16 @@ class SceneParser {
       return;
     }
     if (!in_.expect_map(node, "workspace", {"min", "max"})) return;
-    auto lo = in_.vec3(node, "min", "workspace", true);
-    auto hi = in_.vec3(node, "max", "workspace", true);
+    auto lo = in_.vec3_in(node, "min", "workspace", kCoordinateRange, true);
+    auto hi = in_.vec3_in(node, "max", "workspace", kCoordinateRange, true);
     if (!lo || !hi) return;
     if ((lo->array() >= hi->array()).any()) {
       in_.problem(node, "workspace", "min must be below max on every axis");
+      return;
+    }
+    if (((*hi - *lo).array() > kMaxWorkspaceSpan).any()) {
+      in_.problem(node, "workspace", "must be at most " + std::to_string(static_cast<int>(kMaxWorkspaceSpan)) +
+                                         " m across on every axis");
       return;
     }
     w.min = *lo;
@@ -199,19 +209,19 @@ class SceneParser {
     if (!in_.expect_map(node, "access", {"direction"})) return;
     auto d = in_.vec3(node, "direction", "access", true);
     if (!d) return;
-    if (d->norm() < 1e-9) {
+    if (d->stableNorm() < 1e-9) {  // stableNorm: [-1e300, -1e300, 0] must not overflow to inf
       in_.problem(node["direction"], "access.direction", "must not be zero");
       return;
     }
-    a.direction = d->normalized();
+    a.direction = d->stableNormalized();
   }
 
   void gripper(const YAML::Node& node, GripperSpec& g) {
     if (!in_.expect_map(node, "gripper", {"box", "speed", "force_limit"})) return;
     if (node["box"])
-      if (auto b = box(node["box"], "gripper.box")) g.box = *b;
-    if (auto s = in_.positive(node, "speed", "gripper", false)) g.speed = *s;
-    if (auto f = in_.positive(node, "force_limit", "gripper", false)) g.force_limit = *f;
+      if (auto b = box(node["box"], "gripper.box", kLengthRange)) g.box = *b;
+    if (auto s = in_.in_range(node, "speed", "gripper", kGripperSpeedRange, false)) g.speed = *s;
+    if (auto f = in_.in_range(node, "force_limit", "gripper", kForceLimitRange, false)) g.force_limit = *f;
   }
 
   void objects(const YAML::Node& root, Scene& scene) {
@@ -230,7 +240,7 @@ class SceneParser {
     SceneObject obj;
     obj.name = in_.text(node, "name", path, true).value_or("");
     check_unique_name(node, path, obj.name);
-    obj.mass = in_.positive(node, "mass", path, true).value_or(0);
+    obj.mass = in_.in_range(node, "mass", path, kMassRange, true).value_or(0);
     obj.pose = pose(node, path, true);
     obj.friction = friction(node, path);
     const int kinds = !!node["box"] + !!node["cylinder"] + !!node["mesh"];
@@ -239,7 +249,7 @@ class SceneParser {
       return;
     }
     if (node["box"]) {
-      auto b = box(node["box"], join_path(path, "box"));
+      auto b = box(node["box"], join_path(path, "box"), kLengthRange);
       if (!b) return;
       obj.shape = *b;
     } else if (node["cylinder"]) {
@@ -248,7 +258,7 @@ class SceneParser {
       obj.shape = *c;
     } else {
       Eigen::Vector3d centroid;
-      auto m = mesh(node["mesh"], join_path(path, "mesh"), centroid);
+      auto m = mesh(node["mesh"], join_path(path, "mesh"), kLengthRange, centroid);
       if (!m) return;
       obj.pose.position += obj.pose.orientation * centroid;  // the pose placed the file's origin
       obj.shape = std::move(*m);
@@ -268,29 +278,32 @@ class SceneParser {
     }
     if (auto w = in_.numbers(node, "weights", "planner", 6, false)) {
       for (std::size_t i = 0; i < 6; ++i) {
-        if ((*w)[i] < 0) in_.problem(node["weights"], "planner.weights", "weights must not be negative");
+        if (!((*w)[i] >= kWeightRange.min && (*w)[i] <= kWeightRange.max))
+          in_.problem(node["weights"], "planner.weights", "each weight must be in " + describe(kWeightRange));
         p.weights[i] = (*w)[i];
       }
     }
-    if (auto t = in_.positive(node, "threshold", "planner", false)) p.threshold = *t;
+    if (auto t = in_.in_range(node, "threshold", "planner", kThresholdRange, false)) p.threshold = *t;
   }
 
   YamlReader in_;
   std::filesystem::path base_dir_;
+  MeshFiles meshes_;
   std::set<std::string> names_;
   std::vector<int> object_lines_;
 };
 
 }  // namespace
 
-Scene parse_scene(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir) {
+Scene parse_scene(const std::string& yaml_text, const std::string& source, const std::filesystem::path& base_dir,
+                  MeshFiles meshes) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw SceneError({{source, e.mark.is_null() ? 0 : e.mark.line + 1, "", "not valid YAML: " + e.msg}});
   }
-  SceneParser parser(source, base_dir);
+  SceneParser parser(source, base_dir, meshes);
   Scene scene = parser.parse(root);
   if (!parser.reader().ok()) throw SceneError(std::move(parser.reader().problems()));
   scene.source = source;
@@ -299,13 +312,13 @@ Scene parse_scene(const std::string& yaml_text, const std::string& source, const
   return scene;
 }
 
-Scene load_scene(const std::filesystem::path& file) {
+Scene load_scene(const std::filesystem::path& file, MeshFiles meshes) {
   std::ifstream in(file);
   if (!in || std::filesystem::is_directory(file))
     throw SceneError({{file.string(), 0, "", "cannot be read (missing, or not a readable file)"}});
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scene(text.str(), file.string(), file.parent_path());
+  return parse_scene(text.str(), file.string(), file.parent_path(), meshes);
 }
 
 }  // namespace sda

@@ -1,5 +1,6 @@
 #include "common/scene/yaml_reader.h"
 
+
 #include <cmath>
 
 namespace sda {
@@ -115,6 +116,29 @@ std::optional<Eigen::Vector3d> YamlReader::vec3(const YAML::Node& map, const cha
   auto v = numbers(map, field, path, 3, required);
   if (!v) return std::nullopt;
   return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<double> YamlReader::in_range(const YAML::Node& map, const char* field, const std::string& path,
+                                           const Range& range, bool required) {
+  auto value = number(map, field, path, required);
+  if (value && !(*value >= range.min && *value <= range.max)) {
+    problem(map[field], join_path(path, field), "must be in " + describe(range) + " (got " + map[field].Scalar() + ")");
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<Eigen::Vector3d> YamlReader::vec3_in(const YAML::Node& map, const char* field, const std::string& path,
+                                                   const Range& range, bool required) {
+  auto v = vec3(map, field, path, required);
+  if (!v) return std::nullopt;
+  for (int i = 0; i < 3; ++i)
+    if (!((*v)[i] >= range.min && (*v)[i] <= range.max)) {
+      problem(map[field][i], join_path(path, field) + "[" + std::to_string(i) + "]",
+              "must be in " + describe(range) + " (got " + map[field][i].Scalar() + ")");
+      return std::nullopt;
+    }
+  return v;
 }
 
 }  // namespace sda

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/scene/scene_error.h"
+#include "common/scene/scene_limits.h"
 
 namespace sda {
 
@@ -36,6 +37,11 @@ class YamlReader {
   std::optional<std::vector<double>> numbers(const YAML::Node& map, const char* field, const std::string& path,
                                              std::size_t n, bool required);
   std::optional<Eigen::Vector3d> vec3(const YAML::Node& map, const char* field, const std::string& path, bool required);
+  // The same, each number also within `range`.
+  std::optional<double> in_range(const YAML::Node& map, const char* field, const std::string& path, const Range& range,
+                                 bool required);
+  std::optional<Eigen::Vector3d> vec3_in(const YAML::Node& map, const char* field, const std::string& path,
+                                         const Range& range, bool required);
 
  private:
   std::optional<double> scalar_number(const YAML::Node& node, const std::string& path);

@@ -74,4 +74,13 @@ double Outcome::cost(CostKind kind) const {
   return has_infinite_cost(status) ? std::numeric_limits<double>::infinity() : costs.value(kind);
 }
 
+Outcome failed_outcome(const Job& job, const std::string& why) {
+  Outcome out;
+  out.job_id = job.id;
+  out.status = OutcomeStatus::simulation_failed;
+  out.message = why;
+  out.child = without(job.configuration, job.active);
+  return out;
+}
+
 }  // namespace sda

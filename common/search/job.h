@@ -110,4 +110,8 @@ struct Outcome {
 // trajectories, as a constant trajectory each. Their resting cost is the caller's to add.
 void add_resting_objects(Outcome& outcome, const Configuration& resting);
 
+// A job whose simulation threw: simulation_failed with the reason, the passive objects where
+// they started. A failed job is an answer like any other, never the end of a process.
+Outcome failed_outcome(const Job& job, const std::string& why);
+
 }  // namespace sda

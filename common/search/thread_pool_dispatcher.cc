@@ -30,8 +30,7 @@ void ThreadPoolDispatcher::submit(const Job& job) {
 
 Outcome ThreadPoolDispatcher::wait_any() {
   std::unique_lock<std::mutex> lock(mutex_);
-  outcome_ready_.wait(lock, [this] { return !done_.empty() || failure_; });
-  if (failure_) std::rethrow_exception(failure_);
+  outcome_ready_.wait(lock, [this] { return !done_.empty(); });
   Outcome out = std::move(done_.front());
   done_.pop_front();
   return out;
@@ -39,7 +38,6 @@ Outcome ThreadPoolDispatcher::wait_any() {
 
 std::optional<Outcome> ThreadPoolDispatcher::try_take() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (failure_) std::rethrow_exception(failure_);
   if (done_.empty()) return std::nullopt;
   Outcome out = std::move(done_.front());
   done_.pop_front();
@@ -73,14 +71,19 @@ void ThreadPoolDispatcher::work() {
       queue_.erase(best);
       ++running_;
     }
+    // The whole job sits inside this: whatever a simulator layer throws (a cost tracker refusing
+    // weights of 1e300, a grasp planner) is that job's answer, and the thread goes on.
+    Outcome out;
     try {
-      Outcome out = simulator_->simulate(job);
+      out = simulator_->simulate(job);
+    } catch (const std::exception& e) {
+      out = failed_outcome(job, e.what());
+    } catch (...) {
+      out = failed_outcome(job, "the simulator threw an unknown exception");
+    }
+    {
       std::lock_guard<std::mutex> lock(mutex_);
       done_.push_back(std::move(out));
-      --running_;
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      failure_ = std::current_exception();
       --running_;
     }
     outcome_ready_.notify_all();

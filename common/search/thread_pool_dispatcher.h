@@ -3,7 +3,6 @@
 
 #include <condition_variable>
 #include <deque>
-#include <exception>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -25,7 +24,7 @@ class ThreadPoolDispatcher final : public JobDispatcher {
   ThreadPoolDispatcher& operator=(const ThreadPoolDispatcher&) = delete;
 
   void submit(const Job& job) override;
-  // Rethrows, on the caller's thread, an exception a simulation threw.
+  // A simulation that throws answers as simulation_failed (failed_outcome).
   Outcome wait_any() override;
   int cancel_queued() override;
   // An outcome that is ready, without waiting; nullopt when none is.
@@ -43,7 +42,6 @@ class ThreadPoolDispatcher final : public JobDispatcher {
   std::condition_variable job_ready_, outcome_ready_;
   std::deque<Job> queue_;
   std::deque<Outcome> done_;
-  std::exception_ptr failure_;
   int running_ = 0;
   bool stopping_ = false;
   std::vector<std::thread> threads_;

@@ -105,6 +105,7 @@ void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   m.work_endpoint = advertise_;
   m.threads = 0;
   m.busy = in_flight;
+  m.refused = bus_.malformed();  // the control plane's: the work plane's are counted on the planner's thread
   bus_.publish(kHeartbeatChannel, m);
 }
 

@@ -34,6 +34,8 @@ struct ZmqDispatcher::Impl {
       : router(native(context), zmq::socket_type::router), scene(std::move(bundle)), settings(std::move(s)) {
     router.set(zmq::sockopt::router_mandatory, 1);  // a send to a vanished worker fails, never vanishes
     router.set(zmq::sockopt::linger, 0);
+    // Workers send requests and outcomes, a few kB each: a larger frame is dropped unread.
+    router.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(16u << 20));
     router.bind(endpoint);
     blob = encode(to_wire(scene, header()));
   }
@@ -113,12 +115,30 @@ struct ZmqDispatcher::Impl {
       ++(finished.count(m.job_id) ? counters.duplicates : counters.stale);
       return;
     }
+    if (identity != it->second.worker) {  // learning a job id from the control plane is not enough
+      ++counters.not_leased;
+      return;
+    }
     Outcome o = from_wire(m);  // may throw WireError: then the job stays out and its lease redoes it
+    if (!plausible(o, it->second.job)) {
+      ++counters.implausible;
+      return;
+    }
     if (auto w = workers.find(it->second.worker); w != workers.end()) w->second.jobs.erase(m.job_id);
     out.erase(it);
     finished.insert(m.job_id);
     ++counters.outcomes;
     done.push_back(std::move(o));
+  }
+
+  // What any simulation of `job` returns: the configuration's other objects, and on the volume
+  // costs at least 1 when there are any (each passive object sweeps at least its own volume).
+  static bool plausible(const Outcome& o, const Job& job) {
+    if (o.child.objects != without(job.configuration, job.active).objects) return false;
+    if (o.status != OutcomeStatus::ok) return true;  // a budget-stopped cost is a partial one
+    if (o.child.objects.empty()) return true;
+    constexpr double kRounding = 1e-6;
+    return o.costs.swept_volume >= 1 - kRounding && o.costs.weighted_swept_volume >= 1 - kRounding;
   }
 
   void dispatch() {

@@ -27,6 +27,9 @@ struct WorkPlaneSettings {
 struct WorkPlaneCounters {
   std::int64_t jobs_sent = 0, outcomes = 0, duplicates = 0, stale = 0, foreign = 0, malformed = 0, requeued = 0;
   std::int64_t scenes_sent = 0;
+  // Outcomes refused: from a peer the job was not leased to, or that cannot be the job's
+  // (docs/security.md). The job stays out, and its lease redoes it.
+  std::int64_t not_leased = 0, implausible = 0;
 };
 
 class ZmqDispatcher final : public JobDispatcher {

@@ -21,7 +21,7 @@ expect() {  # expect NAME EXIT_CODE PATTERN -- COMMAND...
 expect valid-scene 0 "^OK$" -- "$sda" scene check "$root/scenes/examples/three_cartons.yaml"
 expect summary-lists-objects 0 "middle +box 0.400 x 0.300 x 0.300 +3.000" -- "$sda" scene check "$root/scenes/examples/three_cartons.yaml"
 expect bad-scene-key 1 "bad_scene.yaml:7: objects\[1\].mas: unknown key" -- "$sda" scene check "$root/tests/data/bad_scene.yaml"
-expect bad-scene-mass 1 "objects\[0\].mass: must be positive \(got -1\)" -- "$sda" scene check "$root/tests/data/bad_scene.yaml"
+expect bad-scene-mass 1 "objects\[0\].mass: must be in \[0.001, 10000\] kg \(got -1\)" -- "$sda" scene check "$root/tests/data/bad_scene.yaml"
 expect bad-scene-count 1 "3 problem\(s\); scene not usable" -- "$sda" scene check "$root/tests/data/bad_scene.yaml"
 expect missing-file 1 "nope.yaml: cannot be read" -- "$sda" scene check "$root/nope.yaml"
 expect no-command 2 "usage: sda COMMAND" -- "$sda"

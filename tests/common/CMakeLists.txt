@@ -4,6 +4,7 @@ sda_add_test(common_test
     costs/swept_volume_test.cc
     geometry/convex_overlap_test.cc
     geometry/pose_test.cc
+    scene/scene_limits_test.cc
     scene/scene_loader_test.cc
   LIBS sda::common_scene
   LABELS common)
@@ -15,6 +16,6 @@ sda_add_test(common_search_test
   LABELS common)
 
 sda_add_test(wire_test
-  SOURCES farm/wire_test.cc
+  SOURCES farm/scene_bundle_test.cc farm/wire_test.cc farm/wire_schema_test.cc
   LIBS sda::common_farm
   LABELS common farm)

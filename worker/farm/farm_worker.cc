@@ -39,11 +39,23 @@ struct FarmWorker::Impl {
     wake_in.bind(wake);
     wake_out.connect(wake);
     if (settings.worker_id.empty()) settings.worker_id = default_worker_id();
-    if (settings.scene_dir.empty())
+    if (settings.scene_dir.empty()) {
       settings.scene_dir = std::filesystem::temp_directory_path() / ("sda-worker-" + std::to_string(getpid()));
+      own_scene_dir = true;
+    }
     dealer.set(zmq::sockopt::routing_id, settings.worker_id);
     dealer.set(zmq::sockopt::linger, 0);
+    // Larger frames are dropped by ZeroMQ before they are read: the biggest is a scene bundle.
+    dealer.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kMaxBundleBytes + (1u << 20)));
     dealer.connect(settings.coordinator);
+  }
+
+  ~Impl() {
+    pool.reset();  // its threads use the simulator and the scene
+    simulator.reset();
+    scene.reset();
+    std::error_code ignored;  // the unpacked bundles go with the worker that made the folder
+    if (own_scene_dir) std::filesystem::remove_all(settings.scene_dir, ignored);
   }
 
   void send(const char* type, const std::vector<std::uint8_t>& bytes) {
@@ -143,11 +155,13 @@ struct FarmWorker::Impl {
   std::unique_ptr<Simulator> simulator;
   std::unique_ptr<ThreadPoolDispatcher> pool;  // destroyed before the simulator and scene it uses
   std::string scene_hash;
+  bool own_scene_dir = false;  // made here, so removed here
   std::map<std::int64_t, std::string> plans;  // job → plan id, for the outcome's header
   std::int64_t seq = 0;
   Clock::time_point last_request;
   FarmWorkerCounters counters;
   std::atomic<int> busy{0};  // pool->busy() as of the last loop, for other threads
+  std::atomic<std::int64_t> malformed{0};  // counters.malformed likewise
 };
 
 FarmWorker::FarmWorker(ZmqContext& context, FarmWorkerSettings settings, SimulatorFactory factory)
@@ -167,6 +181,7 @@ void FarmWorker::run(const std::atomic<bool>& stop) {
     impl_->receive_all();
     impl_->send_outcomes();
     impl_->busy = impl_->pool ? impl_->pool->busy() : 0;
+    impl_->malformed = impl_->counters.malformed;
     if (Clock::now() - impl_->last_request > std::chrono::duration<double>(impl_->settings.request_interval))
       impl_->request_work();
   }
@@ -175,5 +190,7 @@ void FarmWorker::run(const std::atomic<bool>& stop) {
 FarmWorkerCounters FarmWorker::counters() const { return impl_->counters; }
 
 int FarmWorker::busy() const { return impl_->busy; }
+
+std::int64_t FarmWorker::malformed() const { return impl_->malformed; }
 
 }  // namespace sda

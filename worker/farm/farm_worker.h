@@ -44,9 +44,12 @@ class FarmWorker {
 
   // Works until `stop` becomes true (checked every 50 ms).
   void run(const std::atomic<bool>& stop);
+  // Read it once run() has returned; from another thread while it runs, use the two below.
   FarmWorkerCounters counters() const;
   // Jobs held now, running or queued (for heartbeats); safe from any thread.
   int busy() const;
+  // Work-plane input refused so far, as of the last loop; safe from any thread.
+  std::int64_t malformed() const;
 
  private:
   struct Impl;

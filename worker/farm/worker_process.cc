@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "sda/bound_t.hpp"
@@ -23,8 +24,10 @@ std::vector<std::string> WorkerProcess::coordinators() const {
 
 void WorkerProcess::run(const std::atomic<bool>& stop) {
   std::map<std::string, Clock::time_point> heard;  // coordinator endpoint → last heartbeat
+  std::set<std::string> unusable;                  // endpoints ZeroMQ refused: never tried again
   bus_.subscribe<heartbeat_t>(kHeartbeatChannel, [&](const heartbeat_t& m) {
-    if (m.farm_id == settings_.worker.farm_id && m.role == heartbeat_t::ROLE_COORDINATOR && !m.work_endpoint.empty())
+    if (m.farm_id == settings_.worker.farm_id && m.role == heartbeat_t::ROLE_COORDINATOR && !m.work_endpoint.empty() &&
+        !unusable.count(m.work_endpoint))
       heard[m.work_endpoint] = Clock::now();
   });
   // Bounds found after a job started stop it early (exceeds_budget) instead of at its end.
@@ -35,13 +38,15 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
 
   std::string current;
   std::unique_ptr<FarmWorker> worker;
-  std::atomic<bool> stop_worker{false};
+  std::atomic<bool> stop_worker{false}, worker_failed{false};
   std::thread thread;
   auto stop_current = [&] {
     if (!thread.joinable()) return;
     stop_worker = true;
     thread.join();
     jobs_ += worker->counters().jobs;
+    work_malformed_ += worker->counters().malformed;
+    worker_ = nullptr;
     worker.reset();
     stop_worker = false;
   };
@@ -51,8 +56,26 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
     FarmWorkerSettings s = settings_.worker;
     s.coordinator = endpoint;
     s.bounds = bounds;
-    worker = std::make_unique<FarmWorker>(context_, s, factory_);
-    thread = std::thread([&] { worker->run(stop_worker); });
+    try {
+      worker = std::make_unique<FarmWorker>(context_, s, factory_);
+    } catch (const std::exception& e) {  // "x" is no endpoint: zmq connect throws EINVAL
+      if (!settings_.coordinator.empty()) throw;  // the user's own flag: say so and exit
+      ++bad_endpoints_;
+      unusable.insert(endpoint);
+      heard.erase(endpoint);
+      current.clear();
+      return;
+    }
+    worker_ = worker.get();
+    worker_failed = false;
+    // The thread's edge: nothing a work loop throws may end the process. It is started again.
+    thread = std::thread([&] {
+      try {
+        worker->run(stop_worker);
+      } catch (const std::exception&) {
+        worker_failed = true;
+      }
+    });
     std::lock_guard<std::mutex> lock(mutex_);
     history_.push_back(endpoint);
   };
@@ -72,8 +95,15 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
       m.role = heartbeat_t::ROLE_WORKER;
       m.threads = settings_.worker.threads;
       m.busy = worker ? worker->busy() : 0;
+      m.refused = refused().total();
       bus_.publish(kHeartbeatChannel, m);
       last_beat = Clock::now();
+    }
+    if (worker_failed) {  // its loop threw: start it again, on the same endpoint
+      ++work_loop_failures_;
+      const std::string again = current;
+      stop_current();
+      start(again);
     }
     if (!settings_.coordinator.empty()) continue;  // told where to work: no discovery
     const bool current_alive = heard.count(current) && Clock::now() - heard[current] < silence;
@@ -85,6 +115,16 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
       }
   }
   stop_current();
+}
+
+WorkerProcess::Refused WorkerProcess::refused() const {
+  Refused r;
+  r.lcm_malformed = bus_.malformed();
+  r.work_malformed = work_malformed_;
+  if (const FarmWorker* w = worker_) r.work_malformed += w->malformed();
+  r.bad_endpoints = bad_endpoints_;
+  r.work_loop_failures = work_loop_failures_;
+  return r;
 }
 
 }  // namespace sda

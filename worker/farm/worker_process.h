@@ -29,6 +29,15 @@ class WorkerProcess {
   std::vector<std::string> coordinators() const;
   // Jobs taken, over every coordinator worked for.
   std::int64_t jobs() const { return jobs_; }
+  // Input refused, by kind, over the process's life (also in its heartbeats, as their sum).
+  struct Refused {
+    std::int64_t lcm_malformed = 0;       // control-plane messages that were not one message
+    std::int64_t work_malformed = 0;      // work-plane frames likewise, or jobs naming what is not there
+    std::int64_t bad_endpoints = 0;       // heartbeats naming an endpoint ZeroMQ cannot connect to
+    std::int64_t work_loop_failures = 0;  // a work loop that threw and was started again
+    std::int64_t total() const { return lcm_malformed + work_malformed + bad_endpoints + work_loop_failures; }
+  };
+  Refused refused() const;
 
  private:
   ZmqContext& context_;
@@ -38,6 +47,8 @@ class WorkerProcess {
   mutable std::mutex mutex_;
   std::vector<std::string> history_;
   std::atomic<std::int64_t> jobs_{0};
+  std::atomic<std::int64_t> work_malformed_{0}, bad_endpoints_{0}, work_loop_failures_{0};
+  std::atomic<FarmWorker*> worker_{nullptr};  // the current one, for refused()
 };
 
 }  // namespace sda

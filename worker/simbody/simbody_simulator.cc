@@ -273,6 +273,18 @@ SimbodySimulator::SimbodySimulator(const Scene& scene, SimulationSettings settin
 SimbodySimulator::~SimbodySimulator() = default;
 
 Outcome SimbodySimulator::simulate(const Job& job) const {
+  // The whole job, grasp planning and the cost tracker included: what throws is this job's
+  // failure (weights of 1e300 overflow the weighted hull), never the process's.
+  try {
+    return simulate_unguarded(job);
+  } catch (const std::exception& e) {
+    Outcome out = failed_outcome(job, e.what());
+    out.record_interval = settings_.record_interval;
+    return out;
+  }
+}
+
+Outcome SimbodySimulator::simulate_unguarded(const Job& job) const {
   const auto wall_start = Clock::now();
   Outcome out;
   out.job_id = job.id;
@@ -288,6 +300,14 @@ Outcome SimbodySimulator::simulate(const Job& job) const {
   if (grasp == grasps.end()) {
     out.status = OutcomeStatus::planning_failure;
     for (const auto& g : grasps) out.message += (out.message.empty() ? "" : "; ") + g.name + ": " + g.rejection;
+    for (int slot : slots.passive) out.child.poses.push_back(job.configuration.poses[slot]);
+    out.stats.wall_time = seconds_since(wall_start);
+    return out;
+  }
+  if (grasp->release_time > settings_.max_action_time) {
+    out.status = OutcomeStatus::simulation_failed;
+    out.message = "the removal would take " + std::to_string(grasp->release_time) + " s of simulated time, past the " +
+                  std::to_string(settings_.max_action_time) + " s cap (a very slow gripper or a very long path)";
     for (int slot : slots.passive) out.child.poses.push_back(job.configuration.poses[slot]);
     out.stats.wall_time = seconds_since(wall_start);
     return out;

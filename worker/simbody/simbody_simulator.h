@@ -24,6 +24,7 @@ class SimbodySimulator final : public Simulator {
   const SimulationSettings& settings() const { return settings_; }
 
  private:
+  Outcome simulate_unguarded(const Job& job) const;
   struct Generators;
   const Scene* scene_;
   SimulationSettings settings_;

@@ -32,7 +32,8 @@ std::vector<std::pair<std::string, double>> settings_table(const SimulationSetti
           {"max_settle_time_s", s.max_settle_time},
           {"budget_check_interval_s", s.budget_check_interval},
           {"unstable_distance_m", s.unstable_distance},
-          {"max_step_rate_per_s", s.max_step_rate}};
+          {"max_step_rate_per_s", s.max_step_rate},
+          {"max_action_time_s", s.max_action_time}};
 }
 
 }  // namespace sda

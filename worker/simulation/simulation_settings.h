@@ -55,6 +55,11 @@ struct SimulationSettings {
   // Calm actions take 250–500 steps per simulated second; an object squeezed between the
   // prescribed gripper and a wall drove it to 120,000 (8 µs steps, 140 s of wall time for 3 s).
   double max_step_rate = 10000;  // [steps/s] more: simulation_failed (stalled integrator)
+  // A removal takes 2–6 s of simulated time at the default 0.25 m/s; one whose gripper path
+  // lasts longer than this to the release is simulation_failed before it starts (a scene's
+  // slowest gripper, 0.02 m/s, covers 1.2 m in it).
+  double max_action_time = 60;  // [s]
+
 };
 
 // Every setting by name with its unit, for reports.

@@ -128,16 +128,16 @@ TEST(SceneLoader, NanAndInfinityAreRejected) {
 
 TEST(SceneLoader, NonPositiveSizesAndMasses) {
   EXPECT_THAT(error_of(with_objects("  - {name: a, box: {size: [0.2, 0, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1]}}\n")),
-              HasSubstr("objects[0].box.size: every edge length must be positive"));
+              HasSubstr("objects[0].box.size[1]: must be in [0.001, 10] m (got 0)"));
   EXPECT_THAT(
       error_of(with_objects("  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: -2, pose: {xyz: [0, 0, 0.1]}}\n")),
-      HasSubstr("objects[0].mass: must be positive (got -2)"));
+      HasSubstr("objects[0].mass: must be in [0.001, 10000] kg (got -2)"));
   EXPECT_THAT(
       error_of(with_objects("  - {name: c, cylinder: {radius: 0, length: 0.1}, mass: 1, pose: {xyz: [0, 0, 0.1]}}\n")),
-      HasSubstr("objects[0].cylinder.radius: must be positive"));
-  EXPECT_THAT(error_of(with_objects(kOneBox) + "gripper: {speed: 0}\n"), HasSubstr("gripper.speed: must be positive"));
+      HasSubstr("objects[0].cylinder.radius: must be in [0.001, 10] m (got 0)"));
+  EXPECT_THAT(error_of(with_objects(kOneBox) + "gripper: {speed: 0}\n"), HasSubstr("gripper.speed: must be in"));
   EXPECT_THAT(error_of(with_objects(kOneBox) + "gripper: {force_limit: -5}\n"),
-              HasSubstr("gripper.force_limit: must be positive"));
+              HasSubstr("gripper.force_limit: must be in [1, 1e+06] N (got -5)"));
 }
 
 TEST(SceneLoader, DuplicateNames) {

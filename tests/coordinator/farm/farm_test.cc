@@ -182,7 +182,7 @@ class LiveBudgetProbe final : public SettlesAsGiven {
     Outcome o;
     o.job_id = job.id;
     o.child = without(job.configuration, job.active);
-    o.costs.weighted_swept_volume = 1.5;
+    o.costs.swept_volume = o.costs.weighted_swept_volume = 1.5;  // what passive objects cost at least: 1
     if (job.live_budget && job.live_budget() < 1.5) o.status = OutcomeStatus::exceeds_budget;
     return o;
   }
@@ -386,6 +386,7 @@ class LiveBudgetReporter final : public SettlesAsGiven {
     while (job.live_budget && !std::isfinite(job.live_budget()) && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     o.costs.weighted_swept_volume = job.live_budget ? job.live_budget() : -1;
+    o.costs.swept_volume = 1;  // plausible: passive objects cost at least 1
     return o;
   }
 };

@@ -29,6 +29,14 @@ Outcome remove(const Scene& scene, const std::string& name, bool trajectories = 
   return simulator.simulate(job);
 }
 
+// Removing three_cartons' top carton from the poses as perceived, unsettled.
+Job top_carton_as_perceived(const Scene& scene) {
+  Job job;
+  job.configuration = perceived_configuration(scene);
+  job.active = scene.object_index("top");
+  return job;
+}
+
 TEST(SimbodySimulator, StackSettlesWhereItStands) {
   // Three cartons resting flush on each other and the floor are in equilibrium: settling moves
   // them by no more than the contact springs' compression (stiff: well under a millimetre).
@@ -83,6 +91,33 @@ TEST(SimbodySimulator, WedgedBoxIsAPlanningFailure) {
   EXPECT_NE(out.message.find("top: the gripper hits 'lid'"), std::string::npos) << out.message;
 }
 
+TEST(SimbodySimulator, AJobThatThrowsIsAFailedOutcomeNotACrash) {
+  // Weights of 1e300 scale the weighted swept volume's points past what the exact hull takes:
+  // the cost tracker throws. That used to escape the simulator and end a farm worker; it is
+  // this job's simulation_failed, with the reason, and the passive objects where they were.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const SimbodySimulator simulator(scene);
+  Job job = top_carton_as_perceived(scene);
+  job.weights = {1e300, 1e300, 1e300, 1e300, 1e300, 1e300};
+  const Outcome out = simulator.simulate(job);
+  EXPECT_EQ(out.status, OutcomeStatus::simulation_failed);
+  EXPECT_FALSE(out.message.empty());
+  EXPECT_EQ(out.child.objects.size(), 2u);
+}
+
+TEST(SimbodySimulator, ARemovalPastTheActionTimeCapIsRefusedBeforeItRuns) {
+  // The top carton's path at 0.25 m/s reaches its release after more than 1 s (a lift, then
+  // about 1 m of extraction), so a 1 s cap refuses it without simulating a step.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  SimulationSettings settings;
+  settings.max_action_time = 1.0;
+  const SimbodySimulator simulator(scene, settings);
+  const Outcome out = simulator.simulate(top_carton_as_perceived(scene));
+  EXPECT_EQ(out.status, OutcomeStatus::simulation_failed);
+  EXPECT_NE(out.message.find("s cap"), std::string::npos) << out.message;
+  EXPECT_EQ(out.stats.steps, 0);
+}
+
 TEST(SimbodySimulator, ReleaseDoesNotThrowTheActiveObject) {
   // The path ends at rest and the paddle never touches the active object, so after the grasp
   // lets go only gravity acts: the carton falls straight down. In its first 0.1 s (a 5 cm fall,
@@ -125,9 +160,7 @@ TEST(SimbodySimulator, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
   // trajectories, so every phase and every field is compared.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
   const SimbodySimulator simulator(scene);
-  Job job;
-  job.configuration = perceived_configuration(scene);
-  job.active = scene.object_index("top");
+  Job job = top_carton_as_perceived(scene);
   job.record_trajectories = true;
   const Outcome first = simulator.simulate(job);
   ASSERT_EQ(first.status, OutcomeStatus::ok) << first.message;
