@@ -3,6 +3,7 @@ add_library(sda_common_scene
   environment_overlap.cc
   mass_properties.cc
   mesh_file.cc
+  ply_check.cc
   scene.cc
   scene_checks.cc
   scene_error.cc

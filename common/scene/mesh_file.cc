@@ -7,39 +7,17 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "common/scene/ply_check.h"
 #include "common/scene/scene_limits.h"
+#include "common/util/text_file.h"
 
 namespace sda {
 namespace {
 
 std::runtime_error refused(const std::filesystem::path& file, const std::string& why) {
   return std::runtime_error("mesh file " + file.string() + " " + why);
-}
-
-// A PLY header names its element counts, and assimp reserves memory for them before reading
-// one: refuse counts past the caps, or past the file's size (every element takes a byte).
-void check_ply_header(const std::filesystem::path& file, std::uintmax_t size) {
-  std::ifstream in(file, std::ios::binary);
-  std::string line;
-  for (int lines = 0; lines < 200 && std::getline(in, line); ++lines) {
-    if (line.rfind("end_header", 0) == 0) return;
-    std::istringstream words(line);
-    std::string keyword, name, count;
-    words >> keyword >> name >> count;
-    if (keyword != "element") continue;
-    if (count.empty() || count.size() > 12 || !std::all_of(count.begin(), count.end(), ::isdigit))
-      throw refused(file, "has a PLY element '" + name + "' with count '" + count + "'");
-    const std::uintmax_t n = std::stoull(count);
-    const std::uintmax_t cap = name == "vertex" ? kMaxMeshVertices : kMaxMeshTriangles;
-    if (n > cap || n > size)
-      throw refused(file, "claims " + count + " " + name + " elements in " + std::to_string(size) +
-                              " bytes (at most " + std::to_string(cap) + ")");
-  }
-  throw refused(file, "has no PLY end_header in its first 200 lines");
 }
 
 }  // namespace
@@ -53,7 +31,8 @@ TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
   const std::uintmax_t size = std::filesystem::file_size(file);
   if (size > kMaxMeshFileBytes)
     throw refused(file, "is " + std::to_string(size) + " bytes, more than " + std::to_string(kMaxMeshFileBytes));
-  if (extension == ".ply") check_ply_header(file, size);
+  if (extension == ".ply")
+    if (std::string problem = ply_problem(read_text_file(file)); !problem.empty()) throw refused(file, problem);
   Assimp::Importer importer;
   // Keep only geometry: normals, colours and materials play no part in contact or cost.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,

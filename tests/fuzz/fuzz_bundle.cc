@@ -14,7 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("sda-fuzz-bundle-" + std::to_string(::getpid()));
   try {
-    sda::unpack_scene(sda::from_wire(sda::decode<sda::scene_blob_t>(data, size, "scene blob")), dir);
+    sda::SceneBundle bundle = sda::from_wire(sda::decode<sda::scene_blob_t>(data, size, "scene blob"));
+    bundle.hash = sda::content_hash(bundle);  // a sender computes it as easily: past it, to the unpacker
+    sda::unpack_scene(bundle, dir);
   } catch (const std::runtime_error&) {  // WireError and SceneError are runtime_errors too
   }
   std::error_code ignored;

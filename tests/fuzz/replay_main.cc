@@ -1,7 +1,8 @@
 // Runs a fuzz harness without libFuzzer: on every file of the corpus paths given, then on
 // `--mutations N` mutations of each (byte flips, LCM's dangerous integers written over a
 // length, cuts and insertions), from a fixed seed, so that a failure is the same on every run.
-//   fuzz_wire --mutations 1000 DIR|FILE...
+// `--keep FILE` writes each input there before it runs: after a crash, FILE is the input.
+//   fuzz_wire --mutations 1000 [--keep FILE] DIR|FILE...
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
@@ -69,11 +70,14 @@ std::vector<std::uint8_t> read(const std::filesystem::path& file) {
 
 int main(int argc, char** argv) {
   long mutations = 100;
+  std::string keep;
   std::vector<std::filesystem::path> files;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--mutations" && i + 1 < argc) {
       mutations = std::strtol(argv[++i], nullptr, 10);
+    } else if (arg == "--keep" && i + 1 < argc) {
+      keep = argv[++i];
     } else if (std::filesystem::is_directory(arg)) {
       for (const auto& entry : std::filesystem::recursive_directory_iterator(arg))
         if (entry.is_regular_file()) files.push_back(entry.path());
@@ -91,14 +95,17 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());  // the same order, so the same mutations, every run
   Random random;
   long runs = 0;
+  const auto run = [&](const std::vector<std::uint8_t>& input) {
+    if (!keep.empty())
+      std::ofstream(keep, std::ios::binary)
+          .write(reinterpret_cast<const char*>(input.data()), static_cast<std::streamsize>(input.size()));
+    LLVMFuzzerTestOneInput(input.data(), input.size());
+    ++runs;
+  };
   for (const auto& file : files) {
     const std::vector<std::uint8_t> seed = read(file);
-    LLVMFuzzerTestOneInput(seed.data(), seed.size());
-    ++runs;
-    for (long m = 0; m < mutations; ++m, ++runs) {
-      const std::vector<std::uint8_t> input = mutated(seed, random);
-      LLVMFuzzerTestOneInput(input.data(), input.size());
-    }
+    run(seed);
+    for (long m = 0; m < mutations; ++m) run(mutated(seed, random));
   }
   std::cout << argv[0] << ": " << runs << " inputs from " << files.size() << " seeds, no crash\n";
   return 0;

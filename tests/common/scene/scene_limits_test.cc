@@ -113,6 +113,27 @@ TEST_F(SceneLimits, APlyHeaderClaimingTwoBillionVerticesIsRefusedBeforeAssimpRea
   EXPECT_THAT(error_of(mesh_scene("words.ply")), HasSubstr("with count '-4'"));
 }
 
+TEST_F(SceneLimits, ATruncatedPlyOrAFaceOfTwoVerticesIsRefusedBeforeAssimpAbortsOnIt) {
+  // Found by tests/fuzz/fuzz_scene: Debian's assimp asserts in its triangulation, and the
+  // process aborts, on a PLY cut short after two vertices.
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  write("cut.ply", header + "0 0 0\n1 0 0\n-0.");
+  EXPECT_THAT(error_of(mesh_scene("cut.ply")), HasSubstr("ends, or is not a number, at vertex 2's y"));
+  write("two.ply", header + vertices + "3 0 2 1\n2 0 1\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_THAT(error_of(mesh_scene("two.ply")), HasSubstr("has 2 items in face 1's vertex_indices"));
+  write("far.ply", header + vertices + "3 0 2 1\n3 0 1 9\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_THAT(error_of(mesh_scene("far.ply")), HasSubstr("has a face 1 naming vertex 9 of 4"));
+  // No elements at all, and bytes after the header: assimp never returned (libFuzzer's timeout).
+  write("none.ply", "ply\nformat ascii 1.0\nend_header\n\xff\xfe" "5 -0.5\n3 0 2 3\n");
+  EXPECT_THAT(error_of(mesh_scene("none.ply")), HasSubstr("declares no vertices or no faces"));
+  // The same tetrahedron whole loads: 1/6 of the 0.1 m cube it spans.
+  write("whole.ply", header + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_NEAR(volume(parse(mesh_scene("whole.ply")).objects[0].shape), 0.001 / 6, 1e-12);
+}
+
 TEST_F(SceneLimits, MeshFilesPastTheSizeCapOrOfOtherFormatsAreRefused) {
   {
     std::ofstream big(dir_ / "big.stl", std::ios::binary);

@@ -287,8 +287,9 @@ TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
 // A hand-driven worker on a DEALER socket: what a peer can send, frame by frame.
 class RawPeer {
  public:
-  RawPeer(ZmqContext& context, const std::string& endpoint) : socket_(native(context), zmq::socket_type::dealer) {
-    socket_.set(zmq::sockopt::routing_id, "raw-peer");
+  RawPeer(ZmqContext& context, const std::string& endpoint, const std::string& id = "raw-peer")
+      : socket_(native(context), zmq::socket_type::dealer) {
+    socket_.set(zmq::sockopt::routing_id, id);
     socket_.connect(endpoint);
   }
   // Asks for one job, saying it holds the scene already.
@@ -372,6 +373,41 @@ TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
   EXPECT_EQ(c.stale, 2);  // two, against one duplicate: a swap of the two counters shows
   EXPECT_EQ(c.duplicates, 1);
   EXPECT_EQ(c.malformed, 0);
+}
+
+TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
+  // A stranger learns a job id (heartbeats and the cache channel carry the plan) and answers it
+  // first; the worker leased the job answers with a child that is not the job's, then with a
+  // cost below what passive objects can cost; then truthfully. Only the last one counts.
+  const Scene scene = load_scene(kScene);
+  const SceneBundle bundle = bundle_scene(kScene, scene);
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-spoofed", bundle, {"sda", "plan-s"});
+  Job job;
+  job.configuration = synthetic_configuration(3);
+  job.active = job.configuration.objects[0];
+  job.id = 1;
+  const Configuration child = without(job.configuration, job.active);
+  std::thread peers([&] {
+    RawPeer leased(context, dispatcher.endpoint(), "leased");
+    const Job got = leased.next_job(bundle.hash);
+    RawPeer stranger(context, dispatcher.endpoint(), "stranger");
+    stranger.outcome(got.id, child, 1.1, "plan-s");
+    leased.outcome(got.id, job.configuration, 1.2, "plan-s");  // the active object still in it
+    leased.outcome(got.id, child, 0.5, "plan-s");              // c_w below 1 with passive objects
+    // Two sockets keep no order between them: give the stranger's frame time to arrive first,
+    // or it would count as a duplicate instead.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    leased.outcome(got.id, child, 1.25, "plan-s");
+  });
+  dispatcher.submit(job);
+  const Outcome o = dispatcher.wait_any();
+  peers.join();
+  EXPECT_EQ(o.costs.weighted_swept_volume, 1.25);
+  const WorkPlaneCounters c = dispatcher.counters();
+  EXPECT_EQ(c.not_leased, 1);
+  EXPECT_EQ(c.implausible, 2);
+  EXPECT_EQ(c.outcomes, 1);
 }
 
 // Reports the live budget it sees: waits (up to 10 s) for the farm's bound to reach it, and
