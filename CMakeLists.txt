@@ -24,6 +24,8 @@ find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(cppzmq REQUIRED)
 find_package(LCM REQUIRED)        # cmake/FindLCM.cmake: Debian ships no config file
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # the farm key
 find_package(nlohmann_json 3 REQUIRED)
 
 # Version, git revision, Simbody version and compiler for every report, refreshed at each build.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/farm/farm_key.h"
 #include "common/farm/scene_bundle.h"
 #include "common/scene/scene_loader.h"
 #include "coordinator/farm/zmq_dispatcher.h"
@@ -16,7 +17,7 @@
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  std::string endpoint = "tcp://127.0.0.1:5600", scene_file = "scenes/examples/three_cartons.yaml";
+  std::string endpoint = "tcp://127.0.0.1:5600", scene_file = "scenes/examples/three_cartons.yaml", key_file;
   int jobs = 20000, workers = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
       workers = std::stoi(value);
     else if (flag == "--scene")
       scene_file = value;
+    else if (flag == "--farm-key")
+      key_file = value;
     else {
       std::fprintf(stderr, "farm_benchmark: unknown flag %s\n", flag.c_str());
       return 2;
@@ -35,7 +38,9 @@ int main(int argc, char** argv) {
   }
   const sda::Scene scene = sda::load_scene(scene_file);
   sda::ZmqContext context;
-  sda::ZmqDispatcher dispatcher(context, endpoint, sda::bundle_scene(scene_file, scene), {"sda", "bench"});
+  sda::WorkPlaneSettings settings{"sda", "bench"};
+  if (!key_file.empty()) settings.key = sda::farm_key_from(key_file);  // CURVE on the work plane
+  sda::ZmqDispatcher dispatcher(context, endpoint, sda::bundle_scene(scene_file, scene), settings);
 
   sda::Job job;
   for (int i = 0; i < 3; ++i) {
@@ -77,9 +82,9 @@ int main(int argc, char** argv) {
   const auto pct = [&](double p) { return latency_us[static_cast<std::size_t>(p * (latency_us.size() - 1))]; };
   const sda::WorkPlaneCounters c = dispatcher.counters();
   std::printf(
-      "workers %3d  slots %3d  jobs %d in %.2f s: %8.0f jobs/s, %.1f us per job, round trip p50 %.0f us, p99 %.0f us"
+      "%s workers %3d  slots %3d  jobs %d in %.2f s: %8.0f jobs/s, %.1f us per job, round trip p50 %.0f us, p99 %.0f us"
       "  (redone %lld, duplicates %lld)\n",
-      dispatcher.workers(), dispatcher.capacity(), jobs, seconds, jobs / seconds, 1e6 * seconds / jobs, pct(0.5),
+      key_file.empty() ? "plain" : "keyed", dispatcher.workers(), dispatcher.capacity(), jobs, seconds, jobs / seconds, 1e6 * seconds / jobs, pct(0.5),
       pct(0.99), static_cast<long long>(c.requeued), static_cast<long long>(c.duplicates));
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "apps/cli/lcm_url.h"
+#include "apps/cli/loopback.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/run_guarded.h"
@@ -20,7 +21,7 @@ namespace po = boost::program_options;
 using namespace sda;
 
 int main(int argc, char** argv) {
-  std::string url, report, warm;
+  std::string url, report, warm, key_file;
   cli::PlannerFlags flags;
   FarmCoordinatorSettings farm;
   po::options_description options("sda-coordinator SCENE — plan on a farm of sda-worker processes");
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
       "[s] a job out longer is given to another worker")(
       "worker-timeout", po::value(&farm.work.worker_silence)->default_value(farm.work.worker_silence),
       "[s] a worker not heard from for this long is gone; its jobs are redone")(
+      "farm-key", po::value(&key_file),
+      "authenticate the farm with this key (sda farm keygen; default: $SDA_FARM_KEY, else none)")(
       "report", po::value(&report), "write the full JSON report to this file")(
       "warm-start", po::value(&warm),
       "an lcm-logger log of an earlier run: reuse its outcomes, simulate nothing logged");
@@ -66,12 +69,20 @@ int main(int argc, char** argv) {
     if (farm.work.plan_id.empty()) farm.work.plan_id = run.scene.name + "-" + std::to_string(std::time(nullptr));
     const Outcome settled = run.settle_root();  // the root settles here; the workers do the rest
     LcmBus bus(cli::lcm_url(url));
+    farm.work.key = farm_key_from(key_file);
+    if (farm.work.key)
+      bus.authenticate_with(*farm.work.key);
+    else if (!cli::is_loopback(farm.bind))
+      std::cerr << "sda-coordinator: warning: no farm key. Anyone who reaches " << farm.bind
+                << " can take jobs, read the scene and return invented costs, and anyone on " << bus.url()
+                << " can send bounds (docs/security.md)\n";
     ZmqContext context;
     FarmCoordinator coordinator(context, bus, run.scene, bundle_scene(run.file, run.scene), run.settings, farm);
     if (!warm.empty()) {
       const WarmStart w = coordinator.warm_start(warm);
       std::cerr << "sda-coordinator: warm start from " << warm << ": " << w.entries << " outcomes of this scene, "
-                << w.other_scenes << " of other scenes ignored, " << w.malformed << " malformed\n";
+                << w.other_scenes << " of other scenes ignored, " << w.malformed << " malformed, " << w.unauthenticated
+                << " without the farm key's tag\n";
     }
     std::cerr << "sda-coordinator: plan " << farm.work.plan_id << " of farm " << farm.work.farm_id << ", work at "
               << coordinator.advertised_endpoint() << ", control plane " << bus.url() << "\n";
@@ -87,6 +98,8 @@ int main(int argc, char** argv) {
               << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
               << c.malformed << " malformed, " << c.not_leased << " from a worker not leased the job, " << c.implausible
               << " implausible\n";
+    if (bus.unauthenticated() || farm.work.key)
+      std::cout << "control plane: " << bus.unauthenticated() << " messages without the farm key's tag ignored\n";
     if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
     return cli::plan_exit_code(plan);
   });

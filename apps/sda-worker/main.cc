@@ -6,6 +6,7 @@
 
 #include "apps/cli/exit_codes.h"
 #include "apps/cli/lcm_url.h"
+#include "apps/cli/loopback.h"
 #include "apps/cli/run_guarded.h"
 #include "common/search/sampling_simulator.h"
 #include "worker/farm/worker_process.h"
@@ -22,7 +23,7 @@ void on_signal(int) { stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url;
+  std::string url, key_file;
   double synthetic_ms = 0;
   WorkerProcessSettings s;
   s.worker.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
       "threads", po::value(&s.worker.threads)->default_value(s.worker.threads), "simulations at once (default: cores)")(
       "farm-id", po::value(&s.worker.farm_id)->default_value(s.worker.farm_id), "farm to work for")(
       "worker-id", po::value(&s.worker.worker_id), "unique name (default: host:pid:worker)")(
+      "farm-key", po::value(&key_file), "the farm's key (sda farm keygen; default: $SDA_FARM_KEY, else none)")(
       "synthetic", po::value(&synthetic_ms), "[ms] fake simulations of this duration, for benchmarks of the farm");
   po::variables_map vm;
   try {
@@ -54,6 +56,12 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   return cli::run_guarded("sda-worker", [&] {
     LcmBus bus(cli::lcm_url(url));
+    s.worker.key = farm_key_from(key_file);
+    if (s.worker.key)
+      bus.authenticate_with(*s.worker.key);
+    else if (!cli::is_loopback(s.coordinator.empty() ? bus.url() : s.coordinator))
+      std::cerr << "sda-worker: warning: no farm key. Any process that reaches this worker's network can give it "
+                   "work and bounds, and whoever it works for learns its results (docs/security.md)\n";
     ZmqContext context;
     // Jobs of a robust plan carry their sampling; the wrapper runs their samples.
     SimulatorFactory factory = [](const Scene& scene) {
@@ -73,7 +81,8 @@ int main(int argc, char** argv) {
     std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs for " << worker.coordinators().size()
               << " coordinator(s)\n";
     const WorkerProcess::Refused r = worker.refused();
-    std::cerr << "sda-worker: refused " << r.lcm_malformed << " malformed LCM messages, " << r.work_malformed
+    std::cerr << "sda-worker: refused " << r.lcm_malformed << " malformed LCM messages, " << r.unauthenticated
+              << " LCM messages without the farm key's tag, " << r.work_malformed
               << " malformed work-plane frames, " << r.bad_endpoints << " unusable coordinator endpoints; "
               << r.work_loop_failures << " work loops restarted\n";
     if (bus.dropped()) std::cerr << "sda-worker: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";

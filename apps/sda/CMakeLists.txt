@@ -1,6 +1,7 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
   experiment_command.cc
+  farm_command.cc
   main.cc
   plan_command.cc
   predict_command.cc

@@ -20,6 +20,7 @@ commands:
                         the plan as a page: the scene in 3-D, each step replayed, the tree
   tree REPORT           the search tree as Graphviz DOT
   replay LOG            the plan and timeline of a farm run, from its lcm-logger log
+  farm keygen -o FILE   a key for an authenticated farm (sda-coordinator, sda-worker --farm-key)
 
 Run `sda COMMAND --help` for a command's options.
 )";
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   if (args[0] == "view") return sda::cli::view_command(rest);
   if (args[0] == "tree") return sda::cli::tree_command(rest);
   if (args[0] == "replay") return sda::cli::replay_command(rest);
+  if (args[0] == "farm") return sda::cli::farm_command(rest);
   std::cerr << "sda: unknown command '" << args[0] << "'\n\n" << kUsage;
   return sda::cli::kExitError;
 }

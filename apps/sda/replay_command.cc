@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 
 #include <iostream>
+#include <optional>
 
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
@@ -14,11 +15,12 @@ namespace po = boost::program_options;
 namespace sda::cli {
 
 int replay_command(const std::vector<std::string>& args) {
-  std::string log, report, plan_id;
+  std::string log, report, plan_id, key_file;
   po::options_description options("sda replay LOG — the plan and timeline of a farm run, from its lcm-logger log");
   options.add_options()("help,h", "print this help")("report", po::value(&report),
                                                      "write the rebuilt report (JSON) here")(
-      "plan-id", po::value(&plan_id), "the plan to replay (default: the last one that finished in the log)");
+      "plan-id", po::value(&plan_id), "the plan to replay (default: the last one that finished in the log)")(
+      "farm-key", po::value(&key_file), "the farm key of a keyed farm's log (default: $SDA_FARM_KEY)");
   try {
     const po::variables_map vm = parse_arguments(args, options, "log");
     if (vm.count("log")) log = vm["log"].as<std::string>();
@@ -36,8 +38,12 @@ int replay_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   try {
-    const Replay replay = replay_log(log, plan_id);
+    const std::optional<FarmKey> key = farm_key_from(key_file);
+    const Replay replay = replay_log(log, plan_id, key ? &*key : nullptr);
     std::cout << replay_summary(replay);
+    if (replay.unauthenticated)
+      std::cout << replay.unauthenticated << " messages without " << (key ? "this farm key's tag" : "a farm key")
+                << " skipped\n";
     if (!report.empty()) {
       write_text_file(report, replay_report_json(replay, log));
       std::cout << "report: " << report << "\n";

@@ -3,6 +3,8 @@
 // - Subscriptions get unbounded queues (LCM's default of 30 loses bursts, docs/farm.md).
 // - Messages are decoded by common/farm/wire.h's decode(): a malformed one is counted, never acted on.
 // - publish() may be called from any thread; handlers run on the thread calling handle().
+// - With a farm key (authenticate_with), every message is sealed and only authentic, fresh,
+//   first-seen messages reach a handler; the rest are counted as unauthenticated.
 #pragma once
 
 #include <atomic>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/farm/message_seal.h"
 #include "common/farm/wire.h"
 #include "common/search/seeded_random.h"
 
@@ -30,9 +33,12 @@ class LcmBus {
   // Throws std::runtime_error when the URL cannot be opened (e.g. udpm:// without a multicast route).
   explicit LcmBus(const std::string& url);
 
+  // From now on, seal what is published and open what is received with `key`.
+  void authenticate_with(const FarmKey& key) { seal_ = std::make_unique<MessageSeal>(key); }
+
   template <class Message>
   void publish(const std::string& channel, const Message& message) {
-    publish_bytes(channel, encode(message));
+    publish_bytes(channel, seal_ ? seal_->seal(channel, encode(message)) : encode(message));
   }
 
   // Bytes as they are, well-formed or not: what a log replays, or what a test's attacker sends.
@@ -49,8 +55,18 @@ class LcmBus {
         ++dropped_;
         return;
       }
+      const auto* bytes = static_cast<const std::uint8_t*>(rbuf->data);
+      long size = rbuf->data_size;
+      if (seal_) {
+        std::string why;
+        size = seal_->open(channel, bytes, static_cast<std::size_t>(rbuf->data_size), why);
+        if (size < 0) {
+          ++unauthenticated_;
+          return;
+        }
+      }
       try {
-        handler(decode<Message>(rbuf->data, rbuf->data_size, channel.c_str()));
+        handler(decode<Message>(bytes, static_cast<std::size_t>(size), channel.c_str()));
       } catch (const WireError&) {
         ++malformed_;
       }
@@ -63,6 +79,8 @@ class LcmBus {
   // Runs handlers for what has arrived, waiting up to `timeout_ms`; returns false on timeout.
   bool handle(int timeout_ms) { return lcm_.handleTimeout(timeout_ms) > 0; }
   long malformed() const { return malformed_; }
+  // Messages without this farm key's valid, fresh, first-seen tag (0 without a key).
+  long unauthenticated() const { return unauthenticated_; }
   // Received messages thrown away by the test-only loss knob (SDA_TEST_LCM_DROP).
   long dropped() const { return dropped_; }
   const std::string& url() const { return url_; }
@@ -78,7 +96,8 @@ class LcmBus {
   lcm::LCM lcm_;
   std::vector<std::unique_ptr<Holder>> holders_;
   std::mutex publish_mutex_;
-  std::atomic<long> malformed_{0};
+  std::atomic<long> malformed_{0}, unauthenticated_{0};
+  std::unique_ptr<MessageSeal> seal_;
   // Test-only: SDA_TEST_LCM_DROP=0.2 drops 20 % of received messages, as a lossy network would,
   // chosen by a stream seeded with SDA_TEST_LCM_DROP_SEED (default 1).
   double drop_rate_ = 0;

@@ -1,5 +1,7 @@
 #include "coordinator/farm/farm_coordinator.h"
 
+#include "common/farm/message_seal.h"
+
 #include <arpa/inet.h>
 #include <ifaddrs.h>
 #include <net/if.h>
@@ -9,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -53,10 +56,18 @@ WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
   lcm::LogFile log(log_file, "r");
   if (!log.good()) throw std::runtime_error("cannot read the log " + log_file);
   WarmStart w;
+  const std::optional<MessageSeal> seal =
+      settings_.work.key ? std::optional<MessageSeal>(std::in_place, *settings_.work.key) : std::nullopt;
   while (const lcm::LogEvent* event = log.readNextEvent()) {
     if (event->channel != kCacheChannel) continue;
+    long size = event->datalen;
+    if (seal) size = seal->verify(event->channel, static_cast<const std::uint8_t*>(event->data), size);
+    if (size < 0) {
+      ++w.unauthenticated;
+      continue;
+    }
     try {
-      const auto m = decode<cache_entry_t>(event->data, static_cast<std::size_t>(event->datalen), "cache entry");
+      const auto m = decode<cache_entry_t>(event->data, static_cast<std::size_t>(size), "cache entry");
       if (m.scene_hash != scene_hash_) {
         ++w.other_scenes;
         continue;

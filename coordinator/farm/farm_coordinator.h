@@ -27,6 +27,7 @@ struct WarmStart {
   int entries = 0;       // outcomes of this scene, preloaded
   int other_scenes = 0;  // entries of other scenes, ignored
   int malformed = 0;
+  int unauthenticated = 0;  // with a farm key: entries without its tag
 };
 
 class FarmCoordinator {

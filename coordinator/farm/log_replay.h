@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/farm/farm_key.h"
 #include "common/search/job.h"
 
 namespace sda {
@@ -49,11 +50,13 @@ struct Replay {
   std::vector<ReplayWorker> workers;
   std::vector<ReplayProgress> progress;
   std::int64_t malformed = 0;  // messages of the plan that did not decode (counted, skipped)
+  std::int64_t unauthenticated = 0;  // with a farm key: messages without its tag (skipped)
 };
 
 // Reads `log_file`. The plan is `plan_id`, or, if empty, the last plan that finished in the log
-// (else the last one seen). Throws std::runtime_error when the file is unreadable or holds no plan.
-Replay replay_log(const std::string& log_file, const std::string& plan_id = "");
+// (else the last one seen). A keyed farm's log needs its `key`. Throws std::runtime_error when the
+// file is unreadable or holds no plan.
+Replay replay_log(const std::string& log_file, const std::string& plan_id = "", const FarmKey* key = nullptr);
 
 // The timeline and the plan, for a terminal.
 std::string replay_summary(const Replay& replay);

@@ -1,5 +1,7 @@
 #include "coordinator/farm/zmq_dispatcher.h"
 
+#include "common/farm/zap_handler.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -36,6 +38,12 @@ struct ZmqDispatcher::Impl {
     router.set(zmq::sockopt::linger, 0);
     // Workers send requests and outcomes, a few kB each: a larger frame is dropped unread.
     router.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(16u << 20));
+    if (settings.key) {
+      zap = std::make_unique<ZapHandler>(context, settings.key->client_public);
+      router.set(zmq::sockopt::zap_domain, "sda");
+      router.set(zmq::sockopt::curve_server, 1);
+      router.set(zmq::sockopt::curve_secretkey, settings.key->server_secret);
+    }
     router.bind(endpoint);
     blob = encode(to_wire(scene, header()));
   }
@@ -205,6 +213,7 @@ struct ZmqDispatcher::Impl {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
 
+  std::unique_ptr<ZapHandler> zap;  // before the router: it must outlive the handshakes it answers
   zmq::socket_t router;
   SceneBundle scene;
   std::vector<std::uint8_t> blob;

@@ -7,10 +7,13 @@
 // Everything happens on the caller's thread, inside submit() and wait_any().
 #pragma once
 
+#include <optional>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "common/farm/farm_key.h"
 #include "common/farm/scene_bundle.h"
 #include "common/farm/zmq_context.h"
 #include "common/search/job_dispatcher.h"
@@ -22,6 +25,8 @@ struct WorkPlaneSettings {
   std::string plan_id;
   double job_deadline = 600;   // [s] a job out longer than this is given to another worker
   double worker_silence = 10;  // [s] a worker not heard from for this long is gone; its jobs are redone
+  // With a key, the ROUTER is a CURVE server that lets in only the farm's workers (docs/security.md).
+  std::optional<FarmKey> key = std::nullopt;
 };
 
 struct WorkPlaneCounters {

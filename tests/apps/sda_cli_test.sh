@@ -32,6 +32,15 @@ expect predict-top-accepted 0 "verdict +accepted" -- "$sda" predict "$root/scene
 expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
 expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active lid
 expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
+keydir="$(mktemp -d)"
+expect keygen 0 "farm key written to .*farm.key \(mode 600\)" -- "$sda" farm keygen -o "$keydir/farm.key"
+expect keygen-mode 0 "^600$" -- stat -c %a "$keydir/farm.key"
+expect keygen-no-overwrite 2 "exists; --force replaces it" -- "$sda" farm keygen -o "$keydir/farm.key"
+expect keygen-force 0 "farm key written" -- "$sda" farm keygen -o "$keydir/farm.key" --force
+expect keygen-needs-output 2 "expected -o FILE" -- "$sda" farm keygen
+echo "server_public short" > "$keydir/bad.key"
+expect replay-bad-key 2 "bad.key:1: server_public must be a 40-character Z85 CURVE key" -- "$sda" replay "$keydir/none.lcmlog" --farm-key "$keydir/bad.key"
+rm -rf "$keydir"
 report="$(mktemp)"
 expect plan-three-cartons 0 "best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --report "$report"
 expect plan-report-json 0 '"order": \[' -- cat "$report"

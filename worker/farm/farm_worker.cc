@@ -47,6 +47,11 @@ struct FarmWorker::Impl {
     dealer.set(zmq::sockopt::linger, 0);
     // Larger frames are dropped by ZeroMQ before they are read: the biggest is a scene bundle.
     dealer.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kMaxBundleBytes + (1u << 20)));
+    if (settings.key) {
+      dealer.set(zmq::sockopt::curve_serverkey, settings.key->server_public);
+      dealer.set(zmq::sockopt::curve_publickey, settings.key->client_public);
+      dealer.set(zmq::sockopt::curve_secretkey, settings.key->client_secret);
+    }
     dealer.connect(settings.coordinator);
   }
 

@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "common/farm/farm_key.h"
 #include "common/farm/zmq_context.h"
 #include "common/scene/scene.h"
 #include "common/search/simulator.h"
@@ -26,6 +28,7 @@ struct FarmWorkerSettings {
   std::filesystem::path scene_dir;     // where received scene bundles are unpacked
   double request_interval = 1.0;       // [s] between work requests when nothing else happens
   std::shared_ptr<LiveBounds> bounds;  // bounds heard on LCM, applied to running jobs (optional)
+  std::optional<FarmKey> key = std::nullopt;  // CURVE to a coordinator that has the same key
 };
 
 struct FarmWorkerCounters {

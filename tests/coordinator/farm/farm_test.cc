@@ -96,6 +96,44 @@ TEST(Farm, SyntheticPlanOverZeroMqEqualsTheEmbeddedPlan) {
   EXPECT_EQ(dispatcher.counters().malformed, 0);
 }
 
+TEST(Farm, WithAFarmKeyOnlyWorkersHoldingItGetWork) {
+  // CURVE over loopback TCP. Three workers cannot take part: one without a key, one with
+  // another farm's, one with this farm's server key but a client key of its own (the ZAP
+  // handler refuses it). The plan is the embedded one, all of it done by the fourth.
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(77);
+  const Configuration root = synthetic_configuration(5);
+  const FarmKey key = generate_farm_key(), other = generate_farm_key();
+  ZmqContext context;
+  WorkPlaneSettings settings{"sda", "plan-k"};
+  settings.key = key;
+  ZmqDispatcher dispatcher(context, "tcp://127.0.0.1:*", bundle_scene(kScene, scene), settings);
+  FarmKey impostor = key;
+  impostor.client_public = other.client_public;
+  impostor.client_secret = other.client_secret;
+  std::vector<std::unique_ptr<FarmWorker>> workers;
+  for (const std::optional<FarmKey>& k : {std::optional<FarmKey>{}, std::optional<FarmKey>{other},
+                                          std::optional<FarmKey>{impostor}, std::optional<FarmKey>{key}}) {
+    FarmWorkerSettings s;
+    s.coordinator = dispatcher.endpoint();
+    s.worker_id = "keyed-" + std::to_string(workers.size());
+    s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-key-test-" + std::to_string(::getpid()));
+    s.request_interval = 0.1;
+    s.key = k;
+    workers.push_back(std::make_unique<FarmWorker>(context, s, synthetic(77)));
+  }
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  for (auto& w : workers) threads.emplace_back([&w, &stop] { w->run(stop); });
+  const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
+  stop = true;
+  for (auto& t : threads) t.join();
+  expect_same_plan(farm, embedded(sim, scene, root));
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(workers[i]->counters().jobs, 0) << "worker " << i;
+  EXPECT_GT(workers[3]->counters().jobs, 0);
+  EXPECT_EQ(dispatcher.counters().malformed, 0);
+}
+
 TEST(Farm, SimbodyPlanOverZeroMqEqualsTheEmbeddedPlan) {
   const std::string file = std::string(SDA_SOURCE_DIR) + "/scenes/examples/three_cartons.yaml";
   const Scene scene = load_scene(file);

@@ -19,8 +19,10 @@
 #include "coordinator/farm/farm_coordinator.h"
 #include "coordinator/farm/zmq_dispatcher.h"
 #include "coordinator/search/planner.h"
+#include "common/farm/farm_key.h"
 #include "sda/bound_t.hpp"
 #include "sda/heartbeat_t.hpp"
+#include "tests/doubles/settles_as_given.h"
 #include "worker/farm/worker_process.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
@@ -109,6 +111,70 @@ TEST(HostileInput, AWorkerSurvivesBadPacketsAndAnEndpointZeroMqRefusesThenWorksF
   // The scene bundle it unpacked went with it.
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() /
                                        ("sda-worker-" + std::to_string(::getpid()))));
+}
+
+// The synthetic simulator, stopping as the Simbody one does when the farm's live bound says the
+// step can no longer matter: what a fake bound exploits.
+class SyntheticHeedingLiveBounds final : public SettlesAsGiven {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o = inner_.simulate(job);
+    if (o.status == OutcomeStatus::ok && job.live_budget && o.costs.value(job.cost) > job.live_budget())
+      o.status = OutcomeStatus::exceeds_budget;
+    return o;
+  }
+
+ private:
+  SyntheticSimulator inner_{3};
+};
+
+TEST(HostileInput, AKeyedFarmIgnoresAStrangersBoundsAndPlansExactly) {
+  // Without a key, an SDA_BOUND of 0, spammed, had every job stop at its budget and run again.
+  // With one, the stranger's bounds lack the farm key's tag: counted and dropped, and the
+  // keyed farm does exactly the work of a plan made alone.
+  const Scene scene = load_scene(kScene);
+  const FarmKey key = generate_farm_key();
+  LcmBus bus("memq://");
+  bus.authenticate_with(key);
+  ZmqContext context;
+  WorkerProcessSettings ws;
+  ws.worker.threads = 1;
+  ws.worker.request_interval = 0.1;
+  ws.worker.key = key;
+  WorkerProcess worker(context, bus, ws, [](const Scene&) { return std::make_unique<SyntheticHeedingLiveBounds>(); });
+  std::atomic<bool> stop{false};
+  std::thread worker_thread([&] { worker.run(stop); });
+  std::thread stranger([&] {
+    bound_t zero{};
+    zero.farm_id = "sda";
+    zero.plan_id = "plan-keyed";
+    zero.limit = zero.best = 0;
+    for (int i = 0; i < 2000 && !stop; ++i) {
+      zero.utime = now_utime();
+      bus.publish_bytes(kBoundChannel, encode(zero));
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+  FarmCoordinatorSettings settings;
+  settings.bind = "tcp://127.0.0.1:5731";
+  settings.work = {"sda", "plan-keyed"};
+  settings.work.key = key;
+  PlannerSettings planner;
+  planner.time_limit = 60;  // a farm that cannot do the work stops instead of hanging the suite
+  FarmCoordinator coordinator(context, bus, scene, bundle_scene(kScene, scene), planner, settings);
+  const Configuration root = synthetic_configuration(4);
+  const Plan plan = coordinator.plan(root);
+  stop = true;
+  stranger.join();
+  worker_thread.join();
+
+  const Plan alone = planned_alone(scene, 3, root);
+  EXPECT_EQ(plan.status, PlanStatus::optimal);
+  ASSERT_FALSE(plan.ranked.empty());
+  EXPECT_EQ(plan.ranked.front().order, alone.ranked.front().order);
+  EXPECT_EQ(plan.statistics.simulated, alone.statistics.simulated);
+  EXPECT_EQ(plan.statistics.simulations_run, alone.statistics.simulations_run);  // none rerun
+  EXPECT_GT(worker.refused().unauthenticated, 0);
 }
 
 // A peer on the coordinator's work plane that sends whatever bytes it is given.
