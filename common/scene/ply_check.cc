@@ -86,10 +86,12 @@ class Values {
 }  // namespace
 
 std::string ply_problem(const std::string& bytes) {
-  const std::size_t end = bytes.find("end_header");
+  const std::size_t end = bytes.find("\nend_header");
   if (bytes.rfind("ply", 0) != 0 || end == std::string::npos) return "is not a PLY file (no ply ... end_header)";
-  const std::size_t body = bytes.find('\n', end);
+  const std::size_t body = bytes.find('\n', end + 1);
   if (body == std::string::npos) return "ends in its header";
+  const std::string last = bytes.substr(end + 1, body - end - 1);
+  if (last != "end_header" && last != "end_header\r") return "has '" + last + "' for its end_header line";
   std::istringstream header(bytes.substr(0, end));
   std::string line;
   int format = -1;
@@ -98,6 +100,7 @@ std::string ply_problem(const std::string& bytes) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    if (keyword == "ply" || keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "format") {
       std::string name;
       words >> name;
@@ -138,13 +141,29 @@ std::string ply_problem(const std::string& bytes) {
       }
       words >> p.name;
       elements.back().properties.push_back(p);
+    } else if (!keyword.empty()) {
+      return "has the unknown PLY header line '" + line.substr(0, 40) + "'";
     }
   }
   if (format < 0) return "has no PLY format line";
   std::uint64_t vertices = 0, faces = 0;
   for (const Element& e : elements) {
-    if (e.name == "vertex") vertices = e.count;
-    if (e.name == "face") faces = e.count;
+    std::string names;
+    int lists = 0;
+    for (const Property& p : e.properties) {
+      names += " " + p.name;
+      lists += p.count_size > 0;
+    }
+    if (e.name == "vertex") {
+      vertices = e.count;
+      if (names.find(" x") == std::string::npos || names.find(" y") == std::string::npos ||
+          names.find(" z") == std::string::npos)
+        return "has vertices without x, y and z";
+    }
+    if (e.name == "face") {
+      faces = e.count;
+      if (lists != 1) return "has faces without exactly one list of vertex indices";
+    }
   }
   // Without them assimp hangs on what follows the header (found by fuzz_scene under libFuzzer).
   if (vertices == 0 || faces == 0) return "declares no vertices or no faces";

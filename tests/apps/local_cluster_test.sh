@@ -33,4 +33,15 @@ check "warm start: exit code 0" "[ $? -eq 0 ]"
 check "warm start: same plan" "same_plan '$out/report.json' '$out/warm/report.json'"
 check "warm start: nothing simulated again" "grep -q 'simulations run 0,' '$out/warm/plan.txt'"
 check "warm start: the log's outcomes were read" "grep -q 'warm start from .*: [1-9][0-9]* outcomes of this scene' '$out/warm/coordinator.txt'"
-finish "$out" "$out/warm"
+# A keyed farm: the same plan; its log replays with the key, and without it holds no plan.
+"$sda" farm keygen -o "$out/farm.key" > /dev/null
+timeout 300 "$root/scripts/local-cluster" --workers 2 --farm-key "$out/farm.key" --out "$out/keyed" \
+  "$root/scenes/examples/three_cartons.yaml" > "$out/keyed-stdout.txt" 2>&1
+check "keyed: exit code 0" "[ $? -eq 0 ]"
+check "keyed: same plan" "same_plan '$out/report.json' '$out/keyed/report.json'"
+check "keyed: no message refused" "grep -q 'control plane: 0 messages without the farm key' '$out/keyed/plan.txt'"
+"$sda" replay "$out/keyed/farm.lcmlog" --farm-key "$out/farm.key" > "$out/keyed-replay.txt" 2>&1
+check "keyed: replay with the key" "[ $? -eq 0 ] && grep -q '1. top .* ok, access grasp' '$out/keyed-replay.txt'"
+"$sda" replay "$out/keyed/farm.lcmlog" > "$out/keyed-replay-plain.txt" 2>&1
+check "keyed: without the key the log is refused" "[ $? -ne 0 ]"
+finish "$out" "$out/warm" "$out/keyed"

@@ -29,9 +29,9 @@ function(sda_add_fuzzer name)
   target_compile_definitions(${name} PRIVATE SDA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 endfunction()
 
-sda_add_fuzzer(fuzz_wire SOURCES fuzz_wire.cc LIBS sda::common_farm MUTATIONS 3000
+sda_add_fuzzer(fuzz_wire SOURCES fuzz_wire.cc LIBS sda::common_farm MUTATIONS 10000
                CORPUS ${SDA_FUZZ_SEEDS}/wire)
-sda_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cc LIBS sda::common_scene MUTATIONS 40
+sda_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cc LIBS sda::common_scene MUTATIONS 200
                CORPUS ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/tests/data)
-sda_add_fuzzer(fuzz_bundle SOURCES fuzz_bundle.cc LIBS sda::common_farm MUTATIONS 100
+sda_add_fuzzer(fuzz_bundle SOURCES fuzz_bundle.cc LIBS sda::common_farm MUTATIONS 1000
                CORPUS ${SDA_FUZZ_SEEDS}/bundle)

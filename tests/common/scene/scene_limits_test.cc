@@ -129,6 +129,11 @@ TEST_F(SceneLimits, ATruncatedPlyOrAFaceOfTwoVerticesIsRefusedBeforeAssimpAborts
   // No elements at all, and bytes after the header: assimp never returned (libFuzzer's timeout).
   write("none.ply", "ply\nformat ascii 1.0\nend_header\n\xff\xfe" "5 -0.5\n3 0 2 3\n");
   EXPECT_THAT(error_of(mesh_scene("none.ply")), HasSubstr("declares no vertices or no faces"));
+  // Faces whose list property is misspelt, so that they have none: the same hang.
+  std::string misspelt = header;
+  misspelt.replace(misspelt.find("property list"), 8, "prop'erty");
+  write("misspelt.ply", misspelt + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_THAT(error_of(mesh_scene("misspelt.ply")), HasSubstr("unknown PLY header line 'prop'erty"));
   // The same tetrahedron whole loads: 1/6 of the 0.1 m cube it spans.
   write("whole.ply", header + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
   EXPECT_NEAR(volume(parse(mesh_scene("whole.ply")).objects[0].shape), 0.001 / 6, 1e-12);
