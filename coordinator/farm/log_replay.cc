@@ -94,8 +94,14 @@ std::string choose_plan(const std::vector<Event>& events, const std::string& req
     }
     if (chosen.empty()) chosen = last_seen;
   }
-  if (chosen.empty())
-    throw std::runtime_error(log_file + ": no plan in this log (no SDA_PROGRESS or SDA_PLAN message)");
+  if (chosen.empty()) {
+    // A keyed farm's messages end in a tag: without the key they do not decode as one message.
+    bool tagged = false;
+    for (const auto& e : events)
+      tagged = tagged || (e.channel == kPlanChannel && e.data.size() > MessageSeal::kTailBytes);
+    throw std::runtime_error(log_file + ": no plan in this log (no SDA_PROGRESS or SDA_PLAN message" +
+                             (tagged ? " that decodes: if the farm ran with a key, give --farm-key)" : ")"));
+  }
   return chosen;
 }
 

@@ -43,5 +43,5 @@ check "keyed: no message refused" "grep -q 'control plane: 0 messages without th
 "$sda" replay "$out/keyed/farm.lcmlog" --farm-key "$out/farm.key" > "$out/keyed-replay.txt" 2>&1
 check "keyed: replay with the key" "[ $? -eq 0 ] && grep -q '1. top .* ok, access grasp' '$out/keyed-replay.txt'"
 "$sda" replay "$out/keyed/farm.lcmlog" > "$out/keyed-replay-plain.txt" 2>&1
-check "keyed: without the key the log is refused" "[ $? -ne 0 ]"
+check "keyed: without the key the log is refused" "[ $? -ne 0 ] && grep -q 'give --farm-key' '$out/keyed-replay-plain.txt'"
 finish "$out" "$out/warm" "$out/keyed"

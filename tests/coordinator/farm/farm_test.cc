@@ -374,15 +374,20 @@ class RawPeer {
   zmq::socket_t socket_;
 };
 
-TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
-  const Scene scene = load_scene(kScene);
-  const SceneBundle bundle = bundle_scene(kScene, scene);
-  ZmqContext context;
-  ZmqDispatcher dispatcher(context, "inproc://farm-duplicates", bundle, {"sda", "plan-d"});
+// Job 1: removing the first of three synthetic objects, the job the raw-peer tests answer.
+Job first_of_three() {
   Job job;
   job.configuration = synthetic_configuration(3);
   job.active = job.configuration.objects[0];
   job.id = 1;
+  return job;
+}
+
+TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
+  const SceneBundle bundle = bundle_scene(kScene, load_scene(kScene));
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-duplicates", bundle, {"sda", "plan-d"});
+  Job job = first_of_three();
   const Configuration child = without(job.configuration, job.active);
   std::thread peer_thread([&] {
     RawPeer peer(context, dispatcher.endpoint());
@@ -417,14 +422,10 @@ TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
   // A stranger learns a job id (heartbeats and the cache channel carry the plan) and answers it
   // first; the worker leased the job answers with a child that is not the job's, then with a
   // cost below what passive objects can cost; then truthfully. Only the last one counts.
-  const Scene scene = load_scene(kScene);
-  const SceneBundle bundle = bundle_scene(kScene, scene);
+  const SceneBundle bundle = bundle_scene(kScene, load_scene(kScene));
   ZmqContext context;
   ZmqDispatcher dispatcher(context, "inproc://farm-spoofed", bundle, {"sda", "plan-s"});
-  Job job;
-  job.configuration = synthetic_configuration(3);
-  job.active = job.configuration.objects[0];
-  job.id = 1;
+  const Job job = first_of_three();
   const Configuration child = without(job.configuration, job.active);
   std::thread peers([&] {
     RawPeer leased(context, dispatcher.endpoint(), "leased");
