@@ -62,7 +62,7 @@ Message decode(const void* data, std::size_t size, const char* what) {
   const auto malformed = [&](const std::string& why) {
     return WireError(std::string("malformed ") + what + " message (" + std::to_string(size) + " bytes): " + why);
   };
-  const wire_schema::Layout* layout = wire_schema::layout(Message::getTypeName());
+  static const wire_schema::Layout* const layout = wire_schema::layout(Message::getTypeName());  // once per type
   if (!layout) throw malformed(std::string("no wire layout for ") + Message::getTypeName());
   if (size > 0x7fffffff) throw malformed("larger than 2 GiB");
   if (std::string error = wire_schema::check(*layout, static_cast<const std::uint8_t*>(data), size); !error.empty())

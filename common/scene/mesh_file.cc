@@ -31,15 +31,21 @@ TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
   const std::uintmax_t size = std::filesystem::file_size(file);
   if (size > kMaxMeshFileBytes)
     throw refused(file, "is " + std::to_string(size) + " bytes, more than " + std::to_string(kMaxMeshFileBytes));
-  if (extension == ".ply")
-    if (std::string problem = ply_problem(read_text_file(file)); !problem.empty()) throw refused(file, problem);
   Assimp::Importer importer;
   // Keep only geometry: normals, colours and materials play no part in contact or cost.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_COLORS | aiComponent_TEXCOORDS | aiComponent_MATERIALS);
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                              aiProcess_RemoveComponent | aiProcess_SortByPType |
-                                                              aiProcess_FindDegenerates);
+  const unsigned steps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_RemoveComponent |
+                         aiProcess_SortByPType | aiProcess_FindDegenerates;
+  const aiScene* scene = nullptr;
+  if (extension == ".ply") {
+    // Read once: checked whole (ply_check.h), then parsed from the same bytes.
+    const std::string bytes = read_text_file(file);
+    if (std::string problem = ply_problem(bytes); !problem.empty()) throw refused(file, problem);
+    scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), steps, "ply");
+  } else {
+    scene = importer.ReadFile(file.string(), steps);
+  }
   if (scene == nullptr)
     throw refused(file, std::string("could not be read: ") + importer.GetErrorString());
 

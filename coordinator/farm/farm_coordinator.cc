@@ -1,7 +1,5 @@
 #include "coordinator/farm/farm_coordinator.h"
 
-#include "common/farm/message_seal.h"
-
 #include <arpa/inet.h>
 #include <ifaddrs.h>
 #include <net/if.h>
@@ -11,16 +9,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
 #include <thread>
 
-#include <lcm/lcm-cpp.hpp>
 
 #include "common/farm/lcm_bus.h"
 #include "common/farm/wire.h"
+#include "coordinator/farm/log_events.h"
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
 #include "sda/heartbeat_t.hpp"
@@ -53,21 +50,15 @@ double or_negative(double v) { return std::isfinite(v) ? v : -1.0; }
 }  // namespace
 
 WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
-  lcm::LogFile log(log_file, "r");
-  if (!log.good()) throw std::runtime_error("cannot read the log " + log_file);
   WarmStart w;
-  const std::optional<MessageSeal> seal =
-      settings_.work.key ? std::optional<MessageSeal>(std::in_place, *settings_.work.key) : std::nullopt;
-  while (const lcm::LogEvent* event = log.readNextEvent()) {
-    if (event->channel != kCacheChannel) continue;
-    long size = event->datalen;
-    if (seal) size = seal->verify(event->channel, static_cast<const std::uint8_t*>(event->data), size);
-    if (size < 0) {
-      ++w.unauthenticated;
-      continue;
-    }
+  std::int64_t unauthenticated = 0;
+  const std::vector<LoggedMessage> messages =
+      read_log(log_file, settings_.work.key ? &*settings_.work.key : nullptr, unauthenticated);
+  w.unauthenticated = static_cast<int>(unauthenticated);
+  for (const LoggedMessage& event : messages) {
+    if (event.channel != kCacheChannel) continue;
     try {
-      const auto m = decode<cache_entry_t>(event->data, static_cast<std::size_t>(size), "cache entry");
+      const auto m = decode<cache_entry_t>(event.data.data(), event.data.size(), "cache entry");
       if (m.scene_hash != scene_hash_) {
         ++w.other_scenes;
         continue;

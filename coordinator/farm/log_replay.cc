@@ -1,18 +1,16 @@
 #include "coordinator/farm/log_replay.h"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/farm/lcm_bus.h"
 #include "common/farm/message_seal.h"
+#include "coordinator/farm/log_events.h"
 #include "common/farm/wire.h"
 #include "coordinator/report/report_json.h"
 #include "sda/bound_t.hpp"
@@ -24,30 +22,7 @@
 namespace sda {
 namespace {
 
-struct Event {
-  std::string channel;
-  std::int64_t time;  // the logger's clock [µs]
-  std::vector<std::uint8_t> data;
-};
-
-// The log's events; with a farm key, only those with its tag, the tag taken off.
-std::vector<Event> read_events(const std::string& log_file, const FarmKey* key, std::int64_t& unauthenticated) {
-  lcm::LogFile log(log_file, "r");
-  if (!log.good()) throw std::runtime_error(log_file + ": cannot be read as an LCM log");
-  const std::optional<MessageSeal> seal = key ? std::optional<MessageSeal>(std::in_place, *key) : std::nullopt;
-  std::vector<Event> events;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    const auto* bytes = static_cast<const std::uint8_t*>(e->data);
-    long size = e->datalen;
-    if (seal) size = seal->verify(e->channel, bytes, static_cast<std::size_t>(size));
-    if (size < 0) {
-      ++unauthenticated;
-      continue;
-    }
-    events.push_back({e->channel, e->timestamp, std::vector<std::uint8_t>(bytes, bytes + size)});
-  }
-  return events;
-}
+using Event = LoggedMessage;
 
 template <typename T>
 bool decode_event(const Event& e, T& out) {
@@ -281,7 +256,7 @@ std::vector<ReplayStep> walk_sequence(const plan_summary_t& summary, const std::
 
 Replay replay_log(const std::string& log_file, const std::string& plan_id, const FarmKey* key) {
   Replay r;
-  const std::vector<Event> events = read_events(log_file, key, r.unauthenticated);
+  const std::vector<Event> events = read_log(log_file, key, r.unauthenticated);
   r.plan_id = choose_plan(events, plan_id, log_file);
   PlanFold fold(r);
   for (const auto& e : events) fold.add(e);

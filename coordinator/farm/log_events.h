@@ -1,0 +1,23 @@
+// The messages of an lcm-logger log, read once for every use of a log: the replay of a plan and
+// a coordinator's warm start. A keyed farm's log is read with its key.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/farm/farm_key.h"
+
+namespace sda {
+
+struct LoggedMessage {
+  std::string channel;
+  std::int64_t time;               // the logger's clock [µs]
+  std::vector<std::uint8_t> data;  // the message, its tag taken off
+};
+
+// Every message of the log; with a farm key, only those with its tag (the others are counted in
+// `unauthenticated`). Throws std::runtime_error when the file is not a readable LCM log.
+std::vector<LoggedMessage> read_log(const std::string& log_file, const FarmKey* key, std::int64_t& unauthenticated);
+
+}  // namespace sda
