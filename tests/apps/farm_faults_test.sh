@@ -28,6 +28,9 @@ stop_all() { for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done; wait 2
 
 # 1. Lossy control plane, and a worker joining mid-plan.
 export SDA_TEST_LCM_DROP=0.2
+# Seed 3 drops 3 of the first 8 messages each process receives. The default seed's first drop
+# is its 16th message, and a worker of a short plan sometimes hears fewer than that.
+export SDA_TEST_LCM_DROP_SEED=3
 "${netns[@]}" lcm-logger --lcm-url="$url" --force --quiet --flush-interval=50 "$out/lossy.lcmlog" > /dev/null 2>&1 &
 pids+=($!)
 "${netns[@]}" "${worker_cmd[@]}" --worker-id early > "$out/early.txt" 2>&1 &
@@ -41,7 +44,7 @@ pids+=($!)
 wait "$coordinator"
 code=$?
 stop_all
-unset SDA_TEST_LCM_DROP
+unset SDA_TEST_LCM_DROP SDA_TEST_LCM_DROP_SEED
 check "lossy: coordinator exit 0" "[ $code -eq 0 ]"
 check "lossy: same plan as sda plan" "same_plan '$out/lossy.json' '$out/embedded.json'"
 check "lossy: messages were really dropped" "grep -q 'LCM messages dropped (SDA_TEST_LCM_DROP)' '$out/early.txt' '$out/late.txt'"
