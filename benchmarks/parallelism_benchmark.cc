@@ -3,7 +3,8 @@
 // plan for each N with a replay simulator: every job answered after a fixed delay, by its
 // recorded outcome, or, for a job the recording lacks, by the synthetic simulator's (a pure
 // function of the job, no physics; named in the output). Every N sees the same answers, so the
-// plan must be the same. Efficiency = busy simulator time / (N · wall time).
+// plan must be the same. Efficiency = busy simulator time / (N · wall time); "useful" counts only
+// the simulations the search used, not speculation it never needed.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -141,8 +142,8 @@ int main(int argc, char** argv) {
                 std::string(sda::to_string(plan.status)).c_str());
   }
   std::printf("replay: %.0f ms per job, gap %g, time limit %g s\n", delay * 1000, replay_gap, replay_time);
-  std::printf("%6s %9s %10s %9s %11s %10s  %s\n", "N", "wall s", "jobs run", "synthetic", "efficiency", "best",
-              "best order");
+  std::printf("%6s %9s %10s %9s %9s %11s %8s %10s  %s\n", "N", "wall s", "jobs run", "synthetic", "used",
+              "efficiency", "useful", "best", "best order");
   for (int n : counts) {
     const ReplaySimulator replay(recorded, delay);
     sda::PlannerSettings settings;
@@ -154,8 +155,10 @@ int main(int argc, char** argv) {
     const sda::Plan plan = planner.plan(root);
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     const auto jobs = plan.statistics.simulations_run;
-    std::printf("%6d %9.2f %10lld %9lld %11.3f %10.4f  %s\n", n, wall, static_cast<long long>(jobs),
-                static_cast<long long>(replay.synthetic_jobs()), static_cast<double>(jobs) * delay / (n * wall),
+    const auto used = jobs - plan.statistics.simulations_unnecessary;
+    const auto busy = [&](std::int64_t count) { return static_cast<double>(count) * delay / (n * wall); };
+    std::printf("%6d %9.2f %10lld %9lld %9lld %11.3f %8.3f %10.4f  %s\n", n, wall, static_cast<long long>(jobs),
+                static_cast<long long>(replay.synthetic_jobs()), static_cast<long long>(used), busy(jobs), busy(used),
                 plan.ranked.empty() ? 0.0 : plan.ranked[0].cost, order_of(scene, plan).c_str());
     std::fflush(stdout);
   }

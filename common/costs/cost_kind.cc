@@ -24,4 +24,6 @@ std::optional<CostKind> parse_cost_kind(std::string_view name) {
 
 bool is_volume_cost(CostKind kind) { return kind == CostKind::swept_volume || kind == CostKind::weighted_swept_volume; }
 
+bool is_monotone_cost(CostKind kind) { return kind != CostKind::pose_shift; }
+
 }  // namespace sda

@@ -16,6 +16,8 @@ std::string_view to_string(CostKind kind);
 std::optional<CostKind> parse_cost_kind(std::string_view name);
 // True for c_v and c_w: at least 1 for every step with passive objects (the admissible bound).
 bool is_volume_cost(CostKind kind);
+// True for the costs whose running value never decreases: those a simulation may stop on.
+bool is_monotone_cost(CostKind kind);
 
 // Weights of the 6-D pose (x, y, z, roll, pitch, yaw) for c_w.
 using PoseWeights = std::array<double, 6>;

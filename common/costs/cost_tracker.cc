@@ -55,6 +55,4 @@ double CostTracker::running(CostKind kind) const {
   return value;
 }
 
-bool is_monotone_cost(CostKind kind) { return kind != CostKind::pose_shift; }
-
 }  // namespace sda

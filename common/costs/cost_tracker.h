@@ -29,7 +29,4 @@ class CostTracker {
   bool started_ = false;
 };
 
-// True for the costs whose running value never decreases: those a simulation may stop on.
-bool is_monotone_cost(CostKind kind);
-
 }  // namespace sda

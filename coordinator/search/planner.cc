@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <queue>
 #include <set>
 
 namespace sda {
@@ -45,6 +46,10 @@ struct Node {
   std::vector<int> removed;  // objects taken out so far, in order
   std::vector<PlanStep> steps;
   bool under_reused = false;  // below a node whose outcome came from the cache
+  // Its place in the search's visiting order: each step's cost and its object's rank among its
+  // siblings. Cheapest child first, equal costs in object order, so a node is visited before
+  // every node whose key is lexicographically greater (when neither is cut).
+  std::vector<std::pair<double, int>> visit_key;
 };
 
 // Thrown by the search's stop check to unwind the recursion; caught in Search::run.
@@ -58,6 +63,7 @@ struct Child {
   std::int64_t job = -1;  // the simulation asked for it, or −1
   bool have = false;
   bool from_cache = false;
+  bool speculative = false;  // its job was asked for ahead of the search
   Outcome outcome;
 };
 
@@ -77,6 +83,7 @@ class Search {
     const int n = static_cast<int>(root.objects.size());
     stats_.full_tree = full_tree_size(n);
     root_bound_ = lower_bound(root.objects.size());
+    for (std::size_t i = 0; i < root.objects.size(); ++i) rank_[root.objects[i]] = static_cast<int>(i);
     stats_.root = 1;
     Node node;
     node.configuration = root;
@@ -132,18 +139,17 @@ class Search {
 
     std::vector<Child*> order;
     for (Child& c : children) order.push_back(&c);
+    // On the stack from here, so that speculation while its children are awaited knows them open.
+    Frame frame{node.cost, k, &node.removed, &order, 0};
+    const FrameOnStack on_stack(frames_, frame);
     if (settings_.mode == SearchMode::best) {
-      for (Child* c : order) {
-        while (!c->have && c->job >= 0 && !arrived_.count(c->job) && in_flight_ < dispatcher_.capacity())
-          if (!prefetch_below(node, children)) break;
-        obtain(node, *c);
-      }
+      for (const Child& c : children)
+        if (c.have) propose(node, c.active, c.outcome);
+      for (Child* c : order) obtain(node, *c);
       std::stable_sort(order.begin(), order.end(), [&](const Child* a, const Child* b) {
         return step_cost(a->outcome) < step_cost(b->outcome);  // equal costs keep object order
       });
     }
-    Frame frame{node.cost, k, &order, 0};
-    const FrameOnStack on_stack(frames_, frame);
     for (std::size_t i = 0; i < order.size(); ++i) {
       frame.current = i;
       check_termination();
@@ -171,6 +177,7 @@ class Search {
   struct Frame {
     double cost;
     std::size_t k;
+    const std::vector<int>* removed;  // the node's path from the root
     const std::vector<Child*>* order;
     std::size_t current;
   };
@@ -228,7 +235,8 @@ class Search {
   void request(const Node& node, Child& c) {
     if (take_from_cache(node, c)) return;
     if (auto it = prefetched_.find(exact_key(node.configuration, c.active)); it != prefetched_.end()) {
-      c.job = it->second;  // already asked for while a simulator was idle
+      c.job = it->second.job;  // already asked for while a simulator was idle
+      c.speculative = true;
       prefetched_.erase(it);
       return;
     }
@@ -254,36 +262,113 @@ class Search {
     dispatcher_.submit(job);
     ++in_flight_;
     c.job = job.id;
+    if (settings_.mode == SearchMode::best) asked_[job.id] = {place_of(node), c.active};
   }
 
-  // While a simulator is idle and the search waits: ask for the children of the cheapest child
-  // known so far, which is the node the search expands next. Lowest priority, so they only fill
-  // idle time; consumed (or not) only when the search gets there, so the plan is unchanged.
-  // Returns false when there is nothing to prefetch.
-  bool prefetch_below(const Node& node, const std::vector<Child>& children) {
-    const Child* cheapest = nullptr;
-    for (const Child& c : children)
-      if (c.have && !has_infinite_cost(c.outcome.status) && c.outcome.child.objects.size() >= 2 &&
-          !prefetched_parents_.count(exact_key(c.outcome.child, -1)) &&
-          (!cheapest || step_cost(c.outcome) < step_cost(cheapest->outcome)))
-        cheapest = &c;
-    if (!cheapest) return false;
-    const double step = step_cost(cheapest->outcome);
-    if (cut(node.cost + step + lower_bound(node.configuration.objects.size() - 1))) return false;
-    prefetched_parents_.insert(exact_key(cheapest->outcome.child, -1));
-    Node next;
-    next.configuration = cheapest->outcome.child;
-    next.cost = node.cost + step;
-    next.removed = node.removed;
-    next.removed.push_back(cheapest->active);
-    for (int object : next.configuration.objects) {
-      Child g;
-      g.active = object;
-      if (settings_.use_cache && cache_.find(next.configuration, object)) continue;
-      submit(next, g, -1000000);
-      prefetched_[exact_key(next.configuration, object)] = g.job;
+  // Speculation. While a simulator would idle, ask for the children of the node known but not
+  // yet expanded that the search would visit first (Node::visit_key), unless the bound already
+  // cuts it. Candidates come from every outcome that arrives, speculative ones included, so
+  // speculation runs as far ahead as the idle simulators allow. Its jobs come after any the
+  // search waits on; the search consumes them (or not) only when it gets there, so the plan is
+  // unchanged. Returns false when there is nothing to speculate on.
+  bool speculate() {
+    while (!candidates_.empty()) {
+      const Candidate top = candidates_.top();
+      candidates_.pop();
+      const Node& next = top.node;
+      if (cut(top.value)) continue;
+      std::vector<double> key = exact_key(next.configuration, -1);
+      if (speculated_nodes_.count(key) || !open(next.removed)) continue;
+      if (speculated_nodes_.size() >= kMaxSpeculatedNodes) {
+        forget_closed_speculation();
+        if (speculated_nodes_.size() >= kMaxSpeculatedNodes) return false;
+      }
+      speculated_nodes_[std::move(key)] = next.removed;
+      bool submitted = false;
+      for (int object : next.configuration.objects) {
+        if (settings_.use_cache) {
+          if (const Outcome* hit = cache_.find(next.configuration, object)) {
+            propose(next, object, *hit);
+            continue;
+          }
+        }
+        std::vector<double> job_key = exact_key(next.configuration, object);
+        if (prefetched_.count(job_key)) continue;
+        Child g;
+        g.active = object;
+        submit(next, g, kSpeculationPriority);  // among equals first asked, first run: visiting order
+        std::vector<int> path = next.removed;
+        path.push_back(object);
+        prefetched_[std::move(job_key)] = {g.job, std::move(path)};
+        submitted = true;
+      }
+      if (submitted) return true;
     }
-    return true;
+    return false;
+  }
+
+  // A node without its steps (their outcomes), for speculation to remember.
+  static Node place_of(const Node& node) {
+    Node place;
+    place.configuration = node.configuration;
+    place.cost = node.cost;
+    place.removed = node.removed;
+    place.visit_key = node.visit_key;
+    return place;
+  }
+
+  // A node the search may expand: the child that removing `active` from `parent` gives.
+  void propose(const Node& parent, int active, const Outcome& outcome) {
+    if (settings_.mode != SearchMode::best || outcome.status != OutcomeStatus::ok) return;
+    const std::size_t k = parent.configuration.objects.size();
+    if (k < 3) return;  // its child has one object left: nothing to simulate below it
+    Candidate c;
+    c.node.configuration = outcome.child;
+    c.node.cost = parent.cost + step_cost(outcome);
+    c.node.removed = parent.removed;
+    c.node.removed.push_back(active);
+    c.node.visit_key = parent.visit_key;
+    c.node.visit_key.emplace_back(step_cost(outcome), rank_[active]);
+    c.value = c.node.cost + lower_bound(k - 1);
+    if (candidates_.size() >= kMaxCandidates) keep_useful_candidates();
+    if (candidates_.size() < kMaxCandidates) candidates_.push(std::move(c));
+  }
+
+  // Drops the candidates the search can no longer use: cut, or in a subtree it has left.
+  void keep_useful_candidates() {
+    std::priority_queue<Candidate> kept;
+    for (; !candidates_.empty(); candidates_.pop())
+      if (!cut(candidates_.top().value) && open(candidates_.top().node.removed)) kept.push(candidates_.top());
+    candidates_ = std::move(kept);
+  }
+
+  // Whether the search has still to visit the node at `path`: below an expansion under way, at
+  // or after the child it is visiting.
+  bool open(const std::vector<int>& path) const {
+    for (std::size_t f = frames_.size(); f-- > 0;) {
+      const Frame& frame = *frames_[f];
+      const std::vector<int>& at = *frame.removed;
+      if (at.size() >= path.size() || !std::equal(at.begin(), at.end(), path.begin())) continue;
+      const int next = path[at.size()];
+      for (std::size_t j = frame.current; j < frame.order->size(); ++j)
+        if ((*frame.order)[j]->active == next) return true;
+      return false;
+    }
+    return false;
+  }
+
+  // Drops speculation below nodes the search has left: their outcomes can no longer be used.
+  void forget_closed_speculation() {
+    for (auto it = prefetched_.begin(); it != prefetched_.end();) {
+      if (open(it->second.path)) {
+        ++it;
+        continue;
+      }
+      if (arrived_.erase(it->second.job) == 0) discard_.insert(it->second.job);
+      it = prefetched_.erase(it);
+    }
+    for (auto it = speculated_nodes_.begin(); it != speculated_nodes_.end();)
+      it = open(it->second) ? std::next(it) : speculated_nodes_.erase(it);
   }
 
   // The configuration's exact bits and the active object: prefetched jobs are matched exactly.
@@ -315,8 +400,17 @@ class Search {
     if (c.job < 0) request(node, c);
     c.outcome = wait_for(c.job);
     c.have = true;
-    if (c.outcome.status == OutcomeStatus::exceeds_budget &&
-        !cut(node.cost + step_cost(c.outcome) + lower_bound(node.configuration.objects.size() - 1))) {
+    const std::size_t k = node.configuration.objects.size();
+    const double budget = limit() - (node.cost + lower_bound(k - 1));
+    if (c.speculative && c.outcome.status != OutcomeStatus::exceeds_budget && is_monotone_cost(settings_.cost) &&
+        c.outcome.costs.value(settings_.cost) > budget) {
+      // Asked for ahead of the search, under a looser budget than it has now, and its cost passed
+      // the budget on the way to its end (ok, or a failure such as active_moved): a simulation
+      // asked for now would have stopped there. Take what that one would have proven, so that the
+      // cache and the statistics do not depend on how far ahead the simulators ran.
+      c.outcome.status = OutcomeStatus::exceeds_budget;
+    }
+    if (c.outcome.status == OutcomeStatus::exceeds_budget && !cut(node.cost + step_cost(c.outcome) + lower_bound(k - 1))) {
       // The budget was passed by less than the rounding of the sums that test the cut (ties:
       // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
       // end, without a budget and deaf to the farm's live bounds, so that asking again cannot
@@ -334,10 +428,16 @@ class Search {
     while (!arrived_.count(job)) {
       if ((settings_.interrupt && settings_.interrupt->load()) || elapsed() >= settings_.time_limit)
         check_termination();
+      while (in_flight_ < dispatcher_.capacity() && speculate()) {
+      }
       Outcome o = dispatcher_.wait_any();
       --in_flight_;
       ++stats_.simulations_run;
-      arrived_[o.job_id] = std::move(o);
+      if (auto it = asked_.find(o.job_id); it != asked_.end()) {
+        propose(it->second.parent, it->second.active, o);
+        asked_.erase(it);
+      }
+      if (discard_.erase(o.job_id) == 0) arrived_[o.job_id] = std::move(o);
       report_progress();
     }
     Outcome o = std::move(arrived_[job]);
@@ -374,6 +474,7 @@ class Search {
     child_node.configuration = c.outcome.child;
     child_node.cost = node.cost + step;
     child_node.removed.push_back(c.active);
+    child_node.visit_key.emplace_back(step, rank_[c.active]);
     child_node.steps.push_back({c.active, step, true, c.outcome});
     if (k - 1 == 1) {
       const int last = child_node.configuration.objects.front();
@@ -478,8 +579,31 @@ class Search {
   std::int64_t tree_nodes_left_out_ = 0;
   std::vector<RankedSequence> ranked_;
   std::map<std::int64_t, Outcome> arrived_;                 // outcomes received, not yet consumed
-  std::map<std::vector<double>, std::int64_t> prefetched_;  // exact (configuration, active) → job
-  std::set<std::vector<double>> prefetched_parents_;
+  // Speculation (speculate()): the nodes it may expand next, the jobs it asked for by exact
+  // (configuration, active), the nodes it expanded, and its jobs whose subtree the search left.
+  struct Candidate {
+    double value = 0;  // cost so far + bound, for the cut
+    Node node;         // without steps
+    // priority_queue's top is the greatest: here the node the search would visit first.
+    bool operator<(const Candidate& o) const { return o.node.visit_key < node.visit_key; }
+  };
+  struct Prefetched {
+    std::int64_t job;
+    std::vector<int> path;  // the node its outcome gives
+  };
+  struct Asked {  // where a job sits in the tree, until its outcome arrives
+    Node parent;   // without steps
+    int active;
+  };
+  static constexpr std::int64_t kSpeculationPriority = -1000000;  // below any node the search waits on
+  // Speculated nodes held at once: each holds up to k outcomes until the search gets there.
+  static constexpr std::size_t kMaxSpeculatedNodes = 4096;
+  static constexpr std::size_t kMaxCandidates = 20000;  // each holds a configuration
+  std::priority_queue<Candidate> candidates_;
+  std::map<std::vector<double>, Prefetched> prefetched_;
+  std::map<std::vector<double>, std::vector<int>> speculated_nodes_;  // exact configuration → path
+  std::set<std::int64_t> discard_;
+  std::map<std::int64_t, Asked> asked_;
   std::int64_t next_job_ = 1;
   std::int64_t in_flight_ = 0;
   std::int64_t used_ = 0;
@@ -488,6 +612,7 @@ class Search {
   std::vector<const Frame*> frames_;  // the expansions under way, root first
   double stopped_lower_bound_ = 0;
   double root_bound_ = 0;
+  std::map<int, int> rank_;  // object → its position in the root configuration
 };
 
 }  // namespace
