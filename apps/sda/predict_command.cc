@@ -12,6 +12,7 @@
 #include "common/scene/scene_error.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
+#include "coordinator/report/report_json.h"
 #include "worker/simbody/simbody_simulator.h"
 #include "worker/simulation/local_simulator.h"
 
@@ -118,11 +119,15 @@ int predict_command(const std::vector<std::string>& args) {
                 << "}, \"stats\": {\"simulated_time\": " << json_number(out.stats.simulated_time)
                 << ", \"wall_time\": " << json_number(out.stats.wall_time) << ", \"steps\": " << out.stats.steps
                 << ", \"peak_gripper_force\": " << json_number(out.stats.peak_gripper_force)
-                << ", \"settle_wall_time\": " << json_number(settled.stats.wall_time) << "}}\n";
+                << ", \"settle_wall_time\": " << json_number(settled.stats.wall_time)
+                << "}, \"attempts\": " << attempts_json(out).dump() << "}\n";
     } else {
       std::printf("remove '%s' from %s: %s%s%s\n", active.c_str(), scene.name.c_str(),
                   std::string(to_string(out.status)).c_str(), out.message.empty() ? "" : " — ", out.message.c_str());
       if (!out.grasp.empty()) std::printf("  grasp             %s\n", out.grasp.c_str());
+      for (const GraspAttempt& a : out.attempts)
+        std::printf("  given up          %s: %s, %s (%.2f s wall)\n", a.grasp.c_str(),
+                    std::string(to_string(a.status)).c_str(), a.message.c_str(), a.wall_time);
       std::printf(
           "  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
           "  weighted_swept    %.4f\n",

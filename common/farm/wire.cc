@@ -65,6 +65,7 @@ void require_active_in(const Configuration& configuration, int active, const std
 
 // More samples per job than this is a corrupt or hostile message, not a plan.
 constexpr int kMaxSamples = 1000;
+constexpr int kMaxGraspAttempts = 64;  // a worker tries SimulationSettings::max_grasp_attempts (4)
 
 std::int64_t now_utime() {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -153,6 +154,13 @@ outcome_t to_wire(const Outcome& o, const WireHeader& header, const std::string&
   m.simulated_time = o.stats.simulated_time;
   m.wall_time = o.stats.wall_time;
   m.steps = o.stats.steps;
+  for (const GraspAttempt& a : o.attempts) {
+    m.attempt_grasps.push_back(a.grasp);
+    m.attempt_statuses.push_back(static_cast<std::int8_t>(a.status));
+    m.attempt_messages.push_back(a.message);
+    m.attempt_wall_times.push_back(a.wall_time);
+  }
+  m.num_attempts = static_cast<std::int32_t>(o.attempts.size());
   return m;
 }
 
@@ -173,6 +181,17 @@ Outcome from_wire(const outcome_t& m) {
   o.release_time = m.release_time;
   o.stats = {m.simulated_time, m.wall_time, m.steps};
   o.worker = m.worker_id;
+  if (m.num_attempts < 0 || m.num_attempts > kMaxGraspAttempts)
+    throw WireError("outcome of job " + std::to_string(m.job_id) + ": " + std::to_string(m.num_attempts) +
+                    " grasp attempts, more than " + std::to_string(kMaxGraspAttempts));
+  for (std::int32_t i = 0; i < m.num_attempts; ++i) {
+    const auto status = m.attempt_statuses[i];
+    if (status < outcome_t::STATUS_OK || status > outcome_t::STATUS_GRIPPER_BLOCKED)
+      throw WireError("outcome of job " + std::to_string(m.job_id) + ": grasp attempt " + std::to_string(i) +
+                      " has unknown status " + std::to_string(status));
+    o.attempts.push_back({m.attempt_grasps[i], static_cast<OutcomeStatus>(status), m.attempt_messages[i],
+                          m.attempt_wall_times[i]});
+  }
   return o;
 }
 

@@ -27,7 +27,10 @@ const Layout bound{"bound_t",
 const Layout outcome{"outcome_t",
                      {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), i64("job_id"), str("worker_id"),
                       i8("status"), sub("costs", costs), sub("child", configuration), str("grasp"), str("message"),
-                      f64("grasp_time"), f64("release_time"), f64("simulated_time"), f64("wall_time"), i64("steps")}};
+                      f64("grasp_time"), f64("release_time"), f64("simulated_time"), f64("wall_time"), i64("steps"),
+                      i32("num_attempts"), array(str("attempt_grasps"), "num_attempts"),
+                      array(i8("attempt_statuses"), "num_attempts"), array(str("attempt_messages"), "num_attempts"),
+                      array(f64("attempt_wall_times"), "num_attempts")}};
 const Layout cache_entry{"cache_entry_t",
                          {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("scene_hash"),
                           sub("configuration", configuration), i32("active"), sub("outcome", outcome)}};

@@ -99,12 +99,16 @@ ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d
   return p;
 }
 
-double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b) {
+namespace {
+
+// The least overlap over the separating-axis candidates; with `stop_when_separated`, the first
+// non-positive one found.
+double least_overlap(const ConvexPolytope& a, const ConvexPolytope& b, bool stop_when_separated) {
   if (a.vertices.empty() || b.vertices.empty()) return -std::numeric_limits<double>::infinity();
   double depth = std::numeric_limits<double>::infinity();
   auto consider = [&](const Eigen::Vector3d& axis) {
     depth = std::min(depth, overlap_along(a, b, axis));
-    return depth <= 0;  // a separating axis: no need to look further
+    return stop_when_separated && depth <= 0;
   };
   for (const auto& n : a.face_normals)
     if (consider(n)) return depth;
@@ -118,5 +122,11 @@ double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b) {
     }
   return depth;
 }
+
+}  // namespace
+
+double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b) { return least_overlap(a, b, true); }
+
+double separation(const ConvexPolytope& a, const ConvexPolytope& b) { return -least_overlap(a, b, false); }
 
 }  // namespace sda

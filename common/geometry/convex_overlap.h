@@ -24,4 +24,8 @@ ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d
 // cross products is the minimum over all directions.
 double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b);
 
+// The widest gap between them over the same axes: a lower bound on their distance, exact for two
+// boxes side by side; minus the penetration depth when they overlap. Dearer: it tests every axis.
+double separation(const ConvexPolytope& a, const ConvexPolytope& b);
+
 }  // namespace sda

@@ -29,6 +29,23 @@ double EnvironmentOverlap::depth(const ConvexPolytope& body, std::size_t part) c
   return deepest;
 }
 
+double EnvironmentOverlap::clearance(const ConvexPolytope& body) const {
+  double least = INFINITY;
+  for (std::size_t part = 0; part < pieces_.size(); ++part) {
+    if (const auto* plane = std::get_if<PlaneShape>(&(*parts_)[part].geometry)) {
+      for (const auto& v : body.vertices) least = std::min(least, plane->normal.dot(v) - plane->offset);
+      continue;
+    }
+    for (const auto& piece : pieces_[part]) {
+      // Boxes apart are at least their bounds' gap apart; the full test only where they are close.
+      const Eigen::Vector3d gap =
+          (piece.bounds.min() - body.bounds.max()).cwiseMax(body.bounds.min() - piece.bounds.max()).cwiseMax(0.0);
+      least = std::min(least, gap.maxCoeff() > least ? gap.maxCoeff() : separation(body, piece));
+    }
+  }
+  return least;
+}
+
 EnvironmentContact EnvironmentOverlap::deepest(const ConvexPolytope& body) const {
   EnvironmentContact contact;
   contact.depth = -INFINITY;

@@ -19,6 +19,9 @@ class EnvironmentOverlap {
   explicit EnvironmentOverlap(const std::vector<EnvironmentPart>& environment);
 
   EnvironmentContact deepest(const ConvexPolytope& body) const;
+  // The least separation (convex_overlap.h) from any part: a lower bound on the distance to the
+  // environment, negative when the body is in it; infinite with no environment.
+  double clearance(const ConvexPolytope& body) const;
   // Depth into one part.
   double depth(const ConvexPolytope& body, std::size_t part) const;
 

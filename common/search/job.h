@@ -87,12 +87,21 @@ struct SimulationStats {
   double peak_gripper_force = 0;  // [N] the largest net contact force on the gripper at a sample
 };
 
+// A grasp candidate given up before the one an outcome reports: blocked on its approach.
+struct GraspAttempt {
+  std::string grasp;
+  OutcomeStatus status = OutcomeStatus::gripper_blocked;
+  std::string message;
+  double wall_time = 0;  // [s]
+};
+
 struct Outcome {
   std::int64_t job_id = 0;
   OutcomeStatus status = OutcomeStatus::ok;
   Costs costs;                                 // over the passive objects; meaningful for ok and exceeds_budget
   Configuration child;                         // the passive objects' final poses: the next configuration
-  std::string grasp;                           // the grasp candidate used: "access" or "top"
+  std::string grasp;                           // the grasp candidate used: "access", "top", …
+  std::vector<GraspAttempt> attempts;          // candidates given up before it, in the order tried
   double grasp_time = 0;                       // [s] from the start of the action: end of T1
   double release_time = 0;                     // [s] end of T2
   std::string message;                         // a human-readable reason for a non-ok status

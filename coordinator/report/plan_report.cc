@@ -98,6 +98,7 @@ json step_json(const Scene& scene, const PlanStep& step) {
   const Outcome& o = step.outcome;
   j["status"] = std::string(to_string(o.status));
   j["grasp"] = o.grasp;
+  if (!o.attempts.empty()) j["attempts"] = attempts_json(o);
   if (!o.message.empty()) j["message"] = o.message;
   j["costs"] = costs_json(o.costs);
   j["simulation"] = {

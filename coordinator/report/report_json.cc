@@ -34,4 +34,14 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"warm_start_reused", s.warm_start_reused}};
 }
 
+nlohmann::ordered_json attempts_json(const Outcome& o) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const GraspAttempt& a : o.attempts)
+    list.push_back({{"grasp", a.grasp},
+                    {"status", std::string(to_string(a.status))},
+                    {"message", a.message},
+                    {"wall_time", a.wall_time}});
+  return list;
+}
+
 }  // namespace sda

@@ -1,6 +1,7 @@
 sda_add_test(worker_test
   SOURCES
     farm/live_bounds_test.cc
+    simbody/grasp_candidates_test.cc
     simbody/simbody_simulator_test.cc
     simulation/gripper_path_test.cc
   LIBS sda::worker_simbody sda::worker_farm

@@ -150,6 +150,12 @@ class Removal {
       out_.child.poses.push_back(last_.empty() ? job_.configuration.poses[slot] : last_[slot]);
   }
 
+  // A robot that feels the approach blocked backs off and tries its next grasp: blocked by the
+  // force limit, or by contact too stiff to integrate, before it has grasped.
+  bool blocked_on_approach() const {
+    return !grasped_ && (out_.status == OutcomeStatus::gripper_blocked || stalled_);
+  }
+
  private:
   // Integrates to sample k; true when the removal stops there.
   bool step(Run& run, std::int64_t k) {
@@ -190,10 +196,12 @@ class Removal {
     // Pushed out of tolerance already: it will not be where the grasp expects it.
     if (!grasped_ && displaced(last_[slots_.active]))
       return stop(OutcomeStatus::active_moved, "the active object was pushed before the grasp");
-    if (t >= kStallCheckAfter && static_cast<double>(run.steps()) > settings_.max_step_rate * t)
+    if (t >= kStallCheckAfter && static_cast<double>(run.steps()) > settings_.max_step_rate * t) {
+      stalled_ = true;
       return stop(OutcomeStatus::simulation_failed,
                   "the integrator stalled (" + std::to_string(run.steps()) + " steps in " + std::to_string(t) +
                       " s): contact too stiff to resolve, e.g. an object crushed between the gripper and another");
+    }
     if (const int gone = left_workspace(); gone >= 0)
       return stop(OutcomeStatus::out_of_workspace,
                   "'" + scene_.objects[job_.configuration.objects[gone]].name + "' left the workspace");
@@ -261,6 +269,7 @@ class Removal {
   double force_ = 0;                      // [N] the net contact force on the gripper there
   int over_limit_ = 0;                    // samples in a row, up to the last, with force_ past the limit
   bool grasped_ = false, released_ = false;
+  bool stalled_ = false;  // stopped by max_step_rate
 };
 
 }  // namespace
@@ -296,25 +305,43 @@ Outcome SimbodySimulator::simulate_unguarded(const Job& job) const {
   const Configuration& around =
       job.context.objects.empty() ? job.configuration : merged(job.configuration, job.context);
   const std::vector<GraspPlan> grasps = plan_grasps(*scene_, around, job.active, settings_);
-  const auto grasp = std::find_if(grasps.begin(), grasps.end(), [](const GraspPlan& g) { return g.feasible; });
-  if (grasp == grasps.end()) {
-    out.status = OutcomeStatus::planning_failure;
-    for (const auto& g : grasps) out.message += (out.message.empty() ? "" : "; ") + g.name + ": " + g.rejection;
+  std::vector<const GraspPlan*> feasible;
+  for (const auto& g : grasps)
+    if (g.feasible) feasible.push_back(&g);
+  const auto unsimulated = [&](OutcomeStatus status, std::string message) {
+    out.status = status;
+    out.message = std::move(message);
     for (int slot : slots.passive) out.child.poses.push_back(job.configuration.poses[slot]);
     out.stats.wall_time = seconds_since(wall_start);
     return out;
-  }
-  if (grasp->release_time > settings_.max_action_time) {
-    out.status = OutcomeStatus::simulation_failed;
-    out.message = "the removal would take " + std::to_string(grasp->release_time) + " s of simulated time, past the " +
-                  std::to_string(settings_.max_action_time) + " s cap (a very slow gripper or a very long path)";
-    for (int slot : slots.passive) out.child.poses.push_back(job.configuration.poses[slot]);
-    out.stats.wall_time = seconds_since(wall_start);
-    return out;
-  }
+  };
+  if (feasible.empty()) return unsimulated(OutcomeStatus::planning_failure, rejections(grasps));
   std::vector<const SweepGenerator*> generators;
   for (int slot : slots.passive) generators.push_back(&generators_->of_object[job.configuration.objects[slot]]);
-  Removal(*scene_, settings_, job, slots, *grasp, std::move(generators), out).run();
+  // Each candidate in turn, each from the job's configuration: only the one that is not blocked
+  // on its approach (or the last) has an effect on the scene (docs/simulation.md#fallback).
+  std::vector<GraspAttempt> given_up;
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    const GraspPlan& grasp = *feasible[i];
+    if (grasp.release_time > settings_.max_action_time) {
+      out.attempts = given_up;
+      return unsimulated(OutcomeStatus::simulation_failed,
+                         "the removal would take " + std::to_string(grasp.release_time) +
+                             " s of simulated time, past the " + std::to_string(settings_.max_action_time) +
+                             " s cap (a very slow gripper or a very long path)");
+    }
+    const auto attempt_start = Clock::now();
+    Outcome attempt = out;
+    Removal removal(*scene_, settings_, job, slots, grasp, generators, attempt);
+    removal.run();
+    if (removal.blocked_on_approach() && i + 1 < feasible.size()) {
+      given_up.push_back({grasp.name, attempt.status, attempt.message, seconds_since(attempt_start)});
+      continue;
+    }
+    out = std::move(attempt);
+    break;
+  }
+  out.attempts = std::move(given_up);
   out.stats.wall_time = seconds_since(wall_start);
   return out;
 }

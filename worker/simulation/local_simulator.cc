@@ -54,23 +54,23 @@ std::vector<bool> influence_slots(const Scene& scene, const Configuration& confi
   std::vector<bool> set(boxes.size(), false);
   for (std::size_t i = 0; i < boxes.size(); ++i)
     if (static_cast<int>(i) != x && within(boxes[i], boxes[x], margin)) set[i] = true;
-  // The corridor: the paddle all along its path, and the carried object from the grasp on.
-  const std::vector<GraspPlan> grasps = plan_grasps(scene, configuration, active, settings);
-  const auto grasp = std::find_if(grasps.begin(), grasps.end(), [](const GraspPlan& g) { return g.feasible; });
-  if (grasp != grasps.end()) {
-    const auto paddle = hull_points(scene.gripper.box);
-    const double length = grasp->path.duration() * std::max(scene.gripper.speed, settings.free_space_speed);
+  // The corridor: the paddle all along its path, and the carried object from the grasp on, for
+  // every candidate the simulation may fall back to.
+  const auto paddle = hull_points(scene.gripper.box);
+  for (const GraspPlan& grasp : plan_grasps(scene, configuration, active, settings)) {
+    if (!grasp.feasible) continue;
+    const double length = grasp.path.duration() * std::max(scene.gripper.speed, settings.free_space_speed);
     const int samples = std::max(2, static_cast<int>(length / kCorridorSampleSpacing));
     for (int s = 0; s <= samples; ++s) {
-      const double t = grasp->release_time * s / samples;
-      const Eigen::Vector3d at = grasp->path.position(t);
+      const double t = grasp.release_time * s / samples;
+      const Eigen::Vector3d at = grasp.path.position(t);
       Pose paddle_pose;
       paddle_pose.position = at;
-      paddle_pose.orientation = grasp->paddle_orientation;
+      paddle_pose.orientation = grasp.paddle_orientation;
       Eigen::AlignedBox3d swept;
       for (const auto& p : transformed(paddle, paddle_pose)) swept.extend(p);
       Eigen::AlignedBox3d carried;  // empty before the grasp
-      if (t > grasp->grasp_time) carried = boxes[x].translated(at - grasp->grasp_position);
+      if (t > grasp.grasp_time) carried = boxes[x].translated(at - grasp.grasp_position);
       for (std::size_t i = 0; i < boxes.size(); ++i)
         if (!set[i] && static_cast<int>(i) != x &&
             (within(boxes[i], swept, margin) || (!carried.isEmpty() && within(boxes[i], carried, margin))))
@@ -82,19 +82,21 @@ std::vector<bool> influence_slots(const Scene& scene, const Configuration& confi
   return set;
 }
 
-// What fixes the gripper's motion for removing `active` from `around`: the chosen grasp's
-// orientation and path. Empty when no grasp is feasible.
+// What fixes the gripper's motions for removing `active` from `around`: every feasible
+// candidate's orientation and path, in order. Empty when no grasp is feasible.
 std::vector<double> grasp_fingerprint(const Scene& scene, const Configuration& around, int active,
                                       const SimulationSettings& settings) {
-  const std::vector<GraspPlan> grasps = plan_grasps(scene, around, active, settings);
-  const auto grasp = std::find_if(grasps.begin(), grasps.end(), [](const GraspPlan& g) { return g.feasible; });
-  if (grasp == grasps.end()) return {};
-  std::vector<double> key = grasp->path.fingerprint();
-  const auto& q = grasp->paddle_orientation.coeffs();
-  key.insert(key.end(), q.data(), q.data() + 4);
-  key.insert(key.end(), grasp->grasp_position.data(), grasp->grasp_position.data() + 3);
-  key.push_back(grasp->grasp_time);
-  key.push_back(grasp->release_time);
+  std::vector<double> key;
+  for (const GraspPlan& grasp : plan_grasps(scene, around, active, settings)) {
+    if (!grasp.feasible) continue;
+    const std::vector<double> path = grasp.path.fingerprint();
+    key.insert(key.end(), path.begin(), path.end());
+    const auto& q = grasp.paddle_orientation.coeffs();
+    key.insert(key.end(), q.data(), q.data() + 4);
+    key.insert(key.end(), grasp.grasp_position.data(), grasp.grasp_position.data() + 3);
+    key.push_back(grasp.grasp_time);
+    key.push_back(grasp.release_time);
+  }
   return key;
 }
 

@@ -32,6 +32,11 @@ struct SimulationSettings {
   double lift = 0.03;             // [m] lifted straight up after the grasp, before extraction
   double exit_margin = 0.05;      // [m] carried this far beyond the workspace before release
   double min_segment_time = 0.3;  // [s] shortest segment, so that short moves stay gentle
+  // Grasp candidates (grasp_planner.h).
+  double grasp_clearance = 0.005;  // [m] a paddle this clear of everything on its approach is clear
+  double shift_clearance = 0.01;   // [m] a shifted paddle's edge clears what lies beside the face by this
+  double approach_tilt = 0.5236;  // [rad] (30°) the tilted approaches' angle from the access direction
+  int max_grasp_attempts = 4;     // feasible candidates kept; a blocked approach falls back to the next
   // Once the carried object is clear_margin past every other object in its corridor, it moves
   // through free space: a robot goes fast there, and nothing else can be touched.
   double clear_margin = 0.05;     // [m]

@@ -97,6 +97,21 @@ TEST(Wire, EveryOutcomeStatusCrosses) {
   }
 }
 
+TEST(Wire, AGraspAttemptWithAnUnknownStatusIsRefused) {
+  Outcome o;
+  o.child = two_objects();
+  o.attempts = {{"access", OutcomeStatus::gripper_blocked, "", 0.5}};
+  outcome_t m = to_wire(o, {}, "host:1:worker");
+  m.attempt_statuses[0] = 42;
+  const auto bytes = encode(m);
+  try {
+    from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome"));
+    FAIL() << "an unknown attempt status was accepted";
+  } catch (const WireError& e) {
+    EXPECT_NE(std::string(e.what()).find("grasp attempt 0 has unknown status 42"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Wire, OutcomeRoundTrip) {
   Outcome o;
   o.job_id = 9;
@@ -109,8 +124,15 @@ TEST(Wire, OutcomeRoundTrip) {
   o.grasp_time = 1.25;
   o.release_time = 4.5;
   o.trajectories = {{1, two_objects().poses}};
+  o.attempts = {{"access", OutcomeStatus::gripper_blocked, "the gripper was blocked: 394 N on it", 0.62},
+                {"access rolled 90°", OutcomeStatus::simulation_failed, "the integrator stalled", 1.5}};
   const auto bytes = encode(to_wire(o, {}, "host:1:worker"));
   const Outcome back = from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome"));
+  ASSERT_EQ(back.attempts.size(), 2u);
+  EXPECT_EQ(back.attempts[1].grasp, "access rolled 90°");
+  EXPECT_EQ(back.attempts[1].status, OutcomeStatus::simulation_failed);
+  EXPECT_EQ(back.attempts[0].message, o.attempts[0].message);
+  EXPECT_EQ(back.attempts[0].wall_time, 0.62);
   EXPECT_EQ(back.job_id, 9);
   EXPECT_EQ(back.status, OutcomeStatus::out_of_workspace);
   EXPECT_EQ(back.costs.pose_shift, 0.1);

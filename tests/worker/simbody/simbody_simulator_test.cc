@@ -18,8 +18,9 @@ Scene scene_file(const std::string& relative) { return load_scene(std::string(SD
 
 Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
 
-Outcome remove(const Scene& scene, const std::string& name, bool trajectories = false) {
-  const SimbodySimulator simulator(scene);
+Outcome remove(const Scene& scene, const std::string& name, bool trajectories = false,
+               const SimulationSettings& settings = {}) {
+  const SimbodySimulator simulator(scene, settings);
   const Outcome settled = simulator.settle(perceived_configuration(scene));
   EXPECT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
   Job job;
@@ -27,6 +28,17 @@ Outcome remove(const Scene& scene, const std::string& name, bool trajectories = 
   job.active = scene.object_index(name);
   job.record_trajectories = trajectories;
   return simulator.simulate(job);
+}
+
+// The paddle straight in at the access face's centre, and no other candidate: for what the paddle
+// does to an object in its way. By default the candidates' order avoids such objects
+// (grasp_candidates_test.cc): grasp_clearance −1 counts every candidate as clear, which keeps the
+// access centre first, and one attempt allows no fallback.
+SimulationSettings access_centre_only() {
+  SimulationSettings settings;
+  settings.grasp_clearance = -1;
+  settings.max_grasp_attempts = 1;
+  return settings;
 }
 
 // Removing three_cartons' top carton from the poses as perceived, unsettled.
@@ -87,8 +99,9 @@ TEST(SimbodySimulator, WedgedBoxIsAPlanningFailure) {
   // cannot reach the front face without passing through the lip, nor the top through the lid.
   const Outcome out = remove(scene_text(kWedged), "box");
   EXPECT_EQ(out.status, OutcomeStatus::planning_failure);
-  EXPECT_NE(out.message.find("access: the gripper hits 'lip'"), std::string::npos) << out.message;
-  EXPECT_NE(out.message.find("top: the gripper hits 'lid'"), std::string::npos) << out.message;
+  // Every candidate is rejected, the tilted, rolled and shifted ones too.
+  EXPECT_NE(out.message.find("the gripper hits 'lip' approaching: access"), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("the gripper hits 'lid' approaching: top"), std::string::npos) << out.message;
 }
 
 TEST(SimbodySimulator, AJobThatThrowsIsAFailedOutcomeNotACrash) {
@@ -286,7 +299,7 @@ TEST(SimbodyPhysics, CanInFrontOfTheBoxIsPushedIntoIt) {
 )");
   // The paddle drives the can into the box's front face before it gets there itself, so the box
   // is shoved more than 1 cm before the grasp (active_moved), and the can with it.
-  const Outcome out = remove(scene, "box");
+  const Outcome out = remove(scene, "box", false, access_centre_only());
   EXPECT_EQ(out.status, OutcomeStatus::active_moved) << to_string(out.status) << ": " << out.message;
   EXPECT_GT(out.costs.pose_shift, 0.01) << "the can did not move";
 }
@@ -305,7 +318,7 @@ objects:
   - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 1.1]}}
   - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.25, 0.105, 1.06]}}
 )");
-  const Outcome out = remove(scene, "box");
+  const Outcome out = remove(scene, "box", false, access_centre_only());
   EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << out.message << " pose shift " << out.costs.pose_shift;
   EXPECT_NE(out.message.find("'can'"), std::string::npos) << out.message;
 }
@@ -320,7 +333,7 @@ TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
 )");
   // Measured: the cube ends wedged between the paddle and the box and is carried out with them,
   // so the step ends as it leaves the workspace. Either way it moved far more than 0.1 m.
-  const Outcome out = remove(scene, "box");
+  const Outcome out = remove(scene, "box", false, access_centre_only());
   EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << to_string(out.status) << ": " << out.message;
   EXPECT_NE(out.message.find("'cube'"), std::string::npos) << out.message;
   EXPECT_GT(out.costs.pose_shift, 0.1);
@@ -343,7 +356,7 @@ objects:
   - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.8, 0, 0.15]}}
   - {name: block, box: {size: [0.1, 0.1, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 0.1]}}
 )");
-  return remove(scene, "box");
+  return remove(scene, "box", false, access_centre_only());
 }
 
 TEST(SimbodyPhysics, AGripperShovingIntoAJammedPileIsBlocked) {
