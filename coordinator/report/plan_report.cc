@@ -199,6 +199,14 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
     out << line;
   }
   out << "\n";
+  if (s.fallbacks > 0) {
+    std::snprintf(line, sizeof line,
+                  "grasp fallbacks: %lld removals tried another grasp after a blocked approach, %lld given up "
+                  "(%.1f s of %.1f s simulating)\n",
+                  static_cast<long long>(s.fallbacks), static_cast<long long>(s.grasps_given_up),
+                  s.given_up_wall_time, s.simulation_wall_time);
+    out << line;
+  }
   if (s.warm_start_entries > 0)
     out << "warm start: " << s.warm_start_reused << " of " << s.warm_start_entries
         << " preloaded outcomes reused, not simulated again\n";

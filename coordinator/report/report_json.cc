@@ -31,7 +31,11 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"simulations_unnecessary", s.simulations_unnecessary},
           {"cache_entries", s.cache_entries},
           {"warm_start_entries", s.warm_start_entries},
-          {"warm_start_reused", s.warm_start_reused}};
+          {"warm_start_reused", s.warm_start_reused},
+          {"fallbacks", s.fallbacks},
+          {"grasps_given_up", s.grasps_given_up},
+          {"given_up_wall_time", s.given_up_wall_time},
+          {"simulation_wall_time", s.simulation_wall_time}};
 }
 
 nlohmann::ordered_json attempts_json(const Outcome& o) {

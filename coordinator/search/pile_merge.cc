@@ -44,6 +44,10 @@ void add(SearchStatistics& into, const SearchStatistics& s) {
   into.cache_entries += s.cache_entries;
   into.warm_start_entries += s.warm_start_entries;
   into.warm_start_reused += s.warm_start_reused;
+  into.fallbacks += s.fallbacks;
+  into.grasps_given_up += s.grasps_given_up;
+  into.given_up_wall_time += s.given_up_wall_time;
+  into.simulation_wall_time += s.simulation_wall_time;
 }
 
 

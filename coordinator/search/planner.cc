@@ -420,8 +420,17 @@ class Search {
       --used_;  // the budgeted answer is not used
       c.outcome = wait_for(c.job);
     }
+    count_grasps(c.outcome);
     if (settings_.use_cache) cache_.store(node.configuration, c.active, c.outcome);
     if (hooks_.outcome) hooks_.outcome(node.configuration, c.active, c.outcome);
+  }
+
+  void count_grasps(const Outcome& o) {
+    stats_.simulation_wall_time += o.stats.wall_time;
+    if (o.attempts.empty()) return;
+    ++stats_.fallbacks;
+    stats_.grasps_given_up += static_cast<std::int64_t>(o.attempts.size());
+    for (const GraspAttempt& a : o.attempts) stats_.given_up_wall_time += a.wall_time;
   }
 
   Outcome wait_for(std::int64_t job) {

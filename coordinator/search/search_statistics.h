@@ -38,6 +38,12 @@ struct SearchStatistics {
   // A warm start: outcomes preloaded (distinct configurations), and how many the search reused.
   std::int64_t warm_start_entries = 0;
   std::int64_t warm_start_reused = 0;
+  // Grasping, over the simulations the search used: how many ended with a grasp tried after one
+  // or more blocked ones, how many candidates were given up, their wall time and all wall time.
+  std::int64_t fallbacks = 0;
+  std::int64_t grasps_given_up = 0;
+  double given_up_wall_time = 0;  // [s]
+  double simulation_wall_time = 0;  // [s]
 
   std::int64_t pruned() const {
     return known_subtree + bound + active_moved + out_of_workspace + planning_failure + gripper_blocked +

@@ -1,6 +1,7 @@
-// The paper's four experimental scenes (scenes/logistics, scenes/supermarket) on real Simbody:
-// they rest as written, and a plan from the exact perception takes every object that rests on,
-// or stands in front of, another before that other — what a person does.
+// The paper's four experimental scenes (scenes/logistics, scenes/supermarket) and the shelves
+// that need more grasps than the paper's, on real Simbody: they rest as written, and a plan from
+// the exact perception takes every object that rests on, or stands in front of, another before
+// that other — what a person does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,6 +35,13 @@ const std::vector<PaperScene> kScenes = {
     {"scenes/supermarket/scene3.yaml", {{"1", "0"}}},
     // Box 1 lies partly on box 0.
     {"scenes/supermarket/scene4.yaml", {{"1", "0"}}},
+    // Shelves the paper's two grasps could not clear. The cereal box comes out over the lying
+    // can, the juice through the standing can.
+    {"scenes/supermarket/lying_can.yaml", {{"lying_can", "cereal"}, {"standing_can", "juice"}}},
+    // The bottle (8 cm across) does not fit between two cans 9 cm apart centre to centre.
+    {"scenes/supermarket/bottle_behind_cans.yaml", {{"middle_can", "bottle"}}},
+    // A cereal box leans on another, which stands against the back panel.
+    {"scenes/supermarket/tipped.yaml", {{"leaning", "standing"}}},
 };
 
 // gtest prints a parameter it cannot print as its bytes, addresses included, into every test's
@@ -77,7 +85,12 @@ TEST_P(PaperScenes, TheBestSequenceTakesWhatRestsOnOrBlocksAnObjectFirst) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenes, ::testing::ValuesIn(kScenes),
-                         [](const auto& param) { return "scene" + std::to_string(param.index + 1); });
+                         [](const auto& param) {
+                           // The file's stem: scene1 … scene4, lying_can, bottle_behind_cans.
+                           const std::string& file = param.param.file;
+                           const auto slash = file.rfind('/') + 1;
+                           return file.substr(slash, file.rfind('.') - slash);
+                         });
 
 }  // namespace
 }  // namespace sda
