@@ -319,7 +319,7 @@ Outcome SimbodySimulator::simulate_unguarded(const Job& job) const {
   std::vector<const SweepGenerator*> generators;
   for (int slot : slots.passive) generators.push_back(&generators_->of_object[job.configuration.objects[slot]]);
   // Each candidate in turn, each from the job's configuration: only the one that is not blocked
-  // on its approach (or the last) has an effect on the scene (docs/simulation.md#fallback).
+  // on its approach (or the last) has an effect on the scene (docs/simulation.md#fallback-when-an-approach-is-blocked).
   std::vector<GraspAttempt> given_up;
   for (std::size_t i = 0; i < feasible.size(); ++i) {
     const GraspPlan& grasp = *feasible[i];
