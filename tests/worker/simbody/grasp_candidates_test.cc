@@ -4,30 +4,14 @@
 
 #include <algorithm>
 
-#include "common/scene/scene_loader.h"
-#include "common/search/perceived_configuration.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "tests/worker/simbody/settle_and_remove.h"
 #include "worker/simulation/grasp_planner.h"
 
 namespace sda {
 namespace {
 
-Scene scene_file(const std::string& relative) { return load_scene(std::string(SDA_SOURCE_DIR) + "/" + relative); }
-Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
-
-struct Removed {
-  Configuration settled;
-  Outcome outcome;
-};
-
 Removed remove(const Scene& scene, const std::string& name, const SimulationSettings& settings = {}) {
-  const SimbodySimulator simulator(scene, settings);
-  const Outcome settled = simulator.settle(perceived_configuration(scene));
-  EXPECT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
-  Job job;
-  job.configuration = settled.child;
-  job.active = scene.object_index(name);
-  return {settled.child, simulator.simulate(job)};
+  return settle_and_remove(scene, name, settings);
 }
 
 // How far `object` moved between `before` and `after` (a passive object of the removal).
@@ -76,15 +60,18 @@ TEST(GraspCandidates, ACandidateWhosePaddleWouldEnterTheSupportIsNeverSimulated)
   EXPECT_LE(feasible, settings.max_grasp_attempts);
 }
 
-// A thin, tall box between two lower ones, all against a back wall, 5 mm apart.
-constexpr const char* kThinBox = R"(
-name: thin-box
+// A floor and a back wall (front face at x 0.70), open to -x; the objects follow.
+const std::string kWall = R"(name: wall
 environment:
   - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
   - {name: wall, box: {size: [0.04, 1.0, 0.6]}, pose: {xyz: [0.72, 0, 0.3]}}
 workspace: {min: [-0.5, -0.6, -0.02], max: [1.0, 0.6, 1.0]}
 access: {direction: [-1, 0, 0]}
 objects:
+)";
+
+// A thin, tall box between two lower ones, all against the wall, 5 mm apart.
+const std::string kThinBox = kWall + R"(
   - {name: thin, box: {size: [0.2, 0.03, 0.30]}, mass: 0.4, pose: {xyz: [0.6, 0, 0.15]}}
   - {name: left, box: {size: [0.2, 0.15, 0.15]}, mass: 1.0, pose: {xyz: [0.6, -0.095, 0.075]}}
   - {name: right, box: {size: [0.2, 0.15, 0.15]}, mass: 1.0, pose: {xyz: [0.6, 0.095, 0.075]}}
@@ -115,15 +102,8 @@ TEST(GraspCandidates, TheJuiceIsNotTakenThroughTheCanInFrontOfIt) {
   EXPECT_NE(r.outcome.grasp, "access");
 }
 
-// A box against a wall with a low block in front of its lower half.
-constexpr const char* kBlockedApproach = R"(
-name: blocked-approach
-environment:
-  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
-  - {name: wall, box: {size: [0.04, 1.0, 0.6]}, pose: {xyz: [0.72, 0, 0.3]}}
-workspace: {min: [-0.5, -0.6, -0.02], max: [1.0, 0.6, 1.0]}
-access: {direction: [-1, 0, 0]}
-objects:
+// A box against the wall with a low block in front of its lower half.
+const std::string kBlockedApproach = kWall + R"(
   - {name: box, box: {size: [0.10, 0.20, 0.20]}, mass: 1.0, pose: {xyz: [0.65, 0, 0.10]}}
   - {name: block, box: {size: [0.05, 0.10, 0.08]}, mass: 2.0, pose: {xyz: [0.574, 0, 0.04]}}
 )";

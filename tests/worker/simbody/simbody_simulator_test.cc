@@ -10,24 +10,14 @@
 #include <thread>
 
 #include "common/scene/scene_loader.h"
+#include "tests/worker/simbody/settle_and_remove.h"
 
 namespace sda {
 namespace {
 
-Scene scene_file(const std::string& relative) { return load_scene(std::string(SDA_SOURCE_DIR) + "/" + relative); }
-
-Scene scene_text(const std::string& yaml) { return parse_scene(yaml, "inline.yaml", SDA_TEST_DATA_DIR); }
-
 Outcome remove(const Scene& scene, const std::string& name, bool trajectories = false,
                const SimulationSettings& settings = {}) {
-  const SimbodySimulator simulator(scene, settings);
-  const Outcome settled = simulator.settle(perceived_configuration(scene));
-  EXPECT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
-  Job job;
-  job.configuration = settled.child;
-  job.active = scene.object_index(name);
-  job.record_trajectories = trajectories;
-  return simulator.simulate(job);
+  return settle_and_remove(scene, name, settings, trajectories).outcome;
 }
 
 // The paddle straight in at the access face's centre, and no other candidate: for what the paddle
