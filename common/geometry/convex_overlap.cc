@@ -84,6 +84,19 @@ ConvexPolytope convex_polytope(const std::vector<Eigen::Vector3d>& points) {
   return p;
 }
 
+ConvexPolytope placed(const ConvexPolytope& p, const Pose& pose) {
+  ConvexPolytope out;
+  const Eigen::Matrix3d r = pose.orientation.toRotationMatrix();
+  out.vertices.reserve(p.vertices.size());
+  for (const auto& v : p.vertices) {
+    out.vertices.push_back(r * v + pose.position);
+    out.bounds.extend(out.vertices.back());
+  }
+  for (const auto& n : p.face_normals) out.face_normals.push_back(r * n);
+  for (const auto& e : p.edge_directions) out.edge_directions.push_back(r * e);
+  return out;
+}
+
 ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   ConvexPolytope p;
   p.vertices = {a, b, c};

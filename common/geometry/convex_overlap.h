@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "common/geometry/pose.h"
+
 namespace sda {
 
 // A convex polytope in the form the separating-axis test wants.
@@ -16,6 +18,8 @@ struct ConvexPolytope {
 
 // The hull of `points`; empty (no vertices) when they span no volume.
 ConvexPolytope convex_polytope(const std::vector<Eigen::Vector3d>& points);
+// `p`, given in a body's frame, placed at `pose`: no hull is computed again.
+ConvexPolytope placed(const ConvexPolytope& p, const Pose& pose);
 // A single triangle (a face of an environment mesh).
 ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 

@@ -35,6 +35,9 @@ class CandidateBuilder {
       hulls_.push_back(
           convex_polytope(transformed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i])));
     }
+    active_points_ = hull_points(scene_.objects[active_].shape);
+    active_hull_ = convex_polytope(active_points_);
+    paddle_hull_ = convex_polytope(hull_points(scene_.gripper.box));
   }
 
   // One candidate: the paddle comes in along `approach`, rolled `roll` about it, onto the face
@@ -90,7 +93,6 @@ class CandidateBuilder {
     plan.path.move_to(lifted, speed, min_time);
     plan.release_time = plan.path.move_to(lifted + out * slow, speed, min_time);
     if (exit > slow) plan.release_time = plan.path.move_to(lifted + out * exit, settings_.free_space_speed, min_time);
-    plan.clearance = approach_clearance(plan);
     return plan;
   }
 
@@ -145,19 +147,25 @@ class CandidateBuilder {
   // The least distance (lower bound, by separating axes) from the paddle to the environment and
   // to every other object, from the start of the approach to the grasp; negative when it would
   // go into one. The carried object's way out is not counted: the simulation shows what it does.
+ public:
   double approach_clearance(const GraspPlan& plan) const {
-    const auto paddle = hull_points(scene_.gripper.box);
     double least = kEnoughClearance;
     for (int i = 0; i <= kApproachSamples; ++i) {
       const double t = plan.grasp_time * i / kApproachSamples;
-      const ConvexPolytope at = convex_polytope(transformed(paddle, paddle_pose(plan, plan.path.position(t))));
+      const ConvexPolytope at = placed(paddle_hull_, paddle_pose(plan, plan.path.position(t)));
       least = std::min(least, environment_.clearance(at));
-      for (std::size_t o = 0; o < hulls_.size(); ++o)
-        if (config_.objects[o] != active_) least = std::min(least, separation(at, hulls_[o]));
+      for (std::size_t o = 0; o < hulls_.size(); ++o) {
+        if (config_.objects[o] == active_) continue;
+        // Boxes apart are at least their bounds' gap apart: the full test only where that is close.
+        const auto& b = hulls_[o].bounds;
+        const double gap = (b.min() - at.bounds.max()).cwiseMax(at.bounds.min() - b.max()).maxCoeff();
+        if (gap < least) least = std::min(least, separation(at, hulls_[o]));
+      }
     }
     return least;
   }
 
+ private:
   // The active object moved by `offset` (it is carried without turning).
   Pose active_at(const Eigen::Vector3d& offset) const {
     Pose p = active_pose_;
@@ -174,7 +182,7 @@ class CandidateBuilder {
   // How far along `out` the active object, already shifted by `offset`, must travel to be
   // exit_margin beyond the workspace through some face of it.
   double exit_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
-    const auto points = transformed(hull_points(scene_.objects[active_].shape), active_at(offset));
+    const auto points = transformed(active_points_, active_at(offset));
     double best = INFINITY;
     for (int k = 0; k < 3; ++k) {
       if (std::abs(out[k]) < 1e-9) continue;
@@ -193,14 +201,12 @@ class CandidateBuilder {
   // clear_margin past every other object whose extent across `out` overlaps its own.
   double clear_distance(const Eigen::Vector3d& offset, const Eigen::Vector3d& out) const {
     Eigen::AlignedBox3d carried;
-    for (const auto& p : transformed(hull_points(scene_.objects[active_].shape), active_at(offset))) carried.extend(p);
+    for (const auto& p : transformed(active_points_, active_at(offset))) carried.extend(p);
     const double trailing = carried.min().dot(out.cwiseMax(0)) + carried.max().dot(out.cwiseMin(0));
     double need = 0;
     for (std::size_t i = 0; i < config_.objects.size(); ++i) {
       if (config_.objects[i] == active_) continue;
-      Eigen::AlignedBox3d other;
-      for (const auto& p : transformed(hull_points(scene_.objects[config_.objects[i]].shape), config_.poses[i]))
-        other.extend(p);
+      const Eigen::AlignedBox3d& other = hulls_[i].bounds;
       bool in_corridor = true;  // overlapping on every axis the motion does not run along
       for (int k = 0; k < 3; ++k)
         if (std::abs(out[k]) < 0.5 && (other.min()[k] > carried.max()[k] + settings_.clear_margin ||
@@ -214,8 +220,6 @@ class CandidateBuilder {
   }
 
   std::string collision(const GraspPlan& plan, const Eigen::Vector3d& start) const {
-    const auto paddle = hull_points(scene_.gripper.box);
-    const auto carried = hull_points(scene_.objects[active_].shape);
     const double end = plan.release_time;
     const double length =
         (plan.grasp_position - start).norm() + settings_.lift + (plan.path.position(end) - plan.grasp_position).norm();
@@ -225,13 +229,13 @@ class CandidateBuilder {
       const double t = end * i / samples;
       const Eigen::Vector3d at = plan.path.position(t);
       const bool carrying = t > plan.grasp_time;
-      const EnvironmentContact hit = environment_.deepest(convex_polytope(transformed(paddle, paddle_pose(plan, at))));
+      const EnvironmentContact hit = environment_.deepest(placed(paddle_hull_, paddle_pose(plan, at)));
       if (hit.depth > settings_.path_clearance)
         return "the gripper hits '" + scene_.environment[hit.part].name + "' " +
                (carrying ? "extracting" : "approaching");
       if (carrying) {
         const Eigen::Vector3d offset = at - plan.grasp_position;
-        const EnvironmentContact c = environment_.deepest(convex_polytope(transformed(carried, active_at(offset))));
+        const EnvironmentContact c = environment_.deepest(placed(active_hull_, active_at(offset)));
         if (c.depth > settings_.path_clearance)
           return "the carried object hits '" + scene_.environment[c.part].name + "'";
       }
@@ -246,6 +250,8 @@ class CandidateBuilder {
   EnvironmentOverlap environment_;
   Pose active_pose_;
   std::vector<ConvexPolytope> hulls_;  // every object's, in the configuration's order
+  std::vector<Eigen::Vector3d> active_points_;  // the active object's hull points, in its frame
+  ConvexPolytope active_hull_, paddle_hull_;    // in their own frames
 };
 
 }  // namespace
@@ -275,17 +281,25 @@ std::vector<GraspPlan> plan_grasps(const Scene& scene, const Configuration& conf
         for (int v : {0, 1, -1})
           if (auto plan = builder.candidate(name, approach, roll, u, v)) candidates.push_back(std::move(*plan));
   // Clear enough keeps the order above, the access centre first; closer than that, the clearer
-  // first. A paddle that would push into something comes last.
-  const double enough = settings.grasp_clearance;
-  std::stable_sort(candidates.begin(), candidates.end(), [&](const GraspPlan& a, const GraspPlan& b) {
-    const bool a_clear = a.clearance >= enough, b_clear = b.clearance >= enough;
-    if (a_clear != b_clear) return a_clear;
-    return !a_clear && a.clearance > b.clearance;
-  });
-  // The environment check along the whole path is the costly part: only until enough are feasible.
-  std::vector<GraspPlan> checked;
+  // first. A paddle that would push into something comes last. Clearance and the environment
+  // check along the whole path are the costly parts, so candidates are taken in the order above
+  // and the search stops as soon as enough clear ones are feasible: the rest could only follow.
+  std::vector<GraspPlan> checked, close;
   int feasible = 0;
   for (GraspPlan& plan : candidates) {
+    plan.clearance = builder.approach_clearance(plan);
+    if (plan.clearance < settings.grasp_clearance) {
+      close.push_back(std::move(plan));
+      continue;
+    }
+    builder.check(plan);
+    feasible += plan.feasible;
+    checked.push_back(std::move(plan));
+    if (feasible >= settings.max_grasp_attempts) return checked;
+  }
+  std::stable_sort(close.begin(), close.end(),
+                   [](const GraspPlan& a, const GraspPlan& b) { return a.clearance > b.clearance; });
+  for (GraspPlan& plan : close) {
     if (feasible >= settings.max_grasp_attempts) break;
     builder.check(plan);
     feasible += plan.feasible;
