@@ -279,9 +279,12 @@ class Search {
       if (cut(top.value)) continue;
       std::vector<double> key = exact_key(next.configuration, -1);
       if (speculated_nodes_.count(key) || !open(next.removed)) continue;
-      if (speculated_nodes_.size() >= kMaxSpeculatedNodes) {
+      // Now and then, and at the cap, drop what the search has left behind.
+      const std::size_t cap = settings_.record_trajectories ? kMaxSpeculatedNodesWithTrajectories : kMaxSpeculatedNodes;
+      if (speculated_nodes_.size() >= cap || ++speculated_since_forgetting_ >= kForgetEvery) {
         forget_closed_speculation();
-        if (speculated_nodes_.size() >= kMaxSpeculatedNodes) return false;
+        speculated_since_forgetting_ = 0;
+        if (speculated_nodes_.size() >= cap) return false;
       }
       speculated_nodes_[std::move(key)] = next.removed;
       bool submitted = false;
@@ -607,6 +610,10 @@ class Search {
   static constexpr std::int64_t kSpeculationPriority = -1000000;  // below any node the search waits on
   // Speculated nodes held at once: each holds up to k outcomes until the search gets there.
   static constexpr std::size_t kMaxSpeculatedNodes = 4096;
+  // An outcome with trajectories holds every object's poses at 100 Hz: hundreds of kB.
+  static constexpr std::size_t kMaxSpeculatedNodesWithTrajectories = 128;
+  static constexpr int kForgetEvery = 64;  // speculated nodes between two clean-ups
+  int speculated_since_forgetting_ = 0;
   static constexpr std::size_t kMaxCandidates = 20000;  // each holds a configuration
   std::priority_queue<Candidate> candidates_;
   std::map<std::vector<double>, Prefetched> prefetched_;
