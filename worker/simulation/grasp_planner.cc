@@ -102,6 +102,26 @@ class CandidateBuilder {
     plan.feasible = plan.rejection.empty();
   }
 
+  // The least distance (lower bound, by separating axes) from the paddle to the environment and
+  // to every other object, from the start of the approach to the grasp; negative when it would
+  // go into one. The carried object's way out is not counted: the simulation shows what it does.
+  double approach_clearance(const GraspPlan& plan) const {
+    double least = kEnoughClearance;
+    for (int i = 0; i <= kApproachSamples; ++i) {
+      const double t = plan.grasp_time * i / kApproachSamples;
+      const ConvexPolytope at = placed(paddle_hull_, paddle_pose(plan, plan.path.position(t)));
+      least = std::min(least, environment_.clearance(at));
+      for (std::size_t o = 0; o < hulls_.size(); ++o) {
+        if (config_.objects[o] == active_) continue;
+        // Boxes apart are at least their bounds' gap apart: the full test only where that is close.
+        const auto& b = hulls_[o].bounds;
+        const double gap = (b.min() - at.bounds.max()).cwiseMax(at.bounds.min() - b.max()).maxCoeff();
+        if (gap < least) least = std::min(least, separation(at, hulls_[o]));
+      }
+    }
+    return least;
+  }
+
  private:
   // The paddle's x along the approach. Not rolled: its height (z) as near the vertical as the
   // approach allows, or, coming from above, along the access direction. Rolled: turned 90° about
@@ -144,28 +164,6 @@ class CandidateBuilder {
     return text;
   }
 
-  // The least distance (lower bound, by separating axes) from the paddle to the environment and
-  // to every other object, from the start of the approach to the grasp; negative when it would
-  // go into one. The carried object's way out is not counted: the simulation shows what it does.
- public:
-  double approach_clearance(const GraspPlan& plan) const {
-    double least = kEnoughClearance;
-    for (int i = 0; i <= kApproachSamples; ++i) {
-      const double t = plan.grasp_time * i / kApproachSamples;
-      const ConvexPolytope at = placed(paddle_hull_, paddle_pose(plan, plan.path.position(t)));
-      least = std::min(least, environment_.clearance(at));
-      for (std::size_t o = 0; o < hulls_.size(); ++o) {
-        if (config_.objects[o] == active_) continue;
-        // Boxes apart are at least their bounds' gap apart: the full test only where that is close.
-        const auto& b = hulls_[o].bounds;
-        const double gap = (b.min() - at.bounds.max()).cwiseMax(at.bounds.min() - b.max()).maxCoeff();
-        if (gap < least) least = std::min(least, separation(at, hulls_[o]));
-      }
-    }
-    return least;
-  }
-
- private:
   // The active object moved by `offset` (it is carried without turning).
   Pose active_at(const Eigen::Vector3d& offset) const {
     Pose p = active_pose_;
