@@ -40,6 +40,33 @@ TEST(ConvexOverlap, RotatedCubesCornerDepth) {
   EXPECT_NEAR(penetration_depth(cube_at({0, 0, 0}), cube_at({x, 0, 0}, 45)), 0.05, 1e-9);
 }
 
+TEST(ConvexOverlap, SeparationIsTheWidestGapNotTheFirstOneFound) {
+  // Unit cubes 1.1 apart along x and 1.3 along y: faces 0.1 apart across x, 0.3 across y, so the
+  // widest separating gap is 0.3 (the true distance, between edges, is √(0.1² + 0.3²) ≥ 0.3).
+  // penetration_depth only says they are apart: it stops at the first separating axis.
+  const ConvexPolytope a = cube_at({0, 0, 0}), b = cube_at({1.1, 1.3, 0});
+  EXPECT_NEAR(separation(a, b), 0.3, 1e-12);
+  EXPECT_LT(penetration_depth(a, b), 0);
+  // Overlapping by a quarter: minus the penetration depth.
+  EXPECT_NEAR(separation(cube_at({0, 0, 0}), cube_at({0.75, 0.1, -0.05})), -0.25, 1e-12);
+}
+
+TEST(ConvexOverlap, APlacedPolytopeIsTheHullOfThePlacedPoints) {
+  Pose pose;
+  pose.position = {0.3, -1.2, 2.0};
+  pose.orientation = quaternion_from_rpy({0.2, -0.4, 1.1});
+  const ConvexPolytope moved = placed(cube_at({0, 0, 0}, 0, 0.5), pose);
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& v : hull_points(BoxShape{Eigen::Vector3d::Constant(0.5)})) pts.push_back(pose * v);
+  const ConvexPolytope rebuilt = convex_polytope(pts);
+  EXPECT_TRUE(moved.bounds.min().isApprox(rebuilt.bounds.min(), 1e-12));
+  EXPECT_TRUE(moved.bounds.max().isApprox(rebuilt.bounds.max(), 1e-12));
+  // The same overlap with a third body, by every axis both carry.
+  const ConvexPolytope other = cube_at({0.6, -1.0, 2.1}, 30);
+  EXPECT_NEAR(penetration_depth(moved, other), penetration_depth(rebuilt, other), 1e-12);
+  EXPECT_NEAR(separation(moved, other), separation(rebuilt, other), 1e-12);
+}
+
 TEST(ConvexOverlap, TriangleThroughABox) {
   // A horizontal triangle 0.1 below a unit cube's top face, spanning it: pushing the cube up by
   // 0.1 (or the triangle down by 0.9) separates them; 0.1 is the shorter.
