@@ -4,8 +4,10 @@
 // exact top-K, and (mode best) an admissible lower bound and cheapest-first children.
 //
 // Parallelism without nondeterminism: expanding a node submits every child's simulation at
-// once, so all simulators are busy, but the search consumes outcomes in its own fixed order and
-// only ever reuses outcomes it has consumed. The plan is the same for any number of simulators.
+// once, and idle simulators speculate on the nodes the search would visit next, several levels
+// ahead. The search consumes outcomes in its own fixed order, only ever reuses outcomes it has
+// consumed, and reads a speculative outcome under the budget it has when it gets there. The
+// plan is the same for any number of simulators (docs/search.md).
 #pragma once
 
 #include <atomic>
