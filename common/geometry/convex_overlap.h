@@ -18,6 +18,12 @@ struct ConvexPolytope {
 
 // The hull of `points`; empty (no vertices) when they span no volume.
 ConvexPolytope convex_polytope(const std::vector<Eigen::Vector3d>& points);
+// The widest gap between two boxes along a coordinate axis; negative when they overlap on every
+// axis. Bodies inside them are at least this far apart (separation() ≥ it): a cheap first test.
+inline double bounds_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return (a.min() - b.max()).cwiseMax(b.min() - a.max()).maxCoeff();
+}
+
 // `p`, given in a body's frame, placed at `pose`: no hull is computed again.
 ConvexPolytope placed(const ConvexPolytope& p, const Pose& pose);
 // A single triangle (a face of an environment mesh).

@@ -38,9 +38,8 @@ double EnvironmentOverlap::clearance(const ConvexPolytope& body) const {
     }
     for (const auto& piece : pieces_[part]) {
       // Boxes apart are at least their bounds' gap apart; the full test only where they are close.
-      const Eigen::Vector3d gap =
-          (piece.bounds.min() - body.bounds.max()).cwiseMax(body.bounds.min() - piece.bounds.max()).cwiseMax(0.0);
-      least = std::min(least, gap.maxCoeff() > least ? gap.maxCoeff() : separation(body, piece));
+      const double gap = std::max(0.0, bounds_gap(piece.bounds, body.bounds));
+      least = std::min(least, gap > least ? gap : separation(body, piece));
     }
   }
   return least;

@@ -114,9 +114,7 @@ class CandidateBuilder {
       for (std::size_t o = 0; o < hulls_.size(); ++o) {
         if (config_.objects[o] == active_) continue;
         // Boxes apart are at least their bounds' gap apart: the full test only where that is close.
-        const auto& b = hulls_[o].bounds;
-        const double gap = (b.min() - at.bounds.max()).cwiseMax(at.bounds.min() - b.max()).maxCoeff();
-        if (gap < least) least = std::min(least, separation(at, hulls_[o]));
+        if (bounds_gap(hulls_[o].bounds, at.bounds) < least) least = std::min(least, separation(at, hulls_[o]));
       }
     }
     return least;
