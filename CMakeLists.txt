@@ -21,6 +21,7 @@ find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(MuJoCo 2.2 REQUIRED)      # cmake/FindMuJoCo.cmake: Debian's config is broken
 find_package(cppzmq REQUIRED)
 find_package(LCM REQUIRED)        # cmake/FindLCM.cmake: Debian ships no config file
 find_package(Threads REQUIRED)
@@ -28,11 +29,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # the farm key
 find_package(nlohmann_json 3 REQUIRED)
 
-# Version, git revision, Simbody version and compiler for every report, refreshed at each build.
+# Version, git revision, engine versions and compiler for every report, refreshed at each build.
 set(SDA_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/build_info.h)
 add_custom_target(sda_build_info ALL
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${SDA_BUILD_INFO}
-          -DPROJECT_VERSION=${PROJECT_VERSION} -DSimbody_VERSION=${Simbody_VERSION}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DSimbody_VERSION=${Simbody_VERSION} -DMuJoCo_VERSION=${MuJoCo_VERSION}
           -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID} -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION}
           -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
   BYPRODUCTS ${SDA_BUILD_INFO}

@@ -15,6 +15,7 @@
 #include "common/search/perceived_configuration.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/plan_page.h"
+#include "worker/engines/engines.h"
 
 namespace sda::cli {
 
@@ -23,12 +24,12 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
     : file(scene_file),
       scene(load_scene(scene_file)),
       settings(planner_settings(scene, vm, flags)),
-      simulator(scene),
-      local(vm.count("local") ? std::make_unique<LocalSimulator>(scene, simulator, simulator.settings()) : nullptr),
+      simulator(make_simulator(settings.engine, scene)),
+      local(vm.count("local") ? std::make_unique<LocalSimulator>(scene, *simulator, simulator->settings()) : nullptr),
       piles(vm.count("piles") > 0) {}
 
 std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
-  auto table = sda::settings_table(simulator.settings());
+  auto table = sda::settings_table(simulator->settings(), simulator->engine());
   table.emplace_back("locality", local ? 1 : 0);
   if (local) {
     const LocalitySettings l;
@@ -71,7 +72,7 @@ Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
                const std::function<void(const PlanProgress&)>& progress, std::string& note) {
   note.clear();
   const std::vector<std::vector<int>> piles =
-      run.piles ? independent_piles(run.scene, root, run.simulator.settings(), LocalitySettings{}.margin)
+      run.piles ? independent_piles(run.scene, root, run.simulator->settings(), LocalitySettings{}.margin)
                 : std::vector<std::vector<int>>{};
   if (piles.size() < 2) return plan_with(run, run.engine(), run.settings, root, workers, progress);
 
@@ -105,7 +106,7 @@ Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
   return settled;
 }
 
-Outcome PlanRun::settle_root() const { return settle_perceived(simulator, scene); }
+Outcome PlanRun::settle_root() const { return settle_perceived(*simulator, scene); }
 
 void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
                         std::ostream& out) {

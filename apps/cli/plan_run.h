@@ -13,7 +13,7 @@
 #include "common/scene/scene.h"
 #include "coordinator/report/plan_report.h"
 #include "coordinator/search/planner.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "worker/simulation/engine_simulator.h"
 #include "worker/simulation/local_simulator.h"
 
 namespace sda::cli {
@@ -34,12 +34,12 @@ class PlanRun {
   const std::string file;
   const Scene scene;
   PlannerSettings settings;
-  const SimbodySimulator simulator;             // settles the root; in-process runs also simulate with it
+  const std::unique_ptr<EngineSimulator> simulator;  // --engine's: settles the root; in-process runs also simulate with it
   const std::unique_ptr<LocalSimulator> local;  // with --local
   const bool piles;                             // --piles
 
   // What in-process runs simulate with: the simulator, or locality around it.
-  const Simulator& engine() const { return local ? static_cast<const Simulator&>(*local) : simulator; }
+  const Simulator& engine() const { return local ? static_cast<const Simulator&>(*local) : *simulator; }
   // The simulation settings for the report, locality's included.
   std::vector<std::pair<std::string, double>> settings_table() const;
   // "locality: …" for the summary, or "" without it.

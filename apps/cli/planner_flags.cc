@@ -10,7 +10,7 @@ namespace po = boost::program_options;
 namespace sda::cli {
 
 void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
-  options.add_options()("search", po::value(&flags.search)->default_value("best"),
+  options.add_options()("engine", po::value(&flags.engine)->default_value(flags.engine), kEngineHelp)("search", po::value(&flags.search)->default_value("best"),
                         "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
       "cost", po::value(&flags.cost),
       "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
@@ -53,6 +53,7 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.use_cache = !vm.count("no-cache");
   s.record_trajectories = vm.count("record-trajectories") > 0;
   s.local = vm.count("local") > 0;
+  s.engine = engine_from_flag(flags.engine);
   if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
   s.sampling.samples = flags.samples;
   try {

@@ -6,18 +6,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "apps/cli/engine_flag.h"
+#include "apps/cli/usage_error.h"
 #include "common/scene/scene.h"
 #include "coordinator/search/planner.h"
 
 namespace sda::cli {
 
-// A flag with a bad value; the message names it.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 struct PlannerFlags {
+  std::string engine = "simbody";
   std::string search = "best";
   std::string cost;
   int top_k = 2;
@@ -33,6 +30,7 @@ struct PlannerFlags {
 };
 
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags);
+
 // The settings the flags ask for, the scene's planner defaults filling in. Throws UsageError.
 PlannerSettings planner_settings(const Scene& scene, const boost::program_options::variables_map& vm,
                                  const PlannerFlags& flags);

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
       throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
     cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);
     run.settings.interrupt = &cli::stop_on_signals();
+    farm.work.engine = run.settings.engine;
     if (farm.work.plan_id.empty()) farm.work.plan_id = run.scene.name + "-" + std::to_string(std::time(nullptr));
     const Outcome settled = run.settle_root();  // the root settles here; the workers do the rest
     LcmBus bus(cli::lcm_url(url));
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     ReportContext context_info;
     context_info.command = cli::command_line("sda-coordinator", args);
     context_info.simulators = 0;
-    context_info.simulation_settings = settings_table(run.simulator.settings());
+    context_info.simulation_settings = run.settings_table();
     context_info.settle = settled;
     write_plan_outputs(run, plan, context_info, {report, ""}, std::cout);
     const WorkPlaneCounters c = coordinator.counters();

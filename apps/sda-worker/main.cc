@@ -10,7 +10,8 @@
 #include "apps/cli/run_guarded.h"
 #include "common/search/sampling_simulator.h"
 #include "worker/farm/worker_process.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "apps/cli/engine_flag.h"
+#include "worker/engines/engines.h"
 #include "worker/simulation/local_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
@@ -23,7 +24,7 @@ void on_signal(int) { stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url, key_file;
+  std::string url, key_file, engine = "simbody";
   double synthetic_ms = 0;
   WorkerProcessSettings s;
   s.worker.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
       "coordinator", po::value(&s.coordinator), "work endpoint to connect to (default: discover from heartbeats)")(
       "threads", po::value(&s.worker.threads)->default_value(s.worker.threads), "simulations at once (default: cores)")(
       "farm-id", po::value(&s.worker.farm_id)->default_value(s.worker.farm_id), "farm to work for")(
+      "engine", po::value(&engine)->default_value(engine), cli::kEngineHelp)(
       "worker-id", po::value(&s.worker.worker_id), "unique name (default: host:pid:worker)")(
       "farm-key", po::value(&key_file), "the farm's key (sda farm keygen; default: $SDA_FARM_KEY, else none)")(
       "synthetic", po::value(&synthetic_ms), "[ms] fake simulations of this duration, for benchmarks of the farm");
@@ -64,17 +66,18 @@ int main(int argc, char** argv) {
                    "work and bounds, and whoever it works for learns its results (docs/security.md)\n";
     ZmqContext context;
     // Jobs of a robust plan carry their sampling; the wrapper runs their samples.
-    SimulatorFactory factory = [](const Scene& scene) {
-      auto simbody = std::make_unique<SimbodySimulator>(scene);
-      const SimulationSettings settings = simbody->settings();
-      return std::make_unique<SamplingSimulator>(std::make_unique<LocalWhenAsked>(scene, std::move(simbody), settings));
+    s.worker.engine = cli::engine_from_flag(engine);
+    SimulatorFactory factory = [&s](const Scene& scene) {
+      std::unique_ptr<EngineSimulator> physics = make_simulator(s.worker.engine, scene);
+      const SimulationSettings settings = physics->settings();
+      return std::make_unique<SamplingSimulator>(std::make_unique<LocalWhenAsked>(scene, std::move(physics), settings));
     };
     if (vm.count("synthetic"))
       factory = [synthetic_ms](const Scene&) {
         return std::make_unique<SyntheticSimulator>(1, 0.1, synthetic_ms / 1000);
       };
     WorkerProcess worker(context, bus, s, factory);
-    std::cerr << "sda-worker: " << s.worker.threads << " threads, farm " << s.worker.farm_id << ", "
+    std::cerr << "sda-worker: " << s.worker.threads << " threads, " << engine << ", farm " << s.worker.farm_id << ", "
               << (s.coordinator.empty() ? "discovering coordinators on " + bus.url() : "working for " + s.coordinator)
               << "\n";
     worker.run(stop);

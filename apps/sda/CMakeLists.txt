@@ -10,4 +10,4 @@ add_executable(sda
   tree_command.cc
   view_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::worker_simbody Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::worker_engines Boost::program_options)

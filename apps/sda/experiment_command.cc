@@ -46,7 +46,7 @@ ExperimentRun run_once(const PlanRun& setup, JobDispatcher& dispatcher, std::uin
   r.first_cost = r.second_cost = r.first_per_node = r.second_per_node = NAN;
   SeededRandom random(seed);
   const Outcome settled =
-      setup.simulator.settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
+      setup.simulator->settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
   if (settled.status != OutcomeStatus::ok) {
     r.message = "the perturbed perception does not rest: " + settled.message;
     return r;

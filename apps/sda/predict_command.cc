@@ -13,7 +13,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "coordinator/report/report_json.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "worker/engines/engines.h"
 #include "worker/simulation/local_simulator.h"
 
 namespace po = boost::program_options;
@@ -50,11 +50,12 @@ std::string json_number(double v) {
 
 int predict_command(const std::vector<std::string>& args) {
   po::options_description options("sda predict SCENE --active NAME — simulate one removal and judge it");
-  std::string cost_name, trajectory;
+  std::string cost_name, trajectory, engine = "simbody";
   double threshold = 0;
   options.add_options()("help,h", "print this help")("active", po::value<std::string>(),
                                                      "the object to remove (required)")(
       "cost", po::value(&cost_name), "cost to judge by (default: the scene's planner.cost)")(
+      "engine", po::value(&engine)->default_value(engine), kEngineHelp)(
       "threshold", po::value(&threshold), "accept at or below this cost (default: the scene's planner.threshold)")(
       "trajectory", po::value(&trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
       "local", "simulate with only the objects the removal can reach, certified (docs/simulation.md)")(
@@ -93,16 +94,17 @@ int predict_command(const std::vector<std::string>& args) {
     }
     if (!vm.count("threshold")) threshold = scene.planner.threshold;
 
-    const SimbodySimulator simulator(scene);
-    const Outcome settled = settle_perceived(simulator, scene);
+    const auto simulator = make_simulator(engine_from_flag(engine), scene);
+    const Outcome settled = settle_perceived(*simulator, scene);
     Job job;
     job.configuration = settled.child;
     job.active = index;
     job.cost = cost;
     job.weights = scene.planner.weights;
     job.record_trajectories = !trajectory.empty();
-    const LocalSimulator local(scene, simulator, simulator.settings());
-    const Outcome out = vm.count("local") ? local.simulate(job) : simulator.simulate(job);
+    job.engine = simulator->engine();
+    const LocalSimulator local(scene, *simulator, simulator->settings());
+    const Outcome out = vm.count("local") ? local.simulate(job) : simulator->simulate(job);
     if (!trajectory.empty()) write_trajectory_csv(scene, out, trajectory);
     const double value = out.cost(cost);
     const bool accepted = out.status == OutcomeStatus::ok && value <= threshold;

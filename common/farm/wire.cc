@@ -77,6 +77,7 @@ job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene
   stamp(m, header);
   m.job_id = job.id;
   m.scene_hash = scene_hash;
+  m.engine = std::string(to_string(job.engine));
   m.configuration = to_wire(job.configuration);
   m.active = job.active;
   m.cost = static_cast<std::int8_t>(job.cost);
@@ -102,6 +103,9 @@ Job from_wire(const job_t& m) {
   job.configuration = from_wire(m.configuration, "job configuration");
   job.active = m.active;
   require_active_in(job.configuration, m.active, "job " + std::to_string(m.job_id));
+  const std::optional<EngineKind> engine = parse_engine_kind(m.engine);
+  if (!engine) throw WireError("job " + std::to_string(m.job_id) + ": unknown engine '" + m.engine.substr(0, 32) + "'");
+  job.engine = *engine;
   if (m.cost < 0 || m.cost > job_t::COST_WEIGHTED_SWEPT_VOLUME)
     throw WireError("job " + std::to_string(m.job_id) + ": unknown cost " + std::to_string(m.cost));
   job.cost = static_cast<CostKind>(m.cost);

@@ -36,10 +36,10 @@ const Layout cache_entry{"cache_entry_t",
                           sub("configuration", configuration), i32("active"), sub("outcome", outcome)}};
 const Layout heartbeat{"heartbeat_t",
                        {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("sender_id"), i8("role"),
-                        str("work_endpoint"), i32("threads"), i32("busy"), i64("refused")}};
+                        str("work_endpoint"), i32("threads"), i32("busy"), i64("refused"), str("engine")}};
 const Layout job{"job_t",
                  {i64("utime"),           str("farm_id"),         str("plan_id"),         i64("seq"),
-                  i64("job_id"),          str("scene_hash"),      sub("configuration", configuration),
+                  i64("job_id"),          str("scene_hash"),      str("engine"),          sub("configuration", configuration),
                   i32("active"),          i8("cost"),             f64("weights", 6),      f64("budget"),
                   f64("budget_offset"),   flag("live_bounds"),    flag("record_trajectories"),
                   flag("local"),          i64("priority"),        i32("samples"),         f64("position_noise"),
@@ -59,7 +59,7 @@ const Layout scene_blob{"scene_blob_t",
                          i32("num_files"), array(sub("files", scene_file), "num_files")}};
 const Layout work_request{"work_request_t",
                           {i64("utime"), str("farm_id"), str("worker_id"), i64("seq"), i32("threads"),
-                           i32("free_slots"), str("scene_hash"), i32("num_jobs"), array(i64("jobs"), "num_jobs")}};
+                           i32("free_slots"), str("scene_hash"), str("engine"), i32("num_jobs"), array(i64("jobs"), "num_jobs")}};
 
 // The fewest bytes one element of a kind can take: what a count is checked against.
 std::uint64_t least_size(const Field& f) {

@@ -1,6 +1,7 @@
 # The seam between the search and the physics: Job and Outcome, the Simulator and JobDispatcher
 # interfaces, the embedded thread pool, and robust (sampled) simulation over any Simulator.
 add_library(sda_common_search
+  engine_kind.cc
   job.cc
   perceived_configuration.cc
   pose_sampling.cc

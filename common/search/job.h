@@ -12,6 +12,7 @@
 #include "common/costs/cost_kind.h"
 #include "common/costs/costs.h"
 #include "common/geometry/pose.h"
+#include "common/search/engine_kind.h"
 #include "common/search/sampling_settings.h"
 
 namespace sda {
@@ -45,6 +46,9 @@ struct Job {
   // budget was passed by less than the rounding of its own cut test.
   bool live_bounds = true;
   bool record_trajectories = false;
+  // The engine to simulate with: a simulator on another refuses the job (simulation_failed), so
+  // that one plan never mixes engines.
+  EngineKind engine = EngineKind::simbody;
   // The simulator may simulate only the objects the removal can reach, certified
   // (worker/simulation/local_simulator.h): how a farm's workers are asked for locality.
   bool local = false;

@@ -108,6 +108,7 @@ void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   m.threads = 0;
   m.busy = in_flight;
   m.refused = bus_.malformed();  // the control plane's: the work plane's are counted on the planner's thread
+  m.engine = std::string(to_string(settings_.work.engine));
   bus_.publish(kHeartbeatChannel, m);
 }
 

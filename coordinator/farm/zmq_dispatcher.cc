@@ -87,6 +87,10 @@ struct ZmqDispatcher::Impl {
       ++counters.foreign;
       return;
     }
+    if (m.engine != to_string(settings.engine)) {  // one plan, one engine: never registered, never sent a job
+      ++counters.other_engine;
+      return;
+    }
     Worker& w = workers[identity];
     // Free slots are counted here, from the jobs this coordinator has out at the worker: the
     // worker's own count misses jobs still on their way, and would have it sent too many.

@@ -23,6 +23,7 @@ namespace sda {
 struct WorkPlaneSettings {
   std::string farm_id = "sda";
   std::string plan_id;
+  EngineKind engine = EngineKind::simbody;  // jobs go only to workers that simulate with it
   double job_deadline = 600;   // [s] a job out longer than this is given to another worker
   double worker_silence = 10;  // [s] a worker not heard from for this long is gone; its jobs are redone
   // With a key, the ROUTER is a CURVE server that lets in only the farm's workers (docs/security.md).
@@ -32,6 +33,7 @@ struct WorkPlaneSettings {
 struct WorkPlaneCounters {
   std::int64_t jobs_sent = 0, outcomes = 0, duplicates = 0, stale = 0, foreign = 0, malformed = 0, requeued = 0;
   std::int64_t scenes_sent = 0;
+  std::int64_t other_engine = 0;  // work requests from workers of another engine: given no jobs
   // Outcomes refused: from a peer the job was not leased to, or that cannot be the job's
   // (docs/security.md). The job stays out, and its lease redoes it.
   std::int64_t not_leased = 0, implausible = 0;

@@ -216,7 +216,7 @@ namespace sda {
 
 std::string versions_line() {
   return std::string("sdafarm ") + build_info::kVersion + " (git " + build_info::kGitRevision + "), Simbody " +
-         build_info::kSimbodyVersion + ", " + build_info::kCompiler + " " + build_info::kBuildType;
+         build_info::kSimbodyVersion + ", MuJoCo " + build_info::kMujocoVersion + ", " + build_info::kCompiler + " " + build_info::kBuildType;
 }
 
 std::string experiment_json(const std::string& command,

@@ -283,6 +283,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
           {"seed", settings.sampling.seed},
           {"statistic", std::string(to_string(settings.sampling.statistic))},
           {"quantile", settings.sampling.quantile}}},
+        {"engine", std::string(to_string(settings.engine))},
         {"simulators", context.simulators},
         {"simulation", simulation}}},
       {"root",

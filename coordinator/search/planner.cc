@@ -257,6 +257,7 @@ class Search {
     job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
     job.local = settings_.local;
+    job.engine = settings_.engine;
     job.sampling = settings_.sampling;
     job.priority = priority;
     dispatcher_.submit(job);

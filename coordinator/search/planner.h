@@ -50,6 +50,7 @@ struct PlannerSettings {
   SimilarityTolerance tolerance;
   bool record_trajectories = false;
   bool local = false;         // ask for locality in every job (Job::local)
+  EngineKind engine = EngineKind::simbody;  // every job's (Job::engine)
   SamplingSettings sampling;  // robust planning: each node's cost is a statistic over K samples
   // Termination. The search stops when the best sequence is within `gap` of the proven lower
   // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or

@@ -1,10 +1,11 @@
 sda_add_test(worker_test
   SOURCES
     farm/live_bounds_test.cc
+    engines/physics_test.cc
+    engines/physics_validation_test.cc
     simbody/grasp_candidates_test.cc
-    simbody/simbody_simulator_test.cc
     simulation/gripper_path_test.cc
-  LIBS sda::worker_simbody sda::worker_farm
+  LIBS sda::worker_engines sda::worker_simbody sda::worker_farm
   LABELS worker)
 
 # Simbody geometry, below the simulator's interface.

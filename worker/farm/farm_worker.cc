@@ -77,6 +77,7 @@ struct FarmWorker::Impl {
     m.threads = settings.threads;
     m.free_slots = settings.threads - (pool ? pool->busy() : 0);
     m.scene_hash = scene_hash;
+    m.engine = std::string(to_string(settings.engine));
     for (const auto& [job, plan] : plans) m.jobs.push_back(job);
     m.num_jobs = static_cast<std::int32_t>(m.jobs.size());
     send(kWorkRequest, encode(m));

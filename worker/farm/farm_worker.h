@@ -23,6 +23,7 @@ namespace sda {
 struct FarmWorkerSettings {
   std::string coordinator;  // the coordinator's work endpoint
   int threads = 1;          // simulations at once
+  EngineKind engine = EngineKind::simbody;  // what its simulator runs, advertised to coordinators
   std::string farm_id = "sda";
   std::string worker_id;               // unique: "<host>:<pid>:worker" by default
   std::filesystem::path scene_dir;     // where received scene bundles are unpacked

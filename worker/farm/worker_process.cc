@@ -96,6 +96,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
       m.threads = settings_.worker.threads;
       m.busy = worker ? worker->busy() : 0;
       m.refused = refused().total();
+      m.engine = std::string(to_string(settings_.worker.engine));
       bus_.publish(kHeartbeatChannel, m);
       last_beat = Clock::now();
     }

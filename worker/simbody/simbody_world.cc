@@ -59,7 +59,36 @@ SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuratio
   }
   add_environment(scene, settings);  // after the objects: half-spaces join the box cliques
   if (grasp) add_gripper(scene, *grasp, active_slot, settings);
+  start_integrator(settings);
 }
+
+void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
+  integrator_ = std::make_unique<SemiExplicitEuler2Integrator>(system_);
+  integrator_->setAccuracy(settings.accuracy);
+  // Land exactly on every recording and event time, so that samples are integrated states
+  // and the grasp switches on one. Letting it step freely and interpolate saved 3.5 % of the steps
+  // at 6 objects and cost more at 2: not worth inexact samples.
+  integrator_->setAllowInterpolation(false);
+  integrator_->setMaximumStepSize(settings.max_step);
+  integrator_->initialize(initial_state());
+}
+
+// stepTo returns once without advancing after initialize (StartOfContinuousInterval, i.e. after
+// every grasp and release), and may return early at an internal step limit: it is called until
+// the time is reached.
+void SimbodyWorld::step_to(double t) {
+  constexpr int kMaxCalls = 8;
+  for (int call = 0; integrator_->getTime() < t; ++call) {
+    if (call == kMaxCalls)
+      throw std::runtime_error("the integrator did not reach t = " + std::to_string(t) + " s in " +
+                               std::to_string(kMaxCalls) + " calls");
+    integrator_->stepTo(t);
+    if (integrator_->isSimulationOver())
+      throw std::runtime_error(integrator_->getTerminationReasonString(integrator_->getTerminationReason()));
+  }
+}
+
+std::int64_t SimbodyWorld::steps() const { return steps_before_ + integrator_->getNumStepsTaken(); }
 
 void SimbodyWorld::add_object(const SceneObject& object, const SimulationSettings& settings) {
   const Eigen::Matrix3d inertia = unit_inertia(object.shape);
@@ -209,18 +238,20 @@ State SimbodyWorld::initial_state() {
   return state;
 }
 
-std::vector<Pose> SimbodyWorld::object_poses(const State& state) const {
+std::vector<Pose> SimbodyWorld::object_poses() const {
+  const State& state = integrator_->getState();
   std::vector<Pose> poses;
   for (const auto& b : bodies_) poses.push_back(from_simtk(b.getBodyTransform(state)));
   return poses;
 }
 
-Pose SimbodyWorld::gripper_pose(const State& state) const {
-  return gripper_ ? from_simtk(gripper_->getBodyTransform(state)) : Pose{};
+Pose SimbodyWorld::gripper_pose() const {
+  return gripper_ ? from_simtk(gripper_->getBodyTransform(integrator_->getState())) : Pose{};
 }
 
-double SimbodyWorld::gripper_contact_force(const State& state, bool grasped) const {
+double SimbodyWorld::gripper_contact_force(bool grasped) const {
   if (!gripper_) return 0;
+  const State& state = integrator_->getState();
   system_.realize(state, Stage::Velocity);  // contact forces are known from here on
   const MobilizedBodyIndex paddle = gripper_->getMobilizedBodyIndex();
   const ContactSnapshot& contacts = tracker_.getActiveContacts(state);
@@ -242,12 +273,17 @@ double SimbodyWorld::gripper_contact_force(const State& state, bool grasped) con
   return net.norm();
 }
 
-void SimbodyWorld::set_grasped(State& state, bool grasped) const {
+// Restarts integration from the current state with the grasp switched (initialize realises
+// the state, so a grasped object starts on its prescribed motion).
+void SimbodyWorld::set_grasped(bool grasped) {
   if (!carried_) return;
+  State state = integrator_->getState();
   if (grasped)
     carried_->enable(state);
   else
     carried_->disable(state);
+  steps_before_ += integrator_->getNumStepsTaken();
+  integrator_->initialize(state);
 }
 
 }  // namespace sda

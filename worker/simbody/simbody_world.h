@@ -1,5 +1,5 @@
-// A Simbody system for one configuration, optionally with the gripper of one grasp plan.
-// Internal to worker/: only worker .cc files include it, so Simbody stays out of everything else.
+// A Simbody system for one configuration, optionally with the gripper of one grasp plan, and
+// its integrator. Internal to worker/simbody: Simbody stays out of everything else.
 #pragma once
 
 #include <memory>
@@ -9,28 +9,27 @@
 #include "common/scene/scene.h"
 #include "common/search/job.h"
 #include "worker/simulation/grasp_planner.h"
+#include "worker/simulation/physics_world.h"
 #include "worker/simulation/simulation_settings.h"
 
 namespace sda {
 
-class SimbodyWorld {
+class SimbodyWorld final : public PhysicsWorld {
  public:
   // `grasp` null: no gripper (settling). Otherwise `active` is the object it grasps.
   SimbodyWorld(const Scene& scene, const Configuration& configuration, const SimulationSettings& settings,
                const GraspPlan* grasp, int active);
 
-  SimTK::MultibodySystem& system() { return system_; }
-  // Poses of the configuration's objects, in its order, and of the gripper.
-  SimTK::State initial_state();
-  std::vector<Pose> object_poses(const SimTK::State& state) const;
-  Pose gripper_pose(const SimTK::State& state) const;
-  // Grasp (the active object moves with the gripper) or release.
-  void set_grasped(SimTK::State& state, bool grasped) const;
-  // Magnitude of the net contact force on the gripper [N]: on its paddle, and while grasped on
-  // the carried object too, as a wrist force sensor would feel it. 0 without a gripper.
-  double gripper_contact_force(const SimTK::State& state, bool grasped) const;
+  void step_to(double t) override;
+  void set_grasped(bool grasped) override;
+  std::vector<Pose> object_poses() const override;
+  Pose gripper_pose() const override;
+  double gripper_contact_force(bool grasped) const override;
+  std::int64_t steps() const override;
 
  private:
+  SimTK::State initial_state();
+  void start_integrator(const SimulationSettings& settings);
   void add_environment(const Scene& scene, const SimulationSettings& settings);
   void add_object(const SceneObject& object, const SimulationSettings& settings);
   void add_gripper(const Scene& scene, const GraspPlan& grasp, int active_slot, const SimulationSettings& settings);
@@ -49,6 +48,8 @@ class SimbodyWorld {
   SimTK::MobilizedBodyIndex active_body_;           // the grasped object's body, when there is a gripper
   std::unique_ptr<SimTK::Motion::Custom> carried_;  // the active object's motion while grasped
   Eigen::Vector3d gripper_start_ = Eigen::Vector3d::Zero();
+  std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator_;
+  std::int64_t steps_before_ = 0;  // taken before the integrator's last initialize
 };
 
 }  // namespace sda

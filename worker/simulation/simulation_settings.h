@@ -6,10 +6,12 @@
 #include <utility>
 #include <vector>
 
+#include "common/search/engine_kind.h"
+
 namespace sda {
 
 struct SimulationSettings {
-  // Integration (SemiExplicitEuler2, error-controlled).
+  // Simbody (worker/simbody): integration (SemiExplicitEuler2, error-controlled).
   double accuracy = 1e-3;
   // Left free, the error control grew steps past what the stiff contacts allow and had 28 % of
   // them rejected, shrinking by up to 4× (6-object container: 4,640 attempts for 3,317 steps).
@@ -27,6 +29,13 @@ struct SimulationSettings {
   int can_sides = 18;                         // cans: an 18-gon prism (contact_meshes.h)...
   double can_segment_length = 0.04;           // [m] ...in rings of side faces this long
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
+  // MuJoCo (worker/mujoco): a fixed step and the constraint solver (docs/simulation.md#mujoco).
+  double mujoco_timestep = 0.002;  // [s]
+  int mujoco_iterations = 100;     // Newton solver
+  double mujoco_tolerance = 1e-8;
+  bool mujoco_elliptic_cone = true;         // the friction cone; false: the pyramid inscribed in it
+  double mujoco_contact_timeconst = 0.004;  // [s] contact stiffness (solref); at least 2 steps
+  int mujoco_contacts_per_body = 16;        // contact buffer size per body; past it, simulation_failed
   // Gripper trajectories.
   double standoff = 0.03;         // [m] the approach starts this far clear of every object
   double lift = 0.03;             // [m] lifted straight up after the grasp, before extraction
@@ -35,8 +44,8 @@ struct SimulationSettings {
   // Grasp candidates (grasp_planner.h).
   double grasp_clearance = 0.005;  // [m] a paddle this clear of everything on its approach is clear
   double shift_clearance = 0.01;   // [m] a shifted paddle's edge clears what lies beside the face by this
-  double approach_tilt = 0.5236;  // [rad] (30°) the tilted approaches' angle from the access direction
-  int max_grasp_attempts = 4;     // feasible candidates kept; a blocked approach falls back to the next
+  double approach_tilt = 0.5236;   // [rad] (30°) the tilted approaches' angle from the access direction
+  int max_grasp_attempts = 4;      // feasible candidates kept; a blocked approach falls back to the next
   // Once the carried object is clear_margin past every other object in its corridor, it moves
   // through free space: a robot goes fast there, and nothing else can be touched.
   double clear_margin = 0.05;     // [m]
@@ -48,8 +57,8 @@ struct SimulationSettings {
   // every sample over this long. The paddle striking an object, or an object striking what it
   // carries, is a spike of one or two 10 ms samples (16 N for a 0.5 kg block met at 0.2 m/s);
   // pushing into a jammed pile keeps rising.
-  double blocked_time = 0.02;  // [s]
-  double path_clearance = 0.002;        // [m] gripper/carried object may touch the environment by this
+  double blocked_time = 0.02;     // [s]
+  double path_clearance = 0.002;  // [m] gripper/carried object may touch the environment by this
   // Stopping.
   double rest_window = 0.2;            // [s] at rest: no body moved more than below over this window
   double rest_distance = 1e-3;         // [m]
@@ -64,10 +73,9 @@ struct SimulationSettings {
   // lasts longer than this to the release is simulation_failed before it starts (a scene's
   // slowest gripper, 0.02 m/s, covers 1.2 m in it).
   double max_action_time = 60;  // [s]
-
 };
 
-// Every setting by name with its unit, for reports.
-std::vector<std::pair<std::string, double>> settings_table(const SimulationSettings& settings);
+// Every setting `engine` uses, by name with its unit, for reports.
+std::vector<std::pair<std::string, double>> settings_table(const SimulationSettings& settings, EngineKind engine);
 
 }  // namespace sda

@@ -52,6 +52,7 @@ TEST(Wire, JobRoundTripThroughBytes) {
   job.sampling.seed = 0xfeedfacecafebeefULL;  // above 2^63: travels as int64 and back
   job.sampling.statistic = SampleStatistic::quantile;
   job.sampling.quantile = 0.75;
+  job.engine = EngineKind::mujoco;  // the default is simbody
   const WireHeader header{"farm", "plan", 7, 123};
   const auto bytes = encode(to_wire(job, header, "abc"));
   const job_t message = decode<job_t>(bytes.data(), bytes.size(), "job");
@@ -73,7 +74,23 @@ TEST(Wire, JobRoundTripThroughBytes) {
   EXPECT_EQ(back.sampling.seed, 0xfeedfacecafebeefULL);
   EXPECT_EQ(back.sampling.statistic, SampleStatistic::quantile);
   EXPECT_EQ(back.sampling.quantile, 0.75);
+  EXPECT_EQ(back.engine, EngineKind::mujoco);
   expect_same_configuration(back.configuration, job.configuration);
+}
+
+TEST(Wire, AJobForAnUnknownEngineIsRefused) {
+  // A worker must not simulate a job on an engine the plan did not choose.
+  Job job;
+  job.configuration = two_objects();
+  job.active = 1;
+  job_t message = to_wire(job, {}, "");
+  message.engine = "bullet";
+  try {
+    from_wire(message);
+    ADD_FAILURE() << "an unknown engine was accepted";
+  } catch (const WireError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown engine 'bullet'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Wire, InfiniteBudgetTravelsAsNone) {

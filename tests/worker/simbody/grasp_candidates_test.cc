@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "tests/worker/simbody/settle_and_remove.h"
+#include "tests/worker/engines/settle_and_remove.h"
 #include "worker/simulation/grasp_planner.h"
 
 namespace sda {

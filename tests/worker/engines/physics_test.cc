@@ -1,6 +1,8 @@
-// Tests worker/simbody/simbody_simulator.h with real Simbody: what removing an object does to the others.
-#include "worker/simbody/simbody_simulator.h"
+// What removing an object does to the others, on every engine (worker/engines/engines.h): the
+// same mechanics, the same expectations. Where an engine needs its own tolerance, the test says
+// why (docs/physics-validation.md#engine-specific-tests).
 #include "common/search/perceived_configuration.h"
+#include "worker/engines/engines.h"
 
 #include <gtest/gtest.h>
 
@@ -10,15 +12,23 @@
 #include <thread>
 
 #include "common/scene/scene_loader.h"
-#include "tests/worker/simbody/settle_and_remove.h"
+#include "tests/worker/engines/settle_and_remove.h"
 
 namespace sda {
 namespace {
 
-Outcome remove(const Scene& scene, const std::string& name, bool trajectories = false,
-               const SimulationSettings& settings = {}) {
-  return settle_and_remove(scene, name, settings, trajectories).outcome;
-}
+class Removal : public testing::TestWithParam<EngineKind> {
+ protected:
+  EngineKind engine() const { return GetParam(); }
+  std::unique_ptr<EngineSimulator> make(const Scene& scene, const SimulationSettings& settings = {}) const {
+    return make_simulator(engine(), scene, settings);
+  }
+  Outcome remove(const Scene& scene, const std::string& name, bool trajectories = false,
+                 const SimulationSettings& settings = {}) const {
+    return settle_and_remove(scene, name, settings, trajectories, engine()).outcome;
+  }
+};
+using Physics = Removal;
 
 // The paddle straight in at the access face's centre, and no other candidate: for what the paddle
 // does to an object in its way. By default the candidates' order avoids such objects
@@ -32,25 +42,26 @@ SimulationSettings access_centre_only() {
 }
 
 // Removing three_cartons' top carton from the poses as perceived, unsettled.
-Job top_carton_as_perceived(const Scene& scene) {
+Job top_carton_as_perceived(const Scene& scene, EngineKind engine) {
   Job job;
   job.configuration = perceived_configuration(scene);
   job.active = scene.object_index("top");
+  job.engine = engine;
   return job;
 }
 
-TEST(SimbodySimulator, StackSettlesWhereItStands) {
+TEST_P(Removal, StackSettlesWhereItStands) {
   // Three cartons resting flush on each other and the floor are in equilibrium: settling moves
   // them by no more than the contact springs' compression (stiff: well under a millimetre).
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
-  const SimbodySimulator simulator(scene);
-  const Outcome settled = simulator.settle(perceived_configuration(scene));
+  const auto simulator = make(scene);
+  const Outcome settled = simulator->settle(perceived_configuration(scene));
   ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
   for (std::size_t i = 0; i < settled.child.poses.size(); ++i)
     EXPECT_LT((settled.child.poses[i].position - scene.objects[i].pose.position).norm(), 2e-3);
 }
 
-TEST(SimbodySimulator, RemovingTheTopCartonLeavesTheOthersAlone) {
+TEST_P(Removal, RemovingTheTopCartonLeavesTheOthersAlone) {
   // Lifting the top carton off and pulling it out touches nothing else: the cartons below feel
   // only the loss of its weight (a spring rebound of fractions of a millimetre), so c_w ≈ 1.
   const Outcome out = remove(scene_file("scenes/examples/three_cartons.yaml"), "top");
@@ -63,13 +74,17 @@ TEST(SimbodySimulator, RemovingTheTopCartonLeavesTheOthersAlone) {
   EXPECT_EQ(out.child.objects.size(), 2u);
 }
 
-TEST(SimbodySimulator, RemovingTheBottomCartonDropsTheOthers) {
+TEST_P(Removal, RemovingTheBottomCartonDropsTheOthers) {
   // The gripper pulls the bottom carton out along a quintic whose peak acceleration stays below
   // μ g (0.6 · 9.81 m/s²), so static friction carries the middle carton (and the top one on it)
-  // along with it, out of the container: the step ends when the middle one leaves the workspace.
+  // along with it, out of the container: the step ends when one of them leaves the workspace.
   const Outcome out = remove(scene_file("scenes/examples/three_cartons.yaml"), "bottom");
   EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << to_string(out.status);
-  EXPECT_NE(out.message.find("'middle' left the workspace"), std::string::npos) << out.message;
+  // The two ride out together; which centre crosses the boundary first is a matter of
+  // millimetres (measured: the middle one on Simbody, the top one on MuJoCo).
+  EXPECT_TRUE(out.message.find("'middle' left the workspace") != std::string::npos ||
+              out.message.find("'top' left the workspace") != std::string::npos)
+      << out.message;
   EXPECT_GT(out.costs.pose_shift, 0.3);  // carried past the container's open side
 }
 
@@ -84,7 +99,7 @@ objects:
   - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 2, pose: {xyz: [0.6, 0, 0.15]}}
 )";
 
-TEST(SimbodySimulator, WedgedBoxIsAPlanningFailure) {
+TEST_P(Removal, WedgedBoxIsAPlanningFailure) {
   // A lip in front covers the whole access face and a lid lies 1 cm above the box: the paddle
   // cannot reach the front face without passing through the lip, nor the top through the lid.
   const Outcome out = remove(scene_text(kWedged), "box");
@@ -94,34 +109,49 @@ TEST(SimbodySimulator, WedgedBoxIsAPlanningFailure) {
   EXPECT_NE(out.message.find("the gripper hits 'lid' approaching: top"), std::string::npos) << out.message;
 }
 
-TEST(SimbodySimulator, AJobThatThrowsIsAFailedOutcomeNotACrash) {
+TEST_P(Removal, AJobThatThrowsIsAFailedOutcomeNotACrash) {
   // Weights of 1e300 scale the weighted swept volume's points past what the exact hull takes:
   // the cost tracker throws. That used to escape the simulator and end a farm worker; it is
   // this job's simulation_failed, with the reason, and the passive objects where they were.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
-  const SimbodySimulator simulator(scene);
-  Job job = top_carton_as_perceived(scene);
+  const auto simulator = make(scene);
+  Job job = top_carton_as_perceived(scene, engine());
   job.weights = {1e300, 1e300, 1e300, 1e300, 1e300, 1e300};
-  const Outcome out = simulator.simulate(job);
+  const Outcome out = simulator->simulate(job);
   EXPECT_EQ(out.status, OutcomeStatus::simulation_failed);
   EXPECT_FALSE(out.message.empty());
   EXPECT_EQ(out.child.objects.size(), 2u);
 }
 
-TEST(SimbodySimulator, ARemovalPastTheActionTimeCapIsRefusedBeforeItRuns) {
+TEST_P(Removal, AJobForTheOtherEngineIsRefused) {
+  // One plan, one engine: a job that asks for the other engine fails, naming both, and
+  // simulates nothing.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  Job job = top_carton_as_perceived(scene, engine());
+  job.engine = engine() == EngineKind::simbody ? EngineKind::mujoco : EngineKind::simbody;
+  const Outcome out = make(scene)->simulate(job);
+  EXPECT_EQ(out.status, OutcomeStatus::simulation_failed);
+  EXPECT_NE(out.message.find("asks for " + std::string(to_string(job.engine)) + ", and this simulator runs " +
+                             std::string(to_string(engine()))),
+            std::string::npos)
+      << out.message;
+  EXPECT_EQ(out.stats.steps, 0);
+}
+
+TEST_P(Removal, ARemovalPastTheActionTimeCapIsRefusedBeforeItRuns) {
   // The top carton's path at 0.25 m/s reaches its release after more than 1 s (a lift, then
   // about 1 m of extraction), so a 1 s cap refuses it without simulating a step.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
   SimulationSettings settings;
   settings.max_action_time = 1.0;
-  const SimbodySimulator simulator(scene, settings);
-  const Outcome out = simulator.simulate(top_carton_as_perceived(scene));
+  const auto simulator = make(scene, settings);
+  const Outcome out = simulator->simulate(top_carton_as_perceived(scene, engine()));
   EXPECT_EQ(out.status, OutcomeStatus::simulation_failed);
   EXPECT_NE(out.message.find("s cap"), std::string::npos) << out.message;
   EXPECT_EQ(out.stats.steps, 0);
 }
 
-TEST(SimbodySimulator, ReleaseDoesNotThrowTheActiveObject) {
+TEST_P(Removal, ReleaseDoesNotThrowTheActiveObject) {
   // The path ends at rest and the paddle never touches the active object, so after the grasp
   // lets go only gravity acts: the carton falls straight down. In its first 0.1 s (a 5 cm fall,
   // before it lands) it may not move sideways by more than a millimetre.
@@ -136,7 +166,7 @@ TEST(SimbodySimulator, ReleaseDoesNotThrowTheActiveObject) {
   EXPECT_LT(sideways.z(), -0.02);  // it is falling: ½ g t² ≈ 4.9 cm after 0.1 s
 }
 
-TEST(SimbodySimulator, GraspedObjectMovesRigidlyWithTheGripper) {
+TEST_P(Removal, GraspedObjectMovesRigidlyWithTheGripper) {
   // From the grasp to the release the carton is held where it was grasped: its offset from the
   // translating gripper and its orientation stay fixed (to rounding), while the gripper carries
   // it well over a metre out of the container.
@@ -156,21 +186,21 @@ TEST(SimbodySimulator, GraspedObjectMovesRigidlyWithTheGripper) {
   EXPECT_GT((gripper[last].position - gripper[first].position).norm(), 1.0);
 }
 
-TEST(SimbodySimulator, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
+TEST_P(Removal, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
   // Each call builds its own system; Simbody is deterministic, so the same job must give the
   // same bits every time, on any thread, while another simulation runs beside it.
   // The job is the top carton's full removal: approach, grasp, carry, release and rest, with
   // trajectories, so every phase and every field is compared.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
-  const SimbodySimulator simulator(scene);
-  Job job = top_carton_as_perceived(scene);
+  const auto simulator = make(scene);
+  Job job = top_carton_as_perceived(scene, engine());
   job.record_trajectories = true;
-  const Outcome first = simulator.simulate(job);
+  const Outcome first = simulator->simulate(job);
   ASSERT_EQ(first.status, OutcomeStatus::ok) << first.message;
   ASSERT_GT(first.stats.simulated_time, first.release_time);  // it ran past the release
   Outcome a, b;
-  std::thread ta([&] { a = simulator.simulate(job); });
-  std::thread tb([&] { b = simulator.simulate(job); });
+  std::thread ta([&] { a = simulator->simulate(job); });
+  std::thread tb([&] { b = simulator->simulate(job); });
   ta.join();
   tb.join();
   const auto same_poses = [](const std::vector<Pose>& x, const std::vector<Pose>& y) {
@@ -196,20 +226,21 @@ TEST(SimbodySimulator, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
   }
 }
 
-TEST(SimbodySimulator, BudgetStopsTheSimulationEarlyWithALowerBound) {
+TEST_P(Removal, BudgetStopsTheSimulationEarlyWithALowerBound) {
   // Removing the middle carton disturbs the top one a lot (c_w ≫ 1.5); with a budget of 1.5
   // the run stops as soon as the running c_w passes it, which only ever grows.
   const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
-  const SimbodySimulator simulator(scene);
+  const auto simulator = make(scene);
   Job job;
   job.configuration = perceived_configuration(scene);
   job.active = scene.object_index("middle");
+  job.engine = engine();
   job.budget = 1.5;
-  const Outcome out = simulator.simulate(job);
+  const Outcome out = simulator->simulate(job);
   ASSERT_EQ(out.status, OutcomeStatus::exceeds_budget) << to_string(out.status);
   EXPECT_GT(out.costs.weighted_swept_volume, 1.5);
   job.budget = std::numeric_limits<double>::infinity();
-  const Outcome full = simulator.simulate(job);
+  const Outcome full = simulator->simulate(job);
   EXPECT_LT(out.stats.simulated_time, full.stats.simulated_time);
 }
 
@@ -228,7 +259,7 @@ access: {direction: [-1, 0, 0]}
 objects:
 )";
 
-TEST(SimbodyPhysics, PyramidBridgeStaysWhenTakenFirstAndDropsWhenABaseGoes) {
+TEST_P(Physics, PyramidBridgeStaysWhenTakenFirstAndDropsWhenABaseGoes) {
   // A 0.6 m beam bridges two cubes 0.3 m apart (centres 0.32 m apart). Taken first, nothing
   // else is touched (c_w ≈ 1). Pulling a base out removes one of the beam's two supports; its
   // centre of mass is then over empty space and it tips down by up to 0.3 m: with z weighted 2
@@ -263,23 +294,23 @@ std::string box_on_shelf(double overhang) {
          std::to_string(0.2 + 0.15 - overhang) + ", 0, 1.1]}}\n";
 }
 
-TEST(SimbodyPhysics, BoxOverhangingAShelfEdgeStaysBelowHalfAndFallsAbove) {
+TEST_P(Physics, BoxOverhangingAShelfEdgeStaysBelowHalfAndFallsAbove) {
   // A uniform box tips over an edge when its centre of mass passes it: at half its length
   // (0.15 m here). Contact on a meshed board tips a little early (docs/simulation.md: 0.13–0.14 m
   // at this resolution), so test well inside each side: 0.08 m stays, 0.22 m falls.
   const Scene stays = scene_text(box_on_shelf(0.08));
-  const SimbodySimulator s1(stays);
-  const Outcome rest = s1.settle(perceived_configuration(stays));
+  const auto s1 = make(stays);
+  const Outcome rest = s1->settle(perceived_configuration(stays));
   EXPECT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
   EXPECT_LT((rest.child.poses[0].position - stays.objects[0].pose.position).norm(), 0.005);
   const Scene falls = scene_text(box_on_shelf(0.22));
-  const SimbodySimulator s2(falls);
-  const Outcome fall = s2.settle(perceived_configuration(falls));
+  const auto s2 = make(falls);
+  const Outcome fall = s2->settle(perceived_configuration(falls));
   EXPECT_EQ(fall.status, OutcomeStatus::unstable_start) << "moved only to " << fall.child.poses[0].position.transpose();
   EXPECT_NE(fall.message.find("'box' left the workspace while settling"), std::string::npos) << fall.message;
 }
 
-TEST(SimbodyPhysics, CanInFrontOfTheBoxIsPushedIntoIt) {
+TEST_P(Physics, CanInFrontOfTheBoxIsPushedIntoIt) {
   // The paddle (z 1.05–1.15 at the box's mid-height) sweeps in from the open side towards the
   // box; a 12 cm can standing squarely in that corridor is pushed ahead of it into the box,
   // which it then shoves: the can moves, or the active object is pushed before the grasp.
@@ -294,7 +325,7 @@ TEST(SimbodyPhysics, CanInFrontOfTheBoxIsPushedIntoIt) {
   EXPECT_GT(out.costs.pose_shift, 0.01) << "the can did not move";
 }
 
-TEST(SimbodyPhysics, CanAtTheShelfsSideEdgeInTheApproachPathFallsOff) {
+TEST_P(Physics, CanAtTheShelfsSideEdgeInTheApproachPathFallsOff) {
   // The paddle spans y ±0.08; a can of radius 0.033 at y = 0.105 overlaps it by 8 mm, so the
   // paddle's corner strikes it off-centre. The contact normal, from the corner towards the can's
   // axis, points mostly sideways (+y), and the board's side edge is only 2.5 cm away (y = 0.13):
@@ -313,7 +344,7 @@ objects:
   EXPECT_NE(out.message.find("'can'"), std::string::npos) << out.message;
 }
 
-TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
+TEST_P(Physics, PassiveBoxInTheApproachPathIsPushed) {
   // A 10 cm cube stands between the open side and the active box's front face (x 0.2–0.3,
   // face at x = 0.4). The paddle must end touching that face, so it sweeps through the cube's
   // place: the cube is pushed at least 0.1 m, or jammed into the active box and pushes it.
@@ -334,27 +365,28 @@ TEST(SimbodyPhysics, PassiveBoxInTheApproachPathIsPushed) {
 
 // A 20 cm block stands between the open side and a box pressed against the back wall, across
 // the paddle's whole height (z 0.10-0.20); the gripper stops at `limit` newtons.
-Outcome shove_into_jammed_pile(const std::string& limit) {
+Outcome shove_into_jammed_pile(EngineKind engine, const std::string& limit) {
   const Scene scene = scene_text(R"(name: jammed
 environment:
   - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
   - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
 workspace: {min: [-0.6, -0.8, -0.02], max: [1.05, 0.8, 1.5]}
 access: {direction: [-1, 0, 0]}
-gripper: {force_limit: )" + limit + R"(}
+gripper: {force_limit: )" + limit +
+                                 R"(}
 objects:
   - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.8, 0, 0.15]}}
   - {name: block, box: {size: [0.1, 0.1, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 0.1]}}
 )");
-  return remove(scene, "box", false, access_centre_only());
+  return settle_and_remove(scene, "box", access_centre_only(), false, engine).outcome;
 }
 
-TEST(SimbodyPhysics, AGripperShovingIntoAJammedPileIsBlocked) {
+TEST_P(Physics, AGripperShovingIntoAJammedPileIsBlocked) {
   // Sliding the block costs friction, μd·m·g = 0.5 · 1 · 9.81 = 4.9 N (measured 11 N on the
-  // paddle), until it meets the box. From there it meets the wall, not friction: the force grows with the paddle's travel
-  // into the block (3e5 Pa foundations) and passes the default 250 N, and stays there, before
-  // the paddle reaches the box. A robot stops; the status is gripper_blocked, the cost infinite.
-  const Outcome blocked = shove_into_jammed_pile("250");
+  // paddle), until it meets the box. From there it meets the wall, not friction: the force grows with the paddle's
+  // travel into the block (3e5 Pa foundations) and passes the default 250 N, and stays there, before the paddle reaches
+  // the box. A robot stops; the status is gripper_blocked, the cost infinite.
+  const Outcome blocked = shove_into_jammed_pile(engine(), "250");
   EXPECT_EQ(blocked.status, OutcomeStatus::gripper_blocked) << to_string(blocked.status) << ": " << blocked.message;
   EXPECT_NE(blocked.message.find("past its 250 N limit"), std::string::npos) << blocked.message;
   EXPECT_GT(blocked.stats.peak_gripper_force, 250);
@@ -362,13 +394,16 @@ TEST(SimbodyPhysics, AGripperShovingIntoAJammedPileIsBlocked) {
   EXPECT_TRUE(std::isinf(blocked.cost(CostKind::weighted_swept_volume)));
   // It is the limit that stops it: a gripper ten times as strong shoves on, past 250 N, until
   // the box behind the block is pushed before the grasp.
-  const Outcome shoved = shove_into_jammed_pile("2500");
+  // MuJoCo's contacts are near-rigid constraints (a 4 ms time constant), not 3e5 Pa
+  // foundations: jammed, the force passes 11 kN within a sample (measured 11.5 kN; 34 kN at a
+  // 25 kN limit). Its stronger gripper is a thousand times as strong.
+  const Outcome shoved = shove_into_jammed_pile(engine(), engine() == EngineKind::simbody ? "2500" : "250000");
   EXPECT_NE(shoved.status, OutcomeStatus::gripper_blocked) << shoved.message;
   EXPECT_GT(shoved.stats.peak_gripper_force, 250);
   EXPECT_GT(shoved.stats.simulated_time, blocked.stats.simulated_time);
 }
 
-TEST(SimbodyPhysics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
+TEST_P(Physics, PanelLeaningOnTheActiveBoxFallsWhenItIsPulledOut) {
   // A 0.5 m panel leans at 15° on the box's top edge (its inner face through y = 0.15,
   // z = 0.3). Without the box its weight's moment about the bottom edge is unbalanced: it falls
   // flat, its top dropping ~0.45 m and turning 75°, far above c_w 2.
@@ -401,40 +436,46 @@ std::string can_on_slope(double radius, double length) {
 }
 
 // Angle [°] between the can's axis and the slope's normal after settling.
-double tilt_after_settling(const std::string& scene_yaml) {
+double tilt_after_settling(EngineKind engine, const std::string& scene_yaml) {
   const Scene scene = scene_text(scene_yaml);
-  const Outcome settled = SimbodySimulator(scene).settle(perceived_configuration(scene));
+  const Outcome settled = make_simulator(engine, scene)->settle(perceived_configuration(scene));
   const Eigen::Vector3d normal(std::sin(kSlope), 0, std::cos(kSlope));
   const Eigen::Vector3d axis = settled.child.poses[0].orientation * Eigen::Vector3d::UnitZ();
   return std::acos(std::clamp(axis.dot(normal), -1.0, 1.0)) * 180 / M_PI;
 }
 
-TEST(SimbodyPhysics, ShortCanStandsOnASlopeWhereATallOneTips) {
+TEST_P(Physics, ShortCanStandsOnASlopeWhereATallOneTips) {
   // A can tips once the vertical through its centre of mass leaves its base, at
   // atan(r / (L/2)): 33.7° for r 4 cm, L 12 cm; 11.3° for r 2 cm, L 20 cm. Friction 0.6 holds
   // both on 15° (slip at 31°), so the first stands and the second falls. The model tips early
   // (measured: the short can between 20° and 24°, with this mesh and with Simbody's own), and a
   // cap of plain fan triangles would carry it at 2/3 r only: 15° keeps clear of both.
   // Regularised friction creeps (docs/simulation.md), so this checks the tilt, not rest.
-  EXPECT_LT(tilt_after_settling(can_on_slope(0.04, 0.12)), 3.0);
-  EXPECT_GT(tilt_after_settling(can_on_slope(0.02, 0.2)), 45.0);
+  EXPECT_LT(tilt_after_settling(engine(), can_on_slope(0.04, 0.12)), 3.0);
+  EXPECT_GT(tilt_after_settling(engine(), can_on_slope(0.02, 0.2)), 45.0);
 }
 
-TEST(SimbodyPhysics, MeshObjectsTouchAndRest) {
+TEST_P(Physics, MeshObjectsTouchAndRest) {
+  if (engine() == EngineKind::mujoco)
+    GTEST_SKIP() << "MuJoCo 2.2 meets a mesh and a box (or two meshes) at one contact point, so a mesh "
+                    "carton on a box rocks and never rests (docs/physics-validation.md#engine-specific-tests)";
   // A mesh carton (the unit cube file scaled to 0.2 m) on a box carton rests where it is put and
   // leaves when taken: mesh–mesh and mesh–plane contact both carry load.
   const Scene scene = scene_text(kFloorScene + R"(
   - {name: base, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0, 0.15]}}
   - {name: top, mesh: {file: unit_cube.stl, scale: 0.2}, mass: 1, pose: {xyz: [0.6, 0, 0.4]}}
 )");
-  const SimbodySimulator simulator(scene);
-  const Outcome rest = simulator.settle(perceived_configuration(scene));
+  const auto simulator = make(scene);
+  const Outcome rest = simulator->settle(perceived_configuration(scene));
   ASSERT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
   EXPECT_LT(std::abs(rest.child.poses[1].position.z() - 0.4), 0.005);  // held up by the base
   const Outcome out = remove(scene, "top");
   ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
   EXPECT_LT(out.costs.weighted_swept_volume, 1.002);  // measured 1.0000: the base is left alone
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, Removal, testing::ValuesIn(kAllEngineKinds), engine_name);
+INSTANTIATE_TEST_SUITE_P(Engines, Physics, testing::ValuesIn(kAllEngineKinds), engine_name);
 
 }  // namespace
 }  // namespace sda

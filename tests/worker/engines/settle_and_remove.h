@@ -1,4 +1,4 @@
-// For tests of one removal on real Simbody: a scene from the source tree or from text, settled,
+// For tests of one removal on a real engine: a scene from the source tree or from text, settled,
 // then one object removed from where it settled.
 #pragma once
 
@@ -8,7 +8,7 @@
 
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "worker/engines/engines.h"
 
 namespace sda {
 
@@ -23,15 +23,21 @@ struct Removed {
 };
 
 inline Removed settle_and_remove(const Scene& scene, const std::string& name, const SimulationSettings& settings = {},
-                                 bool trajectories = false) {
-  const SimbodySimulator simulator(scene, settings);
-  const Outcome settled = simulator.settle(perceived_configuration(scene));
+                                 bool trajectories = false, EngineKind engine = EngineKind::simbody) {
+  const auto simulator = make_simulator(engine, scene, settings);
+  const Outcome settled = simulator->settle(perceived_configuration(scene));
   EXPECT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
   Job job;
   job.configuration = settled.child;
   job.active = scene.object_index(name);
+  job.engine = engine;
   job.record_trajectories = trajectories;
-  return {settled.child, simulator.simulate(job)};
+  return {settled.child, simulator->simulate(job)};
+}
+
+// Test names end in the engine's name: Removal.StackSettlesWhereItStands/mujoco.
+inline std::string engine_name(const testing::TestParamInfo<EngineKind>& info) {
+  return std::string(to_string(info.param));
 }
 
 }  // namespace sda
