@@ -3,7 +3,7 @@ add_executable(swept_volume_benchmark swept_volume_benchmark.cc)
 target_link_libraries(swept_volume_benchmark PRIVATE sda::options sda::common_costs sda::common_scene benchmark::benchmark)
 
 add_executable(simulation_benchmark simulation_benchmark.cc)
-target_link_libraries(simulation_benchmark PRIVATE sda::options sda::worker_simbody benchmark::benchmark)
+target_link_libraries(simulation_benchmark PRIVATE sda::options sda::worker_engines benchmark::benchmark)
 
 add_executable(farm_benchmark farm_benchmark.cc)
 target_link_libraries(farm_benchmark PRIVATE sda::options sda::coordinator_farm)

@@ -1,6 +1,6 @@
-// One removal in a container of N objects (2, 4, 6, 8, 12): wall time, simulated time,
-// real-time factor, integrator steps and peak memory. Run each size in its own process
-// (scripts/bench-worker) so that peak RSS belongs to that size alone.
+// One removal in a container of N objects (2, 4, 6, 8, 12, 24) on each engine (0 Simbody,
+// 1 MuJoCo): wall time, simulated time, real-time factor, integrator steps and peak memory. Run
+// each size and engine in its own process (scripts/bench-worker) so that peak RSS is theirs alone.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -8,7 +8,7 @@
 
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "worker/engines/engines.h"
 
 namespace {
 
@@ -36,14 +36,16 @@ std::string container_scene(int n) {
 
 void BM_Removal(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const auto engine = state.range(1) == 0 ? sda::EngineKind::simbody : sda::EngineKind::mujoco;
   const sda::Scene scene = sda::parse_scene(container_scene(n), "container", ".");
-  const sda::SimbodySimulator simulator(scene);
-  const sda::Outcome settled = simulator.settle(sda::perceived_configuration(scene));
+  const auto simulator = sda::make_simulator(engine, scene);
+  const sda::Outcome settled = simulator->settle(sda::perceived_configuration(scene));
   sda::Job job;
   job.configuration = settled.child;
   job.active = scene.object_index("carton1");  // the top carton of the first stack
+  job.engine = engine;
   sda::Outcome out;
-  for (auto _ : state) out = simulator.simulate(job);
+  for (auto _ : state) out = simulator->simulate(job);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   state.counters["simulated_s"] = out.stats.simulated_time;
@@ -56,11 +58,7 @@ void BM_Removal(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Removal)
-    ->Arg(2)
-    ->Arg(4)
-    ->Arg(6)
-    ->Arg(8)
-    ->Arg(12)
+    ->ArgsProduct({{2, 4, 6, 8, 12, 24}, {0, 1}})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->Repetitions(3)

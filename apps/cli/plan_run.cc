@@ -7,15 +7,15 @@
 #include <cstdio>
 
 #include "apps/cli/exit_codes.h"
-#include "common/search/sampling_simulator.h"
-#include "common/search/thread_pool_dispatcher.h"
-#include "coordinator/search/pile_merge.h"
-#include "worker/simulation/independent_piles.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
+#include "common/search/sampling_simulator.h"
+#include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/plan_page.h"
+#include "coordinator/search/pile_merge.h"
 #include "worker/engines/engines.h"
+#include "worker/simulation/independent_piles.h"
 
 namespace sda::cli {
 
@@ -25,11 +25,43 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
       scene(load_scene(scene_file)),
       settings(planner_settings(scene, vm, flags)),
       simulator(make_simulator(settings.engine, scene)),
-      local(vm.count("local") ? std::make_unique<LocalSimulator>(scene, *simulator, simulator->settings()) : nullptr),
+      both(flags.engine == "both"
+               ? std::make_unique<BothEnginesSimulator>(scene, simulator->settings(), settings.threshold)
+               : nullptr),
+      local(vm.count("local")
+                ? std::make_unique<LocalSimulator>(scene, both ? static_cast<const Simulator&>(*both) : *simulator,
+                                                   simulator->settings())
+                : nullptr),
       piles(vm.count("piles") > 0) {}
+
+const Simulator& PlanRun::engine() const {
+  if (local) return *local;
+  if (both) return *both;
+  return *simulator;
+}
+
+std::string PlanRun::engine_name() const { return both ? "both" : std::string(to_string(simulator->engine())); }
+
+ReportContext PlanRun::report_context(const std::string& command, int simulators, const Outcome& settled) const {
+  ReportContext context;
+  context.command = command;
+  context.simulators = simulators;
+  context.engine = engine_name();
+  context.simulation_settings = settings_table();
+  context.settle = settled;
+  if (both) {
+    context.both_engine_simulations = both->simulations();
+    context.engine_disagreements = both->disagreements();
+    for (const auto& d : both->kept_disagreements()) context.disagreements.push_back({d.objects, d.active, d.verdicts});
+  }
+  return context;
+}
 
 std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
   auto table = sda::settings_table(simulator->settings(), simulator->engine());
+  if (both)  // Simbody's table has the shared settings; MuJoCo adds its own
+    for (const auto& entry : sda::settings_table(simulator->settings(), EngineKind::mujoco))
+      if (entry.first.rfind("mujoco_", 0) == 0) table.push_back(entry);
   table.emplace_back("locality", local ? 1 : 0);
   if (local) {
     const LocalitySettings l;
@@ -39,6 +71,22 @@ std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
     table.emplace_back("locality_max_widenings", l.max_widenings);
   }
   return table;
+}
+
+std::string PlanRun::engines_summary(const ReportContext& context) const {
+  if (!both) return "";
+  std::string out = "engines: simbody and mujoco disagreed on " + std::to_string(context.engine_disagreements) +
+                    " of " + std::to_string(context.both_engine_simulations) +
+                    " removals simulated (each node's cost is the worse of the two)\n";
+  constexpr std::size_t kShown = 5;
+  for (std::size_t i = 0; i < context.disagreements.size() && i < kShown; ++i) {
+    const auto& d = context.disagreements[i];
+    out += "  removing " + scene.objects[d.active].name + " from " + std::to_string(d.remaining.size()) +
+           " objects: " + d.verdicts + "\n";
+  }
+  if (context.disagreements.size() > kShown)
+    out += "  … and " + std::to_string(context.engine_disagreements - kShown) + " more in the report\n";
+  return out;
 }
 
 std::string PlanRun::locality_summary() const {

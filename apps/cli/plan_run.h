@@ -4,8 +4,8 @@
 #pragma once
 
 #include <atomic>
-#include <functional>
 #include <boost/program_options.hpp>
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -13,6 +13,7 @@
 #include "common/scene/scene.h"
 #include "coordinator/report/plan_report.h"
 #include "coordinator/search/planner.h"
+#include "worker/engines/both_engines.h"
 #include "worker/simulation/engine_simulator.h"
 #include "worker/simulation/local_simulator.h"
 
@@ -34,14 +35,23 @@ class PlanRun {
   const std::string file;
   const Scene scene;
   PlannerSettings settings;
-  const std::unique_ptr<EngineSimulator> simulator;  // --engine's: settles the root; in-process runs also simulate with it
-  const std::unique_ptr<LocalSimulator> local;  // with --local
-  const bool piles;                             // --piles
+  const std::unique_ptr<EngineSimulator>
+      simulator;  // --engine's: settles the root; in-process runs also simulate with it
+  const std::unique_ptr<BothEnginesSimulator> both;  // with --engine both (simulator is then Simbody)
+  const std::unique_ptr<LocalSimulator> local;       // with --local, around both or the simulator
+  const bool piles;                                  // --piles
 
   // What in-process runs simulate with: the simulator, or locality around it.
-  const Simulator& engine() const { return local ? static_cast<const Simulator&>(*local) : *simulator; }
+  const Simulator& engine() const;
+  // --engine as given: "simbody", "mujoco" or "both".
+  std::string engine_name() const;
+  // The report's context for `simulators` threads: command, engine, settings, settling, and
+  // with both engines what they disagreed on.
+  ReportContext report_context(const std::string& command, int simulators, const Outcome& settled) const;
   // The simulation settings for the report, locality's included.
   std::vector<std::pair<std::string, double>> settings_table() const;
+  // "engines: …" for the summary with both engines: how often they disagreed, and on what.
+  std::string engines_summary(const ReportContext& context) const;
   // "locality: …" for the summary, or "" without it.
   std::string locality_summary() const;
 };

@@ -10,8 +10,11 @@ namespace po = boost::program_options;
 namespace sda::cli {
 
 void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
-  options.add_options()("engine", po::value(&flags.engine)->default_value(flags.engine), kEngineHelp)("search", po::value(&flags.search)->default_value("best"),
-                        "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
+  options.add_options()("engine", po::value(&flags.engine)->default_value(flags.engine),
+                        "physics engine: simbody (the reference), mujoco, or both (sda plan: each node costs the worse "
+                        "of the two, and the report flags where they disagree)")(
+      "search", po::value(&flags.search)->default_value("best"),
+      "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
       "cost", po::value(&flags.cost),
       "pose_shift | path_length | swept_volume | weighted_swept_volume (default: the scene's)")(
       "top-k", po::value(&flags.top_k)->default_value(2),
@@ -53,7 +56,8 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.use_cache = !vm.count("no-cache");
   s.record_trajectories = vm.count("record-trajectories") > 0;
   s.local = vm.count("local") > 0;
-  s.engine = engine_from_flag(flags.engine);
+  // "both" (sda plan only) plans on Simbody's jobs, each also simulated on MuJoCo (PlanRun).
+  s.engine = flags.engine == "both" ? EngineKind::simbody : engine_from_flag(flags.engine);
   if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
   s.sampling.samples = flags.samples;
   try {

@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
   return cli::run_guarded("sda-coordinator", [&] {
     if (vm.count("piles"))
       throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
+    if (flags.engine == "both")
+      throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");
     cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);
     run.settings.interrupt = &cli::stop_on_signals();
     farm.work.engine = run.settings.engine;
@@ -88,17 +90,13 @@ int main(int argc, char** argv) {
     std::cerr << "sda-coordinator: plan " << farm.work.plan_id << " of farm " << farm.work.farm_id << ", work at "
               << coordinator.advertised_endpoint() << ", control plane " << bus.url() << "\n";
     const Plan plan = coordinator.plan(settled.child);
-    ReportContext context_info;
-    context_info.command = cli::command_line("sda-coordinator", args);
-    context_info.simulators = 0;
-    context_info.simulation_settings = run.settings_table();
-    context_info.settle = settled;
+    const ReportContext context_info = run.report_context(cli::command_line("sda-coordinator", args), 0, settled);
     write_plan_outputs(run, plan, context_info, {report, ""}, std::cout);
     const WorkPlaneCounters c = coordinator.counters();
     std::cout << "work plane: " << c.jobs_sent << " jobs sent, " << c.outcomes << " outcomes, " << c.requeued
               << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
               << c.malformed << " malformed, " << c.not_leased << " from a worker not leased the job, " << c.implausible
-              << " implausible\n";
+              << " implausible, " << c.other_engine << " work requests from workers of another engine\n";
     if (bus.unauthenticated() || farm.work.key)
       std::cout << "control plane: " << bus.unauthenticated() << " messages without the farm key's tag ignored\n";
     if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";

@@ -1,5 +1,6 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
+  compare_engines_command.cc
   experiment_command.cc
   farm_command.cc
   main.cc

@@ -12,6 +12,8 @@ namespace sda::cli {
 int scene_command(const std::vector<std::string>& args);
 // sda predict SCENE --active NAME: 0 accepted, 1 rejected, 2 error.
 int predict_command(const std::vector<std::string>& args);
+// sda compare-engines SCENE...: 0 the engines agree on every removal, 1 not, 2 error.
+int compare_engines_command(const std::vector<std::string>& args);
 // sda plan SCENE: 0 a plan was found, 1 none without an infinite-cost step, 2 error.
 int plan_command(const std::vector<std::string>& args);
 

@@ -14,6 +14,8 @@ commands:
   scene check FILE...   validate scene files and print a summary of each
   predict SCENE --active NAME
                         simulate removing one object; print its costs and verdict
+  compare-engines SCENE...
+                        every first removal in Simbody and in MuJoCo, side by side
   experiment SCENE... --pose-noise POS,ROT
                         plan each scene many times from noisy perceptions: Table I, Fig. 4
   view REPORT -o plan.html
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "scene") return sda::cli::scene_command(rest);
   if (args[0] == "predict") return sda::cli::predict_command(rest);
+  if (args[0] == "compare-engines") return sda::cli::compare_engines_command(rest);
   if (args[0] == "plan") return sda::cli::plan_command(rest);
   if (args[0] == "experiment") return sda::cli::experiment_command(rest);
   if (args[0] == "view") return sda::cli::view_command(rest);

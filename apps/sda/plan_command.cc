@@ -92,13 +92,9 @@ int plan_command(const std::vector<std::string>& args) {
     std::string piles_note;
     const Plan plan = plan_root(run, settled.child, workers, live ? show_progress : nullptr, piles_note);
     if (live) std::fprintf(stderr, "\n");
-    ReportContext context;
-    context.command = command_line("sda plan", args);
-    context.simulators = workers;
-    context.simulation_settings = run.settings_table();
-    context.settle = settled;
+    const ReportContext context = run.report_context(command_line("sda plan", args), workers, settled);
     write_plan_outputs(run, plan, context, {report, html}, std::cout);
-    std::cout << run.locality_summary() << piles_note;
+    std::cout << run.locality_summary() << run.engines_summary(context) << piles_note;
     return plan_exit_code(plan);
   });
 }

@@ -114,6 +114,8 @@ struct Outcome {
   std::vector<Pose> gripper_trajectory;        // likewise
   SimulationStats stats;
   std::string worker;  // on a farm: the worker that simulated it ("" in one process)
+  // With both engines (sda plan --engine both): both verdicts where they disagree, else "".
+  std::string engine_disagreement;
 
   // The cost the planner uses: infinite for failed steps.
   double cost(CostKind kind) const;

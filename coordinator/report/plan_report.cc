@@ -100,6 +100,7 @@ json step_json(const Scene& scene, const PlanStep& step) {
   j["grasp"] = o.grasp;
   if (!o.attempts.empty()) j["attempts"] = attempts_json(o);
   if (!o.message.empty()) j["message"] = o.message;
+  if (!o.engine_disagreement.empty()) j["engines_disagree"] = o.engine_disagreement;
   j["costs"] = costs_json(o.costs);
   j["simulation"] = {
       {"simulated_time", o.stats.simulated_time}, {"wall_time", o.stats.wall_time}, {"steps", o.stats.steps}};
@@ -203,8 +204,8 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
     std::snprintf(line, sizeof line,
                   "grasp fallbacks: %lld removals tried another grasp after a blocked approach, %lld given up "
                   "(%.1f s of %.1f s simulating)\n",
-                  static_cast<long long>(s.fallbacks), static_cast<long long>(s.grasps_given_up),
-                  s.given_up_wall_time, s.simulation_wall_time);
+                  static_cast<long long>(s.fallbacks), static_cast<long long>(s.grasps_given_up), s.given_up_wall_time,
+                  s.simulation_wall_time);
     out << line;
   }
   if (s.warm_start_entries > 0)
@@ -265,8 +266,10 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"environment", environment_json(scene)},
         {"workspace", {{"min", vector_json(scene.workspace.min)}, {"max", vector_json(scene.workspace.max)}}},
         {"access", vector_json(scene.access.direction)},
-        {"gripper", {{"box", vector_json(scene.gripper.box.size)}, {"speed", scene.gripper.speed},
-                     {"force_limit", scene.gripper.force_limit}}}}},
+        {"gripper",
+         {{"box", vector_json(scene.gripper.box.size)},
+          {"speed", scene.gripper.speed},
+          {"force_limit", scene.gripper.force_limit}}}}},
       {"settings",
        {{"search", std::string(to_string(settings.mode))},
         {"cost", std::string(to_string(settings.cost))},
@@ -283,7 +286,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
           {"seed", settings.sampling.seed},
           {"statistic", std::string(to_string(settings.sampling.statistic))},
           {"quantile", settings.sampling.quantile}}},
-        {"engine", std::string(to_string(settings.engine))},
+        {"engine", context.engine.empty() ? std::string(to_string(settings.engine)) : context.engine},
         {"simulators", context.simulators},
         {"simulation", simulation}}},
       {"root",
@@ -312,6 +315,18 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
       piles.push_back(pile_names);
     }
     report["piles"] = piles;
+  }
+  if (context.engine == "both") {
+    json disagreements = json::array();
+    for (const auto& d : context.disagreements) {
+      json remaining = json::array();
+      for (int i : d.remaining) remaining.push_back(scene.objects[i].name);
+      disagreements.push_back(
+          {{"remaining", remaining}, {"removing", scene.objects[d.active].name}, {"verdicts", d.verdicts}});
+    }
+    report["engines"] = {{"simulated", context.both_engine_simulations},
+                         {"disagreed", context.engine_disagreements},
+                         {"disagreements", disagreements}};
   }
   return report.dump(2);
 }

@@ -12,11 +12,23 @@
 
 namespace sda {
 
+// A removal on which two engines disagreed (sda plan --engine both).
+struct EngineDisagreementRecord {
+  std::vector<int> remaining;  // the configuration's objects, the active one among them
+  int active = -1;
+  std::string verdicts;  // both engines'
+};
+
 struct ReportContext {
   std::string command;  // the command line that produced the plan
   int simulators = 1;
+  std::string engine;  // "simbody", "mujoco" or "both"; "" for the settings' engine
   std::vector<std::pair<std::string, double>> simulation_settings;  // name, value
   Outcome settle;                                                   // the root configuration's settling
+  // With both engines: the removals simulated, how many the engines disagreed on, and those
+  // kept (the first 1,000).
+  std::int64_t both_engine_simulations = 0, engine_disagreements = 0;
+  std::vector<EngineDisagreementRecord> disagreements;
 };
 
 void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out);

@@ -32,6 +32,10 @@ expect predict-top-accepted 0 "verdict +accepted" -- "$sda" predict "$root/scene
 expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
 expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active lid
 expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
+expect predict-mujoco 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine mujoco
+expect predict-bad-engine 2 "--engine must be simbody or mujoco, not 'bullet'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine bullet
+expect compare-engines 0 "agree on 6 of 6 removals" -- "$sda" compare-engines "$root/scenes/benchmark/container6.yaml"
+expect compare-engines-needs-scene 2 "expected one or more SCENE files" -- "$sda" compare-engines
 keydir="$(mktemp -d)"
 expect keygen 0 "farm key written to .*farm.key \(mode 600\)" -- "$sda" farm keygen -o "$keydir/farm.key"
 expect keygen-mode 0 "^600$" -- stat -c %a "$keydir/farm.key"
@@ -45,6 +49,13 @@ report="$(mktemp)"
 expect plan-three-cartons 0 "best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --report "$report"
 expect plan-report-json 0 '"order": \[' -- cat "$report"
 expect plan-report-versions 0 '"simbody": "3.7' -- cat "$report"
+expect plan-report-engine 0 '"engine": "simbody"' -- cat "$report"
+both="$(mktemp)"
+expect plan-both-engines 0 "engines: simbody and mujoco disagreed on [0-9]+ of [0-9]+ removals" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --engine both --report "$both"
+expect plan-both-report 0 '"engine": "both"' -- cat "$both"
+expect plan-both-report-engines 0 '"disagreed": [0-9]+' -- cat "$both"
+expect plan-both-mujoco-settings 0 '"mujoco_timestep_s": 0.001' -- cat "$both"
+rm -f "$both"
 expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
 expect plan-bad-workers 2 "workers must be at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
 expect plan-report-optimal 0 '"status": "optimal"' -- cat "$report"

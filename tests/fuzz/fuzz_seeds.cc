@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   write(dir / "wire/scene_blob.bin", encode(to_wire(bundle, header)), 2);
   work_request_t request{};
   request.farm_id = "sda";
+  request.engine = "simbody";
   request.jobs = {1, 2, 3};
   request.num_jobs = 3;
   write(dir / "wire/work_request.bin", encode(request), 3);

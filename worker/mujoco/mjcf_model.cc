@@ -133,8 +133,8 @@ std::string mjcf_model(const Scene& scene, const Configuration& configuration, c
          "\" gravity=\"0 0 -9.81\" integrator=\"Euler\" solver=\"Newton\""
          " iterations=\"" +
          std::to_string(s.mujoco_iterations) + "\" tolerance=\"" + num(s.mujoco_tolerance) + "\" cone=\"" +
-         (s.mujoco_elliptic_cone ? "elliptic" : "pyramidal") +
-         "\" impratio=\"1\"/>\n"
+         (s.mujoco_elliptic_cone ? "elliptic" : "pyramidal") + "\" impratio=\"" + num(s.mujoco_impratio) +
+         "\"/>\n"
          "  <default><geom solref=\"" +
          num(s.mujoco_contact_timeconst) +
          " 1\"/></default>\n"

@@ -9,6 +9,7 @@ std::vector<std::pair<std::string, double>> settings_table(const SimulationSetti
              {"mujoco_iterations", static_cast<double>(s.mujoco_iterations)},
              {"mujoco_tolerance", s.mujoco_tolerance},
              {"mujoco_elliptic_cone", s.mujoco_elliptic_cone ? 1.0 : 0.0},
+             {"mujoco_impratio", s.mujoco_impratio},
              {"mujoco_contact_timeconst_s", s.mujoco_contact_timeconst},
              {"mujoco_contacts_per_body", static_cast<double>(s.mujoco_contacts_per_body)}};
   else

@@ -29,12 +29,16 @@ struct SimulationSettings {
   int can_sides = 18;                         // cans: an 18-gon prism (contact_meshes.h)...
   double can_segment_length = 0.04;           // [m] ...in rings of side faces this long
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
-  // MuJoCo (worker/mujoco): a fixed step and the constraint solver (docs/simulation.md#mujoco).
-  double mujoco_timestep = 0.002;  // [s]
+  // MuJoCo (worker/mujoco): a fixed step and the constraint solver (docs/simulation.md#the-two-engines).
+  // Chosen on 24 resting piles (8 scenes, 3 starting poses each, 3 s without a gripper): these
+  // never jumped; elliptic cones at a 2 ms step jumped in 1 of 24, 10 ms contacts in 5 of 24.
+  double mujoco_timestep = 0.001;  // [s]
   int mujoco_iterations = 100;     // Newton solver
   double mujoco_tolerance = 1e-8;
-  bool mujoco_elliptic_cone = true;         // the friction cone; false: the pyramid inscribed in it
-  double mujoco_contact_timeconst = 0.004;  // [s] contact stiffness (solref); at least 2 steps
+  bool mujoco_elliptic_cone = true;         // false: the pyramid inscribed in the cone, which is weaker
+                                            // along its diagonals (a carried carton slid off)
+  double mujoco_impratio = 3;               // friction this much stiffer than the normal: less slip
+  double mujoco_contact_timeconst = 0.002;  // [s] contact stiffness (solref); at least 2 steps
   int mujoco_contacts_per_body = 16;        // contact buffer size per body; past it, simulation_failed
   // Gripper trajectories.
   double standoff = 0.03;         // [m] the approach starts this far clear of every object

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
@@ -298,6 +299,7 @@ TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
       work_request_t m;
       m.farm_id = "sda";
       m.worker_id = "lossy";
+      m.engine = "simbody";
       m.threads = 1;
       m.free_slots = 1;
       m.num_jobs = 0;
@@ -325,8 +327,9 @@ TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
 // A hand-driven worker on a DEALER socket: what a peer can send, frame by frame.
 class RawPeer {
  public:
-  RawPeer(ZmqContext& context, const std::string& endpoint, const std::string& id = "raw-peer")
-      : socket_(native(context), zmq::socket_type::dealer) {
+  RawPeer(ZmqContext& context, const std::string& endpoint, const std::string& id = "raw-peer",
+          std::string engine = "simbody")
+      : socket_(native(context), zmq::socket_type::dealer), engine_(std::move(engine)) {
     socket_.set(zmq::sockopt::routing_id, id);
     socket_.connect(endpoint);
   }
@@ -335,6 +338,7 @@ class RawPeer {
     work_request_t m;
     m.farm_id = "sda";
     m.worker_id = "raw-peer";
+    m.engine = engine_;
     m.threads = 1;
     m.free_slots = 1;
     m.num_jobs = 0;
@@ -343,7 +347,11 @@ class RawPeer {
   }
   // The next job sent to it, within 10 s; asks again every 100 ms meanwhile.
   Job next_job(const std::string& scene_hash) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    if (auto job = job_within(scene_hash, std::chrono::seconds(10))) return *job;
+    throw std::runtime_error("no job reached the peer within 10 s");
+  }
+  std::optional<Job> job_within(const std::string& scene_hash, std::chrono::milliseconds wait) {
+    const auto deadline = std::chrono::steady_clock::now() + wait;
     while (std::chrono::steady_clock::now() < deadline) {
       request(scene_hash);
       zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
@@ -355,7 +363,7 @@ class RawPeer {
         parts.clear();
       }
     }
-    throw std::runtime_error("no job reached the peer within 10 s");
+    return std::nullopt;
   }
   // An outcome for `job_id` of `plan`, costing `cost`.
   void outcome(std::int64_t job_id, const Configuration& child, double cost, const std::string& plan) {
@@ -372,6 +380,7 @@ class RawPeer {
     zmq::send_multipart(socket_, frames);
   }
   zmq::socket_t socket_;
+  std::string engine_;
 };
 
 // Job 1: removing the first of three synthetic objects, the job the raw-peer tests answer.
@@ -381,6 +390,34 @@ Job first_of_three() {
   job.active = job.configuration.objects[0];
   job.id = 1;
   return job;
+}
+
+TEST(Farm, AWorkerOfAnotherEngineIsGivenNoJobs) {
+  // One plan, one engine: a Simbody plan's job waits while a MuJoCo worker asks for work, and
+  // goes to the Simbody worker that asks after it.
+  const SceneBundle bundle = bundle_scene(kScene, load_scene(kScene));
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-engines", bundle, {"sda", "plan-e"});
+  Job job = first_of_three();
+  const Configuration child = without(job.configuration, job.active);
+  bool mujoco_got_one = true;
+  EngineKind engine_asked = EngineKind::mujoco;
+  std::thread peers([&] {
+    RawPeer mujoco(context, dispatcher.endpoint(), "mujoco-peer", "mujoco");
+    mujoco_got_one = mujoco.job_within(bundle.hash, std::chrono::milliseconds(500)).has_value();
+    RawPeer simbody(context, dispatcher.endpoint(), "simbody-peer");
+    const Job got = simbody.next_job(bundle.hash);
+    engine_asked = got.engine;
+    simbody.outcome(got.id, child, 1.0, "plan-e");
+  });
+  dispatcher.submit(job);
+  const Outcome out = dispatcher.wait_any();
+  peers.join();
+  EXPECT_FALSE(mujoco_got_one) << "a MuJoCo worker got a Simbody plan's job";
+  EXPECT_EQ(out.job_id, 1);
+  EXPECT_EQ(engine_asked, EngineKind::simbody);
+  EXPECT_GT(dispatcher.counters().other_engine, 0);
+  EXPECT_EQ(dispatcher.counters().jobs_sent, 1);
 }
 
 TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {

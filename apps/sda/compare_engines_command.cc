@@ -1,0 +1,112 @@
+// sda compare-engines SCENE...: every first-level removal in Simbody and in MuJoCo, from the
+// same settled configuration, side by side, with whether they agree (engine_agreement.h).
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/cli/plan_run.h"
+#include "apps/cli/run_guarded.h"
+#include "apps/sda/commands.h"
+#include "common/scene/scene_loader.h"
+#include "worker/engines/engine_agreement.h"
+#include "worker/engines/engines.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+namespace {
+
+// "ok 1.0004", "out_of_workspace", "exceeds_budget": one engine's cell of the table.
+std::string cell(const Outcome& o, CostKind cost) {
+  if (has_infinite_cost(o.status)) return std::string(to_string(o.status));
+  char value[48];
+  std::snprintf(value, sizeof value, "%s %.4f", std::string(to_string(o.status)).c_str(), o.cost(cost));
+  return value;
+}
+
+struct SceneAgreement {
+  int removals = 0, agreed = 0;
+};
+
+SceneAgreement compare_scene(const std::string& file, std::ostream& out) {
+  const Scene scene = load_scene(file);
+  const CostKind cost = scene.planner.cost;
+  const double threshold = scene.planner.threshold;
+  const auto simbody = make_simulator(EngineKind::simbody, scene);
+  const auto mujoco = make_simulator(EngineKind::mujoco, scene);
+  // One input for both: the perceived poses settled by the reference engine.
+  const Outcome settled = settle_perceived(*simbody, scene);
+  char line[512];
+  out << file << ": " << scene.objects.size() << " objects, " << to_string(cost) << ", threshold " << threshold
+      << ", settled by simbody\n";
+  std::snprintf(line, sizeof line, "  %-20s %-28s %-28s %s\n", "removing", "simbody", "mujoco", "verdict");
+  out << line;
+  SceneAgreement a;
+  double wall[2] = {0, 0};
+  for (int object : settled.child.objects) {
+    Job job;
+    job.configuration = settled.child;
+    job.active = object;
+    job.cost = cost;
+    job.weights = scene.planner.weights;
+    job.engine = EngineKind::simbody;
+    const Outcome s = simbody->simulate(job);
+    job.engine = EngineKind::mujoco;
+    const Outcome m = mujoco->simulate(job);
+    wall[0] += s.stats.wall_time;
+    wall[1] += m.stats.wall_time;
+    const std::string differ = disagreement({EngineKind::simbody, &s}, {EngineKind::mujoco, &m}, cost, threshold);
+    ++a.removals;
+    if (differ.empty()) ++a.agreed;
+    std::snprintf(line, sizeof line, "  %-20s %-28s %-28s %s\n", scene.objects[object].name.c_str(),
+                  cell(s, cost).c_str(), cell(m, cost).c_str(), differ.empty() ? "agree" : "DISAGREE");
+    out << line;
+  }
+  std::snprintf(line, sizeof line,
+                "  agree on %d of %d removals; simulation wall time %.2f s simbody, %.2f s mujoco (%.1fx)\n\n",
+                a.agreed, a.removals, wall[0], wall[1], wall[1] > 0 ? wall[0] / wall[1] : 0.0);
+  out << line;
+  return a;
+}
+
+}  // namespace
+
+int compare_engines_command(const std::vector<std::string>& args) {
+  po::options_description options(
+      "sda compare-engines SCENE... — every first removal in Simbody and in MuJoCo, side by side");
+  options.add_options()("help,h", "print this help")("scene", po::value<std::vector<std::string>>(), "scene files");
+  po::positional_options_description positional;
+  positional.add("scene", -1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "sda compare-engines: " << e.what() << "\n" << options;
+    return kExitError;
+  }
+  if (vm.count("help")) {
+    std::cout << options
+              << "\nTwo engines agree on a removal when both fail or both succeed, and both costs lie on the same "
+                 "side of the scene's threshold.\nexit codes: 0 they agree on every removal, 1 not, 2 error\n";
+    return kExitOk;
+  }
+  if (!vm.count("scene")) {
+    std::cerr << "sda compare-engines: expected one or more SCENE files\n" << options;
+    return kExitError;
+  }
+  return run_guarded("sda compare-engines", [&] {
+    SceneAgreement all;
+    for (const auto& file : vm["scene"].as<std::vector<std::string>>()) {
+      const SceneAgreement a = compare_scene(file, std::cout);
+      all.removals += a.removals;
+      all.agreed += a.agreed;
+    }
+    std::cout << "verdict: the engines agree on " << all.agreed << " of " << all.removals << " removals\n";
+    return all.agreed == all.removals ? kExitOk : kExitNo;
+  });
+}
+
+}  // namespace sda::cli
