@@ -1,6 +1,7 @@
 sda_add_test(worker_test
   SOURCES
     farm/live_bounds_test.cc
+    engines/both_engines_test.cc
     engines/physics_test.cc
     engines/physics_validation_test.cc
     simbody/grasp_candidates_test.cc

@@ -8,8 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "common/scene/scene_loader.h"
 #include "tests/worker/engines/settle_and_remove.h"
@@ -224,6 +228,48 @@ TEST_P(Removal, OutcomesAreBitIdenticalAcrossRunsAndThreads) {
       EXPECT_TRUE(same_poses(o->trajectories[i].poses, first.trajectories[i].poses)) << "trajectory " << i;
     EXPECT_TRUE(same_poses(o->gripper_trajectory, first.gripper_trajectory));
   }
+}
+
+TEST_P(Removal, OutcomesAreBitIdenticalAcrossProcesses) {
+  // A farm's workers are other processes, often on other machines of the same build: a child
+  // process simulates the same job and sends back every final pose's bits and every cost, which
+  // must equal this process's to the bit.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const auto simulator = make(scene);
+  const Job job = top_carton_as_perceived(scene, engine());
+  const auto bits = [](const Outcome& o) {
+    std::vector<double> v{o.costs.pose_shift, o.costs.path_length, o.costs.swept_volume, o.costs.weighted_swept_volume,
+                          static_cast<double>(o.stats.steps)};
+    for (const Pose& p : o.child.poses) {
+      v.insert(v.end(), {p.position.x(), p.position.y(), p.position.z()});
+      v.insert(v.end(), {p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()});
+    }
+    return v;
+  };
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // the child: simulate, write the bits, leave without running gtest's exit
+    close(pipe_fds[0]);
+    const std::vector<double> v = bits(simulator->simulate(job));
+    const auto size = static_cast<ssize_t>(v.size() * sizeof(double));
+    _exit(write(pipe_fds[1], v.data(), static_cast<std::size_t>(size)) == size ? 0 : 1);
+  }
+  close(pipe_fds[1]);
+  const std::vector<double> here = bits(simulator->simulate(job));
+  std::vector<double> there(here.size() + 1, 0);
+  std::size_t got = 0;
+  for (ssize_t n;
+       (n = read(pipe_fds[0], reinterpret_cast<char*>(there.data()) + got, there.size() * sizeof(double) - got)) > 0;)
+    got += static_cast<std::size_t>(n);
+  close(pipe_fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_EQ(got, here.size() * sizeof(double));
+  there.pop_back();
+  EXPECT_EQ(std::memcmp(here.data(), there.data(), got), 0) << "the child process's outcome differs";
 }
 
 TEST_P(Removal, BudgetStopsTheSimulationEarlyWithALowerBound) {
