@@ -157,12 +157,17 @@ int experiment_command(const std::vector<std::string>& args) {
     const std::filesystem::path dir(out_dir);
     const std::string table = table1_markdown(names, results);
     const auto& s = setups.front()->settings;
-    const std::vector<std::pair<std::string, std::string>> recorded = {
+    std::vector<std::pair<std::string, std::string>> recorded = {
         {"runs", std::to_string(runs)},           {"pose_noise", flags.pose_noise},
         {"seed", std::to_string(flags.seed)},     {"samples", std::to_string(s.sampling.samples)},
         {"statistic", flags.statistic},           {"search", flags.search},
         {"cost", std::string(to_string(s.cost))}, {"top_k", std::to_string(s.top_k)},
-        {"workers", std::to_string(workers)}};
+        {"workers", std::to_string(workers)},     {"engine", setups.front()->engine_name()}};
+    for (const auto& [name, value] : setups.front()->settings_table()) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", value);
+      recorded.emplace_back("simulation." + name, text);
+    }
     std::string header = "# Table I\n\n`" + command + "`\n\n" + versions_line() + "\n\n";
     write_text_file(dir / "table1.md", header + table);
     write_text_file(dir / "runs.csv", runs_csv(results));
