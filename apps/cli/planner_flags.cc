@@ -57,6 +57,8 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.record_trajectories = vm.count("record-trajectories") > 0;
   s.local = vm.count("local") > 0;
   // "both" (sda plan only) plans on Simbody's jobs, each also simulated on MuJoCo (PlanRun).
+  if (flags.engine != "both" && !parse_engine_kind(flags.engine))
+    throw UsageError("--engine must be simbody, mujoco or both, not '" + flags.engine + "'");
   s.engine = flags.engine == "both" ? EngineKind::simbody : engine_from_flag(flags.engine);
   if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
   s.sampling.samples = flags.samples;

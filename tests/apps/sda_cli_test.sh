@@ -56,6 +56,7 @@ expect plan-both-report 0 '"engine": "both"' -- cat "$both"
 expect plan-both-report-engines 0 '"disagreed": [0-9]+' -- cat "$both"
 expect plan-both-mujoco-settings 0 '"mujoco_timestep_s": 0.001' -- cat "$both"
 rm -f "$both"
+expect plan-bad-engine 2 "--engine must be simbody, mujoco or both, not 'bullet'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine bullet
 expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
 expect plan-bad-workers 2 "workers must be at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
 expect plan-report-optimal 0 '"status": "optimal"' -- cat "$report"
