@@ -3,6 +3,7 @@ add_executable(sda
   compare_engines_command.cc
   experiment_command.cc
   farm_command.cc
+  farm_status_command.cc
   main.cc
   plan_command.cc
   predict_command.cc

@@ -23,8 +23,10 @@ int view_command(const std::vector<std::string>& args);
 int tree_command(const std::vector<std::string>& args);
 // sda replay LOG: 0 the plan finished, 1 the log ends before, 2 error.
 int replay_command(const std::vector<std::string>& args);
-// sda farm keygen -o FILE: 0 written, 2 error.
+// sda farm keygen -o FILE: 0 written, 2 error. sda farm status: see below.
 int farm_command(const std::vector<std::string>& args);
+// sda farm status: 0 something was heard, 1 nothing, 2 error.
+int farm_status_command(const std::vector<std::string>& args);
 // sda experiment SCENE...: 0 done, 2 error.
 int experiment_command(const std::vector<std::string>& args);
 

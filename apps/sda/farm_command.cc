@@ -21,8 +21,9 @@ int farm_command(const std::vector<std::string>& args) {
   po::options_description options("sda farm keygen -o FILE — a new key for an authenticated farm (docs/security.md)");
   options.add_options()("help,h", "print this help")("output,o", po::value(&output), "where to write the key")(
       "force", po::bool_switch(&force), "replace FILE if it exists");
+  if (!args.empty() && args[0] == "status") return farm_status_command({args.begin() + 1, args.end()});
   if (args.empty() || args[0] != "keygen") {
-    std::cerr << "sda farm: expected `sda farm keygen -o FILE`\n" << options;
+    std::cerr << "sda farm: expected `sda farm keygen -o FILE` or `sda farm status`\n" << options;
     return kExitError;
   }
   try {

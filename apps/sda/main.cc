@@ -23,6 +23,7 @@ commands:
   tree REPORT           the search tree as Graphviz DOT
   replay LOG            the plan and timeline of a farm run, from its lcm-logger log
   farm keygen -o FILE   a key for an authenticated farm (sda-coordinator, sda-worker --farm-key)
+  farm status           the coordinators, workers and message rates of a running farm
 
 Run `sda COMMAND --help` for a command's options.
 )";

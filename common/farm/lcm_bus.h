@@ -76,6 +76,16 @@ class LcmBus {
     holders_.push_back(std::move(holder));
   }
 
+  // Calls `seen(channel, bytes)` for every message on every channel, authentic or not, before
+  // any check: what `sda farm status` counts as message rates.
+  void count_every_channel(std::function<void(const std::string& channel, std::size_t bytes)> seen) {
+    auto holder = std::make_unique<RawHolder>();
+    holder->seen = std::move(seen);
+    lcm::Subscription* sub = lcm_.subscribe(".*", &RawHolder::on_message, holder.get());
+    sub->setQueueCapacity(0);
+    raw_holders_.push_back(std::move(holder));
+  }
+
   // Runs handlers for what has arrived, waiting up to `timeout_ms`; returns false on timeout.
   bool handle(int timeout_ms) { return lcm_.handleTimeout(timeout_ms) > 0; }
   long malformed() const { return malformed_; }
@@ -92,9 +102,17 @@ class LcmBus {
     void on_message(const lcm::ReceiveBuffer* rbuf, const std::string&) { deliver(rbuf); }
   };
 
+  struct RawHolder {
+    std::function<void(const std::string&, std::size_t)> seen;
+    void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      seen(channel, static_cast<std::size_t>(rbuf->data_size));
+    }
+  };
+
   std::string url_;
   lcm::LCM lcm_;
   std::vector<std::unique_ptr<Holder>> holders_;
+  std::vector<std::unique_ptr<RawHolder>> raw_holders_;
   std::mutex publish_mutex_;
   std::atomic<long> malformed_{0}, unauthenticated_{0};
   std::unique_ptr<MessageSeal> seal_;

@@ -36,7 +36,7 @@ const Layout cache_entry{"cache_entry_t",
                           sub("configuration", configuration), i32("active"), sub("outcome", outcome)}};
 const Layout heartbeat{"heartbeat_t",
                        {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("sender_id"), i8("role"),
-                        str("work_endpoint"), i32("threads"), i32("busy"), i64("refused"), str("engine")}};
+                        str("work_endpoint"), i32("threads"), i32("busy"), i64("refused"), str("engine"), i64("jobs")}};
 const Layout job{"job_t",
                  {i64("utime"),           str("farm_id"),         str("plan_id"),         i64("seq"),
                   i64("job_id"),          str("scene_hash"),      str("engine"),          sub("configuration", configuration),
@@ -52,7 +52,7 @@ const Layout plan_summary{"plan_summary_t",
 const Layout progress{"progress_t",
                       {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), i64("full_tree"), i64("simulated"),
                        i64("pruned"), i64("in_flight"), i32("workers"), f64("best_cost"), f64("lower_bound"),
-                       f64("elapsed")}};
+                       f64("elapsed"), str("scene_name")}};
 const Layout scene_file{"scene_file_t", {str("path"), i32("size"), array({"data", Kind::byte}, "size")}};
 const Layout scene_blob{"scene_blob_t",
                         {i64("utime"), str("farm_id"), i64("seq"), str("hash"), str("name"), str("yaml"),

@@ -166,6 +166,7 @@ void FarmCoordinator::publish_progress(const PlanProgress& p) {
   m.best_cost = or_negative(p.best_cost);
   m.lower_bound = or_negative(p.lower_bound);
   m.elapsed = p.elapsed;
+  m.scene_name = scene_.name;
   bus_.publish(kProgressChannel, m);
 }
 

@@ -161,13 +161,14 @@ struct FarmWorker::Impl {
   std::unique_ptr<Simulator> simulator;
   std::unique_ptr<ThreadPoolDispatcher> pool;  // destroyed before the simulator and scene it uses
   std::string scene_hash;
-  bool own_scene_dir = false;  // made here, so removed here
+  bool own_scene_dir = false;                 // made here, so removed here
   std::map<std::int64_t, std::string> plans;  // job → plan id, for the outcome's header
   std::int64_t seq = 0;
   Clock::time_point last_request;
   FarmWorkerCounters counters;
-  std::atomic<int> busy{0};  // pool->busy() as of the last loop, for other threads
+  std::atomic<int> busy{0};                // pool->busy() as of the last loop, for other threads
   std::atomic<std::int64_t> malformed{0};  // counters.malformed likewise
+  std::atomic<std::int64_t> outcomes{0};   // counters.outcomes likewise
 };
 
 FarmWorker::FarmWorker(ZmqContext& context, FarmWorkerSettings settings, SimulatorFactory factory)
@@ -188,6 +189,7 @@ void FarmWorker::run(const std::atomic<bool>& stop) {
     impl_->send_outcomes();
     impl_->busy = impl_->pool ? impl_->pool->busy() : 0;
     impl_->malformed = impl_->counters.malformed;
+    impl_->outcomes = impl_->counters.outcomes;
     if (Clock::now() - impl_->last_request > std::chrono::duration<double>(impl_->settings.request_interval))
       impl_->request_work();
   }
@@ -198,5 +200,7 @@ FarmWorkerCounters FarmWorker::counters() const { return impl_->counters; }
 int FarmWorker::busy() const { return impl_->busy; }
 
 std::int64_t FarmWorker::malformed() const { return impl_->malformed; }
+
+std::int64_t FarmWorker::outcomes_sent() const { return impl_->outcomes; }
 
 }  // namespace sda

@@ -21,14 +21,14 @@
 namespace sda {
 
 struct FarmWorkerSettings {
-  std::string coordinator;  // the coordinator's work endpoint
-  int threads = 1;          // simulations at once
+  std::string coordinator;                  // the coordinator's work endpoint
+  int threads = 1;                          // simulations at once
   EngineKind engine = EngineKind::simbody;  // what its simulator runs, advertised to coordinators
   std::string farm_id = "sda";
-  std::string worker_id;               // unique: "<host>:<pid>:worker" by default
-  std::filesystem::path scene_dir;     // where received scene bundles are unpacked
-  double request_interval = 1.0;       // [s] between work requests when nothing else happens
-  std::shared_ptr<LiveBounds> bounds;  // bounds heard on LCM, applied to running jobs (optional)
+  std::string worker_id;                      // unique: "<host>:<pid>:worker" by default
+  std::filesystem::path scene_dir;            // where received scene bundles are unpacked
+  double request_interval = 1.0;              // [s] between work requests when nothing else happens
+  std::shared_ptr<LiveBounds> bounds;         // bounds heard on LCM, applied to running jobs (optional)
   std::optional<FarmKey> key = std::nullopt;  // CURVE to a coordinator that has the same key
 };
 
@@ -54,6 +54,8 @@ class FarmWorker {
   int busy() const;
   // Work-plane input refused so far, as of the last loop; safe from any thread.
   std::int64_t malformed() const;
+  // Outcomes sent so far; safe from any thread (as of the loop's last pass).
+  std::int64_t outcomes_sent() const;
 
  private:
   struct Impl;

@@ -45,6 +45,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
     stop_worker = true;
     thread.join();
     jobs_ += worker->counters().jobs;
+    answered_ += worker->counters().outcomes;
     work_malformed_ += worker->counters().malformed;
     worker_ = nullptr;
     worker.reset();
@@ -58,7 +59,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
     s.bounds = bounds;
     try {
       worker = std::make_unique<FarmWorker>(context_, s, factory_);
-    } catch (const std::exception& e) {  // "x" is no endpoint: zmq connect throws EINVAL
+    } catch (const std::exception& e) {           // "x" is no endpoint: zmq connect throws EINVAL
       if (!settings_.coordinator.empty()) throw;  // the user's own flag: say so and exit
       ++bad_endpoints_;
       unusable.insert(endpoint);
@@ -97,6 +98,7 @@ void WorkerProcess::run(const std::atomic<bool>& stop) {
       m.busy = worker ? worker->busy() : 0;
       m.refused = refused().total();
       m.engine = std::string(to_string(settings_.worker.engine));
+      m.jobs = answered_ + (worker ? worker->outcomes_sent() : 0);
       bus_.publish(kHeartbeatChannel, m);
       last_beat = Clock::now();
     }

@@ -50,6 +50,7 @@ class WorkerProcess {
   mutable std::mutex mutex_;
   std::vector<std::string> history_;
   std::atomic<std::int64_t> jobs_{0};
+  std::int64_t answered_ = 0;  // outcomes sent by the workers already stopped
   std::atomic<std::int64_t> work_malformed_{0}, bad_endpoints_{0}, work_loop_failures_{0};
   std::atomic<FarmWorker*> worker_{nullptr};  // the current one, for refused()
 };
