@@ -31,7 +31,7 @@ struct SimulationSettings {
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
   // MuJoCo (worker/mujoco): a fixed step and the constraint solver (docs/simulation.md#the-two-engines).
   // Chosen on 24 resting piles (8 scenes, 3 starting poses each, 3 s without a gripper): these
-  // never jumped; elliptic cones at a 2 ms step jumped in 1 of 24, 10 ms contacts in 5 of 24.
+  // never jumped; at a 2 ms step elliptic cones jumped in 1 of 24, with 6 ms contacts in 5 of 24.
   double mujoco_timestep = 0.001;  // [s]
   int mujoco_iterations = 100;     // Newton solver
   double mujoco_tolerance = 1e-8;
