@@ -10,8 +10,7 @@
 #include "apps/cli/run_guarded.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
-#include "worker/engines/engine_agreement.h"
-#include "worker/engines/engines.h"
+#include "worker/engines/both_engines.h"
 
 namespace po = boost::program_options;
 
@@ -34,10 +33,9 @@ SceneAgreement compare_scene(const std::string& file, std::ostream& out) {
   const Scene scene = load_scene(file);
   const CostKind cost = scene.planner.cost;
   const double threshold = scene.planner.threshold;
-  const auto simbody = make_simulator(EngineKind::simbody, scene);
-  const auto mujoco = make_simulator(EngineKind::mujoco, scene);
+  const BothEnginesSimulator both(scene, SimulationSettings{}, threshold);
   // One input for both: the perceived poses settled by the reference engine.
-  const Outcome settled = settle_perceived(*simbody, scene);
+  const Outcome settled = settle_perceived(both, scene);
   char line[512];
   out << file << ": " << scene.objects.size() << " objects, " << to_string(cost) << ", threshold " << threshold
       << ", settled by simbody\n";
@@ -51,13 +49,11 @@ SceneAgreement compare_scene(const std::string& file, std::ostream& out) {
     job.active = object;
     job.cost = cost;
     job.weights = scene.planner.weights;
-    job.engine = EngineKind::simbody;
-    const Outcome s = simbody->simulate(job);
-    job.engine = EngineKind::mujoco;
-    const Outcome m = mujoco->simulate(job);
+    const BothOutcomes r = both.simulate_each(job);
+    const Outcome &s = r.simbody, &m = r.mujoco;
+    const std::string& differ = r.disagreement;
     wall[0] += s.stats.wall_time;
     wall[1] += m.stats.wall_time;
-    const std::string differ = disagreement({EngineKind::simbody, &s}, {EngineKind::mujoco, &m}, cost, threshold);
     ++a.removals;
     if (differ.empty()) ++a.agreed;
     std::snprintf(line, sizeof line, "  %-20s %-28s %-28s %s\n", scene.objects[object].name.c_str(),

@@ -9,13 +9,22 @@ namespace sda {
 BothEnginesSimulator::BothEnginesSimulator(const Scene& scene, SimulationSettings settings, double threshold)
     : simbody_(scene, settings, simbody_engine()), mujoco_(scene, settings, mujoco_engine()), threshold_(threshold) {}
 
-Outcome BothEnginesSimulator::simulate(const Job& job) const {
+BothOutcomes BothEnginesSimulator::simulate_each(const Job& job) const {
+  BothOutcomes both;
   Job each = job;
   each.engine = EngineKind::simbody;
-  Outcome s = simbody_.simulate(each);
+  both.simbody = simbody_.simulate(each);
   each.engine = EngineKind::mujoco;
-  Outcome m = mujoco_.simulate(each);
-  const std::string differ = disagreement({EngineKind::simbody, &s}, {EngineKind::mujoco, &m}, job.cost, threshold_);
+  both.mujoco = mujoco_.simulate(each);
+  both.disagreement =
+      disagreement({EngineKind::simbody, &both.simbody}, {EngineKind::mujoco, &both.mujoco}, job.cost, threshold_);
+  return both;
+}
+
+Outcome BothEnginesSimulator::simulate(const Job& job) const {
+  BothOutcomes both = simulate_each(job);
+  Outcome &s = both.simbody, &m = both.mujoco;
+  const std::string& differ = both.disagreement;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++simulations_;

@@ -16,6 +16,12 @@
 
 namespace sda {
 
+// One job on both engines: each outcome, and both verdicts where they disagree ("" otherwise).
+struct BothOutcomes {
+  Outcome simbody, mujoco;
+  std::string disagreement;
+};
+
 struct EngineDisagreement {
   std::vector<int> objects;  // the configuration's objects (Scene indices)
   int active = -1;
@@ -27,10 +33,12 @@ class BothEnginesSimulator final : public Simulator {
   // `scene` is borrowed. `threshold`: significant movement under the plan's cost kind.
   BothEnginesSimulator(const Scene& scene, SimulationSettings settings, double threshold);
 
+  // The worse of the two, with engine_disagreement set; counts and keeps the disagreements.
   Outcome simulate(const Job& job) const override;
   Outcome settle(const Configuration& configuration) const override { return simbody_.settle(configuration); }
+  // Both outcomes side by side (sda compare-engines); counts nothing.
+  BothOutcomes simulate_each(const Job& job) const;
 
-  const EngineSimulator& reference() const { return simbody_; }
   std::int64_t simulations() const;
   // At most kMaxKept, in the order met; disagreements() counts them all.
   std::vector<EngineDisagreement> kept_disagreements() const;
