@@ -11,13 +11,16 @@ scene="$root/scenes/benchmark/container4.yaml"
 setup_netns_farm engines
 netns=(ip netns exec "$ns")
 "$build/apps/sda/sda" plan "$scene" --engine mujoco --workers 1 --quiet --report "$out/embedded.json" > "$out/embedded.txt" 2>&1
+# A fixed endpoint (the namespace's own loopback): both workers connect before the plan starts,
+# so the Simbody worker's first work request is there even though a MuJoCo plan takes a second.
+endpoint="tcp://127.0.0.1:5599"
 for w in mujoco simbody; do
-  "${netns[@]}" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --threads 1 --engine "$w" --worker-id "$w" \
-    > "$out/$w.txt" 2>&1 &
+  "${netns[@]}" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --coordinator "$endpoint" --threads 1 \
+    --engine "$w" --worker-id "$w" > "$out/$w.txt" 2>&1 &
   pids+=($!)
 done
 "${netns[@]}" "$build/apps/sda-coordinator/sda-coordinator" "$scene" --engine mujoco --lcm-url "$url" \
-  --bind "tcp://127.0.0.1:*" --report "$out/farm.json" > "$out/farm.txt" 2> "$out/coordinator.txt"
+  --bind "$endpoint" --report "$out/farm.json" > "$out/farm.txt" 2> "$out/coordinator.txt"
 code=$?
 for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
 wait 2>/dev/null
