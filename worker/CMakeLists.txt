@@ -4,5 +4,6 @@ add_subdirectory(simulation)  # settings, gripper paths, grasp candidates, the r
 add_subdirectory(simbody)     # the Simbody engine; Simbody stays in this folder
 add_subdirectory(mujoco)      # the MuJoCo engine; MuJoCo stays in this folder
 add_subdirectory(engines)     # an engine by name, and both at once
+add_subdirectory(generator)   # generated piles: realistic products dropped and settled
 add_subdirectory(synthetic)   # a simulator with no physics, for search tests and farm benchmarks
 add_subdirectory(farm)        # sda-worker's loop: jobs over ZeroMQ, live bounds over LCM

@@ -9,7 +9,8 @@ add_executable(sda
   predict_command.cc
   replay_command.cc
   scene_command.cc
+  scene_generate_command.cc
   tree_command.cc
   view_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::worker_engines Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::worker_engines sda::worker_generator Boost::program_options)

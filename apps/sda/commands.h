@@ -5,11 +5,17 @@
 #include <vector>
 
 #include "apps/cli/exit_codes.h"
+#include "worker/generator/pile_generator.h"
 
 namespace sda::cli {
 
 // sda scene check FILE...: 0 all valid, 1 a scene has problems, 2 usage.
 int scene_command(const std::vector<std::string>& args);
+// sda scene generate -o FILE: 0 written, 2 error.
+int scene_generate_command(const std::vector<std::string>& args);
+// The request the generate flags (shared with sda benchmark) ask for. Throws UsageError.
+PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
+                         const std::string& engine);
 // sda predict SCENE --active NAME: 0 accepted, 1 rejected, 2 error.
 int predict_command(const std::vector<std::string>& args);
 // sda compare-engines SCENE...: 0 the engines agree on every removal, 1 not, 2 error.

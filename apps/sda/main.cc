@@ -12,6 +12,8 @@ constexpr const char* kUsage = R"(usage: sda COMMAND [ARGS...]
 commands:
   plan SCENE            the removal order that disturbs the other objects least
   scene check FILE...   validate scene files and print a summary of each
+  scene generate -o FILE --kind container|shelf --objects N --seed S
+                        a messy pile of realistic objects, dropped and settled
   predict SCENE --active NAME
                         simulate removing one object; print its costs and verdict
   compare-engines SCENE...

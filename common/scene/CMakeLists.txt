@@ -5,6 +5,7 @@ add_library(sda_common_scene
   mesh_file.cc
   ply_check.cc
   scene.cc
+  scene_writer.cc
   scene_checks.cc
   scene_error.cc
   scene_limits.cc

@@ -26,3 +26,9 @@ sda_add_test(locality_test
   SOURCES simulation/local_simulator_test.cc simulation/independent_piles_test.cc
   LIBS sda::worker_simbody sda::coordinator_search
   LABELS worker simbody)
+
+# Generated piles (sda scene generate), dropped and settled in MuJoCo, and the scene writer.
+sda_add_test(pile_generator_test
+  SOURCES generator/pile_generator_test.cc
+  LIBS sda::worker_generator sda::worker_engines
+  LABELS worker)

@@ -1,0 +1,104 @@
+// sda scene generate: a messy pile of realistic objects, dropped and settled, as a scene file.
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "apps/cli/engine_flag.h"
+#include "apps/cli/run_guarded.h"
+#include "apps/cli/scene_arguments.h"
+#include "apps/cli/usage_error.h"
+#include "apps/sda/commands.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/scene_writer.h"
+#include "common/util/text_file.h"
+#include "worker/generator/pile_generator.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+namespace {
+
+std::vector<Product> parse_mix(const std::string& text) {
+  std::vector<Product> mix;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    const auto product = parse_product(item);
+    if (!product) throw UsageError("--mix: unknown kind '" + item + "' (cartons, cans, boxes)");
+    mix.push_back(*product);
+  }
+  if (mix.empty()) throw UsageError("--mix needs at least one of cartons, cans, boxes");
+  return mix;
+}
+
+}  // namespace
+
+PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
+                         const std::string& engine) {
+  PileRequest r;
+  if (kind == "container")
+    r.kind = PileKind::container;
+  else if (kind == "shelf")
+    r.kind = PileKind::shelf;
+  else
+    throw UsageError("--kind must be container or shelf, not '" + kind + "'");
+  if (objects < 1 || objects > 40) throw UsageError("--objects must be in 1..40");
+  r.objects = objects;
+  if (!mix.empty()) r.mix = parse_mix(mix);
+  r.seed = seed;
+  r.engine = engine_from_flag(engine);
+  return r;
+}
+
+int scene_generate_command(const std::vector<std::string>& args) {
+  // MuJoCo by default: Simbody's mesh contact lets tumbled cartons' edges sink into each other
+  // (40 mm at --seed 1), and leaning piles creep there instead of resting (docs/benchmark.md).
+  std::string kind = "container", mix, output, engine = "mujoco";
+  int objects = 8;
+  std::uint64_t seed = 0;
+  po::options_description options(
+      "sda scene generate -o FILE — a messy pile: realistic objects dropped at random poses, each drop settled");
+  options.add_options()("help,h", "print this help")("kind", po::value(&kind)->default_value(kind),
+                                                     "container (cartons on a floor, walls behind and beside) or "
+                                                     "shelf (two boards)")(
+      "objects", po::value(&objects)->default_value(objects), "how many objects, 1..40")(
+      "mix", po::value(&mix), "kinds drawn from, e.g. cartons,cans,boxes (default: cartons; shelf: cans,boxes)")(
+      "seed", po::value(&seed)->default_value(0), "the same seed gives the same file")(
+      "engine", po::value(&engine)->default_value(engine), kEngineHelp)("output,o", po::value(&output),
+                                                                         "the scene file to write");
+  po::variables_map vm;
+  try {
+    vm = parse_arguments(args, options, "unexpected", 0);
+  } catch (const po::error& e) {
+    std::cerr << "sda scene generate: " << e.what() << "\n" << options;
+    return kExitError;
+  }
+  if (vm.count("help")) {
+    std::cout << options << "\nexit codes: 0 written, 2 error\n";
+    return kExitOk;
+  }
+  if (output.empty()) {
+    std::cerr << "sda scene generate: expected -o FILE\n" << options;
+    return kExitError;
+  }
+  return run_guarded("sda scene generate", [&] {
+    const PileRequest request = pile_request(kind, objects, mix, seed, engine);
+    const auto start = std::chrono::steady_clock::now();
+    const GeneratedPile pile = generate_pile(request, [&](int placed) {
+      std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects);
+    });
+    std::fprintf(stderr, "\n");
+    const std::string yaml = scene_yaml(pile.scene);
+    parse_scene(yaml, output, ".");  // what is written must load: a SceneError names the problem
+    write_text_file(output, yaml);
+    std::printf("%s: %s, %zu objects, %d leaning, %d tipped, %d stacked, %d drops redrawn, %.1f s\n", output.c_str(),
+                pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped, pile.shape.stacked,
+                pile.shape.redrawn,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return kExitOk;
+  });
+}
+
+}  // namespace sda::cli
