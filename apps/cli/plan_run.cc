@@ -156,9 +156,8 @@ Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
 
 Outcome PlanRun::settle_root() const { return settle_perceived(*simulator, scene); }
 
-void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
-                        std::ostream& out) {
-  print_plan_summary(run.scene, run.settings, plan, out);
+void write_plan_files(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
+                      std::ostream& out) {
   if (outputs.report.empty() && outputs.html.empty()) return;
   const std::string json = plan_report_json(run.scene, run.settings, plan, context);
   if (!outputs.report.empty()) {
@@ -169,6 +168,12 @@ void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContex
     write_text_file(outputs.html, plan_page_html(json));
     out << "page: " << outputs.html << "\n";
   }
+}
+
+void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
+                        std::ostream& out) {
+  print_plan_summary(run.scene, run.settings, plan, out);
+  write_plan_files(run, plan, context, outputs, out);
 }
 
 int plan_exit_code(const Plan& plan) {

@@ -73,6 +73,9 @@ struct PlanOutputs {
   std::string html;    // plan page file, or empty
 };
 
+// Writes the report and the page that `outputs` asks for, and says where to `out`.
+void write_plan_files(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
+                      std::ostream& out);
 // Prints the summary to `out`, and writes the report and the page that `outputs` asks for.
 void write_plan_outputs(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
                         std::ostream& out);

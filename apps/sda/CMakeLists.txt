@@ -1,6 +1,7 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
   compare_engines_command.cc
+  execute_command.cc
   experiment_command.cc
   farm_command.cc
   farm_status_command.cc
@@ -13,4 +14,4 @@ add_executable(sda
   tree_command.cc
   view_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::worker_engines sda::worker_generator Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::coordinator_policy sda::coordinator_execute sda::worker_engines sda::worker_generator Boost::program_options)

@@ -33,6 +33,8 @@ int replay_command(const std::vector<std::string>& args);
 int farm_command(const std::vector<std::string>& args);
 // sda farm status: 0 something was heard, 1 nothing, 2 error.
 int farm_status_command(const std::vector<std::string>& args);
+// sda execute SCENE --policy P: 0 emptied, 1 stuck, 2 error.
+int execute_command(const std::vector<std::string>& args);
 // sda experiment SCENE...: 0 done, 2 error.
 int experiment_command(const std::vector<std::string>& args);
 

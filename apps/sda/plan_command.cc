@@ -3,6 +3,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,9 +11,13 @@
 
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
+#include "apps/cli/policy_flag.h"
 #include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
+#include "common/search/sampling_simulator.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/policy/rollout.h"
 
 namespace po = boost::program_options;
 
@@ -44,19 +49,48 @@ void show_progress(const PlanProgress& p) {
       best.c_str(), gap.c_str(), duration(p.elapsed).c_str(), 100 * done, estimate.c_str());
 }
 
+// A baseline's removal order: the policy's choice at every configuration the simulation leaves.
+int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled, int workers, const std::string& command,
+                     const PlanOutputs& outputs) {
+  const SamplingSimulator sampling(run.engine());
+  ThreadPoolDispatcher dispatcher(sampling, workers);
+  const auto policy = make_policy(kind, {&run.scene, &dispatcher, run.settings, run.settings.sampling.seed, true});
+  const auto start = std::chrono::steady_clock::now();
+  const Rollout rollout = roll_out(*policy, settled.child, dispatcher, run.settings);
+  Plan plan;
+  plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  plan.statistics.simulations_run = rollout.simulations;
+  plan.statistics.full_tree = full_tree_size(static_cast<int>(settled.child.objects.size()));
+  if (rollout.complete) plan.ranked.push_back(rollout.sequence);
+  const std::string title = std::string(to_string(kind)) + " sequence";
+  if (rollout.complete)
+    print_sequence(run.scene, run.settings, rollout.sequence, title.c_str(), std::cout);
+  else
+    std::cout << to_string(kind) << ": no complete order, after " << rollout.sequence.steps.size()
+              << " removals: " << rollout.stopped << "\n";
+  std::printf("policy %s: %lld simulations, deciding %.1f s, wall time %.1f s\n", std::string(to_string(kind)).c_str(),
+              static_cast<long long>(rollout.simulations), rollout.planning_time, plan.wall_time);
+  ReportContext context = run.report_context(command, workers, settled);
+  context.policy = std::string(to_string(kind));
+  write_plan_files(run, plan, context, outputs, std::cout);
+  return rollout.complete ? kExitOk : kExitNo;
+}
+
 }  // namespace
 
 int plan_command(const std::vector<std::string>& args) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   int workers = cores;
-  std::string report, html;
+  std::string report, html, policy = "sda";
   PlannerFlags flags;
   po::options_description options("sda plan SCENE — the removal order that disturbs the other objects least");
   options.add_options()("help,h", "print this help")("workers", po::value(&workers)->default_value(cores),
                                                      "simulator threads (default: the core count)")(
       "report", po::value(&report), "write the full JSON report to this file")(
       "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")(
-      "quiet", "no progress line");
+      "quiet", "no progress line")("policy", po::value(&policy)->default_value(policy),
+                                   "sda: the search; greedy, top-first, front-first, random: a baseline's order, "
+                                   "each choice simulated (docs/benchmark.md#policies)");
   add_planner_flags(options, flags);
   po::variables_map vm;
   try {
@@ -85,6 +119,8 @@ int plan_command(const std::vector<std::string>& args) {
     if (!html.empty()) run.settings.record_trajectories = true;
     run.settings.interrupt = &stop_on_signals();
     const Outcome settled = run.settle_root();
+    if (const PolicyKind kind = policy_from_flag(policy); kind != PolicyKind::sda)
+      return plan_with_policy(run, kind, settled, workers, command_line("sda plan", args), {report, html});
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
     std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
               << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"

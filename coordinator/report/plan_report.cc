@@ -116,6 +116,8 @@ std::string names(const Scene& scene, const std::vector<int>& order) {
   return s;
 }
 
+}  // namespace
+
 void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
                     std::ostream& out) {
   char line[256];
@@ -137,8 +139,6 @@ void print_sequence(const Scene& scene, const PlannerSettings& settings, const R
     out << line;
   }
 }
-
-}  // namespace
 
 void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out) {
   if (plan.ranked.empty()) {
@@ -271,7 +271,8 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
           {"speed", scene.gripper.speed},
           {"force_limit", scene.gripper.force_limit}}}}},
       {"settings",
-       {{"search", std::string(to_string(settings.mode))},
+       {{"policy", context.policy},
+        {"search", std::string(to_string(settings.mode))},
         {"cost", std::string(to_string(settings.cost))},
         {"weights", settings.weights},
         {"top_k", settings.top_k},

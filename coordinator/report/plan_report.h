@@ -21,6 +21,7 @@ struct EngineDisagreementRecord {
 
 struct ReportContext {
   std::string command;  // the command line that produced the plan
+  std::string policy = "sda";  // sda plan --policy: "sda" is the search, the others a rollout
   int simulators = 1;
   std::string engine;  // "simbody", "mujoco" or "both"; "" for the settings' engine
   std::vector<std::pair<std::string, double>> simulation_settings;  // name, value
@@ -31,6 +32,9 @@ struct ReportContext {
   std::vector<EngineDisagreementRecord> disagreements;
 };
 
+// "TITLE a → b → c: cost …", then a line per step.
+void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
+                    std::ostream& out);
 void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out);
 // The JSON report as text (scene, settings, versions, sequences with every step's four costs
 // and status, statistics, timings).

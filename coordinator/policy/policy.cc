@@ -1,0 +1,152 @@
+#include "coordinator/policy/policy.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "coordinator/policy/heuristic_policies.h"
+#include "coordinator/policy/removals.h"
+#include "coordinator/policy/rollout.h"
+
+namespace sda {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// top-first, front-first, random: an order from the perception alone, which is also the whole
+// order they would follow without perceiving again.
+class RuleOfThumb final : public Policy {
+ public:
+  RuleOfThumb(PolicyKind kind, const PolicyContext& context) : kind_(kind), context_(context) {}
+  Decision decide(const Configuration& perceived, bool) override {
+    const auto start = Clock::now();
+    Decision d;
+    if (kind_ == PolicyKind::top_first) d.preference = top_first_order(*context_.scene, perceived);
+    if (kind_ == PolicyKind::front_first) d.preference = front_first_order(*context_.scene, perceived);
+    if (kind_ == PolicyKind::random) d.preference = random_order(perceived, context_.seed);
+    d.order = d.preference;
+    d.planning_time = seconds_since(start);
+    return d;
+  }
+  PolicyKind kind() const override { return kind_; }
+
+ private:
+  PolicyKind kind_;
+  PolicyContext context_;
+};
+
+// One step of lookahead: every removal simulated, cheapest first (failures last, ties by index).
+class Greedy final : public Policy {
+ public:
+  explicit Greedy(const PolicyContext& context) : context_(context) {}
+  Decision decide(const Configuration& perceived, bool whole_order) override {
+    const auto start = Clock::now();
+    Decision d;
+    d.simulated = simulate_removals(*context_.dispatcher, context_.settings, perceived, perceived.objects);
+    d.simulations = static_cast<std::int64_t>(d.simulated.size());
+    d.preference = perceived.objects;
+    const auto cost = [&](int object) { return d.simulated.at(object).cost(context_.settings.cost); };
+    std::stable_sort(d.preference.begin(), d.preference.end(), [&](int a, int b) { return cost(a) < cost(b); });
+    if (whole_order) {
+      Greedy again(context_);
+      const Rollout r = roll_out(again, perceived, *context_.dispatcher, context_.settings);
+      d.order = r.sequence.order;
+      d.simulations += r.simulations;
+      for (int object : d.preference)  // a rollout stuck early still names every object
+        if (std::find(d.order.begin(), d.order.end(), object) == d.order.end()) d.order.push_back(object);
+    }
+    d.planning_time = seconds_since(start);
+    return d;
+  }
+  PolicyKind kind() const override { return PolicyKind::greedy; }
+
+ private:
+  PolicyContext context_;
+};
+
+// The search. Its first removal is the best sequence's; should that fail, the next are the
+// other first removals by their simulated cost. Every outcome it used is kept and preloaded into
+// the next decision's search: a configuration that comes up again, within the similarity
+// tolerance, is not simulated again (docs/benchmark.md#reuse-across-replans).
+class Search final : public Policy {
+ public:
+  explicit Search(const PolicyContext& context) : context_(context) {}
+  Decision decide(const Configuration& perceived, bool) override {
+    const auto start = Clock::now();
+    Planner planner(*context_.scene, *context_.dispatcher, context_.settings);
+    if (context_.reuse_outcomes)
+      for (const auto& k : known_) planner.preload(k.configuration, k.active, k.outcome);
+    std::vector<Known> used;
+    planner.on_outcome([&](const Configuration& c, int active, const Outcome& o) {
+      if (used.size() < kKeptOutcomes) used.push_back({c, active, o});
+    });
+    const Plan plan = planner.plan(perceived);
+    Decision d;
+    d.simulations = plan.statistics.simulations_run;
+    d.reused = plan.statistics.warm_start_reused;
+    std::vector<std::pair<double, int>> firsts;  // the root's children by cost
+    for (const auto& node : plan.tree)
+      if (node.path.size() == 1) firsts.emplace_back(std::isnan(node.cost) ? INFINITY : node.cost, node.path[0]);
+    std::stable_sort(firsts.begin(), firsts.end());
+    if (!plan.ranked.empty()) {
+      d.order = plan.ranked.front().order;
+      d.preference.push_back(d.order.front());
+    }
+    for (const auto& [cost, object] : firsts)
+      if (std::find(d.preference.begin(), d.preference.end(), object) == d.preference.end())
+        d.preference.push_back(object);
+    for (int object : perceived.objects)
+      if (std::find(d.preference.begin(), d.preference.end(), object) == d.preference.end())
+        d.preference.push_back(object);
+    if (d.order.empty()) d.order = d.preference;
+    for (auto& k : used)
+      if (known_.size() < kKeptOutcomes) known_.push_back(std::move(k));
+    d.planning_time = seconds_since(start);
+    return d;
+  }
+  PolicyKind kind() const override { return PolicyKind::sda; }
+
+ private:
+  // Outcomes kept for warm starts: a few MB, far more than one pile's replans use.
+  static constexpr std::size_t kKeptOutcomes = 20000;
+  struct Known {
+    Configuration configuration;
+    int active;
+    Outcome outcome;
+  };
+  PolicyContext context_;
+  std::vector<Known> known_;
+};
+
+}  // namespace
+
+std::string_view to_string(PolicyKind kind) {
+  switch (kind) {
+    case PolicyKind::sda: return "sda";
+    case PolicyKind::greedy: return "greedy";
+    case PolicyKind::top_first: return "top-first";
+    case PolicyKind::front_first: return "front-first";
+    case PolicyKind::random: return "random";
+  }
+  return "?";
+}
+
+std::optional<PolicyKind> parse_policy_kind(std::string_view name) {
+  for (PolicyKind k : {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first,
+                       PolicyKind::random})
+    if (name == to_string(k)) return k;
+  return std::nullopt;
+}
+
+std::unique_ptr<Policy> make_policy(PolicyKind kind, const PolicyContext& context) {
+  if (!context.scene) throw std::invalid_argument("a policy needs its scene");
+  if ((kind == PolicyKind::sda || kind == PolicyKind::greedy) && !context.dispatcher)
+    throw std::invalid_argument(std::string(to_string(kind)) + " simulates, and needs a dispatcher");
+  if (kind == PolicyKind::sda) return std::make_unique<Search>(context);
+  if (kind == PolicyKind::greedy) return std::make_unique<Greedy>(context);
+  return std::make_unique<RuleOfThumb>(kind, context);
+}
+
+}  // namespace sda

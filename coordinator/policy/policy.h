@@ -1,0 +1,64 @@
+// What a robot does next, given what it perceives: the search (sda) or a baseline a robot would
+// use without it (docs/benchmark.md#policies). Policies see only the perceived configuration.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "common/scene/scene.h"
+#include "common/search/job.h"
+#include "common/search/job_dispatcher.h"
+#include "coordinator/search/planner.h"
+
+namespace sda {
+
+enum class PolicyKind {
+  sda,          // the search: the gentlest whole removal order, its first removal
+  greedy,       // one step of lookahead: simulate removing each object, take the cheapest
+  top_first,    // the highest object (its highest point)
+  front_first,  // the front row (within 5 cm of the object nearest the access side), highest first
+  random,       // a seeded shuffle
+};
+
+std::string_view to_string(PolicyKind kind);
+std::optional<PolicyKind> parse_policy_kind(std::string_view name);  // "sda", "greedy", "top-first", …
+
+struct Decision {
+  // Every object of the perceived configuration, the one to remove first first: a robot whose
+  // removal fails tries the next.
+  std::vector<int> preference;
+  // The whole order it would follow from here without perceiving again (--replan never); filled
+  // when asked for.
+  std::vector<int> order;
+  // Outcomes it simulated on the perceived configuration, by object (greedy).
+  std::map<int, Outcome> simulated;
+  double planning_time = 0;      // [s]
+  std::int64_t simulations = 0;  // simulations run to decide
+  std::int64_t reused = 0;       // outcomes of earlier decisions reused (sda's warm start)
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  // `whole_order`: also fill Decision::order.
+  virtual Decision decide(const Configuration& perceived, bool whole_order) = 0;
+  virtual PolicyKind kind() const = 0;
+};
+
+// What policies that simulate need: the scene, where jobs go, and the planner's settings (cost,
+// weights, engine, search). All borrowed for the policy's lifetime.
+struct PolicyContext {
+  const Scene* scene = nullptr;
+  JobDispatcher* dispatcher = nullptr;
+  PlannerSettings settings;
+  std::uint64_t seed = 0;        // random's
+  bool reuse_outcomes = true;    // sda: preload every earlier decision's outcomes (a warm start)
+};
+
+std::unique_ptr<Policy> make_policy(PolicyKind kind, const PolicyContext& context);
+
+}  // namespace sda
