@@ -9,7 +9,7 @@ namespace po = boost::program_options;
 
 namespace sda::cli {
 
-void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
+void add_planner_flags(po::options_description& options, PlannerFlags& flags, bool independent_piles) {
   options.add_options()("engine", po::value(&flags.engine)->default_value(flags.engine),
                         "physics engine: simbody (the reference), mujoco, or both (sda plan: each node costs the worse "
                         "of the two, and the report flags where they disagree)")(
@@ -24,7 +24,6 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
       "no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "record-trajectories", "keep every step's pose trajectories in the outcomes")(
       "local", "simulate each removal with only the objects it can reach, certified (docs/simulation.md)")(
-      "piles", "plan independent piles apart and merge the plans, certified (docs/search.md)")(
       "samples", po::value(&flags.samples)->default_value(1),
       "robust planning: simulate each node K times (as perceived, then K-1 with perturbed poses)")(
       "pose-noise", po::value(&flags.pose_noise)->default_value("0,0"),
@@ -36,6 +35,8 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags) {
       "stop once the best sequence is within this fraction of the proven lower bound (0: prove the optimum)")(
       "time-limit", po::value(&flags.time_limit)->default_value(0),
       "[s] stop after this long with the best sequence so far and its proven gap (0: no limit)");
+  if (independent_piles)
+    options.add_options()("piles", "plan independent piles apart and merge the plans, certified (docs/search.md)");
 }
 
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {

@@ -29,7 +29,9 @@ struct PlannerFlags {
   double time_limit = 0;  // [s]; 0: none
 };
 
-void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags);
+// `independent_piles`: offer --piles (sda benchmark has a --piles of its own).
+void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,
+                       bool independent_piles = true);
 
 // The settings the flags ask for, the scene's planner defaults filling in. Throws UsageError.
 PlannerSettings planner_settings(const Scene& scene, const boost::program_options::variables_map& vm,

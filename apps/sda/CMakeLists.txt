@@ -1,5 +1,6 @@
 # `sda`, the user's tool: one thin main dispatching to one file per command.
 add_executable(sda
+  benchmark_command.cc
   compare_engines_command.cc
   execute_command.cc
   experiment_command.cc

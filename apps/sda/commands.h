@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "apps/cli/exit_codes.h"
+#include "apps/cli/plan_run.h"
+#include "coordinator/execute/closed_loop.h"
 #include "worker/generator/pile_generator.h"
 
 namespace sda::cli {
@@ -35,6 +37,11 @@ int farm_command(const std::vector<std::string>& args);
 int farm_status_command(const std::vector<std::string>& args);
 // sda execute SCENE --policy P: 0 emptied, 1 stuck, 2 error.
 int execute_command(const std::vector<std::string>& args);
+// sda benchmark: 0 done, 2 error.
+int benchmark_command(const std::vector<std::string>& args);
+// The closed-loop settings the execute flags (shared with sda benchmark) ask for. Throws UsageError.
+ExecutionSettings execution_settings(const PlanRun& run, const std::string& noise, const std::string& replan,
+                                     std::uint64_t seed);
 // sda experiment SCENE...: 0 done, 2 error.
 int experiment_command(const std::vector<std::string>& args);
 

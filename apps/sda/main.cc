@@ -20,6 +20,8 @@ commands:
                         every first removal in Simbody and in MuJoCo, side by side
   execute SCENE --policy P --perception-noise POS,ROT
                         run a policy closed-loop in a world simulation: the damage it does
+  benchmark --piles N --objects A-B --policies ...
+                        every policy closed-loop on the same generated piles: docs/benchmark.md
   experiment SCENE... --pose-noise POS,ROT
                         plan each scene many times from noisy perceptions: Table I, Fig. 4
   view REPORT -o plan.html
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   if (args[0] == "compare-engines") return sda::cli::compare_engines_command(rest);
   if (args[0] == "plan") return sda::cli::plan_command(rest);
   if (args[0] == "execute") return sda::cli::execute_command(rest);
+  if (args[0] == "benchmark") return sda::cli::benchmark_command(rest);
   if (args[0] == "experiment") return sda::cli::experiment_command(rest);
   if (args[0] == "view") return sda::cli::view_command(rest);
   if (args[0] == "tree") return sda::cli::tree_command(rest);

@@ -12,32 +12,10 @@
 
 #include "build_info.h"
 #include "coordinator/report/report_json.h"
+#include "coordinator/report/text_format.h"
 
 namespace sda {
 namespace {
-
-struct MeanSd {
-  double mean = NAN, sd = NAN;
-};
-
-MeanSd mean_sd(const std::vector<double>& v) {
-  MeanSd m;
-  if (v.empty()) return m;
-  double sum = 0;
-  for (double x : v) sum += x;
-  m.mean = sum / v.size();
-  double sq = 0;
-  for (double x : v) sq += (x - m.mean) * (x - m.mean);
-  m.sd = v.size() > 1 ? std::sqrt(sq / (v.size() - 1)) : 0;  // sample standard deviation
-  return m;
-}
-
-std::string fixed(double v, int decimals, const char* suffix = "") {
-  if (!std::isfinite(v)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f%s", decimals, v, suffix);
-  return buf;
-}
 
 double percent(std::int64_t n, std::int64_t of) { return of > 0 ? 100.0 * n / of : 0; }
 
@@ -59,33 +37,6 @@ std::vector<std::pair<std::string, int>> first_ranked_counts(const std::string& 
   std::vector<std::pair<std::string, int>> sorted(counts.begin(), counts.end());
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   return sorted;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
-// Empty for "no such value", so that spreadsheets read a gap, not text.
-std::string csv_number(double v, int decimals) { return std::isfinite(v) ? fixed(v, decimals) : ""; }
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 }  // namespace

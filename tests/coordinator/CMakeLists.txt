@@ -13,3 +13,15 @@ sda_add_test(farm_test
   SOURCES farm/farm_test.cc farm/farm_process_test.cc farm/farm_watch_test.cc farm/hostile_input_test.cc farm/log_replay_test.cc
   LIBS sda::coordinator_farm sda::worker_farm sda::worker_simbody sda::worker_synthetic
   LABELS coordinator farm)
+
+# The policies' choices: rules of thumb on a paper scene, greedy and the search on the synthetic simulator.
+sda_add_test(policy_test
+  SOURCES policy/policy_test.cc
+  LIBS sda::coordinator_policy sda::worker_synthetic
+  LABELS coordinator)
+
+# Closed-loop execution in a real MuJoCo world.
+sda_add_test(closed_loop_test
+  SOURCES execute/closed_loop_test.cc
+  LIBS sda::coordinator_execute sda::worker_engines
+  LABELS coordinator)

@@ -1,0 +1,201 @@
+// sda benchmark: every policy closed-loop on the same generated piles, and how much each damaged.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "apps/cli/plan_run.h"
+#include "apps/cli/planner_flags.h"
+#include "apps/cli/policy_flag.h"
+#include "apps/cli/run_guarded.h"
+#include "apps/cli/scene_arguments.h"
+#include "apps/sda/commands.h"
+#include "common/scene/scene_writer.h"
+#include "common/search/sampling_simulator.h"
+#include "common/search/seeded_random.h"
+#include "common/search/thread_pool_dispatcher.h"
+#include "common/util/text_file.h"
+#include "coordinator/report/benchmark_results.h"
+#include "coordinator/report/experiment_results.h"
+#include "worker/generator/pile_generator.h"
+
+namespace po = boost::program_options;
+
+namespace sda::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::pair<int, int> object_range(const std::string& text) {
+  int a = 0, b = 0;
+  char dash = 0;
+  std::istringstream in(text);
+  if (!(in >> a)) throw UsageError("--objects must be N or A-B, e.g. 6-10, not '" + text + "'");
+  b = a;
+  if (in >> dash && (dash != '-' || !(in >> b)))
+    throw UsageError("--objects must be N or A-B, e.g. 6-10, not '" + text + "'");
+  if (a < 1 || b > 40 || a > b) throw UsageError("--objects must lie in 1..40 with A ≤ B, not '" + text + "'");
+  return {a, b};
+}
+
+std::string minutes(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, seconds < 120 ? "%.0f s" : "%.0f min", seconds < 120 ? seconds : seconds / 60);
+  return text;
+}
+
+BenchmarkRun run_policy(const PlanRun& run, const Outcome& settled, const std::string& policy, int workers,
+                        const ExecutionSettings& settings, std::uint64_t seed, bool reuse) {
+  const SamplingSimulator sampling(run.engine());
+  ThreadPoolDispatcher dispatcher(sampling, workers);
+  const auto chosen = make_policy(policy_from_flag(policy), {&run.scene, &dispatcher, run.settings, seed, reuse});
+  const Execution e = execute(run.scene, settled.child, *run.simulator, *chosen, settings);
+  BenchmarkRun r;
+  r.policy = policy;
+  r.excess = e.excess;
+  r.events = e.events;
+  r.drops = e.drops;
+  r.emptied = e.emptied;
+  r.left = static_cast<int>(e.left.size());
+  r.decisions = static_cast<int>(e.steps.size());
+  r.planning_time = e.planning_time;
+  r.simulations = e.simulations;
+  r.reused = e.reused;
+  r.wall_time = e.wall_time;
+  return r;
+}
+
+}  // namespace
+
+int benchmark_command(const std::vector<std::string>& args) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  int workers = cores, piles = 50;
+  std::string objects = "6-10", kind = "container", mix, policies = "sda,greedy,top-first,front-first,random";
+  std::string noise = "0.003,1", replan = "always", out_dir = "benchmark";
+  PlannerFlags flags;
+  flags.engine = "mujoco";  // the piles are generated and settled in MuJoCo (sda scene generate)
+  po::options_description options(
+      "sda benchmark — every policy closed-loop on the same generated piles: the damage each does");
+  options.add_options()("help,h", "print this help")("piles", po::value(&piles)->default_value(piles),
+                                                     "generated piles")(
+      "objects", po::value(&objects)->default_value(objects), "objects per pile: N, or A-B drawn per pile")(
+      "kind", po::value(&kind)->default_value(kind), "container or shelf")(
+      "mix", po::value(&mix), "kinds of object, e.g. cartons,cans,boxes (sda scene generate)")(
+      "policies", po::value(&policies)->default_value(policies), "the policies to run, comma-separated")(
+      "perception-noise", po::value(&noise)->default_value(noise), "POS,ROT at every perception (sda execute)")(
+      "replan", po::value(&replan)->default_value(replan), "always or never (sda execute)")(
+      "no-reuse", "sda: no warm start from earlier decisions' outcomes")(
+      "workers", po::value(&workers)->default_value(cores), "simulator threads for each policy")(
+      "out", po::value(&out_dir)->default_value(out_dir),
+      "directory for table.md, summary.csv, runs.csv, damage.svg, benchmark.json and piles/");
+  add_planner_flags(options, flags, false);
+  po::variables_map vm;
+  try {
+    vm = parse_arguments(args, options, "unexpected", 0);
+  } catch (const po::error& e) {
+    std::cerr << "sda benchmark: " << e.what() << "\n" << options;
+    return kExitError;
+  }
+  if (vm.count("help")) {
+    std::cout << options
+              << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
+                 "the same first perception. --time-limit bounds each of sda's searches. Exit codes: 0 done, 2 error.\n";
+    return kExitOk;
+  }
+  return run_guarded("sda benchmark", [&] {
+    if (piles < 1 || piles > 10000) throw UsageError("--piles must be in 1..10000");
+    if (workers < 1) throw UsageError("--workers must be at least 1");
+    const auto [fewest, most] = object_range(objects);
+    const std::vector<std::string> names = split(policies);
+    if (names.empty()) throw UsageError("--policies names none");
+    for (const auto& p : names) policy_from_flag(p);
+    pile_request(kind, fewest, mix, flags.seed, flags.engine);  // checks --kind, --mix and --engine first
+    const std::filesystem::path dir(out_dir);
+    std::filesystem::create_directories(dir / "piles");
+    const std::string command = command_line("sda benchmark", args);
+    const bool live = isatty(STDERR_FILENO);
+    std::vector<BenchmarkRun> runs;
+    const auto started = std::chrono::steady_clock::now();
+    const int total = piles * static_cast<int>(names.size());
+    for (int i = 0; i < piles; ++i) {
+      const std::uint64_t seed = mix_seed(flags.seed, static_cast<std::uint64_t>(i));
+      const int n = fewest + static_cast<int>(seed % static_cast<std::uint64_t>(most - fewest + 1));
+      char file_name[32];
+      std::snprintf(file_name, sizeof file_name, "pile_%03d.yaml", i + 1);
+      const std::filesystem::path file = dir / "piles" / file_name;
+      std::string error;
+      try {
+        const GeneratedPile pile = generate_pile(pile_request(kind, n, mix, seed, flags.engine));
+        write_text_file(file, scene_yaml(pile.scene));
+      } catch (const std::exception& e) {
+        error = std::string("generating: ") + e.what();
+      }
+      std::unique_ptr<PlanRun> run;
+      Outcome settled;
+      if (error.empty()) {
+        try {
+          run = std::make_unique<PlanRun>(file.string(), vm, flags);
+          settled = run->settle_root();
+        } catch (const std::exception& e) {
+          error = e.what();
+        }
+      }
+      for (const auto& policy : names) {
+        BenchmarkRun r;
+        if (error.empty()) {
+          const ExecutionSettings settings = execution_settings(*run, noise, replan, seed);
+          r = run_policy(*run, settled, policy, workers, settings, seed, !vm.count("no-reuse"));
+        } else {
+          r.policy = policy;
+          r.error = error;
+        }
+        r.pile = i + 1;
+        r.scene_file = std::string("piles/") + file_name;
+        r.objects = n;
+        runs.push_back(r);
+        write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));  // an interrupted benchmark keeps its runs
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const int done = static_cast<int>(runs.size());
+        char line[256];
+        std::snprintf(line, sizeof line, "pile %d/%d (%d objects) %-11s excess %7.3f, %d events  elapsed %s, ≈ %s left",
+                      i + 1, piles, n, policy.c_str(), r.excess, r.events, minutes(elapsed).c_str(),
+                      minutes(elapsed / done * (total - done)).c_str());
+        if (live)
+          std::fprintf(stderr, "\r%-110s", line);
+        else
+          std::fprintf(stderr, "%s%s\n", line, r.error.empty() ? "" : ("  (" + r.error + ")").c_str());
+      }
+    }
+    if (live) std::fprintf(stderr, "\n");
+    std::vector<std::pair<std::string, std::string>> recorded = {
+        {"piles", std::to_string(piles)}, {"objects", objects},  {"kind", kind},
+        {"mix", mix.empty() ? "default" : mix}, {"policies", policies}, {"perception_noise", noise},
+        {"replan", replan}, {"seed", std::to_string(flags.seed)}, {"engine", flags.engine},
+        {"time_limit_s", std::to_string(flags.time_limit)}, {"gap", std::to_string(flags.gap)},
+        {"search", flags.search}, {"workers", std::to_string(workers)},
+        {"reuse", vm.count("no-reuse") ? "no" : "yes"}};
+    const std::string table = benchmark_markdown(names, runs);
+    write_text_file(dir / "table.md", "# Policies on generated piles\n\n`" + command + "`\n\n" + versions_line() +
+                                          "\n\n" + table);
+    write_text_file(dir / "summary.csv", benchmark_summary_csv(names, runs));
+    write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));
+    write_text_file(dir / "damage.svg", damage_svg(names, runs));
+    write_text_file(dir / "benchmark.json", benchmark_json(command, recorded, names, runs));
+    std::cout << table << "\nwrote " << (dir / "table.md").string() << ", summary.csv, runs.csv, damage.svg, "
+              << "benchmark.json and piles/\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace sda::cli
