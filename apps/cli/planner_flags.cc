@@ -31,6 +31,9 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "seed", po::value(&flags.seed)->default_value(0), "seed of every perturbation")(
       "statistic", po::value(&flags.statistic)->default_value("mean"),
       "a node's cost over its samples: mean, or qQ for a quantile, e.g. q0.9")(
+      "resolution", po::value(&flags.resolution)->default_value(0),
+      "round step costs to multiples of this, so that costs equal within it tie and ties go to the object order "
+      "(e.g. 0.01; 0: exact)")(
       "gap", po::value(&flags.gap)->default_value(0),
       "stop once the best sequence is within this fraction of the proven lower bound (0: prove the optimum)")(
       "time-limit", po::value(&flags.time_limit)->default_value(0),
@@ -86,6 +89,9 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   if (!(flags.time_limit >= 0) || !std::isfinite(flags.time_limit))
     throw UsageError("--time-limit must be a number of seconds, 0 for none");
   s.gap = flags.gap;
+  if (!(flags.resolution >= 0 && flags.resolution <= 10))
+    throw UsageError("--resolution must be a cost step in [0, 10], e.g. 0.01 (0: exact costs)");
+  s.resolution = flags.resolution;
   if (flags.time_limit > 0) s.time_limit = flags.time_limit;
   return s;
 }

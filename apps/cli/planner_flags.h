@@ -26,6 +26,7 @@ struct PlannerFlags {
   std::string statistic = "mean";
   // Termination.
   double gap = 0;
+  double resolution = 0;
   double time_limit = 0;  // [s]; 0: none
 };
 

@@ -162,7 +162,8 @@ int experiment_command(const std::vector<std::string>& args) {
         {"seed", std::to_string(flags.seed)},     {"samples", std::to_string(s.sampling.samples)},
         {"statistic", flags.statistic},           {"search", flags.search},
         {"cost", std::string(to_string(s.cost))}, {"top_k", std::to_string(s.top_k)},
-        {"workers", std::to_string(workers)},     {"engine", setups.front()->engine_name()}};
+        {"workers", std::to_string(workers)},     {"engine", setups.front()->engine_name()},
+        {"resolution", std::to_string(s.resolution)}};
     for (const auto& [name, value] : setups.front()->settings_table()) {
       char text[32];
       std::snprintf(text, sizeof text, "%.17g", value);
@@ -176,8 +177,9 @@ int experiment_command(const std::vector<std::string>& args) {
     for (const auto& name : names) {
       const std::filesystem::path svg = dir / ("histogram_" + file_name(name) + ".svg");
       write_text_file(svg, histogram_svg(name, results));
-      std::printf("%s: most frequent first-ranked sequence in %.0f%% of planned runs (%s)\n", name.c_str(),
-                  100 * modal_share(name, results), svg.c_str());
+      const auto [first, share] = first_action_share(name, results);
+      std::printf("%s: most frequent first-ranked sequence in %.0f%% of planned runs, first removal %s in %.0f%% (%s)\n",
+                  name.c_str(), 100 * modal_share(name, results), first.c_str(), 100 * share, svg.c_str());
     }
     std::cout << "wrote " << (dir / "table1.md").string() << ", runs.csv, experiment.json\n";
     return kExitOk;

@@ -93,7 +93,11 @@ std::string table1_markdown(const std::vector<std::string>& scenes, const std::v
         return percent(r.statistics.significant, r.statistics.full_tree - r.statistics.pruned());
       },
       1, "%", true);
-  out << "| planned runs |";
+  out << "| first-action agreement |";
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    out << " " << (i + 1 < groups.size() ? fixed(100 * first_action_share(columns[i], runs).second, 0, "%") : "")
+        << " | |";
+  out << "\n| planned runs |";
   for (const auto& g : groups) out << " " << g.size() << " | |";
   out << "\n";
   return out.str();
@@ -161,6 +165,20 @@ double modal_share(const std::string& scene, const std::vector<ExperimentRun>& r
   return planned > 0 ? static_cast<double>(counts.front().second) / planned : 0;
 }
 
+std::pair<std::string, double> first_action_share(const std::string& scene, const std::vector<ExperimentRun>& runs) {
+  std::map<std::string, int> counts;
+  int planned = 0;
+  for (const auto& r : runs)
+    if (r.scene == scene && r.planned && !r.first.empty()) {
+      ++counts[r.first.front()];
+      ++planned;
+    }
+  std::pair<std::string, int> most{"", 0};
+  for (const auto& c : counts)
+    if (c.second > most.second) most = c;  // ties: the first name in order
+  return {most.first, planned > 0 ? static_cast<double>(most.second) / planned : 0};
+}
+
 }  // namespace sda
 
 namespace sda {
@@ -177,7 +195,12 @@ std::string experiment_json(const std::string& command,
   json settings_json = json::object();
   for (const auto& [name, value] : settings) settings_json[name] = value;
   json shares = json::object();
-  for (const auto& scene : scenes) shares[scene] = modal_share(scene, runs);
+  json first_actions = json::object();
+  for (const auto& scene : scenes) {
+    shares[scene] = modal_share(scene, runs);
+    const auto [object, share] = first_action_share(scene, runs);
+    first_actions[scene] = {{"object", object}, {"share", share}};
+  }
   json runs_json = json::array();
   auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   for (const auto& r : runs) {
@@ -194,7 +217,8 @@ std::string experiment_json(const std::string& command,
                          {"wall_time_s", r.wall_time}});
   }
   const json report = {{"sdafarm", versions_json()}, {"command", command},    {"settings", settings_json},
-                       {"scenes", scenes},           {"modal_share", shares}, {"runs", runs_json}};
+                       {"scenes", scenes},           {"modal_share", shares},
+                       {"first_action_agreement", first_actions}, {"runs", runs_json}};
   return report.dump(2) + "\n";
 }
 

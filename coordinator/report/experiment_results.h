@@ -42,5 +42,8 @@ std::string experiment_json(const std::string& command,
 std::string versions_line();
 // How often the most frequent first-ranked sequence of `scene` was chosen, over its planned runs.
 double modal_share(const std::string& scene, const std::vector<ExperimentRun>& runs);
+// The most frequent first removal of `scene`'s planned runs and how often it was chosen: in
+// closed loop only the first action is ever executed.
+std::pair<std::string, double> first_action_share(const std::string& scene, const std::vector<ExperimentRun>& runs);
 
 }  // namespace sda

@@ -125,7 +125,19 @@ class Search {
   double limit() const { return static_cast<int>(ranked_.size()) < settings_.top_k ? kInfinity : ranked_.back().cost; }
   // Whether a branch whose completions cost at least `value` is cut. The paper stops at
   // "reaches"; mode best keeps ties, so that the tie-break by order can decide them.
-  bool cut(double value) const { return settings_.mode == SearchMode::paper ? value >= limit() : value > limit(); }
+  bool cut(double value) const {
+    value = on_grid(value);
+    return settings_.mode == SearchMode::paper ? value >= limit() : value > limit();
+  }
+  // With a resolution R, every cost the search compares is a whole multiple of R, computed as
+  // R · n from the integer n: equal sums are then equal to the bit, in any order of addition, and
+  // ties go to the object order. Infinity stays infinite.
+  double on_grid(double x) const {
+    const double r = settings_.resolution;
+    return r > 0 && std::isfinite(x) ? r * std::round(x / r) : x;
+  }
+  // Half a grid step: a budget this much looser stops only simulations whose rounded cost is cut.
+  double half_step() const { return settings_.resolution / 2; }
 
   void expand(const Node& node) {
     const std::size_t k = node.configuration.objects.size();
@@ -170,7 +182,13 @@ class Search {
     }
   }
 
-  double step_cost(const Outcome& o) const { return o.cost(settings_.cost); }
+  // A step's cost, on the grid. A volume cost of a step with passive objects stays at least 1,
+  // which the lower bound counts on, whatever the resolution.
+  double step_cost(const Outcome& o) const {
+    const double c = o.cost(settings_.cost);
+    const double q = on_grid(c);
+    return is_volume_cost(settings_.cost) && c >= 1 ? std::max(q, 1.0) : q;
+  }
 
   // A node being expanded, for the global lower bound: its children in visiting order, of which
   // `current` is being visited and those after it are still open.
@@ -252,7 +270,7 @@ class Search {
     job.cost = settings_.cost;
     job.weights = settings_.weights;
     const std::size_t k = node.configuration.objects.size();
-    job.budget_offset = node.cost + lower_bound(k - 1);
+    job.budget_offset = node.cost + lower_bound(k - 1) - half_step();  // the farm's live budgets too
     job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
     job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
@@ -328,7 +346,7 @@ class Search {
     if (k < 3) return;  // its child has one object left: nothing to simulate below it
     Candidate c;
     c.node.configuration = outcome.child;
-    c.node.cost = parent.cost + step_cost(outcome);
+    c.node.cost = on_grid(parent.cost + step_cost(outcome));
     c.node.removed = parent.removed;
     c.node.removed.push_back(active);
     c.node.visit_key = parent.visit_key;
@@ -405,7 +423,7 @@ class Search {
     c.outcome = wait_for(c.job);
     c.have = true;
     const std::size_t k = node.configuration.objects.size();
-    const double budget = limit() - (node.cost + lower_bound(k - 1));
+    const double budget = limit() - (node.cost + lower_bound(k - 1)) + half_step();
     if (c.speculative && c.outcome.status != OutcomeStatus::exceeds_budget && is_monotone_cost(settings_.cost) &&
         c.outcome.costs.value(settings_.cost) > budget) {
       // Asked for ahead of the search, under a looser budget than it has now, and its cost passed
@@ -485,7 +503,7 @@ class Search {
     }
     tree_node(node, c.active, reused ? "cached" : "simulated", step);
     child_node.configuration = c.outcome.child;
-    child_node.cost = node.cost + step;
+    child_node.cost = on_grid(node.cost + step);
     child_node.removed.push_back(c.active);
     child_node.visit_key.emplace_back(step, rank_[c.active]);
     child_node.steps.push_back({c.active, step, true, c.outcome});

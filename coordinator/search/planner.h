@@ -56,6 +56,10 @@ struct PlannerSettings {
   // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or
   // once *interrupt (borrowed, may be null) is true. The gap speaks of the best sequence only.
   double gap = 0;
+  // Decisions that do not flip on noise: step costs are rounded to whole multiples of this, so
+  // that costs equal within it tie, and ties go to the object order (RankedSequence). The search
+  // stays exact on the rounded costs. 0: exact costs.
+  double resolution = 0;
   double time_limit = std::numeric_limits<double>::infinity();  // [s]
   const std::atomic<bool>* interrupt = nullptr;
   // Nodes kept in Plan::tree for the report and its pictures: a 12-carton proof reached 346,049,

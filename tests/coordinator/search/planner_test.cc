@@ -174,6 +174,60 @@ class BudgetAtTheEdgeSimulator final : public SettlesAsGiven {
   }
 };
 
+// Every finite removal order with its cost in whole steps of `r`: each step's cost rounded to
+// the nearest step (at least 1 for a volume cost), summed as integers.
+void enumerate_rounded(const Simulator& sim, const Configuration& c, long steps, std::vector<int> order, double r,
+                       std::vector<Ranked>& out) {
+  if (c.objects.size() == 1) {
+    order.push_back(c.objects[0]);
+    out.push_back({r * static_cast<double>(steps), order});
+    return;
+  }
+  for (int active : c.objects) {
+    Job job;
+    job.configuration = c;
+    job.active = active;
+    const Outcome o = sim.simulate(job);
+    if (has_infinite_cost(o.status)) continue;
+    const double cost = o.cost(CostKind::weighted_swept_volume);
+    const long n = std::max(std::lround(cost / r), std::lround(std::ceil(1 / r - 1e-9)));
+    std::vector<int> next = order;
+    next.push_back(active);
+    enumerate_rounded(sim, o.child, steps + n, next, r, out);
+  }
+}
+
+TEST(Planner, WithAResolutionTheSearchIsExactOnTheRoundedCostsAndTiesGoToTheObjectOrder) {
+  const double r = 0.5;  // coarse, so that many orders tie
+  int differs_from_exact = 0;
+  for (int instance = 0; instance < 100; ++instance) {
+    const int n = 3 + instance % 3;
+    const SyntheticSimulator sim(5000 + instance);
+    const Configuration root = synthetic_configuration(n);
+    std::vector<Ranked> expected;
+    enumerate_rounded(sim, root, 0, {}, r, expected);
+    std::sort(expected.begin(), expected.end());
+    if (expected.size() > 2) expected.resize(2);
+    for (SearchMode mode : {SearchMode::paper, SearchMode::best}) {
+      PlannerSettings settings;
+      settings.mode = mode;
+      settings.resolution = r;
+      const Plan plan = plan_with(sim, root, settings, 2);
+      SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)));
+      ASSERT_EQ(plan.ranked.size(), expected.size());
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        EXPECT_EQ(plan.ranked[k].cost, expected[k].cost);
+        EXPECT_EQ(plan.ranked[k].order, expected[k].order);
+      }
+      expect_adds_up(plan.statistics, n);
+    }
+    PlannerSettings exact;
+    const Plan plain = plan_with(sim, root, exact, 1);
+    differs_from_exact += !expected.empty() && !plain.ranked.empty() && plain.ranked[0].order != expected[0].order;
+  }
+  EXPECT_GT(differs_from_exact, 10);  // the rounding decides: ties broken by order, not by the fourth decimal
+}
+
 TEST(Planner, ABudgetExceededOnlyByRoundingIsSimulatedToTheEndOnce) {
   // Every order ties at n − 1. Before the fix the planner asked for the same budgeted job again
   // and again, forever (seen on logistics scene 1, where every step costs 1.0000).
