@@ -15,6 +15,8 @@ namespace sda::cli {
 int scene_command(const std::vector<std::string>& args);
 // sda scene generate -o FILE: 0 written, 2 error.
 int scene_generate_command(const std::vector<std::string>& args);
+// sda scene settle FILE -o OUT: 0 written, 1 it does not rest, 2 error.
+int scene_settle_command(const std::vector<std::string>& args);
 // The request the generate flags (shared with sda benchmark) ask for. Throws UsageError.
 PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
                          const std::string& engine);

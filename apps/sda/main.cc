@@ -14,6 +14,8 @@ commands:
   scene check FILE...   validate scene files and print a summary of each
   scene generate -o FILE --kind container|shelf --objects N --seed S
                         a messy pile of realistic objects, dropped and settled
+  scene settle FILE -o OUT
+                        a hand-made scene with every object where it comes to rest
   predict SCENE --active NAME
                         simulate removing one object; print its costs and verdict
   compare-engines SCENE...

@@ -13,6 +13,7 @@ namespace sda::cli {
 
 int scene_command(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "generate") return scene_generate_command({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "settle") return scene_settle_command({args.begin() + 1, args.end()});
   po::options_description options("sda scene check FILE... — validate scene files and summarise them");
   options.add_options()("help,h", "print this help");
   po::options_description hidden;

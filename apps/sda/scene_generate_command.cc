@@ -1,7 +1,10 @@
-// sda scene generate: a messy pile of realistic objects, dropped and settled, as a scene file.
+// sda scene generate: a messy pile of realistic objects, dropped and settled, as a scene file;
+// sda scene settle: a hand-made scene with its objects where they come to rest.
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -12,8 +15,10 @@
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
+#include "common/search/perceived_configuration.h"
 #include "common/scene/scene_writer.h"
 #include "common/util/text_file.h"
+#include "worker/engines/engines.h"
 #include "worker/generator/pile_generator.h"
 
 namespace po = boost::program_options;
@@ -97,6 +102,57 @@ int scene_generate_command(const std::vector<std::string>& args) {
                 pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped, pile.shape.stacked,
                 pile.shape.redrawn,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return kExitOk;
+  });
+}
+
+int scene_settle_command(const std::vector<std::string>& args) {
+  std::string output, engine = "mujoco";
+  po::options_description options("sda scene settle FILE -o OUT — the scene with every object where it comes to rest");
+  options.add_options()("help,h", "print this help")("engine", po::value(&engine)->default_value(engine), kEngineHelp)(
+      "output,o", po::value(&output), "the scene file to write");
+  po::variables_map vm;
+  try {
+    vm = parse_scene_arguments(args, options);
+  } catch (const po::error& e) {
+    std::cerr << "sda scene settle: " << e.what() << "\n" << options;
+    return kExitError;
+  }
+  if (vm.count("help")) {
+    std::cout << options << "\nFor hand-made scenes: objects placed roughly come to rest leaning on each other.\n"
+              << "exit codes: 0 written, 1 it does not come to rest, 2 error\n";
+    return kExitOk;
+  }
+  if (!vm.count("scene") || output.empty()) {
+    std::cerr << "sda scene settle: expected `sda scene settle FILE -o OUT`\n" << options;
+    return kExitError;
+  }
+  return run_guarded("sda scene settle", [&] {
+    Scene scene = load_scene(vm["scene"].as<std::string>());
+    // Roughly placed objects may slide or tip far before they rest: only the result must rest
+    // under the usual settings, as every scene a plan starts from.
+    SimulationSettings far;
+    far.unstable_distance = 100;
+    far.max_settle_time = 6;
+    const EngineKind kind = engine_from_flag(engine);
+    const Outcome settled = make_simulator(kind, scene, far)->settle(perceived_configuration(scene));
+    Outcome again = settled;
+    if (settled.status == OutcomeStatus::ok)
+      again = make_simulator(kind, scene)->settle(settled.child);
+    if (again.status != OutcomeStatus::ok) {
+      std::cerr << scene.source << " does not come to rest: " << again.message << "\n";
+      return kExitNo;
+    }
+    double most = 0;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      most = std::max(most, (settled.child.poses[i].position - scene.objects[i].pose.position).norm());
+      scene.objects[i].pose = settled.child.poses[i];
+    }
+    const std::string yaml = scene_yaml(scene);
+    parse_scene(yaml, output, std::filesystem::path(scene.source).parent_path());
+    write_text_file(output, yaml);
+    std::printf("%s: %zu objects at rest, the furthest moved %.1f mm\n", output.c_str(), scene.objects.size(),
+                1000 * most);
     return kExitOk;
   });
 }

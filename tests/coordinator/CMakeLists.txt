@@ -20,8 +20,8 @@ sda_add_test(policy_test
   LIBS sda::coordinator_policy sda::worker_synthetic
   LABELS coordinator)
 
-# Closed-loop execution in a real MuJoCo world.
+# Closed-loop execution in a real MuJoCo world, and the harder scenes planned there.
 sda_add_test(closed_loop_test
-  SOURCES execute/closed_loop_test.cc
+  SOURCES execute/closed_loop_test.cc execute/harder_scenes_test.cc
   LIBS sda::coordinator_execute sda::worker_engines
   LABELS coordinator)
