@@ -83,4 +83,31 @@ else
   failures=$((failures + 1))
 fi
 rm -f "$report" "$report.out"
+# Generated piles, policies, closed-loop execution and the benchmark (docs/benchmark.md).
+gen="$(mktemp -d)"
+expect generate 0 "container-4-seed3, 4 objects, [0-9]+ leaning, [0-9]+ tipped, [0-9]+ stacked" -- "$sda" scene generate --objects 4 --seed 3 -o "$gen/a.yaml"
+"$sda" scene generate --objects 4 --seed 3 -o "$gen/b.yaml" >/dev/null 2>&1
+expect generate-repeats 0 "" -- cmp "$gen/a.yaml" "$gen/b.yaml"
+expect generate-loads 0 "^OK$" -- "$sda" scene check "$gen/a.yaml"
+expect generate-shelf 0 "shelf-3-seed1, 3 objects" -- "$sda" scene generate --kind shelf --objects 3 --seed 1 --mix cans -o "$gen/s.yaml"
+expect generate-bad-kind 2 "--kind must be container or shelf, not 'pallet'" -- "$sda" scene generate --kind pallet -o "$gen/x.yaml"
+expect generate-bad-mix 2 "--mix: unknown kind 'bottles'" -- "$sda" scene generate --mix cans,bottles -o "$gen/x.yaml"
+expect generate-bad-count 2 "--objects must be in 1..40" -- "$sda" scene generate --objects 0 -o "$gen/x.yaml"
+expect generate-needs-output 2 "expected -o FILE" -- "$sda" scene generate --objects 3
+expect generate-wrote-nothing 1 "" -- test -e "$gen/x.yaml"
+expect settle 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/settled.yaml"
+expect plan-policy-greedy 0 "greedy sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy greedy --engine mujoco
+expect plan-policy-top-first 0 "top-first sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco
+expect plan-bad-policy 2 "--policy must be sda, greedy, top-first, front-first or random, not 'lucky'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy lucky
+expect plan-bad-resolution 2 "--resolution must be a cost step" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --resolution -1
+expect execute-top-first 0 "emptied: excess damage 0.0[0-9]*, 0 events" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco --seed 2 --report "$gen/run.json"
+expect execute-report 0 '"tipped": \[\]' -- cat "$gen/run.json"
+expect execute-sda-open-loop 0 "^emptied" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --policy sda --replan never --engine mujoco
+expect execute-bad-noise 2 "--perception-noise: " -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --perception-noise 3
+expect execute-bad-replan 2 "--replan must be always or never, not 'sometimes'" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --replan sometimes
+expect benchmark 0 "\| greedy \| 2 \|" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench"
+expect benchmark-files 0 "" -- test -s "$gen/bench/damage.svg" -a -s "$gen/bench/summary.csv" -a -s "$gen/bench/runs.csv" -a -s "$gen/bench/piles/pile_002.yaml"
+expect benchmark-bad-objects 2 "--objects must be N or A-B" -- "$sda" benchmark --objects 6to10 --out "$gen/bench2"
+expect benchmark-bad-policy 2 "--policy must be sda, greedy" -- "$sda" benchmark --policies sda,psychic --out "$gen/bench2"
+rm -rf "$gen"
 [ "$failures" -eq 0 ] || exit 1

@@ -20,6 +20,8 @@ check "table records the command and versions" "grep -q 'sda experiment' '$work/
 check "csv has a header and one line per run" "[ \$(wc -l <'$work/a/runs.csv') -eq 3 ]"
 check "svg bars count the runs" "[ \$(grep -o '<title>[0-9-]*: [0-9]*</title>' '$work/a/histogram_logistics-scene-1.svg' | sed 's/.*: \([0-9]*\)<.*/\1/' | paste -sd+ | bc) -eq 2 ]"
 check "json parses and has both runs" "python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert len(r[\"runs\"])==2' '$work/a/experiment.json'"
+# First-action agreement: the share of runs whose first removal is the most frequent one.
+check "first-action agreement in the table and the json" "grep -qE '^\\| first-action agreement \\| (50|100)%' '$work/a/table1.md' && python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))[\"first_action_agreement\"][\"logistics-scene-1\"]; firsts=[x[\"first\"][0] for x in json.load(open(sys.argv[1]))[\"runs\"]]; assert r[\"share\"]==firsts.count(r[\"object\"])/2, r' '$work/a/experiment.json'"
 
 # The same seed: the same runs, to the last digit, wall time aside (its column is the 22nd).
 run 5 "$work/b"
