@@ -49,6 +49,8 @@ std::pair<int, int> object_range(const std::string& text) {
   return {a, b};
 }
 
+constexpr int kPileDraws = 5;  // seeds tried for one pile before it is reported as not made
+
 std::string minutes(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, seconds < 120 ? "%.0f s" : "%.0f min", seconds < 120 ? seconds : seconds / 60);
@@ -134,12 +136,19 @@ int benchmark_command(const std::vector<std::string>& args) {
       char file_name[32];
       std::snprintf(file_name, sizeof file_name, "pile_%03d.yaml", i + 1);
       const std::filesystem::path file = dir / "piles" / file_name;
+      // A draw with no room for its last objects is drawn again with the next seed, so that the
+      // benchmark has every pile it asks for; the scene's name records the seed that made it.
       std::string error;
-      try {
-        const GeneratedPile pile = generate_pile(pile_request(kind, n, mix, seed, flags.engine));
-        write_text_file(file, scene_yaml(pile.scene));
-      } catch (const std::exception& e) {
-        error = std::string("generating: ") + e.what();
+      for (int draw = 0; draw < kPileDraws; ++draw) {
+        try {
+          const std::uint64_t pile_seed = draw == 0 ? seed : mix_seed(seed, static_cast<std::uint64_t>(draw));
+          const GeneratedPile pile = generate_pile(pile_request(kind, n, mix, pile_seed, flags.engine));
+          write_text_file(file, scene_yaml(pile.scene));
+          error.clear();
+          break;
+        } catch (const std::exception& e) {
+          error = std::string("generating: ") + e.what();
+        }
       }
       std::unique_ptr<PlanRun> run;
       Outcome settled;

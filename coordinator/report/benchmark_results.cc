@@ -143,7 +143,7 @@ std::string damage_svg(const std::vector<std::string>& policies, const std::vect
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << top + height + bottom
       << "\" font-family=\"sans-serif\" font-size=\"11\">\n<title>Realised excess damage per pile</title>\n"
-      << "<text x=\"" << left << "\" y=\"18\" font-size=\"13\">Realised excess damage per pile, Σ (c_w − 1)</text>\n";
+      << "<text x=\"" << left << "\" y=\"18\" font-size=\"13\">Realised excess damage per pile, Σ (c_w − 1), square-root axis</text>\n";
   for (double tick : {0.0, 0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
     if (tick > most) break;
     svg << "<line x1=\"" << left << "\" x2=\"" << width - 10 << "\" y1=\"" << y(tick) << "\" y2=\"" << y(tick)
