@@ -78,6 +78,35 @@ BenchmarkRun run_policy(const PlanRun& run, const Outcome& settled, const std::s
   return r;
 }
 
+// table.md, summary.csv, runs.csv, damage.svg and benchmark.json; the table also to stdout.
+void write_outputs(const std::filesystem::path& dir, const std::string& command,
+                   const std::vector<std::pair<std::string, std::string>>& recorded,
+                   const std::vector<std::string>& names, const std::vector<BenchmarkRun>& runs) {
+  const std::string table = benchmark_markdown(names, runs);
+  write_text_file(dir / "table.md",
+                  "# Policies on generated piles\n\n`" + command + "`\n\n" + versions_line() + "\n\n" + table);
+  write_text_file(dir / "summary.csv", benchmark_summary_csv(names, runs));
+  write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));
+  write_text_file(dir / "damage.svg", damage_svg(names, runs));
+  write_text_file(dir / "benchmark.json", benchmark_json(command, recorded, names, runs));
+  std::cout << table << "\nwrote " << (dir / "table.md").string() << ", summary.csv, runs.csv, damage.svg, "
+            << "benchmark.json\n";
+}
+
+// --summarise: the outputs again from runs.csv alone, over the piles every policy finished.
+int summarise_runs(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                   const std::string& command) {
+  const std::vector<BenchmarkRun> all = benchmark_runs_from_csv(read_text_file(dir / "runs.csv"));
+  const std::vector<BenchmarkRun> runs = complete_piles(names, all);
+  int piles = 0;
+  for (const auto& r : runs) piles = std::max(piles, r.pile);
+  std::cerr << "summarising " << runs.size() << " of " << all.size() << " runs in " << (dir / "runs.csv").string()
+            << ": the piles every policy finished\n";
+  write_outputs(dir, command, {{"summarised_from", (dir / "runs.csv").string()}, {"runs", std::to_string(runs.size())}},
+                names, runs);
+  return kExitOk;
+}
+
 }  // namespace
 
 int benchmark_command(const std::vector<std::string>& args) {
@@ -100,7 +129,10 @@ int benchmark_command(const std::vector<std::string>& args) {
       "no-reuse", "sda: no warm start from earlier decisions' outcomes")(
       "workers", po::value(&workers)->default_value(cores), "simulator threads for each policy")(
       "out", po::value(&out_dir)->default_value(out_dir),
-      "directory for table.md, summary.csv, runs.csv, damage.svg, benchmark.json and piles/");
+      "directory for table.md, summary.csv, runs.csv, damage.svg, benchmark.json and piles/")(
+      "summarise",
+      "write the outputs again from OUT/runs.csv alone (of a benchmark stopped early), over "
+      "the piles every one of --policies finished");
   add_planner_flags(options, flags, false);
   po::variables_map vm;
   try {
@@ -110,9 +142,10 @@ int benchmark_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   if (vm.count("help")) {
-    std::cout << options
-              << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
-                 "the same first perception. --time-limit bounds each of sda's searches. Exit codes: 0 done, 2 error.\n";
+    std::cout
+        << options
+        << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
+           "the same first perception. --time-limit bounds each of sda's searches. Exit codes: 0 done, 2 error.\n";
     return kExitOk;
   }
   return run_guarded("sda benchmark", [&] {
@@ -124,6 +157,7 @@ int benchmark_command(const std::vector<std::string>& args) {
     for (const auto& p : names) policy_from_flag(p);
     pile_request(kind, fewest, mix, flags.seed, flags.engine);  // checks --kind, --mix and --engine first
     const std::filesystem::path dir(out_dir);
+    if (vm.count("summarise")) return summarise_runs(dir, names, command_line("sda benchmark", args));
     std::filesystem::create_directories(dir / "piles");
     const std::string command = command_line("sda benchmark", args);
     const bool live = isatty(STDERR_FILENO);
@@ -187,22 +221,21 @@ int benchmark_command(const std::vector<std::string>& args) {
       }
     }
     if (live) std::fprintf(stderr, "\n");
-    std::vector<std::pair<std::string, std::string>> recorded = {
-        {"piles", std::to_string(piles)}, {"objects", objects},  {"kind", kind},
-        {"mix", mix.empty() ? "default" : mix}, {"policies", policies}, {"perception_noise", noise},
-        {"replan", replan}, {"seed", std::to_string(flags.seed)}, {"engine", flags.engine},
-        {"time_limit_s", std::to_string(flags.time_limit)}, {"gap", std::to_string(flags.gap)},
-        {"search", flags.search}, {"workers", std::to_string(workers)},
-        {"reuse", vm.count("no-reuse") ? "no" : "yes"}};
-    const std::string table = benchmark_markdown(names, runs);
-    write_text_file(dir / "table.md", "# Policies on generated piles\n\n`" + command + "`\n\n" + versions_line() +
-                                          "\n\n" + table);
-    write_text_file(dir / "summary.csv", benchmark_summary_csv(names, runs));
-    write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));
-    write_text_file(dir / "damage.svg", damage_svg(names, runs));
-    write_text_file(dir / "benchmark.json", benchmark_json(command, recorded, names, runs));
-    std::cout << table << "\nwrote " << (dir / "table.md").string() << ", summary.csv, runs.csv, damage.svg, "
-              << "benchmark.json and piles/\n";
+    std::vector<std::pair<std::string, std::string>> recorded = {{"piles", std::to_string(piles)},
+                                                                 {"objects", objects},
+                                                                 {"kind", kind},
+                                                                 {"mix", mix.empty() ? "default" : mix},
+                                                                 {"policies", policies},
+                                                                 {"perception_noise", noise},
+                                                                 {"replan", replan},
+                                                                 {"seed", std::to_string(flags.seed)},
+                                                                 {"engine", flags.engine},
+                                                                 {"time_limit_s", std::to_string(flags.time_limit)},
+                                                                 {"gap", std::to_string(flags.gap)},
+                                                                 {"search", flags.search},
+                                                                 {"workers", std::to_string(workers)},
+                                                                 {"reuse", vm.count("no-reuse") ? "no" : "yes"}};
+    write_outputs(dir, command, recorded, names, runs);
     return kExitOk;
   });
 }

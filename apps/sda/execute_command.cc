@@ -30,7 +30,8 @@ ExecutionSettings execution_settings(const PlanRun& run, const std::string& nois
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--perception-noise: ") + error.what());
   }
-  if (replan != "always" && replan != "never") throw UsageError("--replan must be always or never, not '" + replan + "'");
+  if (replan != "always" && replan != "never")
+    throw UsageError("--replan must be always or never, not '" + replan + "'");
   e.replan = replan == "always";
   e.seed = seed;
   e.planner = run.settings;
@@ -87,18 +88,23 @@ int execute_command(const std::vector<std::string>& args) {
     std::cerr << "executing " << run.scene.name << ": " << run.scene.objects.size() << " objects, policy " << policy
               << ", perception noise " << noise << ", replan " << replan << ", " << run.engine_name() << "\n";
     int step = 0;
-    const Execution done = execute(run.scene, settled.child, *run.simulator, *chosen, settings,
-                                   [&](const ExecutedStep& s) {
-                                     std::fprintf(stderr, "  step %d: %s\n", ++step,
-                                                  s.removed >= 0 ? run.scene.objects[s.removed].name.c_str() : "-");
-                                   });
+    const Execution done =
+        execute(run.scene, settled.child, *run.simulator, *chosen, settings, [&](const ExecutedStep& s) {
+          std::fprintf(stderr, "  step %d: %s\n", ++step,
+                       s.removed >= 0 ? run.scene.objects[s.removed].name.c_str() : "-");
+        });
     print_execution(run.scene, done, std::cout);
     if (!report.empty()) {
-      std::vector<std::pair<std::string, std::string>> recorded = {
-          {"command", command_line("sda execute", args)}, {"policy", policy},    {"perception_noise", noise},
-          {"replan", replan},  {"seed", std::to_string(flags.seed)}, {"engine", run.engine_name()},
-          {"reuse", vm.count("no-reuse") ? "no" : "yes"}, {"time_limit_s", std::to_string(flags.time_limit)}};
-      for (const auto& [name, value] : run.settings_table()) recorded.emplace_back("simulation." + name, std::to_string(value));
+      std::vector<std::pair<std::string, std::string>> recorded = {{"command", command_line("sda execute", args)},
+                                                                   {"policy", policy},
+                                                                   {"perception_noise", noise},
+                                                                   {"replan", replan},
+                                                                   {"seed", std::to_string(flags.seed)},
+                                                                   {"engine", run.engine_name()},
+                                                                   {"reuse", vm.count("no-reuse") ? "no" : "yes"},
+                                                                   {"time_limit_s", std::to_string(flags.time_limit)}};
+      for (const auto& [name, value] : run.settings_table())
+        recorded.emplace_back("simulation." + name, std::to_string(value));
       write_text_file(report, execution_json(run.scene, done, recorded) + "\n");
       std::cout << "report: " << report << "\n";
     }

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -15,8 +15,8 @@
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
-#include "common/search/perceived_configuration.h"
 #include "common/scene/scene_writer.h"
+#include "common/search/perceived_configuration.h"
 #include "common/util/text_file.h"
 #include "worker/engines/engines.h"
 #include "worker/generator/pile_generator.h"
@@ -72,7 +72,7 @@ int scene_generate_command(const std::vector<std::string>& args) {
       "mix", po::value(&mix), "kinds drawn from, e.g. cartons,cans,boxes (default: cartons; shelf: cans,boxes)")(
       "seed", po::value(&seed)->default_value(0), "the same seed gives the same file")(
       "engine", po::value(&engine)->default_value(engine), kEngineHelp)("output,o", po::value(&output),
-                                                                         "the scene file to write");
+                                                                        "the scene file to write");
   po::variables_map vm;
   try {
     vm = parse_arguments(args, options, "unexpected", 0);
@@ -91,16 +91,15 @@ int scene_generate_command(const std::vector<std::string>& args) {
   return run_guarded("sda scene generate", [&] {
     const PileRequest request = pile_request(kind, objects, mix, seed, engine);
     const auto start = std::chrono::steady_clock::now();
-    const GeneratedPile pile = generate_pile(request, [&](int placed) {
-      std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects);
-    });
+    const GeneratedPile pile = generate_pile(
+        request, [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); });
     std::fprintf(stderr, "\n");
     const std::string yaml = scene_yaml(pile.scene);
     parse_scene(yaml, output, ".");  // what is written must load: a SceneError names the problem
     write_text_file(output, yaml);
     std::printf("%s: %s, %zu objects, %d leaning, %d tipped, %d stacked, %d drops redrawn, %.1f s\n", output.c_str(),
-                pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped, pile.shape.stacked,
-                pile.shape.redrawn,
+                pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped,
+                pile.shape.stacked, pile.shape.redrawn,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return kExitOk;
   });
@@ -137,8 +136,7 @@ int scene_settle_command(const std::vector<std::string>& args) {
     const EngineKind kind = engine_from_flag(engine);
     const Outcome settled = make_simulator(kind, scene, far)->settle(perceived_configuration(scene));
     Outcome again = settled;
-    if (settled.status == OutcomeStatus::ok)
-      again = make_simulator(kind, scene)->settle(settled.child);
+    if (settled.status == OutcomeStatus::ok) again = make_simulator(kind, scene)->settle(settled.child);
     if (again.status != OutcomeStatus::ok) {
       std::cerr << scene.source << " does not come to rest: " << again.message << "\n";
       return kExitNo;

@@ -40,16 +40,15 @@ std::string quoted(const std::string& text) {
 }
 
 std::string shape(const Shape& s) {
-  return std::visit(Overloaded{
-                        [](const BoxShape& b) { return "box: {size: " + vector3(b.size) + "}"; },
-                        [](const CylinderShape& c) {
-                          return "cylinder: {radius: " + number(c.radius, 6) + ", length: " + number(c.length, 6) + "}";
-                        },
-                        [](const MeshShape& m) {
-                          return "mesh: {file: " + quoted(m.file) + ", scale: " + number(m.scale, 9) + "}";
-                        },
-                    },
-                    s);
+  return std::visit(
+      Overloaded{
+          [](const BoxShape& b) { return "box: {size: " + vector3(b.size) + "}"; },
+          [](const CylinderShape& c) {
+            return "cylinder: {radius: " + number(c.radius, 6) + ", length: " + number(c.length, 6) + "}";
+          },
+          [](const MeshShape& m) { return "mesh: {file: " + quoted(m.file) + ", scale: " + number(m.scale, 9) + "}"; },
+      },
+      s);
 }
 
 }  // namespace

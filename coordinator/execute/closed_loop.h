@@ -54,14 +54,14 @@ struct ExecutedStep {
 
 struct Execution {
   std::vector<ExecutedStep> steps;
-  bool emptied = false;        // every object was taken out or lost
-  std::vector<int> left;       // objects left when no removal succeeded
-  std::string message;         // why the run stopped early, or ""
-  double excess = 0;           // Σ step excess: the realised excess damage
-  int events = 0, drops = 0;   // Σ over steps; drops: objects lost
-  double planning_time = 0;    // [s]
+  bool emptied = false;       // every object was taken out or lost
+  std::vector<int> left;      // objects left when no removal succeeded
+  std::string message;        // why the run stopped early, or ""
+  double excess = 0;          // Σ step excess: the realised excess damage
+  int events = 0, drops = 0;  // Σ over steps; drops: objects lost
+  double planning_time = 0;   // [s]
   std::int64_t simulations = 0, reused = 0;
-  double wall_time = 0;        // [s]
+  double wall_time = 0;  // [s]
 };
 
 // Runs `policy` on the scene's settled perceived configuration as the true state, simulated by

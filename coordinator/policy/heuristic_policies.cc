@@ -47,11 +47,11 @@ std::vector<int> front_first_order(const Scene& scene, const Configuration& perc
   std::vector<Reach> left = reaches(scene, perceived);
   std::vector<int> order;
   while (!left.empty()) {
-    const double frontmost =
-        std::max_element(left.begin(), left.end(), [](const Reach& a, const Reach& b) { return a.front < b.front; })
-            ->front;
-    const auto row_end = std::partition(left.begin(), left.end(),
-                                        [&](const Reach& r) { return r.front >= frontmost - kFrontRow; });
+    const double frontmost = std::max_element(left.begin(), left.end(), [](const Reach& a, const Reach& b) {
+                               return a.front < b.front;
+                             })->front;
+    const auto row_end =
+        std::partition(left.begin(), left.end(), [&](const Reach& r) { return r.front >= frontmost - kFrontRow; });
     std::sort(left.begin(), row_end, higher);
     for (auto it = left.begin(); it != row_end; ++it) order.push_back(it->object);
     left.erase(left.begin(), row_end);

@@ -66,9 +66,19 @@ class Greedy final : public Policy {
   PolicyContext context_;
 };
 
+// The configuration itself, to the bit (the planner hands its root back as it was given).
+bool is_root(const Configuration& c, const Configuration& root) {
+  if (c.objects != root.objects) return false;
+  for (std::size_t i = 0; i < c.poses.size(); ++i)
+    if (c.poses[i].position != root.poses[i].position ||
+        c.poses[i].orientation.coeffs() != root.poses[i].orientation.coeffs())
+      return false;
+  return true;
+}
+
 // The search. Its first removal is the best sequence's; should that fail, the next are the
-// other first removals by their simulated cost. Every outcome it used is kept and preloaded into
-// the next decision's search: a configuration that comes up again, within the similarity
+// other first removals by their simulated cost (with none found in time: all of them, by cost). Every outcome it used
+// is kept and preloaded into the next decision's search: a configuration that comes up again, within the similarity
 // tolerance, is not simulated again (docs/benchmark.md#reuse-across-replans).
 class Search final : public Policy {
  public:
@@ -86,9 +96,26 @@ class Search final : public Policy {
     Decision d;
     d.simulations = plan.statistics.simulations_run;
     d.reused = plan.statistics.warm_start_reused;
-    std::vector<std::pair<double, int>> firsts;  // the root's children by cost
-    for (const auto& node : plan.tree)
-      if (node.path.size() == 1) firsts.emplace_back(std::isnan(node.cost) ? INFINITY : node.cost, node.path[0]);
+    // The root's children by cost. A search stopped early (--time-limit) may not have them all:
+    // the missing ones are simulated here, so that its choices never know less than greedy's.
+    std::map<int, double> first_costs;
+    for (const auto* list : {&used, &known_})
+      for (const auto& k : *list)
+        if ((list == &used || context_.reuse_outcomes) && is_root(k.configuration, perceived))
+          first_costs.emplace(k.active, k.outcome.cost(context_.settings.cost));
+    std::vector<int> missing;
+    for (int object : perceived.objects)
+      if (!first_costs.count(object)) missing.push_back(object);
+    if (!missing.empty()) {
+      for (const auto& [object, outcome] :
+           simulate_removals(*context_.dispatcher, context_.settings, perceived, missing)) {
+        first_costs[object] = outcome.cost(context_.settings.cost);
+        used.push_back({perceived, object, outcome});
+      }
+      d.simulations += static_cast<std::int64_t>(missing.size());
+    }
+    std::vector<std::pair<double, int>> firsts;
+    for (const auto& [object, cost] : first_costs) firsts.emplace_back(cost, object);
     std::stable_sort(firsts.begin(), firsts.end());
     if (!plan.ranked.empty()) {
       d.order = plan.ranked.front().order;
@@ -124,18 +151,23 @@ class Search final : public Policy {
 
 std::string_view to_string(PolicyKind kind) {
   switch (kind) {
-    case PolicyKind::sda: return "sda";
-    case PolicyKind::greedy: return "greedy";
-    case PolicyKind::top_first: return "top-first";
-    case PolicyKind::front_first: return "front-first";
-    case PolicyKind::random: return "random";
+    case PolicyKind::sda:
+      return "sda";
+    case PolicyKind::greedy:
+      return "greedy";
+    case PolicyKind::top_first:
+      return "top-first";
+    case PolicyKind::front_first:
+      return "front-first";
+    case PolicyKind::random:
+      return "random";
   }
   return "?";
 }
 
 std::optional<PolicyKind> parse_policy_kind(std::string_view name) {
-  for (PolicyKind k : {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first,
-                       PolicyKind::random})
+  for (PolicyKind k :
+       {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first, PolicyKind::random})
     if (name == to_string(k)) return k;
   return std::nullopt;
 }

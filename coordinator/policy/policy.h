@@ -55,8 +55,8 @@ struct PolicyContext {
   const Scene* scene = nullptr;
   JobDispatcher* dispatcher = nullptr;
   PlannerSettings settings;
-  std::uint64_t seed = 0;        // random's
-  bool reuse_outcomes = true;    // sda: preload every earlier decision's outcomes (a warm start)
+  std::uint64_t seed = 0;      // random's
+  bool reuse_outcomes = true;  // sda: preload every earlier decision's outcomes (a warm start)
 };
 
 std::unique_ptr<Policy> make_policy(PolicyKind kind, const PolicyContext& context);

@@ -19,7 +19,6 @@ struct Rollout {
   double planning_time = 0;  // [s] the policy's, summed over its decisions
 };
 
-Rollout roll_out(Policy& policy, const Configuration& root, JobDispatcher& dispatcher,
-                 const PlannerSettings& settings);
+Rollout roll_out(Policy& policy, const Configuration& root, JobDispatcher& dispatcher, const PlannerSettings& settings);
 
 }  // namespace sda

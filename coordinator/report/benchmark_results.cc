@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -90,7 +91,8 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
     const auto compare = [&](const PolicySummary& other) {
       const double fewer = other.events_per_pile > 0 ? 1 - sda->events_per_pile / other.events_per_pile : NAN;
       md << "- sda against " << other.policy << ": " << fixed(sda->events_per_pile, 2) << " against "
-         << fixed(other.events_per_pile, 2) << " events per pile (" << fixed(100 * fewer, 0, " % fewer") << "); ";
+         << fixed(other.events_per_pile, 2) << " events per pile ("
+         << (fewer >= 0 ? fixed(100 * fewer, 0, " % fewer") : fixed(-100 * fewer, 0, " % more")) << "); ";
       int better = 0, same = 0, worse = 0;
       const auto mine = of_policy("sda", runs), theirs = of_policy(other.policy, runs);
       for (const auto* r : mine)
@@ -127,9 +129,84 @@ std::string benchmark_runs_csv(const std::vector<BenchmarkRun>& runs) {
   for (const auto& r : runs)
     csv << r.pile << "," << csv_field(r.scene_file) << "," << r.objects << "," << csv_field(r.policy) << ","
         << csv_number(r.excess, 4) << "," << r.events << "," << r.drops << "," << (r.emptied ? 1 : 0) << "," << r.left
-        << "," << r.decisions << "," << csv_number(r.planning_time, 3) << "," << r.simulations << "," << r.reused
-        << "," << csv_number(r.wall_time, 2) << "," << csv_field(r.error) << "\n";
+        << "," << r.decisions << "," << csv_number(r.planning_time, 3) << "," << r.simulations << "," << r.reused << ","
+        << csv_number(r.wall_time, 2) << "," << csv_field(r.error) << "\n";
   return csv.str();
+}
+
+namespace {
+
+// One CSV line's fields; a quoted field may hold commas and doubled quotes.
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+}  // namespace
+
+std::vector<BenchmarkRun> benchmark_runs_from_csv(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<BenchmarkRun> runs;
+  constexpr std::size_t kFields = 15;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 1 || line.empty()) continue;  // the header
+    const auto f = csv_fields(line);
+    if (f.size() != kFields)
+      throw std::invalid_argument("runs.csv:" + std::to_string(n) + ": " + std::to_string(f.size()) + " fields, not " +
+                                  std::to_string(kFields));
+    try {
+      BenchmarkRun r;
+      r.pile = std::stoi(f[0]);
+      r.scene_file = f[1];
+      r.objects = std::stoi(f[2]);
+      r.policy = f[3];
+      r.excess = f[4].empty() ? NAN : std::stod(f[4]);
+      r.events = std::stoi(f[5]);
+      r.drops = std::stoi(f[6]);
+      r.emptied = f[7] == "1";
+      r.left = std::stoi(f[8]);
+      r.decisions = std::stoi(f[9]);
+      r.planning_time = f[10].empty() ? 0 : std::stod(f[10]);
+      r.simulations = std::stoll(f[11]);
+      r.reused = std::stoll(f[12]);
+      r.wall_time = f[13].empty() ? 0 : std::stod(f[13]);
+      r.error = f[14];
+      runs.push_back(r);
+    } catch (const std::logic_error&) {  // stoi and stod: not a number, or out of range
+      throw std::invalid_argument("runs.csv:" + std::to_string(n) + ": a field is not a number");
+    }
+  }
+  return runs;
+}
+
+std::vector<BenchmarkRun> complete_piles(const std::vector<std::string>& policies,
+                                         const std::vector<BenchmarkRun>& runs) {
+  std::vector<BenchmarkRun> out;
+  for (const auto& r : runs) {
+    bool all = true;
+    for (const auto& p : policies) {
+      bool found = false;
+      for (const auto& o : runs) found = found || (o.pile == r.pile && o.policy == p);
+      all = all && found;
+    }
+    if (all) out.push_back(r);
+  }
+  return out;
 }
 
 std::string damage_svg(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs) {
@@ -143,7 +220,8 @@ std::string damage_svg(const std::vector<std::string>& policies, const std::vect
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << top + height + bottom
       << "\" font-family=\"sans-serif\" font-size=\"11\">\n<title>Realised excess damage per pile</title>\n"
-      << "<text x=\"" << left << "\" y=\"18\" font-size=\"13\">Realised excess damage per pile, Σ (c_w − 1), square-root axis</text>\n";
+      << "<text x=\"" << left
+      << "\" y=\"18\" font-size=\"13\">Realised excess damage per pile, Σ (c_w − 1), square-root axis</text>\n";
   for (double tick : {0.0, 0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
     if (tick > most) break;
     svg << "<line x1=\"" << left << "\" x2=\"" << width - 10 << "\" y1=\"" << y(tick) << "\" y2=\"" << y(tick)
@@ -160,9 +238,10 @@ std::string damage_svg(const std::vector<std::string>& policies, const std::vect
     const double q1 = quantile(v, 0.25), q2 = quantile(v, 0.5), q3 = quantile(v, 0.75);
     const double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
     svg << "<line x1=\"" << cx << "\" x2=\"" << cx << "\" y1=\"" << y(lo) << "\" y2=\"" << y(hi)
-        << "\" stroke=\"#555\"/>\n<rect class=\"box\" x=\"" << cx - 25 << "\" y=\"" << y(q3) << "\" width=\"50\" height=\""
-        << std::max(1.0, y(q1) - y(q3)) << "\" fill=\"#c8d8ee\" stroke=\"#4477aa\"><title>" << xml_escape(policies[i])
-        << ": median " << fixed(q2, 3) << ", IQR " << fixed(q1, 3) << "–" << fixed(q3, 3) << "</title></rect>\n"
+        << "\" stroke=\"#555\"/>\n<rect class=\"box\" x=\"" << cx - 25 << "\" y=\"" << y(q3)
+        << "\" width=\"50\" height=\"" << std::max(1.0, y(q1) - y(q3))
+        << "\" fill=\"#c8d8ee\" stroke=\"#4477aa\"><title>" << xml_escape(policies[i]) << ": median " << fixed(q2, 3)
+        << ", IQR " << fixed(q1, 3) << "–" << fixed(q3, 3) << "</title></rect>\n"
         << "<line x1=\"" << cx - 25 << "\" x2=\"" << cx + 25 << "\" y1=\"" << y(q2) << "\" y2=\"" << y(q2)
         << "\" stroke=\"#224\" stroke-width=\"2\"/>\n";
     for (std::size_t k = 0; k < v.size(); ++k)  // every pile, spread sideways so that dots do not hide each other
@@ -193,11 +272,21 @@ std::string benchmark_json(const std::string& command, const std::vector<std::pa
                        {"planning_per_step_s", p.planning_per_step}});
   json all = json::array();
   for (const auto& r : runs)
-    all.push_back({{"pile", r.pile},       {"scene_file", r.scene_file}, {"objects", r.objects},
-                   {"policy", r.policy},   {"excess", r.excess},         {"events", r.events},
-                   {"drops", r.drops},     {"emptied", r.emptied},       {"left", r.left},
-                   {"steps", r.decisions}, {"planning_s", r.planning_time}, {"simulations", r.simulations},
-                   {"reused", r.reused},   {"wall_s", r.wall_time},      {"error", r.error}});
+    all.push_back({{"pile", r.pile},
+                   {"scene_file", r.scene_file},
+                   {"objects", r.objects},
+                   {"policy", r.policy},
+                   {"excess", r.excess},
+                   {"events", r.events},
+                   {"drops", r.drops},
+                   {"emptied", r.emptied},
+                   {"left", r.left},
+                   {"steps", r.decisions},
+                   {"planning_s", r.planning_time},
+                   {"simulations", r.simulations},
+                   {"reused", r.reused},
+                   {"wall_s", r.wall_time},
+                   {"error", r.error}});
   const json report = {
       {"sdafarm", versions_json()}, {"command", command}, {"settings", s}, {"summary", summary}, {"runs", all}};
   return report.dump(2);

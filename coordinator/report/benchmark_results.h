@@ -19,8 +19,8 @@ struct BenchmarkRun {
   int events = 0;     // objects dropped, fallen or tipped
   int drops = 0;      // objects lost from the workspace
   bool emptied = false;
-  int left = 0;       // objects left when it got stuck
-  int decisions = 0;  // steps
+  int left = 0;              // objects left when it got stuck
+  int decisions = 0;         // steps
   double planning_time = 0;  // [s]
   std::int64_t simulations = 0, reused = 0;
   double wall_time = 0;  // [s]
@@ -43,6 +43,13 @@ std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, c
 std::string benchmark_markdown(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs);
 std::string benchmark_summary_csv(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs);
 std::string benchmark_runs_csv(const std::vector<BenchmarkRun>& runs);
+// The runs back from benchmark_runs_csv's text (a benchmark's runs.csv). Throws
+// std::invalid_argument naming the line that cannot be read.
+std::vector<BenchmarkRun> benchmark_runs_from_csv(const std::string& text);
+// The runs of the piles every one of `policies` has run, in their order: an interrupted
+// benchmark compares the policies on the same piles only.
+std::vector<BenchmarkRun> complete_piles(const std::vector<std::string>& policies,
+                                         const std::vector<BenchmarkRun>& runs);
 // Excess damage per pile, per policy: quartile box, whiskers to the extremes, every pile a dot.
 std::string damage_svg(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs);
 std::string benchmark_json(const std::string& command, const std::vector<std::pair<std::string, std::string>>& settings,

@@ -24,12 +24,12 @@ std::vector<DropLevel> drop_levels(PileKind kind) {
   return {{{0.25, -0.58}, {0.69, 0.58}, 1.0, 1.35}, {{0.25, -0.58}, {0.69, 0.58}, 1.4, 1.75}};
 }
 
-constexpr double kDropGap = 0.01;       // [m] an object starts this far above what it falls on
-constexpr int kPlacementTries = 40;     // poses drawn for one object before its level counts as full
-constexpr int kRedrawsPerObject = 20;   // drops of one object that may fail before the pile is given up
-constexpr double kTiltedAngle = 10;     // [deg] off resting on a face: leaning
-constexpr double kTippedAngle = 30;     // [deg] its own z (a product's height) off the vertical
-constexpr double kStackedHeight = 0.01; // [m]
+constexpr double kDropGap = 0.01;        // [m] an object starts this far above what it falls on
+constexpr int kPlacementTries = 40;      // poses drawn for one object before its level counts as full
+constexpr int kRedrawsPerObject = 20;    // drops of one object that may fail before the pile is given up
+constexpr double kTiltedAngle = 10;      // [deg] off resting on a face: leaning
+constexpr double kTippedAngle = 30;      // [deg] its own z (a product's height) off the vertical
+constexpr double kStackedHeight = 0.01;  // [m]
 
 struct Extent {
   Eigen::Vector3d min, max;  // of the hull points about the object's centre, in world axes
@@ -84,7 +84,8 @@ double top_under(const Scene& scene, const Eigen::Vector2d& lo, const Eigen::Vec
 // A starting pose above the pile, clear of everything; false when the level has no room.
 bool place(const Scene& scene, SceneObject& object, const std::vector<DropLevel>& levels, SeededRandom& random) {
   for (int tries = 0; tries < kPlacementTries; ++tries) {
-    const DropLevel& level = levels[std::min(levels.size() - 1, static_cast<std::size_t>(random.uniform() * levels.size()))];
+    const DropLevel& level =
+        levels[std::min(levels.size() - 1, static_cast<std::size_t>(random.uniform() * levels.size()))];
     const Eigen::Quaterniond q = drop_orientation(object, random);
     const Extent e = extent(object, q);
     const Eigen::Vector2d lo_c = level.min - e.min.head<2>(), hi_c = level.max - e.max.head<2>();
@@ -101,7 +102,9 @@ bool place(const Scene& scene, SceneObject& object, const std::vector<DropLevel>
   return false;
 }
 
-std::string object_name(Product product, int index) { return std::string(to_string(product)) + std::to_string(index + 1); }
+std::string object_name(Product product, int index) {
+  return std::string(to_string(product)) + std::to_string(index + 1);
+}
 
 std::string describe_request(const PileRequest& r) {
   std::string mix;
@@ -164,15 +167,16 @@ GeneratedPile generate_pile(const PileRequest& request, const std::function<void
   drop.unstable_distance = 100;
   drop.max_settle_time = 6;
   for (int i = 0; i < r.objects; ++i) {
-    const Product product = r.mix[std::min(r.mix.size() - 1, static_cast<std::size_t>(random.uniform() * r.mix.size()))];
+    const Product product =
+        r.mix[std::min(r.mix.size() - 1, static_cast<std::size_t>(random.uniform() * r.mix.size()))];
     SceneObject object = draw_product(product, random, object_name(product, i));
     bool rested = false;
     std::string why;
     for (int attempt = 0; attempt < kRedrawsPerObject && !rested; ++attempt) {
       if (!place(scene, object, levels, random))
         throw std::runtime_error("no room for object " + std::to_string(i + 1) + " of " + std::to_string(r.objects) +
-                                 " (" + std::string(to_string(product)) + ") in the " +
-                                 std::string(to_string(r.kind)) + ": ask for fewer objects");
+                                 " (" + std::string(to_string(product)) + ") in the " + std::string(to_string(r.kind)) +
+                                 ": ask for fewer objects");
       scene.objects.push_back(object);
       const auto simulator = make_simulator(r.engine, scene, drop);
       const Outcome settled = simulator->settle(perceived_configuration(scene));

@@ -21,8 +21,8 @@ std::string_view to_string(PileKind kind);
 
 struct PileRequest {
   PileKind kind = PileKind::container;
-  int objects = 8;             // 1..40
-  std::vector<Product> mix;    // each object's kind is drawn uniformly from it; empty: the kind's own
+  int objects = 8;           // 1..40
+  std::vector<Product> mix;  // each object's kind is drawn uniformly from it; empty: the kind's own
   std::uint64_t seed = 0;
   EngineKind engine = EngineKind::mujoco;  // the simulator that settles every drop
 };

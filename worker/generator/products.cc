@@ -8,14 +8,21 @@ namespace {
 
 // Outer sizes of common shipping cartons (FEFCO 0201 stock sizes, metres).
 constexpr std::array<std::array<double, 3>, 6> kCartons{{
-    {0.30, 0.20, 0.15}, {0.40, 0.30, 0.25}, {0.40, 0.40, 0.45},
-    {0.50, 0.35, 0.30}, {0.60, 0.40, 0.40}, {0.30, 0.30, 0.30},
+    {0.30, 0.20, 0.15},
+    {0.40, 0.30, 0.25},
+    {0.40, 0.40, 0.45},
+    {0.50, 0.35, 0.30},
+    {0.60, 0.40, 0.40},
+    {0.30, 0.30, 0.30},
 }};
 // Cans: radius, height, full mass (330 ml drink, 400 g food tin, 850 g tin).
 constexpr std::array<std::array<double, 3>, 3> kCans{{{0.033, 0.115, 0.35}, {0.0375, 0.11, 0.45}, {0.05, 0.12, 0.9}}};
 // Packaged products: depth, width, height, mass (cereal, pasta, tea, detergent).
 constexpr std::array<std::array<double, 4>, 4> kBoxes{{
-    {0.07, 0.19, 0.28, 0.5}, {0.05, 0.12, 0.20, 0.5}, {0.08, 0.08, 0.14, 0.1}, {0.10, 0.20, 0.25, 1.5},
+    {0.07, 0.19, 0.28, 0.5},
+    {0.05, 0.12, 0.20, 0.5},
+    {0.08, 0.08, 0.14, 0.1},
+    {0.10, 0.20, 0.25, 1.5},
 }};
 
 double jitter(SeededRandom& random, double value, double fraction) {
@@ -31,9 +38,12 @@ const auto& pick(const Table& table, SeededRandom& random) {
 
 std::string_view to_string(Product product) {
   switch (product) {
-    case Product::carton: return "carton";
-    case Product::can: return "can";
-    case Product::box: return "box";
+    case Product::carton:
+      return "carton";
+    case Product::can:
+      return "can";
+    case Product::box:
+      return "box";
   }
   return "?";
 }
@@ -67,8 +77,8 @@ SceneObject draw_product(Product product, SeededRandom& random, const std::strin
     }
     case Product::box: {
       const auto& box = pick(kBoxes, random);
-      o.shape = BoxShape{Eigen::Vector3d(jitter(random, box[0], 0.05), jitter(random, box[1], 0.05),
-                                         jitter(random, box[2], 0.05))};
+      o.shape = BoxShape{
+          Eigen::Vector3d(jitter(random, box[0], 0.05), jitter(random, box[1], 0.05), jitter(random, box[2], 0.05))};
       o.mass = jitter(random, box[3], 0.1);
       o.friction = 0.5;  // printed carton board
       break;

@@ -80,7 +80,7 @@ TEST_F(Stack, NoisyRunsRepeatForTheirSeed) {
   const Execution two = execute(scene, truth, *world, b, settings);
   ASSERT_EQ(one.steps.size(), two.steps.size());
   EXPECT_EQ(one.excess, two.excess);  // to the bit
-  EXPECT_EQ(a.decisions, 2);  // a new perception and decision every step but the last, which has no choice
+  EXPECT_EQ(a.decisions, 2);          // a new perception and decision every step but the last, which has no choice
 }
 
 TEST_F(Stack, OpenLoopDecidesOnce) {

@@ -44,7 +44,7 @@ TEST(RulesOfThumb, RandomIsAPermutationFixedByItsSeed) {
 
 struct Synthetic : ::testing::Test {
   SyntheticSimulator simulator{42, 0.1};
-  ThreadPoolDispatcher dispatcher{simulator, 2};
+  ThreadPoolDispatcher dispatcher{simulator, 1};  // one thread: no speculation, counts that repeat
   Scene scene;  // the policies read only its objects' names and shapes through the configuration
   Configuration root = synthetic_configuration(5);
   PlannerSettings settings;
@@ -108,9 +108,19 @@ TEST_F(Synthetic, DecidingAgainOnTheSamePerceptionReusesEveryOutcome) {
   EXPECT_EQ(cold->decide(root, false).simulations, first.simulations);
 }
 
+TEST_F(Synthetic, ASearchStoppedBeforeItKnewTheFirstRemovalsChoosesAsGreedyDoes) {
+  // A time limit that ends the search at once leaves no sequence and no root child: the
+  // choices must still come by simulated cost, never by object index.
+  PlannerSettings hurried = settings;
+  hurried.time_limit = 1e-9;
+  const auto sda = make_policy(PolicyKind::sda, {&scene, &dispatcher, hurried, 0, true});
+  const auto greedy = make_policy(PolicyKind::greedy, {&scene, &dispatcher, settings, 0, true});
+  EXPECT_EQ(sda->decide(root, false).preference, greedy->decide(root, false).preference);
+}
+
 TEST(Policies, NamesReadBack) {
-  for (PolicyKind k : {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first,
-                       PolicyKind::random})
+  for (PolicyKind k :
+       {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first, PolicyKind::random})
     EXPECT_EQ(parse_policy_kind(to_string(k)), k);
   EXPECT_FALSE(parse_policy_kind("bottom-first"));
 }

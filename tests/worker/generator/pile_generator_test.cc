@@ -31,7 +31,8 @@ TEST_P(Generated, LoadsAndRestsWhereItWasWritten) {
   const Outcome settled = simulator->settle(perceived_configuration(scene));
   ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    EXPECT_LT((settled.child.poses[i].position - scene.objects[i].pose.position).norm(), 0.002) << scene.objects[i].name;
+    EXPECT_LT((settled.child.poses[i].position - scene.objects[i].pose.position).norm(), 0.002)
+        << scene.objects[i].name;
 }
 
 TEST_P(Generated, TheSameSeedGivesTheSameFileAndAnotherSeedAnother) {
