@@ -116,6 +116,7 @@ int benchmark_command(const std::vector<std::string>& args) {
   std::string noise = "0.003,1", replan = "always", out_dir = "benchmark";
   PlannerFlags flags;
   flags.engine = "mujoco";  // the piles are generated and settled in MuJoCo (sda scene generate)
+  flags.time_limit = 4;     // [s] per decision: a robot waits seconds, not minutes, for its next move
   po::options_description options(
       "sda benchmark — every policy closed-loop on the same generated piles: the damage each does");
   options.add_options()("help,h", "print this help")("piles", po::value(&piles)->default_value(piles),
