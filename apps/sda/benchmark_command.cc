@@ -16,6 +16,7 @@
 #include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
+#include "common/scene/scene_loader.h"
 #include "common/scene/scene_writer.h"
 #include "common/search/sampling_simulator.h"
 #include "common/search/seeded_random.h"
@@ -171,17 +172,22 @@ int benchmark_command(const std::vector<std::string>& args) {
       char file_name[32];
       std::snprintf(file_name, sizeof file_name, "pile_%03d.yaml", i + 1);
       const std::filesystem::path file = dir / "piles" / file_name;
-      // A draw with no room for its last objects is drawn again with the next seed, so that the
-      // benchmark has every pile it asks for; the scene's name records the seed that made it.
+      // A draw with no room for its last objects, or that the loader refuses, is drawn again with
+      // the next seed, so that the benchmark has every pile it asks for; the scene's name records
+      // the seed that made it.
       std::string error;
       for (int draw = 0; draw < kPileDraws; ++draw) {
         try {
           const std::uint64_t pile_seed = draw == 0 ? seed : mix_seed(seed, static_cast<std::uint64_t>(draw));
           const GeneratedPile pile = generate_pile(pile_request(kind, n, mix, pile_seed, flags.engine));
-          write_text_file(file, scene_yaml(pile.scene));
+          const std::string yaml = scene_yaml(pile.scene);
+          // A carton that slid out of the container's mouth can end reaching out of the
+          // workspace: the loader refuses such a pile, and it is drawn again.
+          parse_scene(yaml, file.string(), dir / "piles");
+          write_text_file(file, yaml);
           error.clear();
           break;
-        } catch (const std::exception& e) {
+        } catch (const std::exception& e) {  // SceneError too
           error = std::string("generating: ") + e.what();
         }
       }
