@@ -31,7 +31,7 @@ done
 coordinator=$!
 pids+=($coordinator)
 wait_until 60 "a progress message" progress_logged
-"${netns[@]}" "$sda" farm status --lcm-url "$url" --seconds 2.5 --json > "$out/live.json" 2> "$out/live.err"
+"${netns[@]}" "$sda" farm status --lcm-url "$url" --seconds 4 --json > "$out/live.json" 2> "$out/live.err"
 code=$?
 check "live: exit 0" "[ $code -eq 0 ]"
 check "live: the coordinator's plan of container-6" \
@@ -41,7 +41,7 @@ check "live: both workers, with 1 and 2 threads" \
 check "live: the workers' hosts" "json_check '$out/live.json' 's.workers.map((w) => w.host).sort().join() === \"host1,host2\"'"
 check "live: heartbeats at about 3 a second (3 senders, 1 Hz)" \
   "json_check '$out/live.json' 's.channels.SDA_HEARTBEAT.per_s > 1.5 && s.channels.SDA_HEARTBEAT.per_s < 5'"
-"${netns[@]}" "$sda" farm status --lcm-url "$url" --seconds 1.5 > "$out/live.txt" 2>&1
+"${netns[@]}" "$sda" farm status --lcm-url "$url" --seconds 4 > "$out/live.txt" 2>&1
 check "live: the table names the plan and the channels" "grep -q 'container-6' '$out/live.txt' && grep -q 'SDA_PROGRESS' '$out/live.txt'"
 wait "$coordinator"
 check "the plan finished" "[ $? -eq 0 ]"
