@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
   const sda::Scene scene = sda::load_scene(scene_file);
   sda::ZmqContext context;
   sda::WorkPlaneSettings settings{"sda", "bench"};
-  if (!key_file.empty()) settings.key = sda::farm_key_from(key_file);  // CURVE on the work plane
+  if (!key_file.empty())
+    settings.key = sda::farm_key_from(std::optional<std::string>(key_file));  // CURVE on the work plane
   sda::ZmqDispatcher dispatcher(context, endpoint, sda::bundle_scene(scene_file, scene), settings);
 
   sda::Job job;
@@ -84,7 +85,8 @@ int main(int argc, char** argv) {
   std::printf(
       "%s workers %3d  slots %3d  jobs %d in %.2f s: %8.0f jobs/s, %.1f us per job, round trip p50 %.0f us, p99 %.0f us"
       "  (redone %lld, duplicates %lld)\n",
-      key_file.empty() ? "plain" : "keyed", dispatcher.workers(), dispatcher.capacity(), jobs, seconds, jobs / seconds, 1e6 * seconds / jobs, pct(0.5),
-      pct(0.99), static_cast<long long>(c.requeued), static_cast<long long>(c.duplicates));
+      key_file.empty() ? "plain" : "keyed", dispatcher.workers(), dispatcher.capacity(), jobs, seconds, jobs / seconds,
+      1e6 * seconds / jobs, pct(0.5), pct(0.99), static_cast<long long>(c.requeued),
+      static_cast<long long>(c.duplicates));
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "apps/cli/farm_key_flag.h"
 #include "apps/cli/lcm_url.h"
 #include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
@@ -33,15 +34,16 @@ double seconds_now() {
 }  // namespace
 
 int farm_status_command(const std::vector<std::string>& args) {
-  std::string url, farm_id = "sda", key_file;
+  std::string url, farm_id = "sda";
   double seconds = 3;
+  std::optional<std::string> key_file;  // --farm-key, when given
   po::options_description options("sda farm status — the coordinators, workers and channels of a running farm");
   options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
       "farm-id", po::value(&farm_id)->default_value(farm_id), "the farm to show; \"\" shows every farm")(
       "seconds", po::value(&seconds), "listen this long (default: 3; on a terminal, refresh until Ctrl-C)")(
       "json", "print one JSON object instead of the table")(
-      "farm-key", po::value(&key_file), "the farm's key, for an authenticated farm (default: $SDA_FARM_KEY)");
+      "farm-key", farm_key_value(key_file), "the farm's key, for an authenticated farm (default: $SDA_FARM_KEY)");
   po::variables_map vm;
   try {
     vm = parse_arguments(args, options, "");

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "apps/cli/farm_key_flag.h"
 #include "apps/cli/scene_arguments.h"
 #include "apps/sda/commands.h"
 #include "common/util/text_file.h"
@@ -15,12 +16,13 @@ namespace po = boost::program_options;
 namespace sda::cli {
 
 int replay_command(const std::vector<std::string>& args) {
-  std::string log, report, plan_id, key_file;
+  std::string log, report, plan_id;
+  std::optional<std::string> key_file;  // --farm-key, when given
   po::options_description options("sda replay LOG — the plan and timeline of a farm run, from its lcm-logger log");
   options.add_options()("help,h", "print this help")("report", po::value(&report),
                                                      "write the rebuilt report (JSON) here")(
       "plan-id", po::value(&plan_id), "the plan to replay (default: the last one that finished in the log)")(
-      "farm-key", po::value(&key_file), "the farm key of a keyed farm's log (default: $SDA_FARM_KEY)");
+      "farm-key", farm_key_value(key_file), "the farm key of a keyed farm's log (default: $SDA_FARM_KEY)");
   try {
     const po::variables_map vm = parse_arguments(args, options, "log");
     if (vm.count("log")) log = vm["log"].as<std::string>();

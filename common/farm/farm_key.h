@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -22,9 +23,17 @@ struct FarmKey {
 // A fresh key from the system's random source.
 FarmKey generate_farm_key();
 std::string to_text(const FarmKey& key);
-// Throws std::runtime_error naming `source` and what is wrong.
+// A key file is small: a larger one (or /dev/zero) is refused before it is read.
+inline constexpr std::size_t kMaxKeyFileBytes = 4096;
+
+// Fails closed: every part present exactly once, none all zeros. Throws std::runtime_error
+// naming `source`, the line and the part.
 FarmKey parse_farm_key(const std::string& text, const std::string& source);
-// `--farm-key FILE` if given, else $SDA_FARM_KEY, else none.
-std::optional<FarmKey> farm_key_from(const std::string& file);
+// Also refuses a file that others may read or write (mode & 077: they could join the farm),
+// one that is not a regular file, and one over kMaxKeyFileBytes.
+FarmKey read_farm_key_file(const std::string& file);
+// `--farm-key FILE` if given (an empty FILE is an error), else $SDA_FARM_KEY (set but empty is
+// an error), else none.
+std::optional<FarmKey> farm_key_from(const std::optional<std::string>& file);
 
 }  // namespace sda

@@ -43,6 +43,11 @@ expect keygen-no-overwrite 2 "exists; --force replaces it" -- "$sda" farm keygen
 expect keygen-force 0 "farm key written" -- "$sda" farm keygen -o "$keydir/farm.key" --force
 expect keygen-needs-output 2 "expected -o FILE" -- "$sda" farm keygen
 echo "server_public short" > "$keydir/bad.key"
+chmod 644 "$keydir/bad.key"
+expect key-open-to-others 2 "readable or writable by others \(mode 644\).*chmod 600" -- "$sda" replay "$keydir/none.lcmlog" --farm-key "$keydir/bad.key"
+expect key-flag-empty 2 "--farm-key is empty" -- "$sda" replay "$keydir/none.lcmlog" --farm-key ""
+expect key-variable-empty 2 "SDA_FARM_KEY is set but empty" -- env SDA_FARM_KEY= "$sda" replay "$keydir/none.lcmlog"
+chmod 600 "$keydir/bad.key"
 expect replay-bad-key 2 "bad.key:1: server_public must be a 40-character Z85 CURVE key" -- "$sda" replay "$keydir/none.lcmlog" --farm-key "$keydir/bad.key"
 rm -rf "$keydir"
 report="$(mktemp)"
