@@ -114,18 +114,47 @@ ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d
 
 namespace {
 
+// A few of `p`'s vertices, extreme along the 26 directions of a cube's faces, edges and corners
+// (all of them for a small polytope). Their projection on any axis lies inside p's, so it
+// bounds an axis's overlap from below at the cost of a few dozen vertices instead of all.
+std::vector<Eigen::Vector3d> probes(const ConvexPolytope& p) {
+  constexpr std::size_t kSmall = 64;
+  if (p.vertices.size() <= kSmall) return p.vertices;
+  std::vector<std::size_t> chosen;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        const Eigen::Vector3d d(x, y, z);
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < p.vertices.size(); ++i)
+          if (p.vertices[i].dot(d) > p.vertices[best].dot(d)) best = i;
+        if (std::find(chosen.begin(), chosen.end(), best) == chosen.end()) chosen.push_back(best);
+      }
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i : chosen) out.push_back(p.vertices[i]);
+  return out;
+}
+
 // The least overlap over the separating-axis candidates; with `stop_when_separated`, the first
-// non-positive one found.
+// non-positive one found. The polytope with fewer faces goes first, so that its few axes give
+// a small overlap early; after that, an axis whose overlap the probes already bound from below
+// by the least so far cannot lower it and is skipped. A hull of 100k faces against a box it
+// touches took over 100 s when every axis projected every vertex.
 double least_overlap(const ConvexPolytope& a, const ConvexPolytope& b, bool stop_when_separated) {
   if (a.vertices.empty() || b.vertices.empty()) return -std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::Vector3d> probes_a = probes(a), probes_b = probes(b);
+  const ConvexPolytope probe_a{probes_a, {}, {}, {}}, probe_b{probes_b, {}, {}, {}};
   double depth = std::numeric_limits<double>::infinity();
   auto consider = [&](const Eigen::Vector3d& axis) {
+    if (std::isfinite(depth) && overlap_along(probe_a, probe_b, axis) >= depth) return false;
     depth = std::min(depth, overlap_along(a, b, axis));
     return stop_when_separated && depth <= 0;
   };
-  for (const auto& n : a.face_normals)
+  const bool a_first = a.face_normals.size() <= b.face_normals.size();
+  for (const auto& n : (a_first ? a : b).face_normals)
     if (consider(n)) return depth;
-  for (const auto& n : b.face_normals)
+  for (const auto& n : (a_first ? b : a).face_normals)
     if (consider(n)) return depth;
   for (const auto& ea : a.edge_directions)
     for (const auto& eb : b.edge_directions) {

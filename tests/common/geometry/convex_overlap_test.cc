@@ -81,5 +81,29 @@ TEST(ConvexOverlap, TriangleBesideABoxDoesNotOverlap) {
   EXPECT_LT(penetration_depth(cube_at({0, 0, 0}), triangle_polytope({0.6, 0, 0}, {2, -1, 0}, {2, 1, 0})), 0);
 }
 
+// A hull of many faces against a box: the axes are pruned by a few extreme vertices, so the
+// answer must still be the mechanics one. A ball of radius 0.1 (latitude-longitude points, its
+// poles and equator on the axes) whose +x pole enters a box's −x face by 0.02: the shortest way
+// out is 0.02 along x, in either order of the arguments.
+TEST(ConvexOverlap, AHullOfManyFacesAgainstABoxItEntersGivesTheMechanicsDepth) {
+  std::vector<Eigen::Vector3d> ball;
+  const int rings = 60, segments = 120;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double theta = M_PI * i / rings, phi = 2 * M_PI * j / segments;
+      ball.push_back(
+          0.1 * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)));
+    }
+  const ConvexPolytope sphere = convex_polytope(ball);
+  ASSERT_GT(sphere.face_normals.size(), 1000u);
+  const ConvexPolytope box = cube_at({0.08 + 0.1, 0, 0}, 0, 0.2);  // spans x ∈ [0.08, 0.28]
+  EXPECT_NEAR(penetration_depth(sphere, box), 0.02, 1e-12);
+  EXPECT_NEAR(penetration_depth(box, sphere), 0.02, 1e-12);
+  EXPECT_NEAR(separation(sphere, box), -0.02, 1e-12);
+  const ConvexPolytope apart = cube_at({0.13 + 0.1, 0, 0}, 0, 0.2);  // 3 cm beyond the pole
+  EXPECT_LE(penetration_depth(sphere, apart), 0);
+  EXPECT_NEAR(separation(sphere, apart), 0.03, 1e-12);
+}
+
 }  // namespace
 }  // namespace sda
