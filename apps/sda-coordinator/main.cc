@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "apps/cli/farm_key_flag.h"
 #include "apps/cli/lcm_url.h"
 #include "apps/cli/loopback.h"
 #include "apps/cli/plan_run.h"
@@ -21,9 +22,10 @@ namespace po = boost::program_options;
 using namespace sda;
 
 int main(int argc, char** argv) {
-  std::string url, report, warm, key_file;
+  std::string url, report, warm;
   cli::PlannerFlags flags;
   FarmCoordinatorSettings farm;
+  std::optional<std::string> key_file;  // --farm-key, when given
   po::options_description options("sda-coordinator SCENE — plan on a farm of sda-worker processes");
   options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
@@ -37,7 +39,7 @@ int main(int argc, char** argv) {
       "[s] a job out longer is given to another worker")(
       "worker-timeout", po::value(&farm.work.worker_silence)->default_value(farm.work.worker_silence),
       "[s] a worker not heard from for this long is gone; its jobs are redone")(
-      "farm-key", po::value(&key_file),
+      "farm-key", cli::farm_key_value(key_file),
       "authenticate the farm with this key (sda farm keygen; default: $SDA_FARM_KEY, else none)")(
       "report", po::value(&report), "write the full JSON report to this file")(
       "warm-start", po::value(&warm),
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
     farm.work.key = farm_key_from(key_file);
     if (farm.work.key)
       bus.authenticate_with(*farm.work.key);
-    else if (!cli::is_loopback(farm.bind))
+    else if (!cli::is_loopback(farm.bind) || !cli::lcm_heard_only_here(bus.url()))
       std::cerr << "sda-coordinator: warning: no farm key. Anyone who reaches " << farm.bind
                 << " can take jobs, read the scene and return invented costs, and anyone on " << bus.url()
                 << " can send bounds (docs/security.md)\n";
@@ -90,15 +92,26 @@ int main(int argc, char** argv) {
     std::cerr << "sda-coordinator: plan " << farm.work.plan_id << " of farm " << farm.work.farm_id << ", work at "
               << coordinator.advertised_endpoint() << ", control plane " << bus.url() << "\n";
     const Plan plan = coordinator.plan(settled.child);
-    const ReportContext context_info = run.report_context(cli::command_line("sda-coordinator", args), 0, settled);
+    ReportContext context_info = run.report_context(cli::command_line("sda-coordinator", args), 0, settled);
+    context_info.refused = coordinator.refusals();
     write_plan_outputs(run, plan, context_info, {report, ""}, std::cout);
     const WorkPlaneCounters c = coordinator.counters();
     std::cout << "work plane: " << c.jobs_sent << " jobs sent, " << c.outcomes << " outcomes, " << c.requeued
-              << " redone, " << c.duplicates << " duplicate, " << c.stale << " stale, " << c.foreign << " foreign, "
-              << c.malformed << " malformed, " << c.not_leased << " from a worker not leased the job, " << c.implausible
-              << " implausible, " << c.other_engine << " work requests from workers of another engine\n";
-    if (bus.unauthenticated() || farm.work.key)
-      std::cout << "control plane: " << bus.unauthenticated() << " messages without the farm key's tag ignored\n";
+              << " redone, " << c.abandoned << " abandoned at the stop, " << c.duplicates << " duplicate, " << c.stale
+              << " stale, " << c.foreign << " foreign, " << c.malformed << " malformed, " << c.not_leased
+              << " from a worker not leased the job, " << c.implausible << " implausible, " << c.other_engine
+              << " work requests from workers of another engine";
+    if (farm.work.key) std::cout << ", " << c.handshakes_refused << " CURVE handshakes refused";
+    std::cout << "\n";
+    if (bus.unauthenticated() || farm.work.key) {
+      std::cout << "control plane: " << bus.unauthenticated() << " messages without the farm key's tag ignored";
+      for (int r = 1; r < kSealRefusals; ++r)
+        if (const long n = bus.refused(static_cast<SealRefusal>(r)))
+          std::cout << (r == 1 ? " (" : "; ") << n << " " << to_string(static_cast<SealRefusal>(r));
+      std::cout << (bus.unauthenticated() ? ")\n" : "\n");
+    }
+    if (bus.overflowed())
+      std::cout << "control plane: " << bus.overflowed() << " messages dropped with the inbox full (a flood)\n";
     if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
     return cli::plan_exit_code(plan);
   });

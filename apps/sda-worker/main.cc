@@ -4,14 +4,15 @@
 #include <iostream>
 #include <thread>
 
+#include "apps/cli/engine_flag.h"
 #include "apps/cli/exit_codes.h"
+#include "apps/cli/farm_key_flag.h"
 #include "apps/cli/lcm_url.h"
 #include "apps/cli/loopback.h"
 #include "apps/cli/run_guarded.h"
 #include "common/search/sampling_simulator.h"
-#include "worker/farm/worker_process.h"
-#include "apps/cli/engine_flag.h"
 #include "worker/engines/engines.h"
+#include "worker/farm/worker_process.h"
 #include "worker/simulation/local_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
@@ -24,10 +25,11 @@ void on_signal(int) { stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url, key_file, engine = "simbody";
+  std::string url, engine = "simbody";
   double synthetic_ms = 0;
   WorkerProcessSettings s;
   s.worker.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<std::string> key_file;  // --farm-key, when given
   po::options_description options("sda-worker — simulate jobs for sda-coordinator processes until stopped");
   options.add_options()("help,h", "print this help")("lcm-url", po::value(&url),
                                                      "control plane (default: $LCM_DEFAULT_URL, else udpm multicast)")(
@@ -36,7 +38,7 @@ int main(int argc, char** argv) {
       "farm-id", po::value(&s.worker.farm_id)->default_value(s.worker.farm_id), "farm to work for")(
       "engine", po::value(&engine)->default_value(engine), cli::kEngineHelp)(
       "worker-id", po::value(&s.worker.worker_id), "unique name (default: host:pid:worker)")(
-      "farm-key", po::value(&key_file), "the farm's key (sda farm keygen; default: $SDA_FARM_KEY, else none)")(
+      "farm-key", cli::farm_key_value(key_file), "the farm's key (sda farm keygen; default: $SDA_FARM_KEY, else none)")(
       "synthetic", po::value(&synthetic_ms), "[ms] fake simulations of this duration, for benchmarks of the farm");
   po::variables_map vm;
   try {
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
     s.worker.key = farm_key_from(key_file);
     if (s.worker.key)
       bus.authenticate_with(*s.worker.key);
-    else if (!cli::is_loopback(s.coordinator.empty() ? bus.url() : s.coordinator))
+    else if (!cli::lcm_heard_only_here(bus.url()) || (!s.coordinator.empty() && !cli::is_loopback(s.coordinator)))
       std::cerr << "sda-worker: warning: no farm key. Any process that reaches this worker's network can give it "
                    "work and bounds, and whoever it works for learns its results (docs/security.md)\n";
     ZmqContext context;
@@ -85,7 +87,8 @@ int main(int argc, char** argv) {
               << " coordinator(s)\n";
     const WorkerProcess::Refused r = worker.refused();
     std::cerr << "sda-worker: refused " << r.lcm_malformed << " malformed LCM messages, " << r.unauthenticated
-              << " LCM messages without the farm key's tag, " << r.work_malformed
+              << " LCM messages without the farm key's tag, " << r.lcm_overflowed
+              << " LCM messages over the inbox's bound (a flood), " << r.work_malformed
               << " malformed work-plane frames, " << r.bad_endpoints << " unusable coordinator endpoints; "
               << r.work_loop_failures << " work loops restarted\n";
     if (bus.dropped()) std::cerr << "sda-worker: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";

@@ -1,18 +1,26 @@
 // The farm's control plane: typed publish and subscribe over LCM, one instance per process.
 // - The URL is always explicit: nothing falls back to LCM's multicast default.
-// - Subscriptions get unbounded queues (LCM's default of 30 loses bursts, docs/farm.md).
+// - Memory is bounded: a reader thread of the bus's own takes every message off LCM as it
+//   arrives (LCM's queues stay near empty, so its default of 30 loses no burst) into one inbox
+//   of at most kInboxMessages and kInboxBytes; what does not fit is dropped and counted
+//   (overflowed()). A flood costs messages, never memory (docs/security.md).
 // - Messages are decoded by common/farm/wire.h's decode(): a malformed one is counted, never acted on.
 // - publish() may be called from any thread; handlers run on the thread calling handle().
 // - With a farm key (authenticate_with), every message is sealed and only authentic, fresh,
-//   first-seen messages reach a handler; the rest are counted as unauthenticated.
+//   first-seen messages reach a handler; the rest are counted by reason (refused()).
 #pragma once
 
+#include <array>
 #include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/farm/message_seal.h"
@@ -30,15 +38,33 @@ inline constexpr const char* kPlanChannel = "SDA_PLAN";
 
 class LcmBus {
  public:
+  // What the inbox holds at most between two handle() calls.
+  static constexpr std::size_t kInboxMessages = 20000;
+  static constexpr std::size_t kInboxBytes = 16u << 20;
+  // Messages handled by one handle() call at most, so that a flood cannot keep its caller
+  // from its other work.
+  static constexpr std::size_t kHandledPerCall = 1000;
+
   // Throws std::runtime_error when the URL cannot be opened (e.g. udpm:// without a multicast route).
   explicit LcmBus(const std::string& url);
+  ~LcmBus();
+  LcmBus(const LcmBus&) = delete;
+  LcmBus& operator=(const LcmBus&) = delete;
 
   // From now on, seal what is published and open what is received with `key`.
-  void authenticate_with(const FarmKey& key) { seal_ = std::make_unique<MessageSeal>(key); }
+  void authenticate_with(const FarmKey& key) {
+    std::lock_guard<std::mutex> lock(seal_mutex_);
+    seal_ = std::make_unique<MessageSeal>(key);
+  }
 
   template <class Message>
   void publish(const std::string& channel, const Message& message) {
-    publish_bytes(channel, seal_ ? seal_->seal(channel, encode(message)) : encode(message));
+    std::vector<std::uint8_t> bytes = encode(message);
+    {
+      std::lock_guard<std::mutex> lock(seal_mutex_);
+      if (seal_) bytes = seal_->seal(channel, bytes);
+    }
+    publish_bytes(channel, bytes);
   }
 
   // Bytes as they are, well-formed or not: what a log replays, or what a test's attacker sends.
@@ -49,19 +75,14 @@ class LcmBus {
 
   template <class Message>
   void subscribe(const std::string& channel, std::function<void(const Message&)> handler) {
-    auto holder = std::make_unique<Holder>();
-    holder->deliver = [this, handler, channel](const lcm::ReceiveBuffer* rbuf) {
-      if (drop_rate_ > 0 && drop_random_.uniform() < drop_rate_) {
-        ++dropped_;
-        return;
-      }
-      const auto* bytes = static_cast<const std::uint8_t*>(rbuf->data);
-      long size = rbuf->data_size;
+    add_subscription(channel, [this, handler, channel](const std::vector<std::uint8_t>& data) {
+      const std::uint8_t* bytes = data.data();
+      long size = static_cast<long>(data.size());
       if (seal_) {
-        std::string why;
-        size = seal_->open(channel, bytes, static_cast<std::size_t>(rbuf->data_size), why);
+        SealRefusal why;
+        size = seal_->open(channel, bytes, data.size(), why);
         if (size < 0) {
-          ++unauthenticated_;
+          ++refused_[static_cast<int>(why)];
           return;
         }
       }
@@ -70,57 +91,67 @@ class LcmBus {
       } catch (const WireError&) {
         ++malformed_;
       }
-    };
-    lcm::Subscription* sub = lcm_.subscribe(channel, &Holder::on_message, holder.get());
-    sub->setQueueCapacity(0);
-    holders_.push_back(std::move(holder));
+    });
   }
 
   // Calls `seen(channel, bytes)` for every message on every channel, authentic or not, before
-  // any check: what `sda farm status` counts as message rates.
-  void count_every_channel(std::function<void(const std::string& channel, std::size_t bytes)> seen) {
-    auto holder = std::make_unique<RawHolder>();
-    holder->seen = std::move(seen);
-    lcm::Subscription* sub = lcm_.subscribe(".*", &RawHolder::on_message, holder.get());
-    sub->setQueueCapacity(0);
-    raw_holders_.push_back(std::move(holder));
-  }
+  // any check: what `sda farm status` counts as message rates. On the thread calling handle().
+  void count_every_channel(std::function<void(const std::string& channel, std::size_t bytes)> seen);
 
-  // Runs handlers for what has arrived, waiting up to `timeout_ms`; returns false on timeout.
-  bool handle(int timeout_ms) { return lcm_.handleTimeout(timeout_ms) > 0; }
+  // Runs handlers for what has arrived (up to kHandledPerCall messages), waiting up to
+  // `timeout_ms` for the first; returns false when nothing arrived.
+  bool handle(int timeout_ms);
   long malformed() const { return malformed_; }
-  // Messages without this farm key's valid, fresh, first-seen tag (0 without a key).
-  long unauthenticated() const { return unauthenticated_; }
+  // Messages without this farm key's valid, fresh, first-seen tag (0 without a key), in all
+  // and by reason.
+  long unauthenticated() const;
+  long refused(SealRefusal why) const { return refused_[static_cast<int>(why)]; }
+  // Messages dropped because the inbox was full: a flood, or a caller that stopped handling.
+  long overflowed() const { return overflowed_; }
   // Received messages thrown away by the test-only loss knob (SDA_TEST_LCM_DROP).
   long dropped() const { return dropped_; }
   const std::string& url() const { return url_; }
 
  private:
-  // LCM 1.3 subscribes member functions only: one holder per subscription carries the handler.
+  // LCM 1.3 subscribes member functions only: one holder per subscription takes its messages
+  // into the inbox on the reader thread; handle() runs `deliver` on the caller's.
   struct Holder {
-    std::function<void(const lcm::ReceiveBuffer*)> deliver;
-    void on_message(const lcm::ReceiveBuffer* rbuf, const std::string&) { deliver(rbuf); }
+    LcmBus* bus = nullptr;
+    std::function<void(const std::vector<std::uint8_t>&)> deliver;  // a channel's subscription
+    std::function<void(const std::string&, std::size_t)> seen;      // or count_every_channel
+    void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) { bus->arrived(this, rbuf, channel); }
+  };
+  struct Arrival {
+    Holder* holder;
+    std::string channel;              // for `seen` only
+    std::size_t size;                 // bytes on the wire
+    std::vector<std::uint8_t> bytes;  // for `deliver` only
   };
 
-  struct RawHolder {
-    std::function<void(const std::string&, std::size_t)> seen;
-    void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-      seen(channel, static_cast<std::size_t>(rbuf->data_size));
-    }
-  };
+  void add_subscription(const std::string& channel, std::function<void(const std::vector<std::uint8_t>&)> deliver);
+  void arrived(Holder* holder, const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void read_until_stopped();
 
   std::string url_;
   lcm::LCM lcm_;
   std::vector<std::unique_ptr<Holder>> holders_;
-  std::vector<std::unique_ptr<RawHolder>> raw_holders_;
-  std::mutex publish_mutex_;
-  std::atomic<long> malformed_{0}, unauthenticated_{0};
+  std::mutex publish_mutex_, seal_mutex_;
   std::unique_ptr<MessageSeal> seal_;
+  std::atomic<long> malformed_{0};
+  std::array<std::atomic<long>, kSealRefusals> refused_{};
+  // The inbox, filled by the reader thread.
+  std::mutex inbox_mutex_;
+  std::condition_variable inbox_ready_;
+  std::deque<Arrival> inbox_;
+  std::size_t inbox_bytes_ = 0;
+  std::atomic<long> overflowed_{0};
   // Test-only: SDA_TEST_LCM_DROP=0.2 drops 20 % of received messages, as a lossy network would,
   // chosen by a stream seeded with SDA_TEST_LCM_DROP_SEED (default 1).
   double drop_rate_ = 0;
   SeededRandom drop_random_{1};
   std::atomic<long> dropped_{0};
+  std::atomic<bool> stop_{false};
+  std::thread reader_;  // last: starts once everything it uses exists
 };
 
 }  // namespace sda

@@ -2,6 +2,7 @@
 // a Job in, an Outcome out. No simulator types appear here.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -42,6 +43,9 @@ struct Job {
   // the latest K-th best cost `limit`. live_budget (empty elsewhere) reads that while it runs.
   double budget_offset = 0;
   std::function<double()> live_budget;
+  // Borrowed, may be null: once true, the simulation ends at its next check (simulation_failed),
+  // so that a worker told to stop does not finish a long job first. Never on the wire.
+  const std::atomic<bool>* abandon = nullptr;
   // False: no later bound may stop it. The planner reruns a node to the end this way when a
   // budget was passed by less than the rounding of its own cut test.
   bool live_bounds = true;
@@ -83,11 +87,11 @@ struct ObjectTrajectory {
 };
 
 struct SimulationStats {
-  double simulated_time = 0;  // [s]
-  double wall_time = 0;       // [s]
-  std::int64_t steps = 0;     // integrator steps
-  int objects_simulated = 0;  // with locality, the objects in the last simulation run; else 0
-  int local_runs = 0;         // with locality, simulations run for this job (1 + widenings); else 0
+  double simulated_time = 0;      // [s]
+  double wall_time = 0;           // [s]
+  std::int64_t steps = 0;         // integrator steps
+  int objects_simulated = 0;      // with locality, the objects in the last simulation run; else 0
+  int local_runs = 0;             // with locality, simulations run for this job (1 + widenings); else 0
   double peak_gripper_force = 0;  // [N] the largest net contact force on the gripper at a sample
 };
 

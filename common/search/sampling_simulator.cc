@@ -49,6 +49,7 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
   double running = 0;  // Σ of the samples' job.cost, for the mean's early stop
   bool over_budget = false;
   for (int i = 0; i < planned; ++i) {
+    if (job.abandon && job.abandon->load()) break;  // the worker is stopping: what is left is not run
     if (i > 0) {
       SeededRandom random(mix_seed(base, static_cast<std::uint64_t>(i)));
       // A perturbed pose is a guess, not a physical state (boxes tilted into the floor): the
@@ -75,6 +76,13 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     }
   }
 
+  if (job.abandon && job.abandon->load()) {  // never reported: the worker that stops drops it
+    Outcome out;
+    out.job_id = job.id;
+    out.status = OutcomeStatus::simulation_failed;
+    out.message = "abandoned: stopping";
+    return out;
+  }
   // The child and the trajectories: the first sample that succeeded, else the first.
   auto chosen =
       std::find_if(samples.begin(), samples.end(), [](const Outcome& o) { return o.status == OutcomeStatus::ok; });

@@ -1,5 +1,7 @@
 #include "common/search/thread_pool_dispatcher.h"
 
+#include <chrono>
+
 #include <stdexcept>
 
 namespace sda {
@@ -28,9 +30,10 @@ void ThreadPoolDispatcher::submit(const Job& job) {
   job_ready_.notify_one();
 }
 
-Outcome ThreadPoolDispatcher::wait_any() {
+std::optional<Outcome> ThreadPoolDispatcher::wait_any_for(double seconds) {
   std::unique_lock<std::mutex> lock(mutex_);
-  outcome_ready_.wait(lock, [this] { return !done_.empty(); });
+  if (!outcome_ready_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return !done_.empty(); }))
+    return std::nullopt;
   Outcome out = std::move(done_.front());
   done_.pop_front();
   return out;

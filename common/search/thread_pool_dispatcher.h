@@ -25,7 +25,7 @@ class ThreadPoolDispatcher final : public JobDispatcher {
 
   void submit(const Job& job) override;
   // A simulation that throws answers as simulation_failed (failed_outcome).
-  Outcome wait_any() override;
+  std::optional<Outcome> wait_any_for(double seconds) override;
   int cancel_queued() override;
   // An outcome that is ready, without waiting; nullopt when none is.
   std::optional<Outcome> try_take();

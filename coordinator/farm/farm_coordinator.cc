@@ -14,7 +14,6 @@
 #include <mutex>
 #include <thread>
 
-
 #include "common/farm/lcm_bus.h"
 #include "common/farm/wire.h"
 #include "coordinator/farm/log_events.h"
@@ -74,6 +73,18 @@ WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
   return w;
 }
 
+std::vector<std::pair<std::string, std::int64_t>> FarmCoordinator::refusals() const {
+  std::vector<std::pair<std::string, std::int64_t>> all;
+  for (const auto& [kind, n] : named_counters(dispatcher_.counters())) all.push_back({"work_plane_" + kind, n});
+  all.push_back({"control_plane_malformed", bus_.malformed()});
+  for (int r = 1; r < kSealRefusals; ++r) {
+    const auto why = static_cast<SealRefusal>(r);
+    all.push_back({"control_plane_unauthenticated_" + std::string(key_of(why)), bus_.refused(why)});
+  }
+  all.push_back({"control_plane_overflowed", bus_.overflowed()});
+  return all;
+}
+
 std::string advertised(const std::string& endpoint) {
   for (const std::string wildcard : {"tcp://*:", "tcp://0.0.0.0:"})
     if (endpoint.rfind(wildcard, 0) == 0) return "tcp://" + host_address() + ":" + endpoint.substr(wildcard.size());
@@ -107,7 +118,8 @@ void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   m.work_endpoint = advertise_;
   m.threads = 0;
   m.busy = in_flight;
-  m.refused = bus_.malformed();  // the control plane's: the work plane's are counted on the planner's thread
+  // The work plane's refusals are counted on the planner's thread, and read here as of its last progress.
+  m.refused = bus_.malformed() + bus_.unauthenticated() + bus_.overflowed() + work_refused_;
   m.engine = std::string(to_string(settings_.work.engine));
   bus_.publish(kHeartbeatChannel, m);
 }
@@ -221,6 +233,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   auto last_progress = std::chrono::steady_clock::now() - std::chrono::seconds(10);
   planner.on_progress([&](const PlanProgress& p) {
     in_flight = static_cast<int>(p.in_flight);
+    work_refused_ = dispatcher_.counters().refused();
     const auto now = std::chrono::steady_clock::now();
     if (now - last_progress < std::chrono::seconds(1)) return;  // about once a second
     last_progress = now;

@@ -4,6 +4,7 @@
 // progress about once a second, and the final plan.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "common/farm/scene_bundle.h"
@@ -43,6 +44,8 @@ class FarmCoordinator {
   Plan plan(const Configuration& root);
   const std::string& advertised_endpoint() const { return advertise_; }
   WorkPlaneCounters counters() const { return dispatcher_.counters(); }
+  // What the farm refused or dropped, by kind, work plane and control plane: for the report.
+  std::vector<std::pair<std::string, std::int64_t>> refusals() const;
 
  private:
   void heartbeat(std::int64_t seq, int in_flight);
@@ -68,7 +71,8 @@ class FarmCoordinator {
     Outcome outcome;
   };
   std::vector<Preloaded> preloaded_;
-  std::int64_t seq_ = 0;  // of the plan's messages; heartbeats count their own
+  std::int64_t seq_ = 0;                       // of the plan's messages; heartbeats count their own
+  std::atomic<std::int64_t> work_refused_{0};  // the work plane's refusals, as of the planner's last progress
 };
 
 // `endpoint` with a wildcard or 0.0.0.0 host replaced by this host's first non-loopback IPv4

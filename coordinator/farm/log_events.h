@@ -16,8 +16,12 @@ struct LoggedMessage {
   std::vector<std::uint8_t> data;  // the message, its tag taken off
 };
 
-// Every message of the log; with a farm key, only those with its tag (the others are counted in
-// `unauthenticated`). Throws std::runtime_error when the file is not a readable LCM log.
+// LCM writes its own self-test messages into every log.
+inline constexpr const char* kLcmSelfTestChannel = "LCM_SELF_TEST";
+
+// Every message of the log but LCM's self-test; with a farm key, only those with its tag and,
+// per sender, a counter above the last one read (the others are counted in `unauthenticated`). Throws
+// std::runtime_error when the file is not a readable LCM log.
 std::vector<LoggedMessage> read_log(const std::string& log_file, const FarmKey* key, std::int64_t& unauthenticated);
 
 }  // namespace sda

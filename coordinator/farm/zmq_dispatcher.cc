@@ -91,6 +91,10 @@ struct ZmqDispatcher::Impl {
       ++counters.other_engine;
       return;
     }
+    if (m.threads == 0 && m.num_jobs == 0) {  // a worker leaving (FarmWorker::leave): its jobs go back now
+      leaving(identity);
+      return;
+    }
     Worker& w = workers[identity];
     // Free slots are counted here, from the jobs this coordinator has out at the worker: the
     // worker's own count misses jobs still on their way, and would have it sent too many.
@@ -179,6 +183,19 @@ struct ZmqDispatcher::Impl {
     }
   }
 
+  void leaving(const std::string& identity) {
+    auto w = workers.find(identity);
+    if (w == workers.end()) return;
+    for (std::int64_t job : w->second.jobs)
+      if (auto it = out.find(job); it != out.end()) {
+        lost_at[job].insert(identity);
+        queue.push_front(std::move(it->second.job));
+        out.erase(it);
+        ++counters.requeued;
+      }
+    workers.erase(w);
+  }
+
   // Jobs whose lease ran out, or whose worker fell silent, go back to the queue.
   void expire() {
     const auto now = Clock::now();
@@ -244,19 +261,32 @@ void ZmqDispatcher::submit(const Job& job) {
   impl_->dispatch();
 }
 
-Outcome ZmqDispatcher::wait_any() {
+std::optional<Outcome> ZmqDispatcher::wait_any_for(double seconds) {
+  const auto until = Clock::now() + Impl::seconds(seconds);
   for (;;) {
     if (!impl_->done.empty()) {
       Outcome o = std::move(impl_->done.front());
       impl_->done.pop_front();
       return o;
     }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+    if (left.count() <= 0) return std::nullopt;
     zmq::pollitem_t item{impl_->router.handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, std::chrono::milliseconds(100));
+    // A signal interrupts the poll (EINTR): the caller decides what it means, at its next check.
+    if (zmq_poll(&item, 1, std::min<long>(100, left.count())) < 0 && zmq_errno() != EINTR) throw zmq::error_t();
     impl_->receive_all();
     impl_->expire();
     impl_->dispatch();
   }
+}
+
+int ZmqDispatcher::abandon() {
+  int n = cancel_queued();
+  for (auto& [identity, w] : impl_->workers) w.jobs.clear();
+  n += static_cast<int>(impl_->out.size());
+  impl_->counters.abandoned += static_cast<std::int64_t>(impl_->out.size());
+  impl_->out.clear();
+  return n;
 }
 
 int ZmqDispatcher::cancel_queued() {
@@ -272,7 +302,19 @@ int ZmqDispatcher::capacity() const {
 }
 
 std::string ZmqDispatcher::endpoint() const { return impl_->router.get(zmq::sockopt::last_endpoint); }
-WorkPlaneCounters ZmqDispatcher::counters() const { return impl_->counters; }
+WorkPlaneCounters ZmqDispatcher::counters() const {
+  WorkPlaneCounters c = impl_->counters;
+  if (impl_->zap) c.handshakes_refused = impl_->zap->refused();
+  return c;
+}
+
+std::vector<std::pair<std::string, std::int64_t>> named_counters(const WorkPlaneCounters& c) {
+  return {
+      {"jobs_sent", c.jobs_sent},     {"outcomes", c.outcomes},         {"redone", c.requeued},
+      {"abandoned", c.abandoned},     {"duplicate", c.duplicates},      {"stale", c.stale},
+      {"foreign", c.foreign},         {"malformed", c.malformed},       {"not_leased", c.not_leased},
+      {"implausible", c.implausible}, {"other_engine", c.other_engine}, {"handshakes_refused", c.handshakes_refused}};
+}
 int ZmqDispatcher::workers() const { return static_cast<int>(impl_->workers.size()); }
 
 }  // namespace sda

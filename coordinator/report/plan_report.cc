@@ -329,6 +329,11 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                          {"disagreed", context.engine_disagreements},
                          {"disagreements", disagreements}};
   }
+  if (!context.refused.empty()) {
+    json refused = json::object();
+    for (const auto& [kind, count] : context.refused) refused[kind] = count;
+    report["refused"] = refused;
+  }
   return report.dump(2);
 }
 

@@ -20,7 +20,7 @@ struct EngineDisagreementRecord {
 };
 
 struct ReportContext {
-  std::string command;  // the command line that produced the plan
+  std::string command;         // the command line that produced the plan
   std::string policy = "sda";  // sda plan --policy: "sda" is the search, the others a rollout
   int simulators = 1;
   std::string engine;  // "simbody", "mujoco" or "both"; "" for the settings' engine
@@ -30,6 +30,8 @@ struct ReportContext {
   // kept (the first 1,000).
   std::int64_t both_engine_simulations = 0, engine_disagreements = 0;
   std::vector<EngineDisagreementRecord> disagreements;
+  // On a farm: what it refused or dropped, by kind (the report's "refused" object); empty elsewhere.
+  std::vector<std::pair<std::string, std::int64_t>> refused;
 };
 
 // "TITLE a → b → c: cost …", then a line per step.

@@ -37,6 +37,9 @@ double Plan::gap() const {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// [s] how long a wait for outcomes lasts before the termination condition is checked again:
+// a farm with no worker must still stop at its time limit or on a signal.
+constexpr double kTerminationCheck = 0.1;
 using Clock = std::chrono::steady_clock;
 
 // One node on the search path: the configuration before its children's removals.
@@ -97,7 +100,7 @@ class Search {
     } catch (const SearchStopped& stopped) {
       status = stopped.status;
     }
-    drain();
+    drain(status == PlanStatus::interrupted || status == PlanStatus::time_limit);
     Plan plan;
     plan.status = status;
     // Ended: nothing is open, and the best sequence is the bound (infinity: none exists).
@@ -432,7 +435,8 @@ class Search {
       // cache and the statistics do not depend on how far ahead the simulators ran.
       c.outcome.status = OutcomeStatus::exceeds_budget;
     }
-    if (c.outcome.status == OutcomeStatus::exceeds_budget && !cut(node.cost + step_cost(c.outcome) + lower_bound(k - 1))) {
+    if (c.outcome.status == OutcomeStatus::exceeds_budget &&
+        !cut(node.cost + step_cost(c.outcome) + lower_bound(k - 1))) {
       // The budget was passed by less than the rounding of the sums that test the cut (ties:
       // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
       // end, without a budget and deaf to the farm's live bounds, so that asking again cannot
@@ -461,7 +465,9 @@ class Search {
         check_termination();
       while (in_flight_ < dispatcher_.capacity() && speculate()) {
       }
-      Outcome o = dispatcher_.wait_any();
+      std::optional<Outcome> arrived = dispatcher_.wait_any_for(kTerminationCheck);
+      if (!arrived) continue;  // nothing yet: the termination check runs again
+      Outcome o = std::move(*arrived);
       --in_flight_;
       ++stats_.simulations_run;
       if (auto it = asked_.find(o.job_id); it != asked_.end()) {
@@ -572,9 +578,10 @@ class Search {
     report_progress();
   }
 
-  // Speculative simulations still out: drop the queued ones, wait for the running ones.
-  void drain() {
-    in_flight_ -= dispatcher_.cancel_queued();
+  // Speculative simulations still out: drop the queued ones, wait for the running ones. A search
+  // stopped early also drops what a farm has out at its workers: the plan is not worth their wait.
+  void drain(bool stopped_early) {
+    in_flight_ -= stopped_early ? dispatcher_.abandon() : dispatcher_.cancel_queued();
     while (in_flight_ > 0) {
       dispatcher_.wait_any();
       --in_flight_;
@@ -609,7 +616,7 @@ class Search {
   std::vector<TreeNode> tree_;
   std::int64_t tree_nodes_left_out_ = 0;
   std::vector<RankedSequence> ranked_;
-  std::map<std::int64_t, Outcome> arrived_;                 // outcomes received, not yet consumed
+  std::map<std::int64_t, Outcome> arrived_;  // outcomes received, not yet consumed
   // Speculation (speculate()): the nodes it may expand next, the jobs it asked for by exact
   // (configuration, active), the nodes it expanded, and its jobs whose subtree the search left.
   struct Candidate {
@@ -623,7 +630,7 @@ class Search {
     std::vector<int> path;  // the node its outcome gives
   };
   struct Asked {  // where a job sits in the tree, until its outcome arrives
-    Node parent;   // without steps
+    Node parent;  // without steps
     int active;
   };
   static constexpr std::int64_t kSpeculationPriority = -1000000;  // below any node the search waits on

@@ -112,6 +112,7 @@ struct FarmWorker::Impl {
       throw WireError("job " + std::to_string(job.id) + " names objects the scene does not have");
     plans[job.id] = m.plan_id;
     if (settings.bounds && job.live_bounds) job.live_budget = settings.bounds->budget(m.plan_id, job.budget_offset);
+    job.abandon = &abandoning;
     pool->submit(job);
     ++counters.jobs;
   }
@@ -136,6 +137,26 @@ struct FarmWorker::Impl {
         ++counters.malformed;
       }
     }
+  }
+
+  // Stopping: running simulations end at their next check, and the coordinator hears that this
+  // worker holds nothing and has no threads, so it leases the jobs again at once.
+  void leave() {
+    abandoning = true;
+    pool.reset();
+    plans.clear();
+    work_request_t m;
+    m.utime = now_utime();
+    m.farm_id = settings.farm_id;
+    m.worker_id = settings.worker_id;
+    m.seq = seq++;
+    m.threads = 0;
+    m.free_slots = 0;
+    m.scene_hash = scene_hash;
+    m.engine = std::string(to_string(settings.engine));
+    m.num_jobs = 0;
+    dealer.set(zmq::sockopt::linger, 500);  // [ms] long enough for the goodbye to leave
+    send(kWorkRequest, encode(m));
   }
 
   void send_outcomes() {
@@ -166,6 +187,7 @@ struct FarmWorker::Impl {
   std::int64_t seq = 0;
   Clock::time_point last_request;
   FarmWorkerCounters counters;
+  std::atomic<bool> abandoning{false};     // every job's Job::abandon
   std::atomic<int> busy{0};                // pool->busy() as of the last loop, for other threads
   std::atomic<std::int64_t> malformed{0};  // counters.malformed likewise
   std::atomic<std::int64_t> outcomes{0};   // counters.outcomes likewise
@@ -181,7 +203,7 @@ void FarmWorker::run(const std::atomic<bool>& stop) {
   while (!stop) {
     std::array<zmq::pollitem_t, 2> items{
         {{impl_->dealer.handle(), 0, ZMQ_POLLIN, 0}, {impl_->wake_in.handle(), 0, ZMQ_POLLIN, 0}}};
-    zmq::poll(items.data(), items.size(), std::chrono::milliseconds(50));
+    if (zmq_poll(items.data(), static_cast<int>(items.size()), 50) < 0 && zmq_errno() != EINTR) throw zmq::error_t();
     zmq::message_t poke;
     while (impl_->wake_in.recv(poke, zmq::recv_flags::dontwait)) {
     }
@@ -193,6 +215,7 @@ void FarmWorker::run(const std::atomic<bool>& stop) {
     if (Clock::now() - impl_->last_request > std::chrono::duration<double>(impl_->settings.request_interval))
       impl_->request_work();
   }
+  impl_->leave();
 }
 
 FarmWorkerCounters FarmWorker::counters() const { return impl_->counters; }

@@ -124,6 +124,7 @@ WorkerProcess::Refused WorkerProcess::refused() const {
   Refused r;
   r.lcm_malformed = bus_.malformed();
   r.unauthenticated = bus_.unauthenticated();
+  r.lcm_overflowed = bus_.overflowed();
   r.work_malformed = work_malformed_;
   if (const FarmWorker* w = worker_) r.work_malformed += w->malformed();
   r.bad_endpoints = bad_endpoints_;

@@ -33,11 +33,12 @@ class WorkerProcess {
   struct Refused {
     std::int64_t lcm_malformed = 0;       // control-plane messages that were not one message
     std::int64_t unauthenticated = 0;     // with a farm key: control-plane messages without its tag
+    std::int64_t lcm_overflowed = 0;      // control-plane messages dropped with the bus's inbox full (a flood)
     std::int64_t work_malformed = 0;      // work-plane frames likewise, or jobs naming what is not there
     std::int64_t bad_endpoints = 0;       // heartbeats naming an endpoint ZeroMQ cannot connect to
     std::int64_t work_loop_failures = 0;  // a work loop that threw and was started again
     std::int64_t total() const {
-      return lcm_malformed + unauthenticated + work_malformed + bad_endpoints + work_loop_failures;
+      return lcm_malformed + unauthenticated + lcm_overflowed + work_malformed + bad_endpoints + work_loop_failures;
     }
   };
   Refused refused() const;

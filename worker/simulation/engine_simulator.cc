@@ -139,6 +139,7 @@ class Removal {
 
   // The stop conditions after sample k (time t), in order; the first that holds ends the removal.
   bool stops_at(std::int64_t k, double t) {
+    if (job_.abandon && job_.abandon->load()) return stop(OutcomeStatus::simulation_failed, "abandoned: stopping");
     // A robot stops once it feels the limit for longer than an impact lasts, before it can
     // push anything further.
     over_limit_ = force_ > scene_.gripper.force_limit ? over_limit_ + 1 : 0;

@@ -10,6 +10,7 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
+#include "common/farm/farm_key.h"
 #include "common/farm/lcm_bus.h"
 #include "common/farm/scene_bundle.h"
 #include "common/farm/wire.h"
@@ -19,7 +20,6 @@
 #include "coordinator/farm/farm_coordinator.h"
 #include "coordinator/farm/zmq_dispatcher.h"
 #include "coordinator/search/planner.h"
-#include "common/farm/farm_key.h"
 #include "sda/bound_t.hpp"
 #include "sda/heartbeat_t.hpp"
 #include "tests/doubles/settles_as_given.h"
@@ -109,8 +109,8 @@ TEST(HostileInput, AWorkerSurvivesBadPacketsAndAnEndpointZeroMqRefusesThenWorksF
   EXPECT_EQ(worker.refused().bad_endpoints, 1);  // "x" is never tried again
   EXPECT_EQ(worker.refused().work_loop_failures, 0);
   // The scene bundle it unpacked went with it.
-  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() /
-                                       ("sda-worker-" + std::to_string(::getpid()))));
+  EXPECT_FALSE(
+      std::filesystem::exists(std::filesystem::temp_directory_path() / ("sda-worker-" + std::to_string(::getpid()))));
 }
 
 // The synthetic simulator, stopping as the Simbody one does when the farm's live bound says the
@@ -156,7 +156,7 @@ TEST(HostileInput, AKeyedFarmIgnoresAStrangersBoundsAndPlansExactly) {
     }
   });
   FarmCoordinatorSettings settings;
-  settings.bind = "tcp://127.0.0.1:5731";
+  settings.bind = "tcp://127.0.0.1:*";  // a port of the system's choosing: ctest runs two tests at once
   settings.work = {"sda", "plan-keyed"};
   settings.work.key = key;
   PlannerSettings planner;
