@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
               << " redone, " << c.abandoned << " abandoned at the stop, " << c.duplicates << " duplicate, " << c.stale
               << " stale, " << c.foreign << " foreign, " << c.malformed << " malformed, " << c.not_leased
               << " from a worker not leased the job, " << c.implausible << " implausible, " << c.other_engine
-              << " work requests from workers of another engine";
+              << " work requests from workers of another engine, " << c.connections_closed
+              << " connections closed (a worker that left, or a frame over 16 MB)";
     if (farm.work.key) std::cout << ", " << c.handshakes_refused << " CURVE handshakes refused";
     std::cout << "\n";
     if (bus.unauthenticated() || farm.work.key) {

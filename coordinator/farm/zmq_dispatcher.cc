@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <cstring>
 #include <deque>
 #include <map>
 #include <set>
@@ -33,7 +35,10 @@ struct ZmqDispatcher::Impl {
   static constexpr double kReconcileGrace = 1.0;  // [s]
 
   Impl(ZmqContext& context, const std::string& endpoint, SceneBundle bundle, WorkPlaneSettings s)
-      : router(native(context), zmq::socket_type::router), scene(std::move(bundle)), settings(std::move(s)) {
+      : native_context(native(context)),
+        router(native_context, zmq::socket_type::router),
+        scene(std::move(bundle)),
+        settings(std::move(s)) {
     router.set(zmq::sockopt::router_mandatory, 1);  // a send to a vanished worker fails, never vanishes
     router.set(zmq::sockopt::linger, 0);
     // Workers send requests and outcomes, a few kB each: a larger frame is dropped unread.
@@ -45,7 +50,23 @@ struct ZmqDispatcher::Impl {
       router.set(zmq::sockopt::curve_secretkey, settings.key->server_secret);
     }
     router.bind(endpoint);
+    // Connections ZeroMQ closes are counted: a peer that left, or one whose frame was over the
+    // size limit (ZeroMQ drops the frame and the connection, and says no more).
+    static std::atomic<std::uint64_t> serial{0};
+    const std::string watch = "inproc://sda-router-monitor-" + std::to_string(serial++);
+    if (zmq_socket_monitor(router.handle(), watch.c_str(), ZMQ_EVENT_DISCONNECTED) != 0) throw zmq::error_t();
+    monitor.connect(watch);
     blob = encode(to_wire(scene, header()));
+  }
+
+  void count_closed_connections() {
+    for (;;) {
+      std::vector<zmq::message_t> parts;
+      if (!zmq::recv_multipart(monitor, std::back_inserter(parts), zmq::recv_flags::dontwait)) return;
+      std::uint16_t event = 0;
+      if (!parts.empty() && parts[0].size() >= sizeof event) std::memcpy(&event, parts[0].data(), sizeof event);
+      if (event == ZMQ_EVENT_DISCONNECTED) ++counters.connections_closed;
+    }
   }
 
   WireHeader header() { return {settings.farm_id, settings.plan_id, seq++, now_utime()}; }
@@ -61,6 +82,7 @@ struct ZmqDispatcher::Impl {
   }
 
   void receive_all() {
+    count_closed_connections();
     for (;;) {
       std::vector<zmq::message_t> parts;
       if (!zmq::recv_multipart(router, std::back_inserter(parts), zmq::recv_flags::dontwait)) return;
@@ -234,8 +256,10 @@ struct ZmqDispatcher::Impl {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
 
+  zmq::context_t& native_context;
   std::unique_ptr<ZapHandler> zap;  // before the router: it must outlive the handshakes it answers
   zmq::socket_t router;
+  zmq::socket_t monitor{native_context, zmq::socket_type::pair};  // the router's DISCONNECTED events
   SceneBundle scene;
   std::vector<std::uint8_t> blob;
   WorkPlaneSettings settings;

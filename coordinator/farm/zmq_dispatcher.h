@@ -42,6 +42,9 @@ struct WorkPlaneCounters {
   std::int64_t not_leased = 0, implausible = 0;
   // With a key: CURVE handshakes the ZAP handler refused (a client key that is not the farm's).
   std::int64_t handshakes_refused = 0;
+  // Connections ZeroMQ closed: a worker that left, or a peer whose frame was over the 16 MB
+  // limit (ZeroMQ does not say which).
+  std::int64_t connections_closed = 0;
   // Input refused in all: what a coordinator's heartbeat reports.
   std::int64_t refused() const { return malformed + foreign + not_leased + implausible + handshakes_refused; }
 };

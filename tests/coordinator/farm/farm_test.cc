@@ -374,11 +374,13 @@ class RawPeer {
     send("outcome", encode(to_wire(o, {"sda", plan, 0, now_utime()}, "raw-peer")));
   }
 
- private:
+  // Any two frames.
   void send(const char* type, const std::vector<std::uint8_t>& bytes) {
     const std::array<zmq::const_buffer, 2> frames{zmq::buffer(std::string_view(type)), zmq::buffer(bytes)};
     zmq::send_multipart(socket_, frames);
   }
+
+ private:
   zmq::socket_t socket_;
   std::string engine_;
 };
@@ -540,6 +542,32 @@ TEST(Farm, ABoundOnTheControlPlaneReachesRunningJobsAsTheirLiveBudget) {
   bound_thread.join();
   worker_thread.join();
   EXPECT_EQ(o.costs.weighted_swept_volume, 3.0);
+}
+
+TEST(Farm, AFrameOverTheSizeLimitClosesItsConnectionIsCountedAndTheFarmGoesOn) {
+  // Over TCP: inproc:// has no decoder, so no size limit. A 17 MB frame passes the 16 MB limit;
+  // ZeroMQ drops it with its connection, and the coordinator counts the closed connection.
+  const SceneBundle bundle = bundle_scene(kScene, load_scene(kScene));
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "tcp://127.0.0.1:*", bundle, {"sda", "plan-big"});
+  const Job job = first_of_three();
+  const Configuration child = without(job.configuration, job.active);
+  RawPeer big(context, dispatcher.endpoint(), "big");
+  big.send("outcome", std::vector<std::uint8_t>(17u << 20, 0x5a));
+  std::thread honest_thread([&] {
+    RawPeer honest(context, dispatcher.endpoint(), "honest");
+    const Job got = honest.next_job(bundle.hash);
+    honest.outcome(got.id, child, 1.25, "plan-big");
+  });
+  dispatcher.submit(job);
+  std::optional<Outcome> o;
+  for (int i = 0; i < 200 && (!o || dispatcher.counters().connections_closed == 0); ++i)  // at most 10 s
+    if (auto got = dispatcher.wait_any_for(0.05)) o = got;
+  honest_thread.join();
+  ASSERT_TRUE(o.has_value());
+  EXPECT_EQ(o->costs.weighted_swept_volume, 1.25);
+  EXPECT_EQ(dispatcher.counters().connections_closed, 1);
+  EXPECT_EQ(dispatcher.counters().outcomes, 1);
 }
 
 }  // namespace
