@@ -100,10 +100,13 @@ TEST(Farm, SyntheticPlanOverZeroMqEqualsTheEmbeddedPlan) {
 TEST(Farm, WithAFarmKeyOnlyWorkersHoldingItGetWork) {
   // CURVE over loopback TCP. Three workers cannot take part: one without a key, one with
   // another farm's, one with this farm's server key but a client key of its own (the ZAP
-  // handler refuses it). The plan is the embedded one, all of it done by the fourth.
+  // handler refuses it). They simulate with another seed, so their costs lie: had any of their
+  // outcomes been taken, the plan would not be the honest embedded one.
   const Scene scene = load_scene(kScene);
-  const SyntheticSimulator sim(77);
+  const SyntheticSimulator sim(77), liar(78);
   const Configuration root = synthetic_configuration(5);
+  ASSERT_NE(embedded(liar, scene, root).ranked.front().cost, embedded(sim, scene, root).ranked.front().cost)
+      << "the liars' plan must differ from the honest one for this test to tell them apart";
   const FarmKey key = generate_farm_key(), other = generate_farm_key();
   ZmqContext context;
   WorkPlaneSettings settings{"sda", "plan-k"};
@@ -121,7 +124,8 @@ TEST(Farm, WithAFarmKeyOnlyWorkersHoldingItGetWork) {
     s.scene_dir = std::filesystem::temp_directory_path() / ("sda-farm-key-test-" + std::to_string(::getpid()));
     s.request_interval = 0.1;
     s.key = k;
-    workers.push_back(std::make_unique<FarmWorker>(context, s, synthetic(77)));
+    workers.push_back(
+        std::make_unique<FarmWorker>(context, s, synthetic(k && k->client_secret == key.client_secret ? 77 : 78)));
   }
   std::atomic<bool> stop{false};
   std::vector<std::thread> threads;
@@ -133,6 +137,7 @@ TEST(Farm, WithAFarmKeyOnlyWorkersHoldingItGetWork) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(workers[i]->counters().jobs, 0) << "worker " << i;
   EXPECT_GT(workers[3]->counters().jobs, 0);
   EXPECT_EQ(dispatcher.counters().malformed, 0);
+  EXPECT_GE(dispatcher.counters().handshakes_refused, 1) << "the impostor's handshake was refused, and counted";
 }
 
 TEST(Farm, SimbodyPlanOverZeroMqEqualsTheEmbeddedPlan) {
@@ -200,6 +205,9 @@ class HangingOnce final : public Simulator {
 };
 
 TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
+  // The hanging worker's first job outlives its 0.5 s lease: it goes to the healthy worker,
+  // whose answer counts; the hanging worker's late answer (after 4 s) is a duplicate. The plan
+  // waits for that late answer before it ends, so the duplicate is seen, not just possible.
   const Scene scene = load_scene(kScene);
   const SyntheticSimulator sim(5);
   const Configuration root = synthetic_configuration(4);
@@ -212,6 +220,11 @@ TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
   const Plan farm = Planner(scene, dispatcher, PlannerSettings{}).plan(root);
   expect_same_plan(farm, embedded(sim, scene, root));
   EXPECT_GE(dispatcher.counters().requeued, 1);
+  for (int i = 0; i < 200 && dispatcher.counters().duplicates == 0; ++i) dispatcher.wait_any_for(0.05);  // ≤ 10 s
+  // While it hung, the hanging worker was given more jobs, each redone elsewhere too: however
+  // many, every outcome the plan used is the healthy worker's.
+  EXPECT_GE(dispatcher.counters().duplicates, 1) << "the hung job's late outcome";
+  EXPECT_EQ(healthy[0].outcomes_sent(), dispatcher.counters().outcomes) << "every used outcome is the healthy one's";
 }
 
 // Stops a job as exceeds_budget when its live budget is below its cost of 1.5, else finishes it.
@@ -327,10 +340,18 @@ TEST(Farm, JobsAWorkerLosesAreRedoneWhenItsRequestsDoNotListThem) {
 // A hand-driven worker on a DEALER socket: what a peer can send, frame by frame.
 class RawPeer {
  public:
+  // With `client_public`, a CURVE client of the server key `server_public`.
   RawPeer(ZmqContext& context, const std::string& endpoint, const std::string& id = "raw-peer",
-          std::string engine = "simbody")
+          std::string engine = "simbody", const std::string& client_public = "", const std::string& client_secret = "",
+          const std::string& server_public = "")
       : socket_(native(context), zmq::socket_type::dealer), engine_(std::move(engine)) {
     socket_.set(zmq::sockopt::routing_id, id);
+    socket_.set(zmq::sockopt::linger, 0);
+    if (!client_public.empty()) {
+      socket_.set(zmq::sockopt::curve_serverkey, server_public);
+      socket_.set(zmq::sockopt::curve_publickey, client_public);
+      socket_.set(zmq::sockopt::curve_secretkey, client_secret);
+    }
     socket_.connect(endpoint);
   }
   // Asks for one job, saying it holds the scene already.
@@ -466,6 +487,7 @@ TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
   ZmqDispatcher dispatcher(context, "inproc://farm-spoofed", bundle, {"sda", "plan-s"});
   const Job job = first_of_three();
   const Configuration child = without(job.configuration, job.active);
+  std::atomic<bool> refused_three{false};
   std::thread peers([&] {
     RawPeer leased(context, dispatcher.endpoint(), "leased");
     const Job got = leased.next_job(bundle.hash);
@@ -473,14 +495,22 @@ TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
     stranger.outcome(got.id, child, 1.1, "plan-s");
     leased.outcome(got.id, job.configuration, 1.2, "plan-s");  // the active object still in it
     leased.outcome(got.id, child, 0.5, "plan-s");              // c_w below 1 with passive objects
-    // Two sockets keep no order between them: give the stranger's frame time to arrive first,
-    // or it would count as a duplicate instead.
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // Two sockets keep no order between them: the truthful answer waits until the dispatcher
+    // has counted the other three, or the stranger's would count as a duplicate instead.
+    while (!refused_three) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     leased.outcome(got.id, child, 1.25, "plan-s");
   });
   dispatcher.submit(job);
-  const Outcome o = dispatcher.wait_any();
+  std::optional<Outcome> arrived;
+  for (int i = 0; i < 400 && !arrived; ++i) {  // at most 20 s
+    arrived = dispatcher.wait_any_for(0.05);
+    const WorkPlaneCounters seen = dispatcher.counters();
+    if (seen.not_leased + seen.implausible >= 3) refused_three = true;
+  }
+  refused_three = true;
   peers.join();
+  ASSERT_TRUE(arrived.has_value());
+  const Outcome o = *arrived;
   EXPECT_EQ(o.costs.weighted_swept_volume, 1.25);
   const WorkPlaneCounters c = dispatcher.counters();
   EXPECT_EQ(c.not_leased, 1);
@@ -554,20 +584,62 @@ TEST(Farm, AFrameOverTheSizeLimitClosesItsConnectionIsCountedAndTheFarmGoesOn) {
   const Configuration child = without(job.configuration, job.active);
   RawPeer big(context, dispatcher.endpoint(), "big");
   big.send("outcome", std::vector<std::uint8_t>(17u << 20, 0x5a));
+  std::atomic<bool> counted{false};
   std::thread honest_thread([&] {
     RawPeer honest(context, dispatcher.endpoint(), "honest");
     const Job got = honest.next_job(bundle.hash);
     honest.outcome(got.id, child, 1.25, "plan-big");
+    while (!counted) std::this_thread::sleep_for(std::chrono::milliseconds(5));  // its own close is not the one
   });
   dispatcher.submit(job);
   std::optional<Outcome> o;
   for (int i = 0; i < 200 && (!o || dispatcher.counters().connections_closed == 0); ++i)  // at most 10 s
     if (auto got = dispatcher.wait_any_for(0.05)) o = got;
+  const std::int64_t closed = dispatcher.counters().connections_closed;
+  counted = true;
   honest_thread.join();
   ASSERT_TRUE(o.has_value());
   EXPECT_EQ(o->costs.weighted_swept_volume, 1.25);
-  EXPECT_EQ(dispatcher.counters().connections_closed, 1);
+  EXPECT_EQ(closed, 1);
   EXPECT_EQ(dispatcher.counters().outcomes, 1);
+}
+
+TEST(Farm, WithAFarmKeyARawPeersOutcomeForALeasedJobIsRefusedAndCounted) {
+  // A peer that learnt a job id from the control plane answers it first over CURVE with its own
+  // client key: the ZAP handler refuses its handshake (counted), so its outcome never arrives,
+  // and the job's answer is the leased worker's.
+  const SceneBundle bundle = bundle_scene(kScene, load_scene(kScene));
+  const FarmKey key = generate_farm_key(), other = generate_farm_key();
+  ZmqContext context;
+  WorkPlaneSettings settings{"sda", "plan-kr"};
+  settings.key = key;
+  ZmqDispatcher dispatcher(context, "tcp://127.0.0.1:*", bundle, settings);
+  const Job job = first_of_three();
+  const Configuration child = without(job.configuration, job.active);
+  std::atomic<bool> stranger_refused{false};
+  std::thread peers([&] {
+    RawPeer leased(context, dispatcher.endpoint(), "leased", "simbody", key.client_public, key.client_secret,
+                   key.server_public);
+    const Job got = leased.next_job(bundle.hash);
+    RawPeer stranger(context, dispatcher.endpoint(), "stranger", "simbody", other.client_public, other.client_secret,
+                     key.server_public);
+    stranger.outcome(got.id, child, 9.0, "plan-kr");
+    while (!stranger_refused) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    leased.outcome(got.id, child, 1.25, "plan-kr");
+  });
+  dispatcher.submit(job);
+  std::optional<Outcome> o;
+  for (int i = 0; i < 400 && !o; ++i) {  // at most 20 s
+    o = dispatcher.wait_any_for(0.05);
+    if (dispatcher.counters().handshakes_refused > 0) stranger_refused = true;
+  }
+  stranger_refused = true;
+  peers.join();
+  ASSERT_TRUE(o.has_value());
+  EXPECT_EQ(o->costs.weighted_swept_volume, 1.25);
+  EXPECT_GE(dispatcher.counters().handshakes_refused, 1);
+  EXPECT_EQ(dispatcher.counters().outcomes, 1);
+  EXPECT_EQ(dispatcher.counters().not_leased, 0);  // it never got as far as the work plane
 }
 
 }  // namespace
