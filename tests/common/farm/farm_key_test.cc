@@ -134,7 +134,8 @@ TEST(MessageSeal, OnlyTheSameKeyOpensAnUnalteredMessageAndOnlyOnce) {
   EXPECT_EQ(receiver.open("SDA_BOUND", sealed.data(), sealed.size(), why), -1);  // the same bytes again
   EXPECT_EQ(why, SealRefusal::replayed);
   const auto second = sender.seal("SDA_BOUND", message);
-  EXPECT_THAT(receiver.open("SDA_PLAN", second.data(), second.size(), why), -1);  // the channel is in the tag
+  // The channel is in the tag: one of the same length, so that its name counts, not its length.
+  EXPECT_THAT(receiver.open("SDA_CACHE", second.data(), second.size(), why), -1);
   EXPECT_EQ(why, SealRefusal::wrong_key);
   auto altered = second;
   altered[20] ^= 1;  // in the message

@@ -30,15 +30,16 @@ TEST(FarmProcesses, WorkerDiscoversTheCoordinatorAndTheControlPlaneTellsAll) {
 
   std::mutex mutex;
   std::condition_variable arrived;
-  int cache_entries = 0, bounds = 0;
+  int cache_entries = 0;
+  std::vector<std::pair<double, double>> bounds;  // limit, best, as published (< 0: none yet)
   std::vector<std::string> summary_order;
   bus.subscribe<cache_entry_t>(kCacheChannel, [&](const cache_entry_t&) {
     std::lock_guard<std::mutex> lock(mutex);
     ++cache_entries;
   });
-  bus.subscribe<bound_t>(kBoundChannel, [&](const bound_t&) {
+  bus.subscribe<bound_t>(kBoundChannel, [&](const bound_t& m) {
     std::lock_guard<std::mutex> lock(mutex);
-    ++bounds;
+    bounds.push_back({m.limit, m.best});
   });
   bus.subscribe<plan_summary_t>(kPlanChannel, [&](const plan_summary_t& m) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -63,6 +64,7 @@ TEST(FarmProcesses, WorkerDiscoversTheCoordinatorAndTheControlPlaneTellsAll) {
     std::unique_lock<std::mutex> lock(mutex);
     ASSERT_TRUE(arrived.wait_for(lock, std::chrono::seconds(10), [&] { return !summary_order.empty(); }));
   }
+  ASSERT_EQ(plan.ranked.size(), 2u);  // top-K of 2: the bound a branch must beat is the second's cost
   stop = true;
   worker_thread.join();
 
@@ -75,7 +77,24 @@ TEST(FarmProcesses, WorkerDiscoversTheCoordinatorAndTheControlPlaneTellsAll) {
   EXPECT_EQ(worker.coordinators(), std::vector<std::string>{"inproc://farm-processes"});
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_EQ(cache_entries, plan.statistics.simulated);
-  EXPECT_GE(bounds, 1);
+  // Every bound is the K-th best cost when it was published: none (−1) until two sequences are
+  // known, then falling, and the last is the plan's second cost; `best` is the first's. A
+  // coordinator publishing the best cost as the limit would end on ranked[0]'s.
+  ASSERT_GE(bounds.size(), 2u);
+  EXPECT_LT(bounds.front().first, 0) << "the first sequence alone gives no K-th cost";
+  EXPECT_EQ(bounds.back().first, plan.ranked[1].cost);
+  EXPECT_EQ(bounds.back().second, plan.ranked[0].cost);
+  ASSERT_NE(plan.ranked[0].cost, plan.ranked[1].cost);
+  for (std::size_t i = 1; i < bounds.size(); ++i) {
+    if (bounds[i - 1].first >= 0) {
+      EXPECT_GE(bounds[i].first, 0) << "bound " << i;
+      EXPECT_LE(bounds[i].first, bounds[i - 1].first) << "bound " << i;
+    }
+    if (bounds[i].first >= 0) {
+      EXPECT_LE(bounds[i].second, bounds[i].first);
+    }
+    EXPECT_LE(bounds[i].second, bounds[i - 1].second);
+  }
   ASSERT_EQ(summary_order.size(), plan.ranked[0].order.size());
   for (std::size_t i = 0; i < summary_order.size(); ++i)
     EXPECT_EQ(summary_order[i], scene.objects[plan.ranked[0].order[i]].name);
