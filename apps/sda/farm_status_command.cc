@@ -73,6 +73,10 @@ int farm_status_command(const std::vector<std::string>& args) {
     const double until = start + (live && !vm.count("seconds") ? 86400 : seconds);
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
+    // Said once subscribed, so that a script can start a player (or a farm) after it, not a guess later.
+    std::cerr << "sda farm status: listening on " << bus.url() << " for "
+              << (until - start >= 86400 ? std::string("as long as it runs") : std::to_string(until - start) + " s")
+              << "\n";
     double next_draw = start + 1;
     while (!interrupted && seconds_now() < until) {
       bus.handle(static_cast<int>(std::clamp((std::min(until, next_draw) - seconds_now()) * 1000, 1.0, 100.0)));

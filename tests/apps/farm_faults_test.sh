@@ -63,8 +63,7 @@ first=$!
 pids+=($first)
 wait_for SDA_CACHE "$out/first.lcmlog" 4 || echo "no outcomes logged in time"
 kill -9 "$first"
-sleep 0.3  # let the logger write what it has
-kill -INT "$logger"
+kill -INT "$logger"  # it flushes what it has: the outcomes wait_for saw in the file already
 wait "$logger" 2>/dev/null
 check "killed: the first coordinator did not finish" "! grep -q '^best sequence' '$out/first.txt'"
 "${netns[@]}" "${coordinator_cmd[@]}" --warm-start "$out/first.lcmlog" --report "$out/second.json" > "$out/second.txt" 2> "$out/second-coordinator.txt"

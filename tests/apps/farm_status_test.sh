@@ -45,15 +45,23 @@ check "live: heartbeats at about 3 a second (3 senders, 1 Hz)" \
 check "live: the table names the plan and the channels" "grep -q 'container-6' '$out/live.txt' && grep -q 'SDA_PROGRESS' '$out/live.txt'"
 wait "$coordinator"
 check "the plan finished" "[ $? -eq 0 ]"
-sleep 2  # the workers' last heartbeats, and the final SDA_PLAN, reach the log
+plan_logged() { [ "$(logged SDA_PLAN "$out/farm.lcmlog")" -ge 1 ]; }
+wait_until 20 "the final SDA_PLAN in the log" plan_logged
+heartbeats_now=$(logged SDA_HEARTBEAT "$out/farm.lcmlog")
+more_heartbeats() { [ "$(logged SDA_HEARTBEAT "$out/farm.lcmlog")" -ge $((heartbeats_now + 4)) ]; }
+wait_until 20 "the workers' heartbeats after the plan" more_heartbeats
 for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
 wait 2>/dev/null
 pids=()
 
 # 2. Played back: the same farm, and sda replay's plan.
-"${netns[@]}" "$sda" farm status --lcm-url "$url" --seconds 5 --json > "$out/played.json" 2> "$out/played.err" &
+# Listened to for as long as the log plays at 10× speed, and a few seconds more: the plan took
+# its wall time, however loaded the machine was.
+wall=$(node -e 'console.log(JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).timings.wall_time)' "$out/plan.json" 2>/dev/null)
+window=$(awk -v w="${wall:-60}" 'BEGIN { printf "%.1f", w / 10 + 5 }')
+"${netns[@]}" "$sda" farm status --lcm-url "$url" --seconds "$window" --json > "$out/played.json" 2> "$out/played.err" &
 status=$!
-sleep 0.5
+wait_until 10 "farm status to listen" grep -q "listening" "$out/played.err"
 "${netns[@]}" lcm-logplayer --lcm-url="$url" --speed=10 "$out/farm.lcmlog" > /dev/null 2>&1
 wait "$status"
 code=$?

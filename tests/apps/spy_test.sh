@@ -16,20 +16,28 @@ netns=(ip netns exec "$ns")
 "${netns[@]}" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --threads 1 --worker-id spy-test-worker \
   > "$out/worker.txt" 2>&1 &
 pids+=($!)
-# Inside one X server: start the spy, wait for a few heartbeats, open the channel's message view,
-# take the screenshot.
+# Inside one X server: start the spy, wait until its channel list shows the heartbeat channel
+# (read back by OCR), open the channel's message view, and wait until it shows heartbeat_t's
+# fields. Conditions under deadlines, not sleeps.
 "${netns[@]}" env SDA_BUILD_DIR="$build" xvfb-run -a -s "-screen 0 1280x800x24" sh -c '
   "$1/scripts/spy" --lcm-url "$2" > "$3/spy.txt" 2>&1 &
   spy=$!
-  sleep 6
-  xdotool mousemove 80 27 click --repeat 2 --delay 100 1
-  sleep 3
-  import -window root "$3/screen.png"
+  shows() {  # shows TEXT: the screen, read by OCR, holds TEXT; the screenshot stays in screen.png
+    import -window root "$3/screen.png" 2> /dev/null &&
+      convert "$3/screen.png" -crop 650x280+0+0 -resize 300% -colorspace Gray "$3/view.png" 2> /dev/null &&
+      tesseract "$3/view.png" "$3/view" > /dev/null 2>&1 && grep -q "$1" "$3/view.txt"
+  }
+  deadline=$(($(date +%s) + 40))
+  until shows SDA_HEARTBEAT; do [ "$(date +%s)" -lt "$deadline" ] || break; done
+  for attempt in 1 2; do  # a double-click lost while the list redraws is given once more
+    xdotool mousemove 80 27 click --repeat 2 --delay 100 1
+    deadline=$(($(date +%s) + 10))
+    until shows threads; do [ "$(date +%s)" -lt "$deadline" ] || break; done
+    grep -q threads "$3/view.txt" 2> /dev/null && break
+  done
   kill $spy' sh "$root" "$url" "$out"
 check "the spy found our types" "grep -Eq 'Found 1[0-9] LCM types' '$out/spy.txt'"
 check "no Java error" "! grep -Eq 'Exception|Unrecognized option' '$out/spy.txt'"
-convert "$out/screen.png" -crop 650x280+0+0 -resize 300% -colorspace Gray "$out/view.png" 2> /dev/null
-tesseract "$out/view.png" "$out/view" > /dev/null 2>&1
 check "the message view shows heartbeat_t's fields" "grep -q 'threads' '$out/view.txt' && grep -q 'engine' '$out/view.txt'"
 check "a decoded field: the worker's id" "grep -q 'spy-test-worker' '$out/view.txt'"
 check "a decoded field: its engine" "grep -q 'simbody' '$out/view.txt'"

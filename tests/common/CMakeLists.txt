@@ -7,15 +7,15 @@ sda_add_test(common_test
     scene/scene_limits_test.cc
     scene/scene_loader_test.cc
   LIBS sda::common_scene
-  LABELS common)
+  LABELS common fast)
 
 # Robust planning's sampling, over a synthetic simulator: no physics engine.
 sda_add_test(common_search_test
   SOURCES search/sampling_simulator_test.cc
   LIBS sda::common_search
-  LABELS common)
+  LABELS common fast)
 
 sda_add_test(wire_test
   SOURCES farm/farm_key_test.cc farm/scene_bundle_test.cc farm/wire_test.cc farm/wire_schema_test.cc
   LIBS sda::common_farm
-  LABELS common farm)
+  LABELS common farm fast)

@@ -1,8 +1,8 @@
 # The search against exhaustive enumeration, on a synthetic simulator: links no physics engine.
 sda_add_test(coordinator_test
-  SOURCES search/planner_test.cc
+  SOURCES search/planner_test.cc search/pile_merge_test.cc
   LIBS sda::coordinator_search sda::worker_synthetic
-  LABELS coordinator)
+  LABELS coordinator fast)
 
 sda_add_test(coordinator_simbody_test
   SOURCES search/planner_simbody_test.cc
@@ -12,13 +12,13 @@ sda_add_test(coordinator_simbody_test
 sda_add_test(farm_test
   SOURCES farm/farm_test.cc farm/farm_process_test.cc farm/farm_watch_test.cc farm/hostile_input_test.cc farm/log_replay_test.cc
   LIBS sda::coordinator_farm sda::worker_farm sda::worker_simbody sda::worker_synthetic
-  LABELS coordinator farm)
+  LABELS coordinator farm fast)
 
 # The policies' choices: rules of thumb on a paper scene, greedy and the search on the synthetic simulator.
 sda_add_test(policy_test
   SOURCES policy/policy_test.cc
   LIBS sda::coordinator_policy sda::worker_synthetic
-  LABELS coordinator)
+  LABELS coordinator fast)
 
 # Closed-loop execution in a real MuJoCo world, and the harder scenes planned there.
 sda_add_test(closed_loop_test

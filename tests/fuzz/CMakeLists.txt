@@ -11,7 +11,7 @@ target_link_libraries(fuzz_seeds PRIVATE sda::options sda::common_farm)
 target_compile_definitions(fuzz_seeds PRIVATE SDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(SDA_FUZZ_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_test(NAME fuzz_seeds COMMAND fuzz_seeds ${SDA_FUZZ_SEEDS})
-set_tests_properties(fuzz_seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
+set_tests_properties(fuzz_seeds PROPERTIES LABELS "fuzz;fast" FIXTURES_SETUP fuzz_seeds)
 
 function(sda_add_fuzzer name)
   cmake_parse_arguments(ARG "" "MUTATIONS" "SOURCES;LIBS;CORPUS" ${ARGN})
@@ -22,7 +22,7 @@ function(sda_add_fuzzer name)
   else()
     add_executable(${name} ${ARG_SOURCES} replay_main.cc)
     add_test(NAME ${name} COMMAND ${name} --mutations ${ARG_MUTATIONS} ${ARG_CORPUS})
-    set_tests_properties(${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
+    set_tests_properties(${name} PROPERTIES LABELS "fuzz;fast" FIXTURES_REQUIRED fuzz_seeds
                          ENVIRONMENT "LCM_DEFAULT_URL=memq://")
   endif()
   target_link_libraries(${name} PRIVATE sda::options ${ARG_LIBS})

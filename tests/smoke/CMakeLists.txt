@@ -7,4 +7,4 @@ sda_add_test(smoke_test
     simbody_smoke_test.cc
     zmq_smoke_test.cc
   LIBS sda::common_scene sda::lcmtypes SimTKsimbody SimTKmath SimTKcommon cppzmq assimp::assimp CGAL::CGAL
-  LABELS smoke)
+  LABELS smoke fast)

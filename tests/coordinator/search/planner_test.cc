@@ -460,10 +460,13 @@ TEST(Planner, ATimeLimitStopsTheSearchAndSaysSo) {
   settings.mode = SearchMode::paper;
   EXPECT_EQ(plan_with(sim, root, settings, 2).lower_bound, 0.0);
   EXPECT_GT(plan.statistics.unexplored, 0);
-  EXPECT_TRUE(std::isinf(plan.gap()) || plan.gap() >= 0);
+  // Stopped before any sequence: none is known, so the gap is unknown (infinite), not 0.
+  EXPECT_TRUE(plan.ranked.empty());
+  EXPECT_TRUE(std::isinf(plan.gap()));
 }
 
 TEST(Planner, AnInterruptStopsTheSearchWithTheBestSoFar) {
+  int interrupted = 0;
   for (int instance = 0; instance < 20; ++instance) {
     const SyntheticSimulator sim(6100 + instance, 0.05);
     const Configuration root = synthetic_configuration(6);
@@ -482,11 +485,19 @@ TEST(Planner, AnInterruptStopsTheSearchWithTheBestSoFar) {
     const auto exhaustive = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 1);
     expect_valid_certificate(plan, exhaustive, 6);
     if (interrupt) {
+      ++interrupted;
       EXPECT_EQ(plan.status, PlanStatus::interrupted);
-      EXPECT_FALSE(plan.ranked.empty());
-      EXPECT_GE(plan.gap(), 0);
+      ASSERT_FALSE(plan.ranked.empty());
+      ASSERT_FALSE(exhaustive.empty());
+      // The best so far with a proven bound below it, and at most the true optimum.
+      EXPECT_LE(plan.lower_bound, exhaustive.front().cost);
+      EXPECT_GE(plan.ranked.front().cost, exhaustive.front().cost);
+    } else {
+      EXPECT_EQ(plan.status, PlanStatus::optimal);  // ended before the interrupt came
     }
   }
+  // 6 objects have 1,237 nodes: most searches pass 40 simulations with a sequence known.
+  EXPECT_GE(interrupted, 15) << "too few instances were interrupted for this test to say anything";
 }
 
 TEST(Planner, AWarmStartReusesEveryPreloadedOutcomeAndSimulatesTheRest) {
