@@ -18,6 +18,7 @@ add_subdirectory(worker)
 add_subdirectory(coordinator)
 add_subdirectory(fuzz)
 add_subdirectory(tools)
+add_subdirectory(apps)
 
 add_test(NAME sda_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/sda_cli_test.sh $<TARGET_FILE:sda> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sda_cli PROPERTIES LABELS apps ENVIRONMENT "LCM_DEFAULT_URL=memq://")

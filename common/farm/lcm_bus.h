@@ -79,7 +79,7 @@ class LcmBus {
       const std::uint8_t* bytes = data.data();
       long size = static_cast<long>(data.size());
       if (seal_) {
-        SealRefusal why;
+        SealRefusal why = SealRefusal::none;
         size = seal_->open(channel, bytes, data.size(), why);
         if (size < 0) {
           ++refused_[static_cast<int>(why)];

@@ -56,8 +56,15 @@ expect plan-report-json 0 '"order": \[' -- cat "$report"
 expect plan-report-versions 0 '"simbody": "3.7' -- cat "$report"
 expect plan-report-engine 0 '"engine": "simbody"' -- cat "$report"
 both="$(mktemp)"
-expect plan-both-engines 0 "engines: simbody and mujoco disagreed on [0-9]+ of [0-9]+ removals" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --engine both --report "$both"
+both_out="$(mktemp)"
+"$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 2 --engine both --report "$both" > "$both_out" 2>&1
+expect plan-both-engines 0 "engines: simbody and mujoco disagreed on [0-9]+ of [1-9][0-9]* removals" -- cat "$both_out"
 expect plan-both-report 0 '"engine": "both"' -- cat "$both"
+# The summary's counts are the report's: removals simulated on both, and those they disagreed on.
+both_counts=$(node -e 'const e = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).engines;
+  console.log("disagreed on " + e.disagreed + " of " + e.simulated + " removals")' "$both" 2>/dev/null)
+expect plan-both-counts-agree 0 "engines: simbody and mujoco ${both_counts:-no report}" -- cat "$both_out"
+rm -f "$both_out"
 expect plan-both-report-engines 0 '"disagreed": [0-9]+' -- cat "$both"
 expect plan-both-mujoco-settings 0 '"mujoco_timestep_s": 0.001' -- cat "$both"
 rm -f "$both"

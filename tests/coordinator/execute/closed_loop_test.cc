@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "common/scene/scene_loader.h"
+#include "common/search/job.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "worker/engines/engines.h"
@@ -101,6 +102,45 @@ TEST_F(Stack, GreedyFindsTheTopDownOrderItself) {
   ASSERT_TRUE(run.emptied);
   EXPECT_EQ(run.steps[0].removed, 2);  // the only removal that drops nothing
   EXPECT_EQ(run.events, 0);
+}
+
+// A pillar (0.08 × 0.08 × 0.5 m) stands behind a 0.3 m carton, its foot on the floor and its
+// face on the carton's top back edge, leaning 15° towards the opening. Worked out for the
+// pose: tilted by −15° about y, its lowest corner is 0.2518 m below its centre and its front
+// face meets the edge (0.55, 0.3) 0.3106 m up from that corner, so the centre sits at
+// (0.6043, 0.2518). Leaning on the edge it needs floor friction of only 0.08 (the edge bears
+// 0.084 of its weight: gravity's arm 0.026 m over the face's 0.3106 m). With the carton gone
+// it pivots on its foot and lies down on the floor inside the container: its centre falls from
+// 0.25 m to 0.04 m (past the 5 cm of a fall), and it turns through about 75° (past the 30° of
+// a tip), and it stays in the workspace (it reaches x ≈ 0.13, the workspace starts at −0.5).
+constexpr const char* kLeaningPillar = R"(name: leaning-pillar
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -0.9}}
+workspace: {min: [-0.5, -0.8, -0.02], max: [0.95, 0.8, 1.5]}
+access: {direction: [-1, 0, 0]}
+gripper: {box: {size: [0.04, 0.16, 0.10]}, speed: 0.25}
+objects:
+  - {name: carton, box: {size: [0.30, 0.30, 0.30]}, mass: 4.0, pose: {xyz: [0.40, 0, 0.15]}}
+  - {name: pillar, box: {size: [0.08, 0.08, 0.50]}, mass: 1.0, pose: {xyz: [0.6043, 0, 0.2518], rpy_deg: [0, -15, 0]}}
+)";
+
+TEST(LeaningPillar, TakingTheCartonItLeansOnTopplesItInsideTheContainerAndItCountsAsTippedAndFallen) {
+  const Scene scene = parse_scene(kLeaningPillar, "leaning_pillar.yaml", SDA_TEST_DATA_DIR);
+  const std::unique_ptr<EngineSimulator> world = make_simulator(EngineKind::mujoco, scene);
+  const Outcome settled = world->settle(perceived_configuration(scene));
+  ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
+  ExecutionSettings settings;
+  settings.planner.engine = EngineKind::mujoco;
+  FixedOrder carton_first({0, 1});
+  const Execution run = execute(scene, settled.child, *world, carton_first, settings);
+  ASSERT_FALSE(run.steps.empty());
+  const ExecutedStep& first = run.steps.front();
+  ASSERT_EQ(first.removed, 0) << (first.attempts.empty() ? "" : first.attempts.front().message);
+  EXPECT_TRUE(first.dropped.empty()) << "the pillar must stay in the workspace for this test";
+  EXPECT_EQ(first.tipped, std::vector<int>{1});
+  EXPECT_EQ(first.fell, std::vector<int>{1});
+  EXPECT_EQ(first.events, 1);  // one object, fallen and tipped, is one event
 }
 
 }  // namespace

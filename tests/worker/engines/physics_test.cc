@@ -502,22 +502,24 @@ TEST_P(Physics, ShortCanStandsOnASlopeWhereATallOneTips) {
 }
 
 TEST_P(Physics, MeshObjectsTouchAndRest) {
-  if (engine() == EngineKind::mujoco)
-    GTEST_SKIP() << "MuJoCo 2.2 meets a mesh and a box (or two meshes) at one contact point, so a mesh "
-                    "carton on a box rocks and never rests (docs/physics-validation.md#engine-specific-tests)";
-  // A mesh carton (the unit cube file scaled to 0.2 m) on a box carton rests where it is put and
-  // leaves when taken: mesh–mesh and mesh–plane contact both carry load.
-  const Scene scene = scene_text(kFloorScene + R"(
+  // A mesh carton (the unit cube file scaled to 0.2 m) rests where it is put and leaves when
+  // taken. On Simbody it sits on a box carton: mesh–mesh and mesh–plane contact both carry load.
+  // MuJoCo 2.2 meets a mesh and a box (or two meshes) at one contact point, so a mesh carton on
+  // a box rocks and never rests (docs/physics-validation.md#engine-specific-tests): there it
+  // stands on the floor beside the box, mesh–plane contact alone, its centre at half its size.
+  const bool on_box = engine() == EngineKind::simbody;
+  const double z = on_box ? 0.4 : 0.1;  // [m] the base's top (0.3) or the floor, plus 0.1
+  const Scene scene = scene_text(kFloorScene + std::string(R"(
   - {name: base, box: {size: [0.3, 0.3, 0.3]}, mass: 3, pose: {xyz: [0.6, 0, 0.15]}}
-  - {name: top, mesh: {file: unit_cube.stl, scale: 0.2}, mass: 1, pose: {xyz: [0.6, 0, 0.4]}}
-)");
+  - {name: top, mesh: {file: unit_cube.stl, scale: 0.2}, mass: 1, pose: {xyz: [)") +
+                                 (on_box ? "0.6, 0, 0.4" : "0.6, 0.4, 0.1") + "]}}\n");
   const auto simulator = make(scene);
   const Outcome rest = simulator->settle(perceived_configuration(scene));
   ASSERT_EQ(rest.status, OutcomeStatus::ok) << rest.message;
-  EXPECT_LT(std::abs(rest.child.poses[1].position.z() - 0.4), 0.005);  // held up by the base
+  EXPECT_LT(std::abs(rest.child.poses[1].position.z() - z), 0.005);  // held up where it was put
   const Outcome out = remove(scene, "top");
   ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
-  EXPECT_LT(out.costs.weighted_swept_volume, 1.002);  // measured 1.0000: the base is left alone
+  EXPECT_LT(out.costs.weighted_swept_volume, 1.002);  // the base is left alone
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Removal, testing::ValuesIn(kAllEngineKinds), engine_name);

@@ -1,0 +1,38 @@
+// Tests apps/cli/plan_run.h's plan_root with --piles on real Simbody: piles that a simulation
+// shows to be joined are planned whole, and the note says why.
+#include "apps/cli/plan_run.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "apps/cli/planner_flags.h"
+#include "apps/cli/scene_arguments.h"
+
+namespace sda::cli {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(PlanRoot, PilesThatASimulationJoinsArePlannedWholeAndTheNoteSaysWhy) {
+  // The cube is a pile of its own by the influence sets, but pulling the box drags the panel
+  // within reach of it (IndependentPiles.ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate):
+  // the pile plans are thrown away, and the plan is the whole scene's.
+  const std::string file = std::string(SDA_TEST_DATA_DIR) + "/panel_past_cube.yaml";
+  boost::program_options::options_description options;
+  PlannerFlags flags;
+  add_planner_flags(options, flags);
+  const auto vm = parse_scene_arguments({file, "--piles"}, options);
+  const PlanRun run(file, vm, flags);
+  ASSERT_TRUE(run.piles);
+  const Outcome settled = run.settle_root();
+  std::string note;
+  const Plan plan = plan_root(run, settled.child, 2, {}, note);
+  EXPECT_THAT(note, HasSubstr("piles: planned whole, since"));
+  EXPECT_THAT(note, HasSubstr("within reach of 'cube'"));
+  EXPECT_TRUE(plan.piles.empty()) << "planned by piles after all";
+  ASSERT_FALSE(plan.ranked.empty());
+  EXPECT_EQ(plan.ranked.front().order.size(), 3u);
+}
+
+}  // namespace
+}  // namespace sda::cli
