@@ -6,9 +6,13 @@ function(sda_add_test name)
   target_link_libraries(${name} PRIVATE sda::options GTest::gtest_main GTest::gmock ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE SDA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                              SDA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Discovery writes its properties out unquoted, so a list of labels would become one label
+  # and a stray argument. One word instead, "coordinator-farm-fast": ctest -L takes a regular
+  # expression, so `-L farm` and `-L fast` both find it.
+  string(REPLACE ";" "-" labels "${ARG_LABELS}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES ENVIRONMENT "LCM_DEFAULT_URL=memq://" LABELS "${ARG_LABELS}"
+    PROPERTIES ENVIRONMENT "LCM_DEFAULT_URL=memq://" LABELS "${labels}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

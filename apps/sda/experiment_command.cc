@@ -59,6 +59,11 @@ ExperimentRun run_once(const PlanRun& setup, JobDispatcher& dispatcher, std::uin
   const double steps = static_cast<double>(scene.objects.size()) - 1;
   if (plan.ranked.empty()) {
     r.message = "every removal order has an infinite-cost step";
+    if (plan.partial && !plan.partial->taken.order.empty()) {
+      r.message += "; the most that can be taken out is " + std::to_string(plan.partial->taken.order.size()) + " of " +
+                   std::to_string(scene.objects.size()) + ":";
+      for (const std::string& name : names_of(scene, plan.partial->taken.order)) r.message += " " + name;
+    }
     return r;
   }
   r.planned = true;
@@ -157,13 +162,17 @@ int experiment_command(const std::vector<std::string>& args) {
     const std::filesystem::path dir(out_dir);
     const std::string table = table1_markdown(names, results);
     const auto& s = setups.front()->settings;
-    std::vector<std::pair<std::string, std::string>> recorded = {
-        {"runs", std::to_string(runs)},           {"pose_noise", flags.pose_noise},
-        {"seed", std::to_string(flags.seed)},     {"samples", std::to_string(s.sampling.samples)},
-        {"statistic", flags.statistic},           {"search", flags.search},
-        {"cost", std::string(to_string(s.cost))}, {"top_k", std::to_string(s.top_k)},
-        {"workers", std::to_string(workers)},     {"engine", setups.front()->engine_name()},
-        {"resolution", std::to_string(s.resolution)}};
+    std::vector<std::pair<std::string, std::string>> recorded = {{"runs", std::to_string(runs)},
+                                                                 {"pose_noise", flags.pose_noise},
+                                                                 {"seed", std::to_string(flags.seed)},
+                                                                 {"samples", std::to_string(s.sampling.samples)},
+                                                                 {"statistic", flags.statistic},
+                                                                 {"search", flags.search},
+                                                                 {"cost", std::string(to_string(s.cost))},
+                                                                 {"top_k", std::to_string(s.top_k)},
+                                                                 {"workers", std::to_string(workers)},
+                                                                 {"engine", setups.front()->engine_name()},
+                                                                 {"resolution", std::to_string(s.resolution)}};
     for (const auto& [name, value] : setups.front()->settings_table()) {
       char text[32];
       std::snprintf(text, sizeof text, "%.17g", value);
@@ -178,8 +187,9 @@ int experiment_command(const std::vector<std::string>& args) {
       const std::filesystem::path svg = dir / ("histogram_" + file_name(name) + ".svg");
       write_text_file(svg, histogram_svg(name, results));
       const auto [first, share] = first_action_share(name, results);
-      std::printf("%s: most frequent first-ranked sequence in %.0f%% of planned runs, first removal %s in %.0f%% (%s)\n",
-                  name.c_str(), 100 * modal_share(name, results), first.c_str(), 100 * share, svg.c_str());
+      std::printf(
+          "%s: most frequent first-ranked sequence in %.0f%% of planned runs, first removal %s in %.0f%% (%s)\n",
+          name.c_str(), 100 * modal_share(name, results), first.c_str(), 100 * share, svg.c_str());
     }
     std::cout << "wrote " << (dir / "table1.md").string() << ", runs.csv, experiment.json\n";
     return kExitOk;

@@ -120,6 +120,9 @@ class Search final : public Policy {
     if (!plan.ranked.empty()) {
       d.order = plan.ranked.front().order;
       d.preference.push_back(d.order.front());
+    } else if (plan.partial && !plan.partial->taken.order.empty()) {
+      // No order avoids an infinite step: the one that takes out the most, least damaged, first.
+      d.preference.push_back(plan.partial->taken.order.front());
     }
     for (const auto& [cost, object] : firsts)
       if (std::find(d.preference.begin(), d.preference.end(), object) == d.preference.end())

@@ -140,9 +140,33 @@ void print_sequence(const Scene& scene, const PlannerSettings& settings, const R
   }
 }
 
+void print_partial(const Scene& scene, const PlannerSettings& settings, const PartialPlan& partial, std::ostream& out) {
+  const RankedSequence& taken = partial.taken;
+  const std::size_t all = taken.order.size() + partial.left.size();
+  char line[256];
+  if (taken.order.empty()) {
+    out << "no object can be taken out first; why each cannot:\n";
+  } else {
+    std::snprintf(line, sizeof line, ": %zu of %zu, cost %.4f\n", taken.order.size(), all, taken.cost);
+    out << "the most that can be taken out " << names(scene, taken.order) << line;
+    for (std::size_t i = 0; i < taken.steps.size(); ++i) {
+      const PlanStep& st = taken.steps[i];
+      std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)\n", i + 1,
+                    scene.objects[st.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), st.cost,
+                    std::string(to_string(st.outcome.status)).c_str(), st.outcome.grasp.c_str());
+      out << line;
+    }
+    out << "left, and why each cannot be taken next:\n";
+  }
+  for (const PartialPlan::Left& l : partial.left)
+    out << "  " << scene.objects[l.object].name << "  " << to_string(l.status) << (l.message.empty() ? "" : ": ")
+        << l.message << "\n";
+}
+
 void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out) {
   if (plan.ranked.empty()) {
     out << "no removal order of " << scene.name << " avoids an infinite-cost step\n";
+    if (plan.partial) print_partial(scene, settings, *plan.partial, out);
   } else {
     print_sequence(scene, settings, plan.ranked[0], "best sequence", out);
     for (std::size_t r = 1; r < plan.ranked.size(); ++r)
@@ -253,6 +277,17 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
                       {"mean_cost_per_node", seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0.0},
                       {"steps", steps}});
   }
+  json partial = nullptr;  // the most that can be taken out, when no order avoids an infinite step
+  if (plan.partial) {
+    json order = json::array(), steps = json::array(), left = json::array();
+    for (int i : plan.partial->taken.order) order.push_back(scene.objects[i].name);
+    for (const auto& st : plan.partial->taken.steps) steps.push_back(step_json(scene, st));
+    for (const PartialPlan::Left& l : plan.partial->left)
+      left.push_back({{"object", scene.objects[l.object].name},
+                      {"status", std::string(to_string(l.status))},
+                      {"message", l.message}});
+    partial = {{"order", order}, {"cost", plan.partial->taken.cost}, {"steps", steps}, {"left", left}};
+  }
   const SearchStatistics& s = plan.statistics;
   const json statistics = statistics_json(s);
   json report = {
@@ -295,6 +330,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"settle_simulated_time", context.settle.stats.simulated_time},
         {"settle_wall_time", context.settle.stats.wall_time}}},
       {"ranked", ranked},
+      {"partial", partial},
       {"termination",
        {{"status", std::string(to_string(plan.status))},
         {"lower_bound", std::isfinite(plan.lower_bound) ? json(plan.lower_bound) : json(nullptr)},

@@ -107,6 +107,7 @@ class Search {
     plan.lower_bound = status == PlanStatus::optimal ? best() : stopped_lower_bound_;
     stats_.unexplored = std::max<std::int64_t>(0, stats_.full_tree - stats_.nodes_accounted());
     plan.ranked = ranked_;
+    if (ranked_.empty()) plan.partial = partial_;
     stats_.cache_entries = static_cast<std::int64_t>(cache_.size());
     stats_.warm_start_entries = static_cast<std::int64_t>(warm_start_.size());
     stats_.warm_start_reused = static_cast<std::int64_t>(warm_start_used_.size());
@@ -183,6 +184,27 @@ class Search {
       obtain(node, c);
       visit(node, c);
     }
+    if (std::all_of(order.begin(), order.end(), [](const Child* c) { return has_infinite_cost(c->outcome.status); }))
+      dead_end(node, order);
+  }
+
+  // A node none of whose removals can be done: the end of a partial plan. The longest is kept,
+  // then the cheapest, then the least by object indices, so that any number of simulators
+  // keeps the same one.
+  void dead_end(const Node& node, const std::vector<Child*>& children) {
+    if (partial_) {
+      const RankedSequence& kept = partial_->taken;
+      const bool better = node.removed.size() != kept.order.size() ? node.removed.size() > kept.order.size()
+                          : node.cost != kept.cost                 ? node.cost < kept.cost
+                                                                   : node.removed < kept.order;
+      if (!better) return;
+    }
+    PartialPlan p;
+    p.taken = {node.removed, node.cost, node.steps};
+    for (int object : node.configuration.objects)
+      for (const Child* c : children)
+        if (c->active == object) p.left.push_back({object, c->outcome.status, c->outcome.message});
+    partial_ = std::move(p);
   }
 
   // A step's cost, on the grid. A volume cost of a step with passive objects stays at least 1,
@@ -616,6 +638,7 @@ class Search {
   std::vector<TreeNode> tree_;
   std::int64_t tree_nodes_left_out_ = 0;
   std::vector<RankedSequence> ranked_;
+  std::optional<PartialPlan> partial_;       // the best dead end so far (dead_end())
   std::map<std::int64_t, Outcome> arrived_;  // outcomes received, not yet consumed
   // Speculation (speculate()): the nodes it may expand next, the jobs it asked for by exact
   // (configuration, active), the nodes it expanded, and its jobs whose subtree the search left.

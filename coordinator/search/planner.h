@@ -13,6 +13,8 @@
 #include <atomic>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "common/scene/scene.h"
@@ -49,9 +51,9 @@ struct PlannerSettings {
   bool use_cache = true;
   SimilarityTolerance tolerance;
   bool record_trajectories = false;
-  bool local = false;         // ask for locality in every job (Job::local)
+  bool local = false;                       // ask for locality in every job (Job::local)
   EngineKind engine = EngineKind::simbody;  // every job's (Job::engine)
-  SamplingSettings sampling;  // robust planning: each node's cost is a statistic over K samples
+  SamplingSettings sampling;                // robust planning: each node's cost is a statistic over K samples
   // Termination. The search stops when the best sequence is within `gap` of the proven lower
   // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or
   // once *interrupt (borrowed, may be null) is true. The gap speaks of the best sequence only.
@@ -100,10 +102,23 @@ struct TreeNode {
   double cost = 0;  // this step's cost; infinite for failures and unsimulated cuts
 };
 
+// What can still be done when no removal order avoids an infinite-cost step: the longest
+// order of finite steps, then the cheapest, then the least by object indices (as ranked
+// sequences tie); and for each object left, why removing it next cannot be done.
+struct PartialPlan {
+  RankedSequence taken;  // the finite steps, first removed first; empty when none is possible
+  struct Left {
+    int object = -1;                           // index into Scene::objects
+    OutcomeStatus status = OutcomeStatus::ok;  // of removing it next, after `taken`
+    std::string message;
+  };
+  std::vector<Left> left;  // every object still there, in the configuration's order
+};
+
 struct Plan {
-  std::vector<RankedSequence> ranked;  // finite sequences, best first, at most top_k
-  std::vector<TreeNode> tree;          // the nodes the search reached, in the order it did, up to
-                                       // the settings' max_tree_nodes
+  std::vector<RankedSequence> ranked;    // finite sequences, best first, at most top_k
+  std::vector<TreeNode> tree;            // the nodes the search reached, in the order it did, up to
+                                         // the settings' max_tree_nodes
   std::int64_t tree_nodes_left_out = 0;  // reached beyond that
   SearchStatistics statistics;
   double wall_time = 0;               // [s]
@@ -114,6 +129,9 @@ struct Plan {
   double lower_bound = 0;
   // Planned by independent piles: each pile's objects; empty when planned whole.
   std::vector<std::vector<int>> piles;
+  // When `ranked` is empty: the most the search found that can be taken out, and what stops
+  // the rest (the best so far if it stopped early).
+  std::optional<PartialPlan> partial;
   // (best − lower bound) / best: 0 when optimal, infinity while no sequence is known.
   double gap() const;
 };

@@ -101,6 +101,17 @@ expect generate 0 "container-4-seed3, 4 objects, [0-9]+ leaning, [0-9]+ tipped, 
 "$sda" scene generate --objects 4 --seed 3 -o "$gen/b.yaml" >/dev/null 2>&1
 expect generate-repeats 0 "" -- cmp "$gen/a.yaml" "$gen/b.yaml"
 expect generate-loads 0 "^OK$" -- "$sda" scene check "$gen/a.yaml"
+# A pile that no order empties (measured: cartons 3–5 blocked past 250 N whatever comes first):
+# the plan says how much can be taken out, and why each object left cannot be.
+"$sda" scene generate --objects 5 --seed 5 -o "$gen/stuck.yaml" >/dev/null 2>&1
+stuck_out="$(mktemp)"
+"$sda" plan "$gen/stuck.yaml" --engine mujoco --report "$gen/stuck.json" > "$stuck_out" 2>&1
+echo "exit $?" >> "$stuck_out"
+expect partial-plan 0 "the most that can be taken out .*: [1-4] of 5, cost" -- cat "$stuck_out"
+expect partial-left 0 "^  carton[0-9]  (gripper_blocked|out_of_workspace|active_moved|planning_failure)" -- cat "$stuck_out"
+expect partial-exit 0 "^exit 1$" -- cat "$stuck_out"
+expect partial-report 0 '"left": \[' -- cat "$gen/stuck.json"
+rm -f "$stuck_out"
 expect generate-shelf 0 "shelf-3-seed1, 3 objects" -- "$sda" scene generate --kind shelf --objects 3 --seed 1 --mix cans -o "$gen/s.yaml"
 expect generate-bad-kind 2 "--kind must be container or shelf, not 'pallet'" -- "$sda" scene generate --kind pallet -o "$gen/x.yaml"
 expect generate-bad-mix 2 "--mix: unknown kind 'bottles'" -- "$sda" scene generate --mix cans,bottles -o "$gen/x.yaml"

@@ -20,12 +20,13 @@ pids+=($!)
 # (read back by OCR), open the channel's message view, and wait until it shows heartbeat_t's
 # fields. Conditions under deadlines, not sleeps.
 "${netns[@]}" env SDA_BUILD_DIR="$build" xvfb-run -a -s "-screen 0 1280x800x24" sh -c '
-  "$1/scripts/spy" --lcm-url "$2" > "$3/spy.txt" 2>&1 &
+  root="$1" url="$2" out="$3"
+  "$root/scripts/spy" --lcm-url "$url" > "$out/spy.txt" 2>&1 &
   spy=$!
   shows() {  # shows TEXT: the screen, read by OCR, holds TEXT; the screenshot stays in screen.png
-    import -window root "$3/screen.png" 2> /dev/null &&
-      convert "$3/screen.png" -crop 650x280+0+0 -resize 300% -colorspace Gray "$3/view.png" 2> /dev/null &&
-      tesseract "$3/view.png" "$3/view" > /dev/null 2>&1 && grep -q "$1" "$3/view.txt"
+    import -window root "$out/screen.png" 2> /dev/null &&
+      convert "$out/screen.png" -crop 650x280+0+0 -resize 300% -colorspace Gray "$out/view.png" 2> /dev/null &&
+      tesseract "$out/view.png" "$out/view" > /dev/null 2>&1 && grep -q "$1" "$out/view.txt"
   }
   deadline=$(($(date +%s) + 40))
   until shows SDA_HEARTBEAT; do [ "$(date +%s)" -lt "$deadline" ] || break; done
@@ -33,7 +34,7 @@ pids+=($!)
     xdotool mousemove 80 27 click --repeat 2 --delay 100 1
     deadline=$(($(date +%s) + 10))
     until shows threads; do [ "$(date +%s)" -lt "$deadline" ] || break; done
-    grep -q threads "$3/view.txt" 2> /dev/null && break
+    grep -q threads "$out/view.txt" 2> /dev/null && break
   done
   kill $spy' sh "$root" "$url" "$out"
 check "the spy found our types" "grep -Eq 'Found 1[0-9] LCM types' '$out/spy.txt'"

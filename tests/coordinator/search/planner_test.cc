@@ -540,6 +540,81 @@ TEST(Planner, NoFiniteSequenceGivesAnEmptyPlan) {
   EXPECT_TRUE(plan.ranked.empty());
   expect_adds_up(plan.statistics, 4);
   EXPECT_EQ(plan.statistics.simulated, 4);  // the root's children fail: nothing below is tried
+  // Nothing can be taken out, and each object says why.
+  ASSERT_TRUE(plan.partial.has_value());
+  EXPECT_TRUE(plan.partial->taken.order.empty());
+  ASSERT_EQ(plan.partial->left.size(), 4u);
+  for (const auto& l : plan.partial->left) EXPECT_TRUE(has_infinite_cost(l.status)) << l.object;
+}
+
+// The longest prefix of finite steps over every order, then the cheapest, then the least by
+// object indices; and the outcome of removing each object left next. By enumeration, as above.
+struct Prefix {
+  std::vector<int> order;
+  double cost = 0;
+  Configuration end;  // the configuration it leaves
+  bool better_than(const Prefix& o) const {
+    if (order.size() != o.order.size()) return order.size() > o.order.size();
+    return cost != o.cost ? cost < o.cost : order < o.order;
+  }
+};
+
+void longest_prefix(const Simulator& sim, const Configuration& c, const Prefix& path, Prefix& best, bool& complete) {
+  if (c.objects.size() == 1) {
+    complete = true;
+    return;
+  }
+  bool extended = false;
+  for (int active : c.objects) {
+    Job job;
+    job.configuration = c;
+    job.active = active;
+    const Outcome o = sim.simulate(job);
+    if (has_infinite_cost(o.status)) continue;
+    extended = true;
+    Prefix next = path;
+    next.order.push_back(active);
+    next.cost += o.cost(CostKind::weighted_swept_volume);
+    next.end = o.child;
+    longest_prefix(sim, o.child, next, best, complete);
+  }
+  if (!extended && (best.end.objects.empty() || path.better_than(best))) best = path;
+}
+
+TEST(Planner, WithNoFiniteOrderThePlanTakesOutTheMostItCanAndSaysWhatStopsTheRest) {
+  int instances = 0, taken_some = 0;
+  for (int instance = 0; instance < 300 && instances < 40; ++instance) {
+    const SyntheticSimulator sim(9100 + instance, 0.65);
+    const Configuration root = synthetic_configuration(5);
+    Prefix best, start;
+    start.end = root;
+    bool complete = false;
+    longest_prefix(sim, root, start, best, complete);
+    if (complete) continue;  // some order avoids every failure: ranked, not partial
+    ++instances;
+    taken_some += best.order.size() >= 2;
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    for (const SearchMode mode : {SearchMode::best, SearchMode::paper})
+      for (const int threads : {1, 3}) {
+        PlannerSettings settings;
+        settings.mode = mode;
+        const Plan plan = plan_with(sim, root, settings, threads);
+        ASSERT_TRUE(plan.ranked.empty());
+        ASSERT_TRUE(plan.partial.has_value());
+        EXPECT_EQ(plan.partial->taken.order, best.order);
+        EXPECT_DOUBLE_EQ(plan.partial->taken.cost, best.cost);
+        ASSERT_EQ(plan.partial->left.size(), best.end.objects.size());
+        for (std::size_t i = 0; i < best.end.objects.size(); ++i) {
+          Job job;
+          job.configuration = best.end;
+          job.active = best.end.objects[i];
+          EXPECT_EQ(plan.partial->left[i].object, job.active);
+          EXPECT_EQ(plan.partial->left[i].status, sim.simulate(job).status);
+        }
+      }
+  }
+  EXPECT_GE(instances, 20) << "too few instances without a finite order";
+  EXPECT_GE(taken_some, 5) << "too few partial plans of two steps or more to tell orders apart";
 }
 
 // Three objects on the lattice, object 1 moved by `dx` along x and turned by `yaw` about z.
