@@ -23,6 +23,14 @@ struct Ranked {
   bool operator<(const Ranked& o) const { return cost < o.cost || (cost == o.cost && order < o.order); }
 };
 
+// One removal of `active` from `c`, as the search's jobs ask for it (weighted swept volume).
+Outcome removal(const Simulator& sim, const Configuration& c, int active) {
+  Job job;
+  job.configuration = c;
+  job.active = active;
+  return sim.simulate(job);
+}
+
 // Every removal order, simulated step by step with no cache and no pruning; finite ones only.
 void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
                std::vector<Ranked>& out, const SamplingSettings& sampling = {}) {
@@ -186,10 +194,7 @@ void enumerate_rounded(const Simulator& sim, const Configuration& c, long steps,
     return;
   }
   for (int active : c.objects) {
-    Job job;
-    job.configuration = c;
-    job.active = active;
-    const Outcome o = sim.simulate(job);
+    const Outcome o = removal(sim, c, active);
     if (has_infinite_cost(o.status)) continue;
     const double cost = o.cost(CostKind::weighted_swept_volume);
     const long n = std::max(std::lround(cost / r), std::lround(std::ceil(1 / r - 1e-9)));
@@ -566,10 +571,7 @@ void longest_prefix(const Simulator& sim, const Configuration& c, const Prefix& 
   }
   bool extended = false;
   for (int active : c.objects) {
-    Job job;
-    job.configuration = c;
-    job.active = active;
-    const Outcome o = sim.simulate(job);
+    const Outcome o = removal(sim, c, active);
     if (has_infinite_cost(o.status)) continue;
     extended = true;
     Prefix next = path;
@@ -605,11 +607,8 @@ TEST(Planner, WithNoFiniteOrderThePlanTakesOutTheMostItCanAndSaysWhatStopsTheRes
         EXPECT_DOUBLE_EQ(plan.partial->taken.cost, best.cost);
         ASSERT_EQ(plan.partial->left.size(), best.end.objects.size());
         for (std::size_t i = 0; i < best.end.objects.size(); ++i) {
-          Job job;
-          job.configuration = best.end;
-          job.active = best.end.objects[i];
-          EXPECT_EQ(plan.partial->left[i].object, job.active);
-          EXPECT_EQ(plan.partial->left[i].status, sim.simulate(job).status);
+          EXPECT_EQ(plan.partial->left[i].object, best.end.objects[i]);
+          EXPECT_EQ(plan.partial->left[i].status, removal(sim, best.end, best.end.objects[i]).status);
         }
       }
   }
