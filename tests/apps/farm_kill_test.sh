@@ -36,5 +36,10 @@ code=$?
 check "the victim was killed while it held work" "[ $ready -eq 0 ]"
 check "coordinator exit 0" "[ $code -eq 0 ]"
 check "the same plan as sda plan: orders and every cost" "same_plan '$out/farm.json' '$out/embedded.json'"
-check "the killed worker's job was redone" "grep -Eq 'work plane: .* [1-9][0-9]* redone' '$out/farm.txt'"
+# Every job sent was answered or, lost with the victim, redone: sent = outcomes + redone, and
+# at least one was redone.
+counts=$(sed -n 's/^work plane: \([0-9]*\) jobs sent, \([0-9]*\) outcomes, \([0-9]*\) redone,.*/\1 \2 \3/p' "$out/farm.txt")
+read -r sent answered redone <<<"${counts:-0 0 0}"
+check "the killed worker's job was redone ($sent sent, $answered answered, $redone redone)" \
+  "[ \"$redone\" -ge 1 ] && [ \"$sent\" -eq \$((answered + redone)) ]"
 finish "$out"

@@ -117,6 +117,16 @@ TEST_F(FarmKeyFile, AnEmptyFlagOrVariableIsAnErrorAndAbsenceIsNoKey) {
   ::unsetenv("SDA_FARM_KEY");
 }
 
+// Returns once the wall clock has passed the microsecond it reads now: what a receiver started
+// later than a capture needs, waited for rather than slept.
+void wait_for_the_clock_to_move() {
+  const auto now = [] {
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch());
+  };
+  const auto start = now();
+  while (now() <= start) std::this_thread::yield();
+}
+
 std::vector<std::uint8_t> some_message() {
   bound_t bound{};
   bound.farm_id = "sda";
@@ -192,7 +202,7 @@ TEST(MessageSeal, ACaptureResentToANewReceiverIsRefused) {
   const auto captured = sender.seal("SDA_HEARTBEAT", some_message());
   SealRefusal why;
   EXPECT_GT(early.open("SDA_HEARTBEAT", captured.data(), captured.size(), why), 0);  // heard live
-  std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the wall clock moves past the capture
+  wait_for_the_clock_to_move();  // past the capture
   MessageSeal late(key);                                      // started after the capture was made
   EXPECT_EQ(late.open("SDA_HEARTBEAT", captured.data(), captured.size(), why), -1);
   EXPECT_EQ(why, SealRefusal::before_start);
@@ -239,7 +249,7 @@ TEST(MessageSeal, ACapturedMessageRepublishedOnABusIsCountedAndNeverDelivered) {
   const FarmKey key = generate_farm_key();
   MessageSeal before(key);
   const auto captured_early = before.seal(kBoundChannel, some_message());  // sealed before the bus started
-  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  wait_for_the_clock_to_move();
   LcmBus bus("memq://");
   bus.authenticate_with(key);
   int delivered = 0;

@@ -54,7 +54,9 @@ TEST_F(Stack, TopDownEmptiesItWithoutAnEvent) {
   EXPECT_EQ(run.steps[2].removed, 0);
   EXPECT_EQ(run.events, 0);
   EXPECT_EQ(run.drops, 0);
-  EXPECT_LT(run.excess, 0.1);  // c_w of a carton left at rest is 1: the excess is its resting jitter
+  // c_w of a carton left at rest is 1, and nothing here should move: the physics tests hold such
+  // a step under 1.002, so two simulated steps leave an excess under 0.004 (measured 0.0000).
+  EXPECT_LT(run.excess, 2 * 0.002);
 }
 
 TEST_F(Stack, PullingTheBottomOutDropsTheTwoAbove) {
