@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <atomic>
 #include <boost/program_options.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 
 #include "apps/cli/farm_key_flag.h"
@@ -61,7 +63,8 @@ int farm_status_command(const std::vector<std::string>& args) {
   }
   return run_guarded("sda farm status", [&] {
     LcmBus bus(lcm_url(url));
-    if (const auto key = farm_key_from(key_file)) bus.authenticate_with(*key);
+    const std::optional<FarmKey> key = farm_key_from(key_file);
+    if (key) bus.authenticate_with(*key);
     const double start = seconds_now();
     FarmWatch watch(farm_id, start);
     bus.subscribe<heartbeat_t>(kHeartbeatChannel, [&](const heartbeat_t& m) { watch.heard(m, seconds_now()); });
@@ -87,12 +90,21 @@ int farm_status_command(const std::vector<std::string>& args) {
     }
     const double now = seconds_now();
     if (watch.empty()) {
-      std::cerr << "sda farm status: nothing heard from farm '" << farm_id << "' on " << bus.url() << " in "
-                << static_cast<int>(std::lround(now - start)) << " s"
+      char took[32];
+      std::snprintf(took, sizeof took, "%.1f", now - start);
+      std::cerr << "sda farm status: nothing heard from farm '" << farm_id << "' on " << bus.url() << " in " << took
+                << " s"
                 << (bus.unauthenticated()
                         ? " (" + std::to_string(bus.unauthenticated()) + " messages without this farm key's tag)"
                         : std::string())
                 << "\n";
+      // Without a key, a keyed farm's messages do not decode: their tag follows the message.
+      bool farm_channels = false;
+      for (const auto& [channel, counted] : watch.channels()) farm_channels |= channel.rfind("SDA_", 0) == 0;
+      if (!key && farm_channels && bus.malformed() > 0)
+        std::cerr << "sda farm status: a keyed farm is talking on this bus (" << bus.malformed()
+                  << " of its messages did not decode without the key): give --farm-key FILE\n";
+      if (!watch.channels().empty()) std::cout << watch.channels_text(now);
       return kExitNo;
     }
     if (vm.count("json"))

@@ -171,8 +171,14 @@ std::string FarmWatch::text(double now) const {
                   static_cast<long long>(w.jobs), static_cast<long long>(w.refused), now - w.last_heard);
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-20s %9s %8s %10s\n", "channel", "messages", "per s", "bytes");
-  out += line;
+  return out + "\n" + channels_text(now);
+}
+
+std::string FarmWatch::channels_text(double now) const {
+  const double listened = std::max(now - start_, 1e-3);
+  char line[256];
+  std::snprintf(line, sizeof line, "%-20s %9s %8s %10s\n", "channel", "messages", "per s", "bytes");
+  std::string out = line;
   for (const auto& [name, c] : channels_) {
     std::snprintf(line, sizeof line, "%-20s %9lld %8.1f %10lld\n", name.substr(0, 20).c_str(),
                   static_cast<long long>(c.messages), c.messages / listened, static_cast<long long>(c.bytes));

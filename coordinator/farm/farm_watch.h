@@ -52,6 +52,8 @@ class FarmWatch {
   const std::map<std::string, WatchedCoordinator>& coordinators() const { return coordinators_; }
   const std::map<std::string, WatchedWorker>& workers() const { return workers_; }
   const std::map<std::string, WatchedChannel>& channels() const { return channels_; }
+  // The table of channels alone: what was heard when no farm process could be read.
+  std::string channels_text(double now) const;
 
  private:
   bool ours(const std::string& farm_id) const { return farm_id_.empty() || farm_id == farm_id_; }

@@ -59,6 +59,20 @@ bool same_configuration(const Configuration& a, const Configuration& b) {
 // The plan `requested`, or if empty the last plan that finished in the log, else the last one heard of.
 std::string choose_plan(const std::vector<Event>& events, const std::string& requested, const std::string& log_file) {
   std::string chosen = requested;
+  if (!chosen.empty()) {  // asked for by name: it must be in the log, or the log's plans are named
+    std::vector<std::string> plans;
+    for (const auto& e : events) {
+      const std::string id = plan_of(e);
+      if (id.empty() || std::find(plans.begin(), plans.end(), id) != plans.end()) continue;
+      if (id == chosen) return chosen;
+      plans.push_back(id);
+    }
+    std::string named;
+    for (std::size_t i = 0; i < plans.size() && i < 20; ++i) named += (i ? ", " : "") + plans[i];
+    if (plans.size() > 20) named += ", …";
+    throw std::runtime_error(log_file + ": no plan '" + chosen + "' in this log" +
+                             (plans.empty() ? std::string(" (it holds none)") : "; it holds " + named));
+  }
   if (chosen.empty()) {
     std::string last_seen;
     for (const auto& e : events) {

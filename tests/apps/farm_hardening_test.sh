@@ -9,6 +9,7 @@
 #     leases that job again at once, to a worker that finishes the plan.
 #  4. A flood of 60 kB messages on the farm's group leaves a worker under 100 MB and the plan
 #     unchanged, with the dropped messages counted.
+#  5. `sda farm status` without the key of a keyed farm says so, with the channels it heard.
 set -uo pipefail
 root="$1"
 build="$2"
@@ -123,4 +124,19 @@ check "flood: the same plan as sda plan" "same_plan '$out/flood.json' '$out/embe
 check "flood: the worker stayed under 100 MB (peak ${peak_kb:-?} kB)" "[ \"${peak_kb:-999999}\" -lt 102400 ]"
 check "flood: its refusals were counted" "grep -Eq 'refused [1-9][0-9]* malformed LCM messages|[1-9][0-9]* LCM messages over the inbox' '$out/flooded.txt'"
 echo "flood: worker peak ${peak_kb:-?} kB; $(tail -1 "$out/flooded.txt")"
+
+# 5. A keyed farm, watched without its key.
+"$build/apps/sda/sda" farm keygen -o "$out/farm.key" > /dev/null
+"${netns[@]}" "$worker" --lcm-url "$url" --threads 1 --farm-key "$out/farm.key" > "$out/keyed-worker.txt" 2>&1 &
+keyed=$!
+pids+=($keyed)
+wait_until 20 "the keyed worker to start" grep -q "discovering coordinators" "$out/keyed-worker.txt"
+"${netns[@]}" "$build/apps/sda/sda" farm status --lcm-url "$url" --seconds 1.5 > "$out/keyless-status.txt" 2>&1
+code=$?
+check "keyless status of a keyed farm: exit 1" "[ $code -eq 1 ]"
+check "keyless status: it says a keyed farm is talking" "grep -q 'a keyed farm is talking on this bus.*give --farm-key' '$out/keyless-status.txt'"
+check "keyless status: the channels it heard" "grep -Eq '^SDA_HEARTBEAT +[1-9]' '$out/keyless-status.txt'"
+check "keyless status: listened as long as asked (1.5 s)" "grep -q 'in 1.5 s' '$out/keyless-status.txt'"
+"${netns[@]}" "$build/apps/sda/sda" farm status --lcm-url "$url" --seconds 1.5 --farm-key "$out/farm.key" > "$out/keyed-status.txt" 2>&1
+check "with the key: the worker is listed" "grep -q 'worker' '$out/keyed-status.txt' && ! grep -q 'nothing heard' '$out/keyed-status.txt'"
 finish "$out"

@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "common/farm/lcm_bus.h"
+#include "common/farm/message_seal.h"
 #include "common/farm/wire.h"
 #include "sda/cache_entry_t.hpp"
 #include "sda/plan_summary_t.hpp"
+#include "sda/progress_t.hpp"
 
 namespace sda {
 namespace {
@@ -95,6 +97,63 @@ TEST(LogReplay, AStepIsTheCompleteOutcomeNotTheBudgetStoppedOne) {
   EXPECT_NE(replay_summary(r).find("the search stopped (time_limit) with a proven lower bound of 1.0000"),
             std::string::npos)
       << replay_summary(r);
+}
+
+TEST(LogReplay, APlanIdNotInTheLogNamesThePlansItHolds) {
+  const std::string path = (std::filesystem::temp_directory_path() / "sda-log-replay-ids.lcmlog").string();
+  {
+    LogWriter log(path);  // a plan is named by its progress and its summary
+    progress_t progress{};
+    progress.farm_id = "sda";
+    progress.plan_id = "p";
+    log.write(kProgressChannel, progress);
+    plan_summary_t summary{};
+    summary.farm_id = "sda";
+    summary.plan_id = "q";
+    summary.status = "optimal";
+    log.write(kPlanChannel, summary);
+  }
+  try {
+    replay_log(path, "nonexistent");
+    ADD_FAILURE() << "a plan id the log does not hold gave an empty replay";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no plan 'nonexistent' in this log; it holds p, q"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(replay_log(path, "q").plan_id, "q");
+  std::remove(path.c_str());
+}
+
+// LCM writes its own self-test into every log: not the farm's, and not an intruder's.
+TEST(LogReplay, LcmsSelfTestIsNotCountedAsUnauthenticated) {
+  const std::string path = (std::filesystem::temp_directory_path() / "sda-log-replay-self.lcmlog").string();
+  const FarmKey key = generate_farm_key();
+  {
+    lcm::LogFile log(path, "w");
+    MessageSeal seal(key);
+    plan_summary_t summary;
+    summary.farm_id = "sda";
+    summary.plan_id = "p";
+    summary.num_steps = 0;
+    summary.status = "optimal";
+    const std::vector<std::uint8_t> sealed = seal.seal(kPlanChannel, encode(summary));
+    std::vector<std::uint8_t> self_test(12, 0x2a);
+    int64_t n = 0;
+    for (const auto& [channel, bytes] : std::vector<std::pair<std::string, std::vector<std::uint8_t>>>{
+             {"LCM_SELF_TEST", self_test}, {kPlanChannel, sealed}, {"LCM_SELF_TEST", self_test}}) {
+      lcm::LogEvent e;
+      e.eventnum = n;
+      e.timestamp = 1000 * ++n;
+      e.channel = channel;
+      e.datalen = static_cast<int32_t>(bytes.size());
+      e.data = const_cast<std::uint8_t*>(bytes.data());
+      log.writeEvent(&e);
+    }
+  }
+  const Replay r = replay_log(path, "", &key);
+  std::remove(path.c_str());
+  EXPECT_EQ(r.unauthenticated, 0);
+  EXPECT_EQ(r.plan_id, "p");
 }
 
 }  // namespace
