@@ -88,7 +88,7 @@ int plan_command(const std::vector<std::string>& args) {
                                                      "simulator threads (default: the core count)")(
       "report", po::value(&report), "write the full JSON report to this file")(
       "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")(
-      "quiet", "no progress line")("policy", po::value(&policy)->default_value(policy),
+      "quiet", "no header and no progress line on stderr")("policy", po::value(&policy)->default_value(policy),
                                    "sda: the search; greedy, top-first, front-first, random: a baseline's order, "
                                    "each choice simulated (docs/benchmark.md#policies)");
   add_planner_flags(options, flags);
@@ -122,9 +122,10 @@ int plan_command(const std::vector<std::string>& args) {
     if (const PolicyKind kind = policy_from_flag(policy); kind != PolicyKind::sda)
       return plan_with_policy(run, kind, settled, workers, command_line("sda plan", args), {report, html});
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
-    std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
-              << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"
-              << (workers > 1 ? "s" : "") << "\n";
+    if (!vm.count("quiet"))
+      std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
+                << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"
+                << (workers > 1 ? "s" : "") << "\n";
     std::string piles_note;
     const Plan plan = plan_root(run, settled.child, workers, live ? show_progress : nullptr, piles_note);
     if (live) std::fprintf(stderr, "\n");

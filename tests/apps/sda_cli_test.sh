@@ -78,7 +78,7 @@ expect plan-bad-time-limit 2 "--time-limit must be a number of seconds" -- "$sda
 expect plan-time-limit 3 "search stopped \(time_limit\)" -- "$sda" plan "$root/scenes/benchmark/container4.yaml" --workers 2 --time-limit 0.001 --report "$report"
 expect plan-time-limit-report 0 '"status": "time_limit"' -- cat "$report"
 rm -f "$report"
-"$sda" plan "$root/scenes/benchmark/container6.yaml" --workers 2 --quiet --report "$report" > "$report.out" 2>&1 &
+"$sda" plan "$root/scenes/benchmark/container6.yaml" --workers 2 --report "$report" > "$report.out" 2>&1 &
 plan=$!
 # Once "planning" is printed the handler is in place (it is installed before the settle), and
 # a signal at any moment after stops the search at its next check.
