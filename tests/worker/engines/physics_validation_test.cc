@@ -120,8 +120,11 @@ TEST_P(Mechanics, AStandingCanTipsAtAtanDiameterOverHeight) {
     // Simbody meets the can as an 18-gon prism whose base is held by elastic-foundation faces:
     // the base's rim carries no load, so the support polygon is smaller than the disc and the
     // can tips early (docs/physics-validation.md#simbody-tips-cans-early).
-    EXPECT_GT(angle, 15.0);
-    EXPECT_LT(angle, 33.69 - 2.0) << "Simbody's can now tips within tolerance: make this test engine-neutral";
+    // Until that is mended (the issue "Simbody, as faithful as MuJoCo"), the defect itself is
+    // pinned: simulations are deterministic, and 21.22° is what this model gives, so a change to
+    // Simbody's contact shows here, for better or worse, instead of passing inside a wide band.
+    EXPECT_NEAR(angle, 21.22, 1.0) << "Simbody's can tipping moved: if it is now within 2° of 33.69°, make "
+                                      "this test engine-neutral; if not, find out why it moved";
   } else {
     EXPECT_NEAR(angle, std::atan(0.08 / 0.12) / kDeg, 2.0);
   }
@@ -146,8 +149,9 @@ TEST_P(Mechanics, ABoxOverhangingAnEdgeTopplesPastHalfItsLength) {
     // The board is a mesh of 5 cm faces (environment_face_size) under an elastic foundation:
     // the edge face's load fades towards the edge, so the box topples early
     // (docs/physics-validation.md#simbody-topples-early-off-meshed-edges).
-    EXPECT_GT(fraction, 0.35);
-    EXPECT_LT(fraction, 0.5);
+    // Pinned as the can above: 0.4422 is what this model gives, deterministically.
+    EXPECT_NEAR(fraction, 0.4422, 0.01) << "Simbody's toppling moved: within 0.02 of 0.5, make this "
+                                           "test engine-neutral; otherwise find out why";
   } else {
     EXPECT_NEAR(fraction, 0.5, 0.02);
   }
