@@ -41,19 +41,21 @@ void LcmBus::read_until_stopped() {
 void LcmBus::add_subscription(const std::string& channel,
                               std::function<void(const std::vector<std::uint8_t>&)> deliver) {
   auto holder = std::make_unique<Holder>();
-  holder->bus = this;
   holder->deliver = std::move(deliver);
-  lcm::Subscription* sub = lcm_.subscribe(channel, &Holder::on_message, holder.get());
-  sub->setQueueCapacity(0);  // the reader thread keeps LCM's queue short; the inbox is the bound
-  holders_.push_back(std::move(holder));
+  add_holder(channel, std::move(holder));
 }
 
 void LcmBus::count_every_channel(std::function<void(const std::string& channel, std::size_t bytes)> seen) {
   auto holder = std::make_unique<Holder>();
-  holder->bus = this;
   holder->seen = std::move(seen);
-  lcm::Subscription* sub = lcm_.subscribe(".*", &Holder::on_message, holder.get());
-  sub->setQueueCapacity(0);
+  add_holder(".*", std::move(holder));
+}
+
+void LcmBus::add_holder(const std::string& channel, std::unique_ptr<Holder> holder) {
+  holder->bus = this;
+  lcm::Subscription* sub = lcm_.subscribe(channel, &Holder::on_message, holder.get());
+  if (!sub) throw std::runtime_error("LCM refused a subscription to '" + channel + "' on " + url_);
+  sub->setQueueCapacity(0);  // the reader thread keeps LCM's queue short; the inbox is the bound
   holders_.push_back(std::move(holder));
 }
 

@@ -51,20 +51,13 @@ class LcmBus {
   LcmBus(const LcmBus&) = delete;
   LcmBus& operator=(const LcmBus&) = delete;
 
-  // From now on, seal what is published and open what is received with `key`.
-  void authenticate_with(const FarmKey& key) {
-    std::lock_guard<std::mutex> lock(seal_mutex_);
-    seal_ = std::make_unique<MessageSeal>(key);
-  }
+  // From now on, seal what is published and open what is received with `key`. Before the
+  // first publish() and handle(): the seal is not swapped under them.
+  void authenticate_with(const FarmKey& key) { seal_ = std::make_unique<MessageSeal>(key); }
 
   template <class Message>
   void publish(const std::string& channel, const Message& message) {
-    std::vector<std::uint8_t> bytes = encode(message);
-    {
-      std::lock_guard<std::mutex> lock(seal_mutex_);
-      if (seal_) bytes = seal_->seal(channel, bytes);
-    }
-    publish_bytes(channel, bytes);
+    publish_bytes(channel, seal_ ? seal_->seal(channel, encode(message)) : encode(message));  // seal(): any thread
   }
 
   // Bytes as they are, well-formed or not: what a log replays, or what a test's attacker sends.
@@ -129,13 +122,15 @@ class LcmBus {
   };
 
   void add_subscription(const std::string& channel, std::function<void(const std::vector<std::uint8_t>&)> deliver);
+  // Subscribes `holder` to `channel` (a regular expression) and keeps it for the bus's life.
+  void add_holder(const std::string& channel, std::unique_ptr<Holder> holder);
   void arrived(Holder* holder, const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void read_until_stopped();
 
   std::string url_;
   lcm::LCM lcm_;
   std::vector<std::unique_ptr<Holder>> holders_;
-  std::mutex publish_mutex_, seal_mutex_;
+  std::mutex publish_mutex_;
   std::unique_ptr<MessageSeal> seal_;
   std::atomic<long> malformed_{0};
   std::array<std::atomic<long>, kSealRefusals> refused_{};

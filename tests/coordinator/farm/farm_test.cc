@@ -406,6 +406,20 @@ class RawPeer {
   std::string engine_;
 };
 
+// Waits at most 20 s for an outcome, and sets `go` once `ready` holds of the counters (and at
+// the end, whatever they say): a peer thread that must not send its next frame before the
+// dispatcher has counted the ones before it, since two sockets keep no order between them.
+std::optional<Outcome> outcome_releasing(ZmqDispatcher& dispatcher, std::atomic<bool>& go,
+                                         const std::function<bool(const WorkPlaneCounters&)>& ready) {
+  std::optional<Outcome> o;
+  for (int i = 0; i < 400 && !o; ++i) {
+    o = dispatcher.wait_any_for(0.05);
+    if (ready(dispatcher.counters())) go = true;
+  }
+  go = true;
+  return o;
+}
+
 // Job 1: removing the first of three synthetic objects, the job the raw-peer tests answer.
 Job first_of_three() {
   Job job;
@@ -501,13 +515,8 @@ TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
     leased.outcome(got.id, child, 1.25, "plan-s");
   });
   dispatcher.submit(job);
-  std::optional<Outcome> arrived;
-  for (int i = 0; i < 400 && !arrived; ++i) {  // at most 20 s
-    arrived = dispatcher.wait_any_for(0.05);
-    const WorkPlaneCounters seen = dispatcher.counters();
-    if (seen.not_leased + seen.implausible >= 3) refused_three = true;
-  }
-  refused_three = true;
+  const std::optional<Outcome> arrived = outcome_releasing(
+      dispatcher, refused_three, [](const WorkPlaneCounters& seen) { return seen.not_leased + seen.implausible >= 3; });
   peers.join();
   ASSERT_TRUE(arrived.has_value());
   const Outcome o = *arrived;
@@ -628,12 +637,8 @@ TEST(Farm, WithAFarmKeyARawPeersOutcomeForALeasedJobIsRefusedAndCounted) {
     leased.outcome(got.id, child, 1.25, "plan-kr");
   });
   dispatcher.submit(job);
-  std::optional<Outcome> o;
-  for (int i = 0; i < 400 && !o; ++i) {  // at most 20 s
-    o = dispatcher.wait_any_for(0.05);
-    if (dispatcher.counters().handshakes_refused > 0) stranger_refused = true;
-  }
-  stranger_refused = true;
+  const std::optional<Outcome> o = outcome_releasing(
+      dispatcher, stranger_refused, [](const WorkPlaneCounters& seen) { return seen.handshakes_refused > 0; });
   peers.join();
   ASSERT_TRUE(o.has_value());
   EXPECT_EQ(o->costs.weighted_swept_volume, 1.25);
