@@ -117,15 +117,19 @@
   const playButton = document.getElementById('play');
   const clock = document.getElementById('clock');
   const stepList = document.getElementById('steps');
-  report.ranked.forEach((r, i) => {
+  // The ranked sequences; with none, the partial plan: the most that can be taken out.
+  const partial = !report.ranked.length && report.partial ? report.partial : null;
+  const sequences = partial ? [partial] : report.ranked;
+  sequences.forEach((r, i) => {
     const option = document.createElement('option');
     option.value = i;
-    option.textContent = (i === 0 ? 'best: ' : i === 1 ? 'runner-up: ' : '#' + (i + 1) + ': ') + r.order.join(' → ') + '  (' + r.cost.toFixed(4) + ')';
+    const label = partial ? 'the most that can be taken out: ' : i === 0 ? 'best: ' : i === 1 ? 'runner-up: ' : '#' + (i + 1) + ': ';
+    option.textContent = label + r.order.join(' → ') + '  (' + r.cost.toFixed(4) + ')';
     sequenceSelect.appendChild(option);
   });
   let sequence = 0, step = 0, time = 0, playing = false;
 
-  function currentSteps() { return report.ranked.length ? report.ranked[sequence].steps : []; }
+  function currentSteps() { return sequences.length ? sequences[sequence].steps : []; }
   function trajectory() { const s = currentSteps()[step]; return s && s.trajectory; }
   function duration() {
     const t = trajectory();
@@ -133,7 +137,10 @@
     const first = Object.values(t.objects)[0] || [];
     return Math.max(0, (first.length / 7 - 1) * t.interval);
   }
-  function removedBefore(stepIndex) { return currentSteps().slice(0, stepIndex).map((s) => s.object); }
+  // Taken out by the robot, or fallen out of the workspace (finite drops), before this step.
+  function removedBefore(stepIndex) {
+    return currentSteps().slice(0, stepIndex).flatMap((s) => [s.object].concat((s.dropped || []).map((d) => d.object)));
+  }
   function poseAt(flat, interval, t) {
     const samples = flat.length / 7;
     const i = Math.max(0, Math.min(samples - 1, Math.round(t / interval)));
@@ -185,10 +192,18 @@
     currentSteps().forEach((s, i) => {
       const li = document.createElement('li');
       const costs = s.costs ? ' c_w ' + s.costs.weighted_swept_volume.toFixed(4) + ', shift ' + (s.costs.pose_shift * 1000).toFixed(1) + ' mm' : '';
-      li.textContent = s.object + ': ' + (s.simulated ? s.status + costs + (s.trajectory ? '' : ' (no trajectory recorded)') : 'last object, nothing left to disturb');
+      const fell = (s.dropped || []).map((d) => '; ' + d.object + ' fell out (' + d.fall_height.toFixed(2) + ' m, drop cost ' + d.cost.toFixed(4) + ')').join('');
+      li.textContent = s.object + ': ' + (s.simulated ? s.status + costs + fell + (s.trajectory ? '' : ' (no trajectory recorded)') : 'last object, nothing left to disturb');
       li.addEventListener('click', () => { step = i; time = 0; show(); });
       stepList.appendChild(li);
     });
+    if (!partial) return;
+    for (const l of partial.left) {  // what stops the rest, not steps: not clickable
+      const li = document.createElement('li');
+      li.className = 'left';
+      li.textContent = l.object + ' left: ' + l.status + (l.message ? ' — ' + l.message : '');
+      stepList.appendChild(li);
+    }
   }
 
   let last = null;
@@ -218,7 +233,7 @@
   function drawTree() {
     const svg = document.getElementById('tree');
     const nodes = report.tree || [];
-    const chosen = report.ranked.length ? report.ranked[sequence].order : [];
+    const chosen = sequences.length ? sequences[sequence].order : [];
     const onChosen = (path) => path.every((name, i) => chosen[i] === name);
     // Pre-order by path: parents before children, siblings in object order.
     const sorted = nodes.slice().sort((a, b) => {
@@ -251,7 +266,8 @@
   }
 
   // --- start ---------------------------------------------------------------------------------
-  document.getElementById('title').textContent = scene.name + ' — ' + (report.ranked.length ? report.ranked[0].order.join(' → ') : 'no finite removal order');
+  document.getElementById('title').textContent = scene.name + ' — ' + (report.ranked.length ? report.ranked[0].order.join(' → ')
+    : partial ? 'no order empties it; the most that can be taken out: ' + (partial.order.join(' → ') || 'nothing') : 'no finite removal order');
   document.getElementById('description').textContent = scene.description || '';
   resize();
   placeCamera();
@@ -269,6 +285,7 @@
     grasp_time: () => { const t = trajectory(); return t ? t.grasp_time : 0; },
     activeObject: () => { const s = currentSteps()[step]; return s ? s.object : null; },
     position: (name) => objects[name].position.toArray(),
+    visible: (name) => objects[name].visible,
     treeNodes: () => document.querySelectorAll('#tree circle.node').length,
   };
   window.sdaViewerReady = true;

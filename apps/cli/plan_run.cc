@@ -32,7 +32,12 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
                 ? std::make_unique<LocalSimulator>(scene, both ? static_cast<const Simulator&>(*both) : *simulator,
                                                    simulator->settings())
                 : nullptr),
-      piles(vm.count("piles") > 0) {}
+      piles(vm.count("piles") > 0),
+      planner_flags(flags) {
+  virtual_farm_settings(flags, 1);  // refuses bad values before any work
+  if (piles && flags.virtual_workers > 0)
+    throw UsageError("--piles and --virtual-workers do not go together yet: plan piles on real simulators");
+}
 
 const Simulator& PlanRun::engine() const {
   if (local) return *local;
@@ -108,6 +113,15 @@ namespace {
 Plan plan_with(const PlanRun& run, const Simulator& simulator, PlannerSettings settings, const Configuration& root,
                int workers, const std::function<void(const PlanProgress&)>& progress) {
   const SamplingSimulator sampling(simulator);
+  if (const std::optional<VirtualFarmSettings> farm_settings = virtual_farm_settings(run.planner_flags, workers)) {
+    VirtualFarmDispatcher farm(sampling, *farm_settings);
+    settings.clock = [&farm] { return farm.now(); };
+    Planner planner(run.scene, farm, settings);
+    if (progress) planner.on_progress(progress);
+    Plan plan = planner.plan(root);
+    plan.virtual_farm = farm.figures();
+    return plan;
+  }
   ThreadPoolDispatcher dispatcher(sampling, workers);
   Planner planner(run.scene, dispatcher, settings);
   if (progress) planner.on_progress(progress);

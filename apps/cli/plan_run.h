@@ -40,6 +40,7 @@ class PlanRun {
   const std::unique_ptr<BothEnginesSimulator> both;  // with --engine both (simulator is then Simbody)
   const std::unique_ptr<LocalSimulator> local;       // with --local, around both or the simulator
   const bool piles;                                  // --piles
+  const PlannerFlags planner_flags;                  // as given, for what is built per plan (the virtual farm)
 
   // What in-process runs simulate with: the simulator, or locality around it.
   const Simulator& engine() const;

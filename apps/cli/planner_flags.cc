@@ -21,7 +21,15 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "how many best sequences to find exactly (2 adds the runner-up)")(
       "threshold", po::value(&flags.threshold),
       "cost above which a step counts as significant movement (default: the scene's)")(
-      "no-cache", "simulate every node, even when a similar configuration was simulated before")(
+      "drops", po::value(&flags.drops),
+      std::string(flags.default_drops == DropPolicy::finite
+                      ? "finite (default): an object that falls out of the workspace costs its fall and leaves the "
+                        "pile; infinite (the paper's, and --search paper's default): the order fails there "
+                        "(docs/costs.md#drops)"
+                      : "infinite (default here, the paper's): an order that makes an object fall out of the "
+                        "workspace fails there; finite: the fall is priced and the object leaves the pile "
+                        "(docs/costs.md#drops)")
+          .c_str())("no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "record-trajectories", "keep every step's pose trajectories in the outcomes")(
       "local", "simulate each removal with only the objects it can reach, certified (docs/simulation.md)")(
       "samples", po::value(&flags.samples)->default_value(1),
@@ -37,7 +45,15 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "gap", po::value(&flags.gap)->default_value(0),
       "stop once the best sequence is within this fraction of the proven lower bound (0: prove the optimum)")(
       "time-limit", po::value(&flags.time_limit)->default_value(0),
-      "[s] stop after this long with the best sequence so far and its proven gap (0: no limit)");
+      "[s] stop after this long with the best sequence so far and its proven gap (0: no limit); virtual seconds "
+      "with --virtual-workers")(
+      "virtual-workers", po::value(&flags.virtual_workers)->default_value(0),
+      "plan on a virtual farm of N workers: every job simulated for real, scheduled on a virtual clock "
+      "(docs/scaling.md#the-virtual-farm); 0: none")(
+      "virtual-latency", po::value(&flags.virtual_latency)->default_value(flags.virtual_latency),
+      "[s] each job's dispatch latency on the virtual farm (default: the round trip measured on loopback)")(
+      "virtual-job-time", po::value(&flags.virtual_job_time)->default_value(0),
+      "[s] every job takes this long on the virtual farm instead of its measured simulation time (0: measured)");
   if (independent_piles)
     options.add_options()("piles", "plan independent piles apart and merge the plans, certified (docs/search.md)");
 }
@@ -55,6 +71,13 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
     s.cost = *kind;
   }
   s.weights = scene.planner.weights;
+  if (flags.drops.empty()) {
+    s.drops = s.mode == SearchMode::paper ? DropPolicy::infinite : flags.default_drops;
+  } else if (auto drops = parse_drop_policy(flags.drops)) {
+    s.drops = *drops;
+  } else {
+    throw UsageError("--drops must be finite or infinite, not '" + flags.drops + "'");
+  }
   s.top_k = flags.top_k;
   s.threshold = vm.count("threshold") ? flags.threshold : scene.planner.threshold;
   s.use_cache = !vm.count("no-cache");
@@ -94,6 +117,17 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.resolution = flags.resolution;
   if (flags.time_limit > 0) s.time_limit = flags.time_limit;
   return s;
+}
+
+std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& flags, int threads) {
+  if (flags.virtual_workers == 0) return std::nullopt;
+  if (flags.virtual_workers < 1 || flags.virtual_workers > 1000000)
+    throw UsageError("--virtual-workers must be in 1..1000000 (0: no virtual farm)");
+  if (!(flags.virtual_latency >= 0 && flags.virtual_latency <= 60))
+    throw UsageError("--virtual-latency must be a number of seconds in [0, 60]");
+  if (!(flags.virtual_job_time >= 0 && flags.virtual_job_time <= 3600))
+    throw UsageError("--virtual-job-time must be a number of seconds in [0, 3600] (0: measured)");
+  return VirtualFarmSettings{flags.virtual_workers, threads, flags.virtual_latency, flags.virtual_job_time};
 }
 
 }  // namespace sda::cli

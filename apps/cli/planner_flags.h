@@ -3,6 +3,7 @@
 
 #include <boost/program_options.hpp>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,9 @@ struct PlannerFlags {
   std::string cost;
   int top_k = 2;
   double threshold = 0;
+  // --drops; empty: `default_drops`, or infinite with --search paper.
+  std::string drops;
+  DropPolicy default_drops = DropPolicy::finite;
   // Robust planning.
   int samples = 1;
   std::string pose_noise = "0,0";
@@ -28,7 +32,15 @@ struct PlannerFlags {
   double gap = 0;
   double resolution = 0;
   double time_limit = 0;  // [s]; 0: none
+  // A virtual farm (docs/scaling.md#the-virtual-farm): 0 runs on the real simulator threads.
+  int virtual_workers = 0;
+  double virtual_latency = 0.0004;  // [s] per job: the farm's measured round trip
+  double virtual_job_time = 0;      // [s] > 0: every job takes this long instead of its measured time
 };
+
+// The virtual farm the flags ask for, on `threads` real simulator threads; nullopt without
+// --virtual-workers. Throws UsageError.
+std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& flags, int threads);
 
 // `independent_piles`: offer --piles (sda benchmark has a --piles of its own).
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,

@@ -99,6 +99,7 @@ int experiment_command(const std::vector<std::string>& args) {
       "directory for table1.md, runs.csv, histogram_SCENE.svg and experiment.json")(
       "workers", po::value(&workers)->default_value(cores), "simulator threads (default: the core count)")(
       "quiet", "no progress line");
+  flags.default_drops = DropPolicy::infinite;  // the paper's, so that its Table I reproduces
   add_planner_flags(options, flags);
   po::variables_map vm;
   try {
@@ -169,6 +170,7 @@ int experiment_command(const std::vector<std::string>& args) {
                                                                  {"statistic", flags.statistic},
                                                                  {"search", flags.search},
                                                                  {"cost", std::string(to_string(s.cost))},
+                                                                 {"drops", std::string(to_string(s.drops))},
                                                                  {"top_k", std::to_string(s.top_k)},
                                                                  {"workers", std::to_string(workers)},
                                                                  {"engine", setups.front()->engine_name()},

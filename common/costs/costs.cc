@@ -4,7 +4,9 @@
 
 namespace sda {
 
-double Costs::value(CostKind kind) const {
+double Costs::value(CostKind kind) const { return const_cast<Costs&>(*this).value(kind); }
+
+double& Costs::value(CostKind kind) {
   switch (kind) {
     case CostKind::pose_shift:
       return pose_shift;
@@ -15,7 +17,7 @@ double Costs::value(CostKind kind) const {
     case CostKind::weighted_swept_volume:
       return weighted_swept_volume;
   }
-  return 0;
+  return weighted_swept_volume;
 }
 
 double pose_shift(const std::vector<Pose>& poses) {

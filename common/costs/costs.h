@@ -16,6 +16,7 @@ struct Costs {
   double weighted_swept_volume = 0;  // c_w, likewise
 
   double value(CostKind kind) const;
+  double& value(CostKind kind);
 };
 
 // ‖p_n − p_0‖ of the positions [m]; 0 for fewer than two poses.

@@ -94,6 +94,7 @@ job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene
   m.sample_seed = static_cast<std::int64_t>(job.sampling.seed);
   m.statistic = job.sampling.statistic == SampleStatistic::mean ? job_t::STATISTIC_MEAN : job_t::STATISTIC_QUANTILE;
   m.quantile = job.sampling.quantile;
+  m.drops = job.drops == DropPolicy::finite ? job_t::DROPS_FINITE : job_t::DROPS_INFINITE;
   return m;
 }
 
@@ -137,6 +138,9 @@ Job from_wire(const job_t& m) {
   job.sampling.seed = static_cast<std::uint64_t>(m.sample_seed);
   job.sampling.statistic = m.statistic == job_t::STATISTIC_MEAN ? SampleStatistic::mean : SampleStatistic::quantile;
   job.sampling.quantile = m.quantile;
+  if (m.drops != job_t::DROPS_INFINITE && m.drops != job_t::DROPS_FINITE)
+    throw WireError(which + ": unknown drop policy " + std::to_string(m.drops));
+  job.drops = m.drops == job_t::DROPS_FINITE ? DropPolicy::finite : DropPolicy::infinite;
   return job;
 }
 
@@ -165,6 +169,12 @@ outcome_t to_wire(const Outcome& o, const WireHeader& header, const std::string&
     m.attempt_wall_times.push_back(a.wall_time);
   }
   m.num_attempts = static_cast<std::int32_t>(o.attempts.size());
+  for (const Drop& d : o.dropped) {
+    m.dropped_objects.push_back(d.object);
+    m.dropped_fall_heights.push_back(d.fall_height);
+    m.dropped_costs.push_back(d.cost);
+  }
+  m.num_dropped = static_cast<std::int32_t>(o.dropped.size());
   return m;
 }
 
@@ -193,8 +203,21 @@ Outcome from_wire(const outcome_t& m) {
     if (status < outcome_t::STATUS_OK || status > outcome_t::STATUS_GRIPPER_BLOCKED)
       throw WireError("outcome of job " + std::to_string(m.job_id) + ": grasp attempt " + std::to_string(i) +
                       " has unknown status " + std::to_string(status));
-    o.attempts.push_back({m.attempt_grasps[i], static_cast<OutcomeStatus>(status), m.attempt_messages[i],
-                          m.attempt_wall_times[i]});
+    o.attempts.push_back(
+        {m.attempt_grasps[i], static_cast<OutcomeStatus>(status), m.attempt_messages[i], m.attempt_wall_times[i]});
+  }
+  // Which objects may have fallen is the receiver's to check against its job (every one not in
+  // the child); here, only that each drop is one that a scene could have priced.
+  if (m.num_dropped < 0 || m.dropped_objects.size() != static_cast<std::size_t>(m.num_dropped))
+    throw WireError("outcome of job " + std::to_string(m.job_id) + ": dropped object count disagrees");
+  if (m.num_dropped > 0 && o.status != OutcomeStatus::ok)
+    throw WireError("outcome of job " + std::to_string(m.job_id) + ": drops on a step that is not ok");
+  for (std::int32_t i = 0; i < m.num_dropped; ++i) {
+    if (!(m.dropped_costs[i] >= 1 && m.dropped_costs[i] < 1e12) || !(m.dropped_fall_heights[i] >= 0) ||
+        !std::isfinite(m.dropped_fall_heights[i]))
+      throw WireError("outcome of job " + std::to_string(m.job_id) + ": dropped object " + std::to_string(i) +
+                      " has a cost below 1 or a fall height that is negative or not finite");
+    o.dropped.push_back({m.dropped_objects[i], m.dropped_fall_heights[i], m.dropped_costs[i]});
   }
   return o;
 }

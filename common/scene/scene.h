@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -53,6 +54,14 @@ struct SceneObject {
   double mass = 0;  // [kg]
   Pose pose;        // of the shape's centroidal frame
   double friction = kDefaultFriction;
+  double fragility = 1;  // ≥ 1: multiplies its drop cost (a fragile product costs more)
+};
+
+// What an object that falls out of the workspace costs, with finite drops (docs/costs.md#drops):
+// fragility · (max(1, threshold) + m·g·h / reference_energy), h its fall to `floor`.
+struct DropSettings {
+  std::optional<double> floor;     // [m] the height it falls to; by default the workspace's bottom
+  double reference_energy = 9.81;  // [J] the fall energy that costs one more: 1 kg falling 1 m
 };
 
 struct PlannerDefaults {
@@ -71,6 +80,7 @@ struct Scene {
   GripperSpec gripper;
   std::vector<SceneObject> objects;
   PlannerDefaults planner;
+  DropSettings drops;
 
   // Index of the object with this name, or -1.
   int object_index(const std::string& object_name) const;

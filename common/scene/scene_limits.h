@@ -26,8 +26,10 @@ inline constexpr Range kMassRange{1e-3, 1e4, "kg"};
 inline constexpr Range kFrictionRange{0, 10, ""};
 inline constexpr Range kGripperSpeedRange{0.02, 5, "m/s"};
 inline constexpr Range kForceLimitRange{1, 1e6, "N"};
-inline constexpr Range kWeightRange{0, 1000, ""};     // each c_w weight
+inline constexpr Range kWeightRange{0, 1000, ""};  // each c_w weight
 inline constexpr Range kThresholdRange{1e-9, 1e6, ""};
+inline constexpr Range kFragilityRange{1, 1e6, ""};  // ≥ 1 keeps the search's bound admissible
+inline constexpr Range kReferenceEnergyRange{1e-6, 1e9, "J"};
 inline constexpr Range kMeshScaleRange{1e-4, 1e4, ""};
 
 // Checked before assimp parses a file: its size, and, for PLY, the counts its header claims

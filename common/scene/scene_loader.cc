@@ -23,8 +23,9 @@ class SceneParser {
 
   Scene parse(const YAML::Node& root) {
     Scene scene;
-    if (!in_.expect_map(root, "",
-                        {"name", "description", "environment", "workspace", "access", "gripper", "objects", "planner"}))
+    if (!in_.expect_map(
+            root, "",
+            {"name", "description", "environment", "workspace", "access", "gripper", "objects", "planner", "drops"}))
       return scene;
     scene.name = in_.text(root, "name", "", true).value_or("");
     scene.description = in_.text(root, "description", "", false).value_or("");
@@ -37,6 +38,7 @@ class SceneParser {
     if (root["gripper"]) gripper(root["gripper"], scene.gripper);
     objects(root, scene);
     if (root["planner"]) planner(root["planner"], scene.planner);
+    if (root["drops"]) drops(root["drops"], scene.drops);
     return scene;
   }
 
@@ -112,8 +114,9 @@ class SceneParser {
       return std::nullopt;
     }
     if (const double extent = max_extent(shape.mesh); !(extent <= extents.max)) {
-      in_.problem(at, key, "mesh is " + std::to_string(extent) + " m across at scale " + std::to_string(scale) +
-                               "; sizes must be in " + describe(extents));
+      in_.problem(at, key,
+                  "mesh is " + std::to_string(extent) + " m across at scale " + std::to_string(scale) +
+                      "; sizes must be in " + describe(extents));
       return std::nullopt;
     }
     if (const int open = count_open_edges(shape.mesh); open > 0) {
@@ -192,8 +195,8 @@ class SceneParser {
       return;
     }
     if (((*hi - *lo).array() > kMaxWorkspaceSpan).any()) {
-      in_.problem(node, "workspace", "must be at most " + std::to_string(static_cast<int>(kMaxWorkspaceSpan)) +
-                                         " m across on every axis");
+      in_.problem(node, "workspace",
+                  "must be at most " + std::to_string(static_cast<int>(kMaxWorkspaceSpan)) + " m across on every axis");
       return;
     }
     w.min = *lo;
@@ -236,13 +239,15 @@ class SceneParser {
   }
 
   void object(const YAML::Node& node, const std::string& path, Scene& scene) {
-    if (!in_.expect_map(node, path, {"name", "box", "cylinder", "mesh", "mass", "pose", "friction"})) return;
+    if (!in_.expect_map(node, path, {"name", "box", "cylinder", "mesh", "mass", "pose", "friction", "fragility"}))
+      return;
     SceneObject obj;
     obj.name = in_.text(node, "name", path, true).value_or("");
     check_unique_name(node, path, obj.name);
     obj.mass = in_.in_range(node, "mass", path, kMassRange, true).value_or(0);
     obj.pose = pose(node, path, true);
     obj.friction = friction(node, path);
+    obj.fragility = in_.in_range(node, "fragility", path, kFragilityRange, false).value_or(1.0);
     const int kinds = !!node["box"] + !!node["cylinder"] + !!node["mesh"];
     if (kinds != 1) {
       in_.problem(node, path, "needs exactly one shape: box, cylinder or mesh");
@@ -284,6 +289,12 @@ class SceneParser {
       }
     }
     if (auto t = in_.in_range(node, "threshold", "planner", kThresholdRange, false)) p.threshold = *t;
+  }
+
+  void drops(const YAML::Node& node, DropSettings& d) {
+    if (!in_.expect_map(node, "drops", {"floor", "reference_energy"})) return;
+    d.floor = in_.in_range(node, "floor", "drops", kCoordinateRange, false);
+    if (auto e = in_.in_range(node, "reference_energy", "drops", kReferenceEnergyRange, false)) d.reference_energy = *e;
   }
 
   YamlReader in_;

@@ -77,11 +77,18 @@ std::string scene_yaml(const Scene& scene) {
   out << "objects:\n";
   for (const auto& o : scene.objects)
     out << "  - {name: " << quoted(o.name) << ", " << shape(o.shape) << ", mass: " << number(o.mass, 6)
-        << ", friction: " << number(o.friction, 6) << ",\n     pose: " << pose(o.pose) << "}\n";
+        << ", friction: " << number(o.friction, 6) << (o.fragility != 1 ? ", fragility: " + number(o.fragility, 9) : "")
+        << ",\n     pose: " << pose(o.pose) << "}\n";
   const PoseWeights& w = scene.planner.weights;
   out << "planner: {cost: " << to_string(scene.planner.cost) << ", weights: [";
   for (std::size_t i = 0; i < w.size(); ++i) out << (i ? ", " : "") << number(w[i], 9);
   out << "], threshold: " << number(scene.planner.threshold, 9) << "}\n";
+  const DropSettings& d = scene.drops;
+  if (d.floor || d.reference_energy != DropSettings{}.reference_energy) {
+    out << "drops: {";
+    if (d.floor) out << "floor: " << number(*d.floor, 9) << ", ";
+    out << "reference_energy: " << number(d.reference_energy, 9) << "}\n";
+  }
   return out.str();
 }
 

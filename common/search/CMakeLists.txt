@@ -8,6 +8,7 @@ add_library(sda_common_search
   sampling_simulator.cc
   seeded_random.cc
   thread_pool_dispatcher.cc
+  virtual_farm_dispatcher.cc
 )
 add_library(sda::common_search ALIAS sda_common_search)
 target_link_libraries(sda_common_search PUBLIC sda::common_scene sda::common_costs Threads::Threads PRIVATE sda::options)

@@ -71,7 +71,21 @@ bool has_infinite_cost(OutcomeStatus status) {
 }
 
 double Outcome::cost(CostKind kind) const {
-  return has_infinite_cost(status) ? std::numeric_limits<double>::infinity() : costs.value(kind);
+  return has_infinite_cost(status) ? std::numeric_limits<double>::infinity() : costs.value(kind) + drop_cost();
+}
+
+double Outcome::drop_cost() const {
+  double sum = 0;
+  for (const Drop& d : dropped) sum += d.cost;
+  return sum;
+}
+
+std::string_view to_string(DropPolicy policy) { return policy == DropPolicy::finite ? "finite" : "infinite"; }
+
+std::optional<DropPolicy> parse_drop_policy(std::string_view name) {
+  if (name == "finite") return DropPolicy::finite;
+  if (name == "infinite") return DropPolicy::infinite;
+  return std::nullopt;
 }
 
 Outcome failed_outcome(const Job& job, const std::string& why) {

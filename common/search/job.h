@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,14 @@ Configuration without(const Configuration& configuration, int object);
 Configuration merged(const Configuration& a, const Configuration& b);
 // Appends every object index and pose to `key`, to the bit: keys for exact matches.
 void append_exact(std::vector<double>& key, const Configuration& configuration);
+
+// What a step that makes an object fall out of the workspace costs (docs/costs.md#drops).
+enum class DropPolicy {
+  infinite,  // the paper's: the order fails there (out_of_workspace)
+  finite,    // the removal goes on; each fallen object costs its drop cost and leaves the pile
+};
+std::string_view to_string(DropPolicy policy);
+std::optional<DropPolicy> parse_drop_policy(std::string_view name);
 
 struct Job {
   std::int64_t id = 0;
@@ -59,6 +68,7 @@ struct Job {
   // K > 1: simulate K copies, the first as given, the others with perturbed poses, and report
   // the statistic of their costs (SamplingSimulator).
   SamplingSettings sampling;
+  DropPolicy drops = DropPolicy::infinite;
   std::int64_t priority = 0;  // dispatch hint, higher first: the search waits on deep nodes first
   // Objects left out of the simulation but not of the scene (locality): the grasp planner still
   // plans around them, so the gripper's path is the one the whole configuration gives.
@@ -103,11 +113,19 @@ struct GraspAttempt {
   double wall_time = 0;  // [s]
 };
 
+// A passive object that fell out of the workspace during a removal with finite drops.
+struct Drop {
+  int object = -1;         // index into Scene::objects
+  double fall_height = 0;  // [m] from where it started to the scene's drop floor
+  double cost = 0;         // drop_cost(): at least 1
+};
+
 struct Outcome {
   std::int64_t job_id = 0;
   OutcomeStatus status = OutcomeStatus::ok;
   Costs costs;                                 // over the passive objects; meaningful for ok and exceeds_budget
   Configuration child;                         // the passive objects' final poses: the next configuration
+  std::vector<Drop> dropped;                   // passive objects that fell out, not in the child (ok only)
   std::string grasp;                           // the grasp candidate used: "access", "top", …
   std::vector<GraspAttempt> attempts;          // candidates given up before it, in the order tried
   double grasp_time = 0;                       // [s] from the start of the action: end of T1
@@ -121,8 +139,9 @@ struct Outcome {
   // With both engines (sda plan --engine both): both verdicts where they disagree, else "".
   std::string engine_disagreement;
 
-  // The cost the planner uses: infinite for failed steps.
+  // The cost the planner uses: infinite for failed steps; else the passive cost plus the drops'.
   double cost(CostKind kind) const;
+  double drop_cost() const;  // Σ of dropped[i].cost
 };
 
 // Adds objects that stayed where they were to an outcome: to its child, and, when it has

@@ -68,7 +68,8 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     const Outcome& o = samples.back();
     if (!mean) continue;
     if (has_infinite_cost(o.status)) break;  // the mean is infinite whatever follows
-    running += o.costs.value(job.cost);
+    // Less one per fallen object: the part of a step's cost a budget bounds (CostTracker::running).
+    running += o.cost(job.cost) - static_cast<double>(o.dropped.size());
     // Sound with copies left out too: the mean is then over fewer samples, so higher.
     if (o.status == OutcomeStatus::exceeds_budget || running > job.budget * planned) {
       over_budget = true;
@@ -99,6 +100,13 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
   out.costs.path_length = statistic(field(samples, &Costs::path_length), counted, s);
   out.costs.swept_volume = statistic(field(samples, &Costs::swept_volume), counted, s);
   out.costs.weighted_swept_volume = statistic(field(samples, &Costs::weighted_swept_volume), counted, s);
+  if (std::any_of(samples.begin(), samples.end(), [](const Outcome& o) { return !o.dropped.empty(); })) {
+    // Samples dropped different objects: the statistic is of their whole step costs, falls
+    // included, and the chosen sample's falls are the step's; what they do not cover is passive.
+    std::vector<double> totals;
+    for (const auto& o : samples) totals.push_back(o.cost(job.cost));
+    out.costs.value(job.cost) = std::max(0.0, statistic(totals, counted, s) - out.drop_cost());
+  }
 
   const std::string of = " of " + std::to_string(counted) + " samples";
   if (!std::isfinite(out.costs.value(job.cost))) {
@@ -108,6 +116,10 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
     out.status = failed->status;
     out.message = "sample " + std::to_string(failed - samples.begin() + 1) + of + ": " + failed->message;
   } else if (over_budget) {
+    // A bound over the pile as it stood, as one budget-stopped simulation reports it.
+    out.costs.value(job.cost) = running / planned;
+    out.dropped.clear();
+    out.child = without(job.configuration, job.active);
     out.status = OutcomeStatus::exceeds_budget;
     out.message = "stopped after " + std::to_string(samples.size()) + of + ": the mean exceeds the budget";
   } else {

@@ -169,10 +169,15 @@ struct ZmqDispatcher::Impl {
     done.push_back(std::move(o));
   }
 
-  // What any simulation of `job` returns: the configuration's other objects, and on the volume
-  // costs at least 1 when there are any (each passive object sweeps at least its own volume).
+  // What any simulation of `job` returns: the configuration's other objects, in the child or,
+  // with finite drops, fallen out; and on the volume costs at least 1 when any are left (each
+  // passive object sweeps at least its own volume).
   static bool plausible(const Outcome& o, const Job& job) {
-    if (o.child.objects != without(job.configuration, job.active).objects) return false;
+    if (!o.dropped.empty() && job.drops != DropPolicy::finite) return false;
+    std::vector<int> accounted = o.child.objects;
+    for (const Drop& d : o.dropped) accounted.push_back(d.object);
+    std::sort(accounted.begin(), accounted.end());
+    if (accounted != without(job.configuration, job.active).objects) return false;
     if (o.status != OutcomeStatus::ok) return true;  // a budget-stopped cost is a partial one
     if (o.child.objects.empty()) return true;
     constexpr double kRounding = 1e-6;

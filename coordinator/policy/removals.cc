@@ -15,6 +15,7 @@ std::map<int, Outcome> simulate_removals(JobDispatcher& dispatcher, const Planne
     job.weights = settings.weights;
     job.engine = settings.engine;
     job.local = settings.local;
+    job.drops = settings.drops;
     job.record_trajectories = record_trajectories;
     object_of_job[job.id] = object;
     dispatcher.submit(job);

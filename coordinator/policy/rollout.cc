@@ -35,7 +35,7 @@ Rollout roll_out(Policy& policy, const Configuration& root, JobDispatcher& dispa
       out.sequence.order.push_back(object);
       out.sequence.cost += cost;
       out.sequence.steps.push_back(std::move(step));
-      now = outcome.child;
+      now = outcome.child;  // with finite drops, without what fell out
       removed = true;
       break;
     }

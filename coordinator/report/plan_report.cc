@@ -99,6 +99,13 @@ json step_json(const Scene& scene, const PlanStep& step) {
   j["status"] = std::string(to_string(o.status));
   j["grasp"] = o.grasp;
   if (!o.attempts.empty()) j["attempts"] = attempts_json(o);
+  if (!o.dropped.empty()) {
+    json dropped = json::array();
+    for (const Drop& d : o.dropped)
+      dropped.push_back(
+          {{"object", scene.objects[d.object].name}, {"fall_height", number(d.fall_height)}, {"cost", number(d.cost)}});
+    j["dropped"] = dropped;
+  }
   if (!o.message.empty()) j["message"] = o.message;
   if (!o.engine_disagreement.empty()) j["engines_disagree"] = o.engine_disagreement;
   j["costs"] = costs_json(o.costs);
@@ -116,6 +123,28 @@ std::string names(const Scene& scene, const std::vector<int>& order) {
   return s;
 }
 
+// A simulated step's line: its cost, how it ended, the grasp, and what fell out of the workspace.
+std::string simulated_step_line(const Scene& scene, const PlannerSettings& settings, std::size_t number,
+                                const PlanStep& s) {
+  char line[256];
+  std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)", number, scene.objects[s.object].name.c_str(),
+                std::string(to_string(settings.cost)).c_str(), s.cost, std::string(to_string(s.outcome.status)).c_str(),
+                s.outcome.grasp.c_str());
+  std::string text = line;
+  for (const Drop& d : s.outcome.dropped) {
+    std::snprintf(line, sizeof line, "; %s fell out (%.2f m, drop cost %.4f)", scene.objects[d.object].name.c_str(),
+                  d.fall_height, d.cost);
+    text += line;
+  }
+  return text + "\n";
+}
+
+std::size_t dropped_count(const RankedSequence& seq) {
+  std::size_t n = 0;
+  for (const PlanStep& s : seq.steps) n += s.outcome.dropped.size();
+  return n;
+}
+
 }  // namespace
 
 void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
@@ -126,11 +155,11 @@ void print_sequence(const Scene& scene, const PlannerSettings& settings, const R
   out << title << " " << names(scene, seq.order) << line;
   for (std::size_t i = 0; i < seq.steps.size(); ++i) {
     const PlanStep& s = seq.steps[i];
-    if (s.simulated)
-      std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)\n", i + 1,
-                    scene.objects[s.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), s.cost,
-                    std::string(to_string(s.outcome.status)).c_str(), s.outcome.grasp.c_str());
-    else if (s.last_of_pile)
+    if (s.simulated) {
+      out << simulated_step_line(scene, settings, i + 1, s);
+      continue;
+    }
+    if (s.last_of_pile)
       std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  last of its pile, the others out of reach\n", i + 1,
                     scene.objects[s.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), s.cost);
     else
@@ -142,20 +171,15 @@ void print_sequence(const Scene& scene, const PlannerSettings& settings, const R
 
 void print_partial(const Scene& scene, const PlannerSettings& settings, const PartialPlan& partial, std::ostream& out) {
   const RankedSequence& taken = partial.taken;
-  const std::size_t all = taken.order.size() + partial.left.size();
+  const std::size_t all = taken.order.size() + dropped_count(taken) + partial.left.size();
   char line[256];
   if (taken.order.empty()) {
     out << "no object can be taken out first; why each cannot:\n";
   } else {
     std::snprintf(line, sizeof line, ": %zu of %zu, cost %.4f\n", taken.order.size(), all, taken.cost);
     out << "the most that can be taken out " << names(scene, taken.order) << line;
-    for (std::size_t i = 0; i < taken.steps.size(); ++i) {
-      const PlanStep& st = taken.steps[i];
-      std::snprintf(line, sizeof line, "  %zu. %-14s %s %.4f  %s (%s grasp)\n", i + 1,
-                    scene.objects[st.object].name.c_str(), std::string(to_string(settings.cost)).c_str(), st.cost,
-                    std::string(to_string(st.outcome.status)).c_str(), st.outcome.grasp.c_str());
-      out << line;
-    }
+    for (std::size_t i = 0; i < taken.steps.size(); ++i)
+      out << simulated_step_line(scene, settings, i + 1, taken.steps[i]);
     out << "left, and why each cannot be taken next:\n";
   }
   for (const PartialPlan::Left& l : partial.left)
@@ -215,15 +239,23 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
                 std::string(to_string(settings.cost)).c_str(), settings.threshold,
                 static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
   out << line;
-  std::snprintf(line, sizeof line, "simulations run %lld, of which unnecessary %lld; wall time %.1f s",
+  std::snprintf(line, sizeof line, "simulations run %lld, of which unnecessary %lld; %s %.1f s",
                 static_cast<long long>(s.simulations_run), static_cast<long long>(s.simulations_unnecessary),
-                plan.wall_time);
+                plan.virtual_farm ? "virtual time" : "wall time", plan.wall_time);
   out << line;
   if (plan.time_to_first_sequence >= 0) {
     std::snprintf(line, sizeof line, " (first sequence after %.1f s)", plan.time_to_first_sequence);
     out << line;
   }
   out << "\n";
+  if (const auto& farm = plan.virtual_farm) {
+    const double used = static_cast<double>(s.simulations_run - s.simulations_unnecessary);
+    std::snprintf(line, sizeof line,
+                  "virtual farm: %d workers, %.1f virtual s in %.1f real s, lanes %.2f busy and %.2f useful\n",
+                  farm->lanes, farm->virtual_time, farm->real_time, farm->busy_fraction(),
+                  farm->jobs > 0 ? farm->busy_fraction() * used / static_cast<double>(farm->jobs) : 0.0);
+    out << line;
+  }
   if (s.fallbacks > 0) {
     std::snprintf(line, sizeof line,
                   "grasp fallbacks: %lld removals tried another grasp after a blocked approach, %lld given up "
@@ -312,6 +344,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"weights", settings.weights},
         {"top_k", settings.top_k},
         {"threshold", settings.threshold},
+        {"drops", std::string(to_string(settings.drops))},
         {"cache", settings.use_cache},
         {"similarity_tolerance",
          {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
@@ -340,6 +373,14 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
       {"statistics", statistics},
       {"tree", tree},
       {"tree_nodes_left_out", plan.tree_nodes_left_out},
+      {"virtual_farm", plan.virtual_farm ? json{{"workers", plan.virtual_farm->lanes},
+                                                {"latency", plan.virtual_farm->latency},
+                                                {"job_time", plan.virtual_farm->job_time},
+                                                {"virtual_time", plan.virtual_farm->virtual_time},
+                                                {"real_time", plan.virtual_farm->real_time},
+                                                {"busy_fraction", plan.virtual_farm->busy_fraction()},
+                                                {"jobs", plan.virtual_farm->jobs}}
+                                         : json(nullptr)},
       {"timings",
        {{"wall_time", plan.wall_time},
         {"time_to_first_sequence",

@@ -10,9 +10,7 @@ namespace sda {
 namespace {
 
 // What an object that does not move adds to a step's cost (common/costs/costs.h).
-double resting_cost(CostKind cost) {
-  return is_volume_cost(cost) ? 1.0 : 0.0;
-}
+double resting_cost(CostKind cost) { return is_volume_cost(cost) ? 1.0 : 0.0; }
 
 int weakness(PlanStatus status) {
   switch (status) {
@@ -50,7 +48,6 @@ void add(SearchStatistics& into, const SearchStatistics& s) {
   into.simulation_wall_time += s.simulation_wall_time;
 }
 
-
 // One merged sequence from one ranked sequence per pile.
 RankedSequence interleave(const std::vector<const RankedSequence*>& chosen, const std::vector<Configuration>& roots,
                           CostKind cost) {
@@ -75,6 +72,12 @@ RankedSequence interleave(const std::vector<const RankedSequence*>& chosen, cons
     const bool scene_last = n + 1 == total;
     if (step.simulated) {
       remaining[g] = step.outcome.child;
+      if (remaining[g].objects.empty() && !scene_last) {
+        // The rest of its pile fell out with it: the other piles, resting, are its passive objects.
+        step.cost += u;
+        step.outcome.costs.swept_volume = std::max(step.outcome.costs.swept_volume, u);
+        step.outcome.costs.weighted_swept_volume = std::max(step.outcome.costs.weighted_swept_volume, u);
+      }
     } else if (!scene_last) {
       step.last_of_pile = true;
       step.cost = u;
@@ -141,7 +144,8 @@ Plan merge_pile_plans(const std::vector<Plan>& plans, const std::vector<Configur
     if (weakness(p.status) > weakness(out.status)) out.status = p.status;
     lower_bound += p.lower_bound;
     all_have_sequences = all_have_sequences && !p.ranked.empty();
-    first_sequence = p.time_to_first_sequence < 0 || first_sequence < 0 ? -1 : first_sequence + p.time_to_first_sequence;
+    first_sequence =
+        p.time_to_first_sequence < 0 || first_sequence < 0 ? -1 : first_sequence + p.time_to_first_sequence;
   }
   out.lower_bound = lower_bound;
   out.time_to_first_sequence = all_have_sequences ? first_sequence : -1;

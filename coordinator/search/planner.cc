@@ -82,7 +82,7 @@ class Search {
   }
 
   Plan run(const Configuration& root) {
-    start_ = Clock::now();
+    start_ = now();
     const int n = static_cast<int>(root.objects.size());
     stats_.full_tree = full_tree_size(n);
     root_bound_ = lower_bound(root.objects.size());
@@ -121,10 +121,13 @@ class Search {
 
  private:
   // Admissible cost-to-go from a configuration of k objects: each of the k − 1 simulated
-  // steps still to come has passive objects, so a volume cost of at least 1.
+  // steps still to come has passive objects, so a volume cost of at least 1. With finite drops
+  // a step may take d objects out with it, and then costs at least 1 + d (step_cost()).
   double lower_bound(std::size_t k) const {
     return settings_.mode == SearchMode::best && is_volume_cost(settings_.cost) && k > 0 ? k - 1.0 : 0.0;
   }
+  // The bound below a known outcome: from its child, which objects that fell out have left.
+  double lower_bound_below(const Outcome& o) const { return lower_bound(o.child.objects.size()); }
   // The cost a sequence must beat to enter the top K.
   double limit() const { return static_cast<int>(ranked_.size()) < settings_.top_k ? kInfinity : ranked_.back().cost; }
   // Whether a branch whose completions cost at least `value` is cut. The paper stops at
@@ -208,11 +211,14 @@ class Search {
   }
 
   // A step's cost, on the grid. A volume cost of a step with passive objects stays at least 1,
-  // which the lower bound counts on, whatever the resolution.
+  // and one that drops d objects at least d more, which the lower bound counts on, whatever the
+  // resolution and whatever statistic over samples made it.
   double step_cost(const Outcome& o) const {
     const double c = o.cost(settings_.cost);
     const double q = on_grid(c);
-    return is_volume_cost(settings_.cost) && c >= 1 ? std::max(q, 1.0) : q;
+    if (!is_volume_cost(settings_.cost) || has_infinite_cost(o.status)) return q;
+    const double least = (o.child.objects.empty() ? 0.0 : 1.0) + static_cast<double>(o.dropped.size());
+    return c >= 1 || !o.dropped.empty() ? std::max(q, least) : q;
   }
 
   // A node being expanded, for the global lower bound: its children in visiting order, of which
@@ -250,8 +256,8 @@ class Search {
       for (std::size_t j = deepest ? frame.current : frame.current + 1; j < frame.order->size(); ++j) {
         const Child& c = *(*frame.order)[j];
         if (c.have && has_infinite_cost(c.outcome.status)) continue;
-        const double value =
-            c.have ? frame.cost + step_cost(c.outcome) + lower_bound(frame.k - 1) : frame.cost + lower_bound(frame.k);
+        const double value = c.have ? frame.cost + step_cost(c.outcome) + lower_bound_below(c.outcome)
+                                    : frame.cost + lower_bound(frame.k);
         bound = std::min(bound, value);
       }
     }
@@ -303,6 +309,7 @@ class Search {
     job.engine = settings_.engine;
     job.sampling = settings_.sampling;
     job.priority = priority;
+    job.drops = settings_.drops;
     dispatcher_.submit(job);
     ++in_flight_;
     c.job = job.id;
@@ -367,8 +374,7 @@ class Search {
   // A node the search may expand: the child that removing `active` from `parent` gives.
   void propose(const Node& parent, int active, const Outcome& outcome) {
     if (settings_.mode != SearchMode::best || outcome.status != OutcomeStatus::ok) return;
-    const std::size_t k = parent.configuration.objects.size();
-    if (k < 3) return;  // its child has one object left: nothing to simulate below it
+    if (outcome.child.objects.size() < 2) return;  // one object left or none: nothing to simulate below it
     Candidate c;
     c.node.configuration = outcome.child;
     c.node.cost = on_grid(parent.cost + step_cost(outcome));
@@ -376,7 +382,7 @@ class Search {
     c.node.removed.push_back(active);
     c.node.visit_key = parent.visit_key;
     c.node.visit_key.emplace_back(step_cost(outcome), rank_[active]);
-    c.value = c.node.cost + lower_bound(k - 1);
+    c.value = c.node.cost + lower_bound_below(outcome);
     if (candidates_.size() >= kMaxCandidates) keep_useful_candidates();
     if (candidates_.size() < kMaxCandidates) candidates_.push(std::move(c));
   }
@@ -430,8 +436,7 @@ class Search {
     const Outcome* hit = cache_.find(node.configuration, c.active);
     if (!hit) return false;
     // A simulation stopped early only proves a lower bound: good enough only if it still cuts.
-    if (hit->status == OutcomeStatus::exceeds_budget &&
-        !cut(node.cost + step_cost(*hit) + lower_bound(node.configuration.objects.size() - 1)))
+    if (hit->status == OutcomeStatus::exceeds_budget && !cut(node.cost + step_cost(*hit) + lower_bound_below(*hit)))
       return false;
     c.outcome = *hit;
     c.have = c.from_cache = true;
@@ -450,7 +455,7 @@ class Search {
     const std::size_t k = node.configuration.objects.size();
     const double budget = limit() - (node.cost + lower_bound(k - 1)) + half_step();
     if (c.speculative && c.outcome.status != OutcomeStatus::exceeds_budget && is_monotone_cost(settings_.cost) &&
-        c.outcome.costs.value(settings_.cost) > budget) {
+        c.outcome.dropped.empty() && c.outcome.costs.value(settings_.cost) > budget) {
       // Asked for ahead of the search, under a looser budget than it has now, and its cost passed
       // the budget on the way to its end (ok, or a failure such as active_moved): a simulation
       // asked for now would have stopped there. Take what that one would have proven, so that the
@@ -458,7 +463,7 @@ class Search {
       c.outcome.status = OutcomeStatus::exceeds_budget;
     }
     if (c.outcome.status == OutcomeStatus::exceeds_budget &&
-        !cut(node.cost + step_cost(c.outcome) + lower_bound(k - 1))) {
+        !cut(node.cost + step_cost(c.outcome) + lower_bound_below(c.outcome))) {
       // The budget was passed by less than the rounding of the sums that test the cut (ties:
       // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
       // end, without a budget and deaf to the farm's live bounds, so that asking again cannot
@@ -524,18 +529,25 @@ class Search {
       prune(child_node, below, std::string(to_string(c.outcome.status)));
       return;
     }
-    if (cut(node.cost + step + lower_bound(k - 1))) {
+    if (cut(node.cost + step + lower_bound_below(c.outcome))) {
       tree_node(node, c.active, "bound", step);
       prune(child_node, below, "bound");
       return;
     }
+    // Objects that fell out take their subtrees with them: those orders do not exist.
+    const std::size_t left = c.outcome.child.objects.size();
+    if (left + 1 < k)
+      prune(child_node, below - std::max<std::int64_t>(0, full_tree_size(static_cast<int>(left)) - 1),
+            "out_of_workspace");
     tree_node(node, c.active, reused ? "cached" : "simulated", step);
     child_node.configuration = c.outcome.child;
     child_node.cost = on_grid(node.cost + step);
     child_node.removed.push_back(c.active);
     child_node.visit_key.emplace_back(step, rank_[c.active]);
     child_node.steps.push_back({c.active, step, true, c.outcome});
-    if (k - 1 == 1) {
+    if (left == 0) {  // the rest fell out with it
+      record(child_node.removed, child_node.cost, child_node.steps);
+    } else if (left == 1) {
       const int last = child_node.configuration.objects.front();
       child_node.removed.push_back(last);
       child_node.steps.push_back(last_step(last));
@@ -612,7 +624,11 @@ class Search {
     stats_.simulations_unnecessary = stats_.simulations_run - used_;
   }
 
-  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  // [s] on the settings' clock (a virtual farm's), else the steady clock.
+  double now() const {
+    return settings_.clock ? settings_.clock() : std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  }
+  double elapsed() const { return now() - start_; }
 
   void report_progress() {
     if (!hooks_.progress) return;
@@ -673,7 +689,7 @@ class Search {
   std::int64_t in_flight_ = 0;
   std::int64_t used_ = 0;
   double first_sequence_time_ = -1;
-  Clock::time_point start_;
+  double start_ = 0;
   std::vector<const Frame*> frames_;  // the expansions under way, root first
   double stopped_lower_bound_ = 0;
   double root_bound_ = 0;

@@ -20,6 +20,7 @@
 #include "common/scene/scene.h"
 #include "common/search/job.h"
 #include "common/search/job_dispatcher.h"
+#include "common/search/virtual_farm_dispatcher.h"
 #include "coordinator/search/search_statistics.h"
 #include "coordinator/search/similarity_cache.h"
 
@@ -54,6 +55,9 @@ struct PlannerSettings {
   bool local = false;                       // ask for locality in every job (Job::local)
   EngineKind engine = EngineKind::simbody;  // every job's (Job::engine)
   SamplingSettings sampling;                // robust planning: each node's cost is a statistic over K samples
+  // What a step that makes an object fall out costs (Job::drops): infinite, the paper's, ends
+  // the order there; finite prices the fall and leaves the object out of the pile below.
+  DropPolicy drops = DropPolicy::infinite;
   // Termination. The search stops when the best sequence is within `gap` of the proven lower
   // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or
   // once *interrupt (borrowed, may be null) is true. The gap speaks of the best sequence only.
@@ -64,6 +68,9 @@ struct PlannerSettings {
   double resolution = 0;
   double time_limit = std::numeric_limits<double>::infinity();  // [s]
   const std::atomic<bool>* interrupt = nullptr;
+  // [s] The clock of the time limit and of the plan's timings; empty: the steady clock. A
+  // virtual farm's (VirtualFarmDispatcher::now) makes them virtual seconds.
+  std::function<double()> clock;
   // Nodes kept in Plan::tree for the report and its pictures: a 12-carton proof reached 346,049,
   // a 107 MB report and 840 MB of memory to write it. The search itself is not limited.
   std::size_t max_tree_nodes = 20000;
@@ -132,6 +139,9 @@ struct Plan {
   // When `ranked` is empty: the most the search found that can be taken out, and what stops
   // the rest (the best so far if it stopped early).
   std::optional<PartialPlan> partial;
+  // Planned on a virtual farm (--virtual-workers): what its clock and lanes did. wall_time is
+  // then virtual.
+  std::optional<VirtualFarmFigures> virtual_farm;
   // (best − lower bound) / best: 0 when optimal, infinity while no sequence is known.
   double gap() const;
 };

@@ -17,3 +17,4 @@ objects:
   - {name: middle_can, cylinder: {radius: 0.033, length: 0.115}, mass: 0.35, pose: {xyz: [0.45, 0.0, 1.0575]}}
   - {name: right_can, cylinder: {radius: 0.033, length: 0.115}, mass: 0.35, pose: {xyz: [0.45, 0.09, 1.0575]}}
 planner: {cost: weighted_swept_volume, weights: [1, 1, 2, 1, 1, 1], threshold: 2.0}
+drops: {floor: 0}  # what falls off the board lands on the shop floor

@@ -23,3 +23,4 @@ objects:
   - {name: juice, box: {size: [0.07, 0.07, 0.20]}, mass: 1.0, pose: {xyz: [0.50, 0.325, 1.10]}}
   - {name: standing_can, cylinder: {radius: 0.033, length: 0.115}, mass: 0.35, pose: {xyz: [0.43, 0.325, 1.0575]}}
 planner: {cost: weighted_swept_volume, weights: [1, 1, 2, 1, 1, 1], threshold: 2.0}
+drops: {floor: 0}  # what falls off the board lands on the shop floor

@@ -20,3 +20,4 @@ objects:
   - {name: "2", cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.5, -0.24, 1.06]}}
   - {name: "3", cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.28, 0.22, 1.06]}}
 planner: {cost: weighted_swept_volume, weights: [1, 1, 2, 1, 1, 1], threshold: 2.0}
+drops: {floor: 0}  # what falls off the board lands on the shop floor

@@ -25,3 +25,4 @@ objects:
   - {name: "2", cylinder: {radius: 0.05, length: 0.12}, mass: 0.4, pose: {xyz: [0.45, 0.13, 1.05], rpy_deg: [0, 90, 0]}}
   - {name: "3", cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.6, 0.3, 1.06]}}
 planner: {cost: weighted_swept_volume, weights: [1, 1, 2, 1, 1, 1], threshold: 2.0}
+drops: {floor: 0}  # what falls off the board lands on the shop floor

@@ -25,3 +25,4 @@ objects:
   # Tipped over too: its axis along the shelf, resting on the board at its radius.
   - {name: lying_can, cylinder: {radius: 0.033, length: 0.115}, mass: 0.35, pose: {xyz: [0.40, -0.25, 1.033], rpy_deg: [90, 0, 0]}}
 planner: {cost: weighted_swept_volume, weights: [1, 1, 2, 1, 1, 1], threshold: 2.0}
+drops: {floor: 0}  # what falls off the board lands on the shop floor

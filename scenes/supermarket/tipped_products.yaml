@@ -24,3 +24,4 @@ objects:
   - {name: "front_can", cylinder: {radius: 0.033, length: 0.115}, mass: 0.35, friction: 0.4,
      pose: {xyz: [0.259999, 0.000001, 1.057493], quat_wxyz: [0.999999989, 0.000001116, -0.000008686, -0.000147364]}}
 planner: {cost: weighted_swept_volume, weights: [1, 1, 2, 1, 1, 1], threshold: 2}
+drops: {floor: 0}  # what falls off the board lands on the shop floor

@@ -74,7 +74,9 @@ check "SIGTERM: the report says interrupted" "grep -q '\"status\": \"interrupted
 check "SIGTERM: the summary was printed" "grep -q 'search stopped (interrupted)' '$out/terminated.txt'"
 
 # 3. A worker stops within a second, mid-job, and its job is leased again at once.
-slow=(--engine mujoco --samples 40 --pose-noise 0.001,0.5)  # about 10 s a job: long enough to stop one in the middle
+# About 10 s a job: long enough to stop one in the middle. Infinite drops end the bottom
+# carton's removals where the others ride out, as they were timed.
+slow=(--engine mujoco --samples 40 --pose-noise 0.001,0.5 --drops infinite)
 "${netns[@]}" "$coordinator" "$scene" --lcm-url "$url" --bind "tcp://127.0.0.1:*" "${slow[@]}" \
   --worker-timeout 60 --report "$out/released.json" > "$out/released.txt" 2> "$out/released-coordinator.txt" &
 coordinator_pid=$!

@@ -101,17 +101,24 @@ expect generate 0 "container-4-seed3, 4 objects, [0-9]+ leaning, [0-9]+ tipped, 
 "$sda" scene generate --objects 4 --seed 3 -o "$gen/b.yaml" >/dev/null 2>&1
 expect generate-repeats 0 "" -- cmp "$gen/a.yaml" "$gen/b.yaml"
 expect generate-loads 0 "^OK$" -- "$sda" scene check "$gen/a.yaml"
-# A pile that no order empties (measured: cartons 3–5 blocked past 250 N whatever comes first):
-# the plan says how much can be taken out, and why each object left cannot be.
+# A pile that no order empties when a fall is infinite (measured: cartons 3–5 blocked past 250 N,
+# or one falls out, whatever comes first): the plan says how much can be taken out, and why each
+# object left cannot be.
 "$sda" scene generate --objects 5 --seed 5 -o "$gen/stuck.yaml" >/dev/null 2>&1
 stuck_out="$(mktemp)"
-"$sda" plan "$gen/stuck.yaml" --engine mujoco --report "$gen/stuck.json" > "$stuck_out" 2>&1
+"$sda" plan "$gen/stuck.yaml" --engine mujoco --drops infinite --report "$gen/stuck.json" > "$stuck_out" 2>&1
 echo "exit $?" >> "$stuck_out"
 expect partial-plan 0 "the most that can be taken out .*: [1-4] of 5, cost" -- cat "$stuck_out"
 expect partial-left 0 "^  carton[0-9]  (gripper_blocked|out_of_workspace|active_moved|planning_failure)" -- cat "$stuck_out"
 expect partial-exit 0 "^exit 1$" -- cat "$stuck_out"
 expect partial-report 0 '"left": \[' -- cat "$gen/stuck.json"
 rm -f "$stuck_out"
+# With finite drops (the default) the same pile has orders: one that lets a carton fall out of
+# the door ranks, priced by its fall, and the report names it.
+expect drops-rank 0 "^  [0-9]\. carton[0-9] .*; carton[0-9] fell out \([0-9.]+ m, drop cost [0-9.]+\)" -- "$sda" plan "$gen/stuck.yaml" --engine mujoco --report "$gen/dropped.json"
+expect drops-report 0 '"dropped": \[' -- cat "$gen/dropped.json"
+expect drops-setting 0 '"drops": "finite"' -- cat "$gen/dropped.json"
+expect drops-bad 2 "--drops must be finite or infinite, not 'some'" -- "$sda" plan "$gen/stuck.yaml" --drops some
 expect generate-shelf 0 "shelf-3-seed1, 3 objects" -- "$sda" scene generate --kind shelf --objects 3 --seed 1 --mix cans -o "$gen/s.yaml"
 expect generate-bad-kind 2 "--kind must be container or shelf, not 'pallet'" -- "$sda" scene generate --kind pallet -o "$gen/x.yaml"
 expect generate-bad-mix 2 "--mix: unknown kind 'bottles'" -- "$sda" scene generate --mix cans,bottles -o "$gen/x.yaml"

@@ -67,6 +67,27 @@ try {
   check('play advances time', (await page.evaluate(() => window.sdaViewer.time())) > 0 || (await page.evaluate(() => window.sdaViewer.step())) > 0);
   check('play moves the active object', moved > 0.005, active + ' moved ' + moved.toFixed(4) + ' m');
   check('still no console error', errors.length === 0, errors.join(' | '));
+
+  // A plan of a pile no order empties shows what can be taken out, and why the rest cannot be.
+  if (!report.ranked.length && report.partial) {
+    const option = await page.evaluate(() => document.querySelector('#sequence option').textContent);
+    check('the partial plan is the sequence shown', option.startsWith('the most that can be taken out: '), option);
+    const left = await page.evaluate(() => Array.from(document.querySelectorAll('#steps li.left')).map((li) => li.textContent));
+    check('every object left is listed with its reason', left.length === report.partial.left.length &&
+          left.every((t, i) => t.startsWith(report.partial.left[i].object + ' left: ' + report.partial.left[i].status)), left.join(' | '));
+  }
+  // A step that lets objects fall out names them, and they are gone from the steps after it.
+  const sequence = report.ranked.length ? report.ranked[0] : report.partial;
+  const falls = sequence ? sequence.steps.findIndex((st) => st.dropped && st.dropped.length) : -1;
+  if (falls >= 0) {
+    const text = await page.evaluate((i) => document.querySelectorAll('#steps li')[i].textContent, falls);
+    const name = sequence.steps[falls].dropped[0].object;
+    check('a fall is named in its step', text.includes('; ' + name + ' fell out ('), text);
+    if (falls + 1 < sequence.steps.length) {
+      await page.evaluate((i) => document.querySelectorAll('#steps li')[i].click(), falls + 1);
+      check('what fell out is gone from the next step', !(await page.evaluate((n) => window.sdaViewer.visible(n), name)), name);
+    }
+  }
 } finally {
   await browser.close();
 }

@@ -25,4 +25,17 @@ SDA_WEB_DIR="$root/web" timeout 120 node "$root/tests/browser/view_test.mjs" "$w
   "${SDA_SCREENSHOT:-$work/screenshot.png}" >"$work/browser.txt" 2>&1
 check "the page in headless chromium" '[ $? -eq 0 ]'
 cat "$work/browser.txt"
+# A generated pile that no order empties with infinite drops (MuJoCo, seed 5: sda_cli_test.sh),
+# and the same pile with finite drops, where a carton falls out of the door on the best order.
+"$sda" scene generate --objects 5 --seed 5 -o "$work/stuck.yaml" >/dev/null 2>&1
+for drops in infinite finite; do
+  "$sda" plan "$work/stuck.yaml" --engine mujoco --drops "$drops" --workers 2 --quiet --html "$work/$drops.html" \
+    --report "$work/$drops.json" >"$work/$drops.txt" 2>&1
+  SDA_WEB_DIR="$root/web" timeout 120 node "$root/tests/browser/view_test.mjs" "$work/$drops.html" "$work/$drops.json" \
+    "$work/$drops.png" >"$work/browser-$drops.txt" 2>&1
+  check "the page of a plan with $drops drops" '[ $? -eq 0 ]'
+  cat "$work/browser-$drops.txt"
+done
+check "the infinite-drops page shows a partial plan" 'grep -q "ok   every object left is listed" "$work/browser-infinite.txt"'
+check "the finite-drops page names a fall" 'grep -q "ok   what fell out is gone" "$work/browser-finite.txt"'
 finish "$work"

@@ -142,6 +142,7 @@ Scene pile_template(PileKind kind) {
     back.pose.position = Eigen::Vector3d(0.72, 0, 1.38);
     s.environment.push_back(back);
     s.workspace = {Eigen::Vector3d(-0.6, -0.6, 0.9), Eigen::Vector3d(0.75, 0.6, 1.76)};
+    s.drops.floor = 0;  // what falls off lands on the shop's floor
   }
   s.access.direction = -Eigen::Vector3d::UnitX();
   return s;

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <stdexcept>
 
 #include "common/costs/cost_tracker.h"
+#include "common/scene/drop_cost.h"
 #include "worker/simulation/grasp_planner.h"
 
 namespace sda {
@@ -81,6 +83,16 @@ class Removal {
             std::max(1, static_cast<int>(std::lround(settings.budget_check_interval / settings.record_interval)))),
         // Only costs that never decrease can prove a budget exceeded before the end.
         has_budget_((std::isfinite(job.budget) || job.live_budget) && is_monotone_cost(job.cost)) {
+    if (job.drops == DropPolicy::finite) {
+      std::vector<double> drop_costs;
+      for (int slot : slots.passive) {
+        const int object = job.configuration.objects[slot];
+        drop_costs.push_back(
+            drop_cost(scene, object, fall_height(scene, object, job.configuration.poses[slot].position.z())));
+      }
+      costs_.set_drop_costs(std::move(drop_costs));
+    }
+    fell_.assign(job.configuration.objects.size(), false);
     out_.grasp = grasp.name;
     out_.grasp_time = grasp.grasp_time;
     out_.release_time = grasp.release_time;
@@ -99,9 +111,17 @@ class Removal {
       out_.status = OutcomeStatus::simulation_failed;
       out_.message = e.what();
     }
-    out_.costs = costs_.costs();
-    for (int slot : slots_.passive)
+    // A budget-stopped step proves only its running bound, over the pile as it stood: what fell
+    // so far is counted there, so the child keeps every passive object.
+    const bool stopped = out_.status == OutcomeStatus::exceeds_budget;
+    out_.costs = stopped ? costs_.running_costs() : costs_.costs();
+    out_.child.objects.clear();
+    for (int slot : slots_.passive) {
+      if (fell_[slot] && !stopped) continue;
+      out_.child.objects.push_back(job_.configuration.objects[slot]);
       out_.child.poses.push_back(last_.empty() ? job_.configuration.poses[slot] : last_[slot]);
+    }
+    if (stopped) out_.dropped.clear();
   }
 
   // A robot that feels the approach blocked backs off and tries its next grasp: blocked by the
@@ -156,9 +176,12 @@ class Removal {
                   "the integrator stalled (" + std::to_string(world_->steps()) + " steps in " + std::to_string(t) +
                       " s): contact too stiff to resolve, e.g. an object crushed between the gripper and another");
     }
-    if (const int gone = left_workspace(); gone >= 0)
-      return stop(OutcomeStatus::out_of_workspace,
-                  "'" + scene_.objects[job_.configuration.objects[gone]].name + "' left the workspace");
+    for (int gone = left_workspace(); gone >= 0; gone = left_workspace()) {
+      const int object = job_.configuration.objects[gone];
+      if (job_.drops != DropPolicy::finite || gone == slots_.active)
+        return stop(OutcomeStatus::out_of_workspace, "'" + scene_.objects[object].name + "' left the workspace");
+      fall_out(gone);
+    }
     if (has_budget_ && k % budget_every_ == 0 && costs_.running(job_.cost) > budget())
       return stop(OutcomeStatus::exceeds_budget, "");
     // At rest only on samples after the release: dropping the object may disturb the others.
@@ -166,6 +189,20 @@ class Removal {
     if (t >= grasp_.release_time + settings_.max_settle_time)
       return stop(OutcomeStatus::ok, "not at rest after the settle limit");
     return false;
+  }
+
+  // With finite drops: a passive object fell out of the workspace. It leaves the pile; its drop
+  // cost counts, measured from where it started; its pose is frozen where it left, so that it
+  // counts as at rest and the removal ends when the pile does.
+  void fall_out(int slot) {
+    fell_[slot] = true;
+    frozen_[slot] = last_[slot];
+    const auto at = std::find(slots_.passive.begin(), slots_.passive.end(), slot) - slots_.passive.begin();
+    costs_.drop(static_cast<std::size_t>(at));
+    const int object = job_.configuration.objects[slot];
+    const double h = fall_height(scene_, object, job_.configuration.poses[slot].position.z());
+    out_.dropped.push_back({object, h, drop_cost(scene_, object, h)});
+    for (std::vector<Pose>& sample : window_) sample[static_cast<std::size_t>(at)] = frozen_[slot];
   }
 
   bool stop(OutcomeStatus status, std::string message) {
@@ -176,6 +213,7 @@ class Removal {
 
   void sample() {
     last_ = world_->object_poses();
+    for (const auto& [slot, pose] : frozen_) last_[slot] = pose;
     force_ = world_->gripper_contact_force(grasped_ && !released_);
     out_.stats.peak_gripper_force = std::max(out_.stats.peak_gripper_force, force_);
     std::vector<Pose> passive;
@@ -195,11 +233,12 @@ class Removal {
            now.orientation.angularDistance(planned.orientation) > settings_.active_moved_angle;
   }
 
-  // Slot of the first object outside the workspace, the carried one excepted, or -1.
+  // Slot of the first object outside the workspace, the carried one and those that fell out
+  // excepted, or -1.
   int left_workspace() const {
     for (std::size_t i = 0; i < last_.size(); ++i) {
       const bool carried = static_cast<int>(i) == slots_.active && grasped_;
-      if (!carried && !scene_.workspace.contains(last_[i].position)) return static_cast<int>(i);
+      if (!carried && !fell_[i] && !scene_.workspace.contains(last_[i].position)) return static_cast<int>(i);
     }
     return -1;
   }
@@ -224,7 +263,9 @@ class Removal {
   double force_ = 0;                      // [N] the net contact force on the gripper there
   int over_limit_ = 0;                    // samples in a row, up to the last, with force_ past the limit
   bool grasped_ = false, released_ = false;
-  bool stalled_ = false;  // stopped by max_step_rate
+  bool stalled_ = false;        // stopped by max_step_rate
+  std::vector<bool> fell_;      // per slot: fell out of the workspace (finite drops)
+  std::map<int, Pose> frozen_;  // slot → where it left the workspace
 };
 
 }  // namespace

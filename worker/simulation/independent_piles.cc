@@ -58,6 +58,15 @@ Outcome PileSimulator::simulate(const Job& job) const {
   Job pile_job = job;
   pile_job.context = merged(job.context, others_);
   Outcome out = inner_.simulate(pile_job);
+  if (!out.dropped.empty()) {  // its path out of the workspace is not followed: assume the worst
+    if (independent_.exchange(false)) {
+      const std::lock_guard<std::mutex> lock(breach_mutex_);
+      breach_ = "removing '" + scene_.objects[job.active].name + "' made '" +
+                scene_.objects[out.dropped[0].object].name +
+                "' fall out of the workspace, past what the piles' independence can vouch for";
+    }
+    return out;
+  }
   for (std::size_t k = 0; k < out.child.objects.size(); ++k) {
     const int object = out.child.objects[k];
     const int slot = slot_of(job.configuration, object);

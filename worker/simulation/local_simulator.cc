@@ -35,7 +35,6 @@ void add_support(const std::vector<Eigen::AlignedBox3d>& boxes, double margin, s
   }
 }
 
-
 // Adds to `set` every slot within margin of a slot in `seeds`, and then everything below that
 // holds any slot of `set` up.
 void grow(const std::vector<Eigen::AlignedBox3d>& boxes, const std::vector<int>& seeds, double margin,
@@ -158,14 +157,19 @@ Outcome LocalSimulator::simulate(const Job& job) const {
     // at rest. (b) No object that moved came, between where it started and where it ended,
     // within margin of a left-out one: a disturbance that travels (a falling panel, a rolling
     // can) must not reach what was left out.
+    // (c) Nothing fell out: a fall's path is not followed, so it might have reached anything.
+    if (!out.dropped.empty()) {
+      ++widenings_;
+      std::fill(set.begin(), set.end(), true);
+      continue;
+    }
     std::vector<int> reached;  // slots to grow the set around
     for (std::size_t k = 0; k < out.child.objects.size(); ++k) {
       const int slot = slot_of(c, out.child.objects[k]);
       const Pose& from = c.poses[slot];
       const Pose& to = out.child.poses[k];
       if (stayed_at_rest(from, to, locality_)) continue;
-      const Eigen::AlignedBox3d travelled =
-          boxes[slot].merged(object_box(scene_, c.objects[slot], to));
+      const Eigen::AlignedBox3d travelled = boxes[slot].merged(object_box(scene_, c.objects[slot], to));
       for (int i = 0; i < n; ++i)
         if (!set[i] &&
             (within(boxes[slot], boxes[i], locality_.margin) || within(travelled, boxes[i], locality_.margin))) {

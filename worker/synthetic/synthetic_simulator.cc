@@ -2,6 +2,7 @@
 
 #include "common/costs/cost_tracker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -67,8 +68,34 @@ Outcome SyntheticSimulator::simulate(const Job& job) const {
   out.costs.weighted_swept_volume = out.costs.swept_volume + e(rng);
   out.costs.pose_shift = 0.1 * u(rng);
   out.costs.path_length = out.costs.pose_shift + 0.1 * u(rng);
-  if (out.status == OutcomeStatus::ok && is_monotone_cost(job.cost) && out.costs.value(job.cost) > job.budget)
-    out.status = OutcomeStatus::exceeds_budget;  // the full cost is a valid lower bound
+  if (job.drops == DropPolicy::finite && out.status == OutcomeStatus::out_of_workspace) {
+    // With finite drops the step goes on: one or two passive objects fall out, each at a cost ≥ 1.
+    out.status = OutcomeStatus::ok;
+    const std::size_t falls = std::min<std::size_t>(out.child.objects.size(), 1 + rng() % 2);
+    for (std::size_t f = 0; f < falls; ++f) {
+      const std::size_t at = rng() % out.child.objects.size();
+      out.dropped.push_back({out.child.objects[at], 0.5, 1 + 2 * u(rng)});
+      out.child.objects.erase(out.child.objects.begin() + static_cast<std::ptrdiff_t>(at));
+      out.child.poses.erase(out.child.poses.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+    std::sort(out.dropped.begin(), out.dropped.end(), [](const Drop& a, const Drop& b) { return a.object < b.object; });
+    if (out.child.objects.empty()) out.costs = {};  // nothing left to disturb: only the falls cost
+  }
+  // Less one per fall: what a budget bounds (CostTracker::running); the full cost is a valid bound.
+  const double bounded = out.costs.value(job.cost) + out.drop_cost() - static_cast<double>(out.dropped.size());
+  if (out.status == OutcomeStatus::ok && is_monotone_cost(job.cost) && bounded > job.budget) {
+    out.status = OutcomeStatus::exceeds_budget;
+    out.costs.value(job.cost) = bounded;
+    for (const Drop& d : out.dropped) {  // a budget-stopped step reports the pile as it stood
+      const auto at = std::lower_bound(out.child.objects.begin(), out.child.objects.end(), d.object);
+      const auto slot = std::find(job.configuration.objects.begin(), job.configuration.objects.end(), d.object);
+      out.child.poses.insert(
+          out.child.poses.begin() + (at - out.child.objects.begin()),
+          job.configuration.poses[static_cast<std::size_t>(slot - job.configuration.objects.begin())]);
+      out.child.objects.insert(at, d.object);
+    }
+    out.dropped.clear();
+  }
   return out;
 }
 

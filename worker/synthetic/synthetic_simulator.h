@@ -2,6 +2,8 @@
 // is a deterministic pseudo-random function of (configuration, active object, seed), optionally
 // after a fixed delay standing in for simulation time. There is no physics in it.
 // - With probability failure_rate a step fails (active_moved, out_of_workspace, planning_failure).
+//   With finite drops (Job::drops) an out_of_workspace step is ok instead, and one or two passive
+//   objects fall out of it, each at a drop cost of 1 + a uniform draw in [0, 2).
 // - Otherwise the volume costs are 1 + an exponential draw (so never below 1, keeping the
 //   planner's bound admissible), and the pose costs are uniform draws.
 // - In 40 % of steps nothing moves; otherwise each passive object jumps by exactly ±10 cm along

@@ -21,17 +21,25 @@ TEST(PlanRoot, PilesThatASimulationJoinsArePlannedWholeAndTheNoteSaysWhy) {
   boost::program_options::options_description options;
   PlannerFlags flags;
   add_planner_flags(options, flags);
-  const auto vm = parse_scene_arguments({file, "--piles"}, options);
-  const PlanRun run(file, vm, flags);
-  ASSERT_TRUE(run.piles);
-  const Outcome settled = run.settle_root();
-  std::string note;
-  const Plan plan = plan_root(run, settled.child, 2, {}, note);
-  EXPECT_THAT(note, HasSubstr("piles: planned whole, since"));
-  EXPECT_THAT(note, HasSubstr("within reach of 'cube'"));
-  EXPECT_TRUE(plan.piles.empty()) << "planned by piles after all";
-  ASSERT_FALSE(plan.ranked.empty());
-  EXPECT_EQ(plan.ranked.front().order.size(), 3u);
+  // With finite drops the panel falls out of the workspace instead of stopping the step there:
+  // its fall is not followed, so that too breaks the certificate, for its own reason.
+  for (const std::string drops : {"infinite", "finite"}) {
+    SCOPED_TRACE("--drops " + drops);
+    const auto vm = parse_scene_arguments({file, "--piles", "--drops", drops}, options);
+    const PlanRun run(file, vm, flags);
+    ASSERT_TRUE(run.piles);
+    const Outcome settled = run.settle_root();
+    std::string note;
+    const Plan plan = plan_root(run, settled.child, 2, {}, note);
+    EXPECT_THAT(note, HasSubstr("piles: planned whole, since"));
+    EXPECT_THAT(note,
+                HasSubstr(drops == "infinite" ? "within reach of 'cube'" : "made 'panel' fall out of the workspace"));
+    EXPECT_TRUE(plan.piles.empty()) << "planned by piles after all";
+    ASSERT_FALSE(plan.ranked.empty());
+    std::size_t fell = 0;
+    for (const PlanStep& step : plan.ranked.front().steps) fell += step.outcome.dropped.size();
+    EXPECT_EQ(plan.ranked.front().order.size() + fell, 3u);
+  }
 }
 
 }  // namespace

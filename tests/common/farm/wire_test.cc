@@ -53,6 +53,7 @@ TEST(Wire, JobRoundTripThroughBytes) {
   job.sampling.statistic = SampleStatistic::quantile;
   job.sampling.quantile = 0.75;
   job.engine = EngineKind::mujoco;  // the default is simbody
+  job.drops = DropPolicy::finite;   // the default is infinite
   const WireHeader header{"farm", "plan", 7, 123};
   const auto bytes = encode(to_wire(job, header, "abc"));
   const job_t message = decode<job_t>(bytes.data(), bytes.size(), "job");
@@ -75,6 +76,7 @@ TEST(Wire, JobRoundTripThroughBytes) {
   EXPECT_EQ(back.sampling.statistic, SampleStatistic::quantile);
   EXPECT_EQ(back.sampling.quantile, 0.75);
   EXPECT_EQ(back.engine, EngineKind::mujoco);
+  EXPECT_EQ(back.drops, DropPolicy::finite);
   expect_same_configuration(back.configuration, job.configuration);
 }
 
@@ -167,6 +169,48 @@ TEST(Wire, OutcomeRoundTrip) {
   EXPECT_EQ(back.worker, "host:1:worker");
   // Trajectories stay with the worker (docs/farm.md): a farm's outcomes carry costs, not motion.
   EXPECT_TRUE(back.trajectories.empty());
+}
+
+TEST(Wire, FallenObjectsCrossWithTheirCostsAndImpossibleOnesAreRefused) {
+  Outcome o;
+  o.job_id = 5;
+  o.child = two_objects();
+  o.dropped = {{7, 0.85, 4.25}, {9, 0, 2}};
+  const auto round_trip = [](const outcome_t& m) {
+    const auto bytes = encode(m);
+    return from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome"));
+  };
+  const Outcome back = round_trip(to_wire(o, {}, "w"));
+  ASSERT_EQ(back.dropped.size(), 2u);
+  EXPECT_EQ(back.dropped[0].object, 7);
+  EXPECT_EQ(back.dropped[0].fall_height, 0.85);
+  EXPECT_EQ(back.dropped[1].cost, 2);
+  EXPECT_EQ(back.cost(CostKind::weighted_swept_volume), o.costs.weighted_swept_volume + 6.25);
+  // A fall costs at least 1 (the bound counts on it), from a height that is a height, and only
+  // on a step that was carried out.
+  const auto refused = [&](const outcome_t& m, const std::string& why) {
+    EXPECT_THAT([&] { round_trip(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr(why)));
+  };
+  outcome_t cheap = to_wire(o, {}, "w");
+  cheap.dropped_costs[0] = 0.5;
+  refused(cheap, "dropped object 0 has a cost below 1");
+  outcome_t deep = to_wire(o, {}, "w");
+  deep.dropped_fall_heights[1] = -1;
+  refused(deep, "dropped object 1 has a cost below 1 or a fall height that is negative");
+  outcome_t nan = to_wire(o, {}, "w");
+  nan.dropped_costs[1] = std::nan("");
+  refused(nan, "dropped object 1");
+  o.status = OutcomeStatus::gripper_blocked;
+  refused(to_wire(o, {}, "w"), "drops on a step that is not ok");
+}
+
+TEST(Wire, AJobWithAnUnknownDropPolicyIsRefused) {
+  Job job;
+  job.configuration = two_objects();
+  job.active = 1;
+  job_t m = to_wire(job, {}, "abc");
+  m.drops = 7;
+  EXPECT_THAT([&] { from_wire(m); }, ::testing::ThrowsMessage<WireError>(HasSubstr("unknown drop policy 7")));
 }
 
 TEST(Wire, TruncatedOrGarbageBytesAreRefused) {

@@ -75,6 +75,27 @@ planner: {cost: path_length, weights: [1, 1, 3, 1, 1, 1], threshold: 0.05}
   EXPECT_EQ(s.gripper.force_limit, 80);
 }
 
+TEST(SceneLoader, DropsAndFragilityLoadAndAreChecked) {
+  const Scene defaults = parse(with_objects(kOneBox));
+  EXPECT_EQ(defaults.objects[0].fragility, 1.0);
+  EXPECT_FALSE(defaults.drops.floor);  // the workspace's bottom
+  EXPECT_EQ(defaults.drops.reference_energy, 9.81);
+  const Scene s = parse(with_objects("  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, fragility: 4, "
+                                     "pose: {xyz: [0, 0, 0.1]}}\n") +
+                        "drops: {floor: -0.8, reference_energy: 20}\n");
+  EXPECT_EQ(s.objects[0].fragility, 4.0);
+  EXPECT_EQ(s.drops.floor, -0.8);
+  EXPECT_EQ(s.drops.reference_energy, 20.0);
+  // Below 1 a fall would cost less than the step it saves, and the search's bound would cut
+  // orders that belong in the plan: refused, with the reason's range.
+  EXPECT_THAT(error_of(with_objects("  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, fragility: 0.5, "
+                                    "pose: {xyz: [0, 0, 0.1]}}\n")),
+              HasSubstr("objects[0].fragility: must be in [1, 1e+06] (got 0.5)"));
+  EXPECT_THAT(error_of(with_objects(kOneBox) + "drops: {reference_energy: 0}\n"),
+              HasSubstr("drops.reference_energy: must be in"));
+  EXPECT_THAT(error_of(with_objects(kOneBox) + "drops: {height: 2}\n"), HasSubstr("drops.height: unknown key"));
+}
+
 TEST(SceneLoader, QuaternionPosesAreNormalised) {
   const Scene s =
       parse(with_objects("  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1], "

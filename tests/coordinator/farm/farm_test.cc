@@ -97,6 +97,28 @@ TEST(Farm, SyntheticPlanOverZeroMqEqualsTheEmbeddedPlan) {
   EXPECT_EQ(dispatcher.counters().malformed, 0);
 }
 
+TEST(Farm, WithFiniteDropsOutcomesWhoseObjectsFellOutAreAcceptedAndThePlanIsTheEmbeddedOne) {
+  // Synthetic, failing often: with finite drops its out_of_workspace steps are ok with one or
+  // two objects fallen out of the child. The farm must take those smaller children as the job's.
+  const Scene scene = load_scene(kScene);
+  const SyntheticSimulator sim(91, 0.35);
+  const Configuration root = synthetic_configuration(6);
+  PlannerSettings settings;
+  settings.drops = DropPolicy::finite;
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-drops", bundle_scene(kScene, scene), {"sda", "plan-d"});
+  Workers workers(context, dispatcher.endpoint(), 2,
+                  [](const Scene&) { return std::make_unique<SyntheticSimulator>(91, 0.35); });
+  Planner planner(scene, dispatcher, settings);
+  std::atomic<int> with_falls{0};
+  planner.on_outcome([&](const Configuration&, int, const Outcome& o) { with_falls += !o.dropped.empty(); });
+  const Plan farm = planner.plan(root);
+  ThreadPoolDispatcher pool(sim, 2);
+  expect_same_plan(farm, Planner(scene, pool, settings).plan(root));
+  EXPECT_GT(with_falls, 0);  // the instance tests what it says: such outcomes crossed
+  EXPECT_EQ(dispatcher.counters().implausible, 0);
+}
+
 TEST(Farm, WithAFarmKeyOnlyWorkersHoldingItGetWork) {
   // CURVE over loopback TCP. Three workers cannot take part: one without a key, one with
   // another farm's, one with this farm's server key but a client key of its own (the ZAP

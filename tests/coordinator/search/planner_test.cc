@@ -11,6 +11,7 @@
 
 #include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
+#include "common/search/virtual_farm_dispatcher.h"
 #include "tests/doubles/settles_as_given.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
@@ -32,10 +33,12 @@ Outcome removal(const Simulator& sim, const Configuration& c, int active) {
 }
 
 // Every removal order, simulated step by step with no cache and no pruning; finite ones only.
+// With finite drops an order ends when nothing is left: its last step may take the rest out.
 void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
-               std::vector<Ranked>& out, const SamplingSettings& sampling = {}) {
-  if (c.objects.size() == 1) {
-    order.push_back(c.objects[0]);
+               std::vector<Ranked>& out, const SamplingSettings& sampling = {},
+               DropPolicy drops = DropPolicy::infinite) {
+  if (c.objects.size() <= 1) {
+    if (!c.objects.empty()) order.push_back(c.objects[0]);
     out.push_back({cost, order});
     return;
   }
@@ -45,21 +48,34 @@ void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, doub
     job.active = active;
     job.cost = kind;
     job.sampling = sampling;
+    job.drops = drops;
     const Outcome o = sim.simulate(job);
     if (has_infinite_cost(o.status)) continue;
     std::vector<int> next = order;
     next.push_back(active);
-    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling);
+    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling, drops);
   }
 }
 
 std::vector<Ranked> exhaustive_top(const Simulator& sim, CostKind kind, const Configuration& root, int k,
-                                   const SamplingSettings& sampling = {}) {
+                                   const SamplingSettings& sampling = {}, DropPolicy drops = DropPolicy::infinite) {
   std::vector<Ranked> all;
-  enumerate(sim, kind, root, 0, {}, all, sampling);
+  enumerate(sim, kind, root, 0, {}, all, sampling, drops);
   std::sort(all.begin(), all.end());
   if (static_cast<int>(all.size()) > k) all.resize(k);
   return all;
+}
+
+// The plan's ranked sequences are the enumeration's, and each one's cost is the sum of its steps'.
+void expect_exhaustive_ranking(const Plan& plan, const std::vector<Ranked>& expected) {
+  ASSERT_EQ(plan.ranked.size(), expected.size());
+  for (std::size_t r = 0; r < expected.size(); ++r) {
+    EXPECT_EQ(plan.ranked[r].cost, expected[r].cost);
+    EXPECT_EQ(plan.ranked[r].order, expected[r].order);
+    double sum = 0;
+    for (const auto& step : plan.ranked[r].steps) sum += step.cost;
+    EXPECT_DOUBLE_EQ(sum, plan.ranked[r].cost);
+  }
 }
 
 Plan plan_with(const Simulator& sim, const Configuration& root, PlannerSettings settings, int threads) {
@@ -107,14 +123,7 @@ void expect_exhaustive_top_two_on_200_instances(bool use_cache) {
       const Plan plan = plan_with(sim, root, settings, 1);
       SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)) +
                    (use_cache ? " cache on" : " cache off"));
-      ASSERT_EQ(plan.ranked.size(), expected.size());
-      for (std::size_t r = 0; r < expected.size(); ++r) {
-        EXPECT_EQ(plan.ranked[r].cost, expected[r].cost);
-        EXPECT_EQ(plan.ranked[r].order, expected[r].order);
-        double sum = 0;
-        for (const auto& step : plan.ranked[r].steps) sum += step.cost;
-        EXPECT_DOUBLE_EQ(sum, plan.ranked[r].cost);
-      }
+      expect_exhaustive_ranking(plan, expected);
       expect_adds_up(plan.statistics, n);
       with_cache_hits += plan.statistics.known_subtree > 0;
       with_failures +=
@@ -135,6 +144,45 @@ TEST(Planner, BothModesFindTheExhaustiveTopTwoOn200RandomInstances) {
 }
 
 TEST(Planner, WithoutTheCacheBothModesFindTheExhaustiveTopTwo) { expect_exhaustive_top_two_on_200_instances(false); }
+
+// Finite drops: a step that makes objects fall out costs their drop costs (each ≥ 1) and leaves
+// them out of the pile below, so the bound (one per object left, less one) must still never cut
+// an order that belongs in the top K, with or without the cache, on any number of simulators.
+TEST(Planner, WithFiniteDropsBothModesFindTheExhaustiveTopThree) {
+  int plans_with_drops = 0, emptied_by_a_drop = 0;
+  for (int instance = 0; instance < 150; ++instance) {
+    const int n = 3 + instance % 4;
+    const CostKind kind = instance % 3 == 2 ? CostKind::path_length : CostKind::weighted_swept_volume;
+    const SyntheticSimulator sim(5000 + instance, 0.35);
+    const Configuration root = synthetic_configuration(n);
+    const std::vector<Ranked> expected = exhaustive_top(sim, kind, root, 3, {}, DropPolicy::finite);
+    for (SearchMode mode : {SearchMode::paper, SearchMode::best})
+      for (bool use_cache : {false, true}) {
+        PlannerSettings settings;
+        settings.mode = mode;
+        settings.cost = kind;
+        settings.top_k = 3;
+        settings.use_cache = use_cache;
+        settings.drops = DropPolicy::finite;
+        const Plan plan = plan_with(sim, root, settings, 1 + instance % 2);
+        SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)) +
+                     (use_cache ? " cache on" : " cache off"));
+        expect_exhaustive_ranking(plan, expected);
+        for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
+          std::size_t fell = 0;
+          for (const auto& step : plan.ranked[r].steps) fell += step.outcome.dropped.size();
+          // Every object is taken out by the robot or fell out, exactly once.
+          EXPECT_EQ(plan.ranked[r].order.size() + fell, static_cast<std::size_t>(n));
+          plans_with_drops += fell > 0;
+          emptied_by_a_drop += plan.ranked[r].steps.back().simulated;
+        }
+        expect_adds_up(plan.statistics, n);
+      }
+  }
+  // The instances exercise what they test: orders with falls rank, some ending in one.
+  EXPECT_GT(plans_with_drops, 200);
+  EXPECT_GT(emptied_by_a_drop, 20);
+}
 
 TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
   // Each node's cost is the mean over 3 samples (synthetic: costs hash the perturbed poses), so
@@ -322,6 +370,47 @@ TEST(Planner, ThePlanDoesNotDependOnTheNumberOfSimulators) {
       }
     }
   }
+}
+
+// The virtual farm (common/search/virtual_farm_dispatcher.h) changes when outcomes arrive, never
+// what they are: run to the end, any number of virtual workers gives the same plan, in less
+// virtual time the more there are, and a time limit counts virtual seconds.
+TEST(Planner, OnAVirtualFarmThePlanIsTheSameForAnyNumberOfWorkersAndTimeIsVirtual) {
+  const SyntheticSimulator sim(4242, 0.1);
+  const Configuration root = synthetic_configuration(6);
+  const Plan reference = plan_with(sim, root, PlannerSettings{}, 1);
+  double one_worker = 0;
+  for (int lanes : {1, 8, 64}) {
+    SCOPED_TRACE(std::to_string(lanes) + " virtual workers");
+    VirtualFarmDispatcher farm(sim, {lanes, 2, 0.001, 0.1});
+    PlannerSettings settings;
+    settings.clock = [&farm] { return farm.now(); };
+    const Scene scene;
+    const Plan plan = Planner(scene, farm, settings).plan(root);
+    ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
+    for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
+      EXPECT_EQ(plan.ranked[r].order, reference.ranked[r].order);
+      EXPECT_EQ(plan.ranked[r].cost, reference.ranked[r].cost);
+    }
+    // Every job takes 0.101 virtual seconds, and with one worker they run one after another.
+    EXPECT_NEAR(plan.wall_time, farm.now(), 1e-9);
+    if (lanes == 1) {
+      one_worker = plan.wall_time;
+      EXPECT_NEAR(plan.wall_time, 0.101 * static_cast<double>(plan.statistics.simulations_run), 1e-6);
+    } else {
+      EXPECT_LT(plan.wall_time, one_worker / 2);
+    }
+  }
+  // 3 virtual seconds of 1 s jobs on one worker: three outcomes, then the stop.
+  VirtualFarmDispatcher slow(sim, {1, 2, 0, 1});
+  PlannerSettings settings;
+  settings.clock = [&slow] { return slow.now(); };
+  settings.time_limit = 3;
+  const Scene scene;
+  const Plan stopped = Planner(scene, slow, settings).plan(root);
+  EXPECT_EQ(stopped.status, PlanStatus::time_limit);
+  EXPECT_NEAR(stopped.wall_time, 3.0, 0.1 + 1e-9);  // checked every 0.1 virtual s
+  EXPECT_LE(stopped.statistics.simulations_run - stopped.statistics.simulations_unnecessary, 3);
 }
 
 TEST(Planner, TheBoundPrunesMoreThanThePapersRule) {

@@ -92,6 +92,53 @@ TEST_P(Removal, RemovingTheBottomCartonDropsTheOthers) {
   EXPECT_GT(out.costs.pose_shift, 0.3);  // carried past the container's open side
 }
 
+// With finite drops a fall is priced by the energy it releases: fragility · (max(1, threshold) +
+// m·g·h / E_ref), h from the centre where it stood to where it rests on the drop floor, lying on
+// its flattest side (docs/costs.md#drops).
+double expected_drop_cost(const Scene& scene, const Configuration& settled, int object, double rests_at) {
+  const auto at = std::find(settled.objects.begin(), settled.objects.end(), object) - settled.objects.begin();
+  const double floor = scene.drops.floor.value_or(scene.workspace.min.z());
+  const double h = settled.poses[static_cast<std::size_t>(at)].position.z() - floor - rests_at;
+  const SceneObject& o = scene.objects[static_cast<std::size_t>(object)];
+  return o.fragility * (std::max(1.0, scene.planner.threshold) + o.mass * 9.81 * h / scene.drops.reference_energy);
+}
+
+TEST_P(Removal, WithFiniteDropsTheCartonsCarriedOutAreLostAtTheirFallsCostAndTheStepGoesOn) {
+  // As above, the middle carton (and the top one on it) rides out with the bottom one; with finite
+  // drops each that leaves the workspace is counted out of the pile at its fall's cost, and the
+  // removal goes on until what is left rests. Whatever rode out, nothing else is left behind:
+  // what did not fall is in the child, and the step costs its passive cost plus the falls'.
+  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  const Removed r = settle_and_remove(scene, "bottom", {}, false, engine(), DropPolicy::finite);
+  const Outcome& out = r.outcome;
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  ASSERT_FALSE(out.dropped.empty());
+  EXPECT_EQ(out.child.objects.size() + out.dropped.size(), 2u);
+  for (const Drop& d : out.dropped) {
+    SCOPED_TRACE(scene.objects[d.object].name);
+    // The cartons are 0.3 m tall lying flat; their smallest half-extent is 0.15 m.
+    const double half = std::get<BoxShape>(scene.objects[d.object].shape).size.minCoeff() / 2;
+    EXPECT_NEAR(d.cost, expected_drop_cost(scene, r.settled, d.object, half), 1e-9);
+    EXPECT_GE(d.cost, 2.0);  // the scene's threshold: a fall is at least significant
+  }
+  EXPECT_DOUBLE_EQ(out.cost(CostKind::weighted_swept_volume), out.costs.weighted_swept_volume + out.drop_cost());
+}
+
+// A narrow board (y ±0.13) with a box on it and a can at its side edge, in front of the box.
+// `can` adds keys to the can's entry; `after` adds top-level keys.
+std::string shelf_side(const std::string& can = "", const std::string& after = "") {
+  return R"(name: shelf-side
+environment:
+  - {name: board, box: {size: [0.5, 0.26, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}
+workspace: {min: [-0.4, -0.6, 0.9], max: [0.8, 0.6, 1.6]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 1.1]}}
+  - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, )" +
+         can + R"(pose: {xyz: [0.25, 0.105, 1.06]}}
+)" + after;
+}
+
 const std::string kWedged = R"(name: wedged
 environment:
   - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
@@ -376,18 +423,29 @@ TEST_P(Physics, CanAtTheShelfsSideEdgeInTheApproachPathFallsOff) {
   // paddle's corner strikes it off-centre. The contact normal, from the corner towards the can's
   // axis, points mostly sideways (+y), and the board's side edge is only 2.5 cm away (y = 0.13):
   // the can is knocked off the shelf and leaves the workspace, whose floor is above the ground.
-  const Scene scene = scene_text(R"(name: shelf-side
-environment:
-  - {name: board, box: {size: [0.5, 0.26, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}
-workspace: {min: [-0.4, -0.6, 0.9], max: [0.8, 0.6, 1.6]}
-access: {direction: [-1, 0, 0]}
-objects:
-  - {name: box, box: {size: [0.3, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 1.1]}}
-  - {name: can, cylinder: {radius: 0.033, length: 0.12}, mass: 0.4, pose: {xyz: [0.25, 0.105, 1.06]}}
-)");
+  const Scene scene = scene_text(shelf_side());
   const Outcome out = remove(scene, "box", false, access_centre_only());
   EXPECT_EQ(out.status, OutcomeStatus::out_of_workspace) << out.message << " pose shift " << out.costs.pose_shift;
   EXPECT_NE(out.message.find("'can'"), std::string::npos) << out.message;
+}
+
+TEST_P(Physics, WithFiniteDropsACanKnockedOffAShelfCostsItsFallToTheFloorTimesItsFragility) {
+  // The same strike, on a shelf whose drop floor is the shop's (z = 0) and a can marked three
+  // times as fragile: the can falls from its centre at 1.06 m to lying on its side, its centre
+  // at its radius (0.033 m), releasing 0.4 kg · g · 1.027 m. Its cost is 3 · (2 + 0.4 · 1.027)
+  // = 7.2324 against the 9.81 J reference, and nothing is left to disturb: the step is the fall.
+  const Scene scene = scene_text(shelf_side("fragility: 3, ", "drops: {floor: 0}\n"));
+  const Removed r = settle_and_remove(scene, "box", access_centre_only(), false, engine(), DropPolicy::finite);
+  const Outcome& out = r.outcome;
+  ASSERT_EQ(out.status, OutcomeStatus::ok) << out.message;
+  ASSERT_EQ(out.dropped.size(), 1u);
+  EXPECT_EQ(out.dropped[0].object, scene.object_index("can"));
+  EXPECT_TRUE(out.child.objects.empty());
+  // Settling moves the can by well under a millimetre: the fall is 1.027 m to that.
+  EXPECT_NEAR(out.dropped[0].fall_height, 1.06 - 0.033, 1e-3);
+  EXPECT_NEAR(out.dropped[0].cost, 3 * (2 + 0.4 * 1.027), 3 * 0.4 * 1e-3);
+  EXPECT_NEAR(out.dropped[0].cost, expected_drop_cost(scene, r.settled, out.dropped[0].object, 0.033), 1e-9);
+  EXPECT_DOUBLE_EQ(out.cost(CostKind::weighted_swept_volume), out.dropped[0].cost);
 }
 
 TEST_P(Physics, PassiveBoxInTheApproachPathIsPushed) {

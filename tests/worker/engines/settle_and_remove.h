@@ -23,7 +23,8 @@ struct Removed {
 };
 
 inline Removed settle_and_remove(const Scene& scene, const std::string& name, const SimulationSettings& settings = {},
-                                 bool trajectories = false, EngineKind engine = EngineKind::simbody) {
+                                 bool trajectories = false, EngineKind engine = EngineKind::simbody,
+                                 DropPolicy drops = DropPolicy::infinite) {
   const auto simulator = make_simulator(engine, scene, settings);
   const Outcome settled = simulator->settle(perceived_configuration(scene));
   EXPECT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
@@ -32,6 +33,7 @@ inline Removed settle_and_remove(const Scene& scene, const std::string& name, co
   job.active = scene.object_index(name);
   job.engine = engine;
   job.record_trajectories = trajectories;
+  job.drops = drops;
   return {settled.child, simulator->simulate(job)};
 }
 

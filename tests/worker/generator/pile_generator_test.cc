@@ -80,6 +80,20 @@ TEST(SceneYaml, APaperSceneReadsBackAsItWas) {
   }
   EXPECT_EQ(again.workspace.max, scene.workspace.max);
   EXPECT_EQ(again.planner.weights, scene.planner.weights);
+  ASSERT_TRUE(scene.drops.floor);  // the shop's floor, below the workspace
+  EXPECT_EQ(again.drops.floor, scene.drops.floor);
+}
+
+TEST(SceneYaml, FragilityAndTheDropSettingsReadBack) {
+  Scene scene = load_scene(std::string(SDA_SOURCE_DIR) + "/scenes/examples/three_cartons.yaml");
+  EXPECT_EQ(scene_yaml(scene).find("drops:"), std::string::npos);  // defaults are not written
+  scene.objects[1].fragility = 2.5;
+  scene.drops.reference_energy = 30;
+  const Scene again = parse_scene(scene_yaml(scene), "again.yaml", ".");
+  EXPECT_EQ(again.objects[0].fragility, 1.0);
+  EXPECT_EQ(again.objects[1].fragility, 2.5);
+  EXPECT_EQ(again.drops.reference_energy, 30.0);
+  EXPECT_FALSE(again.drops.floor);
 }
 
 }  // namespace
