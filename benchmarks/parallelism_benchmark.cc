@@ -1,10 +1,13 @@
-// Search parallelism: does the planner keep N simulators busy? Records the outcomes of a real
+// Search parallelism: does the planner keep N workers busy? Records the outcomes of a real
 // plan (Simbody with locality, 2 threads, --gap/--time-limit of the recording), then replays the
-// plan for each N with a replay simulator: every job answered after a fixed delay, by its
-// recorded outcome, or, for a job the recording lacks, by the synthetic simulator's (a pure
-// function of the job, no physics; named in the output). Every N sees the same answers, so the
-// plan must be the same. Efficiency = busy simulator time / (N · wall time); "useful" counts only
-// the simulations the search used, not speculation it never needed.
+// plan for each N on a virtual farm of N workers (common/search/virtual_farm_dispatcher.h) where
+// every job takes --delay virtual seconds: answered by its recorded outcome, or, for a job the
+// recording lacks, by the synthetic simulator's (a pure function of the job, no physics; named
+// in the output). Every N sees the same answers, so the plan must be the same. Efficiency = busy
+// lane time / (N · virtual time); "useful" counts only the simulations the search used, not
+// speculation it never needed. The limit is max(W / N, D) job times, W the simulations one
+// worker's search uses and D the removals of a sequence (a child is its parent's outcome).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -16,6 +19,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
+#include "common/search/virtual_farm_dispatcher.h"
 #include "coordinator/search/planner.h"
 #include "worker/simbody/simbody_simulator.h"
 #include "worker/simulation/local_simulator.h"
@@ -73,10 +77,8 @@ class RecordingSimulator final : public sda::Simulator {
 
 class ReplaySimulator final : public sda::Simulator {
  public:
-  ReplaySimulator(const Recording& recorded, double delay)
-      : recorded_(recorded), synthetic_(1, 0.1, 0), delay_(delay) {}
+  explicit ReplaySimulator(const Recording& recorded) : recorded_(recorded), synthetic_(1, 0.1, 0) {}
   sda::Outcome simulate(const sda::Job& job) const override {
-    std::this_thread::sleep_for(std::chrono::duration<double>(delay_));
     const sda::Outcome* recorded = answer(recorded_, job, key_of(job.configuration, job.active));
     if (!recorded) {
       ++synthetic_jobs_;
@@ -92,7 +94,6 @@ class ReplaySimulator final : public sda::Simulator {
  private:
   const Recording& recorded_;
   sda::SyntheticSimulator synthetic_;
-  double delay_;
   mutable std::atomic<std::int64_t> synthetic_jobs_{0};
 };
 
@@ -108,7 +109,8 @@ std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
 int main(int argc, char** argv) {
   std::string scene_file = "scenes/benchmark/block12.yaml";
   double record_gap = 0.01, record_time = 300, replay_gap = 0, delay = 0.02, replay_time = 600;
-  std::vector<int> counts = {1, 2, 8, 64, 256};
+  bool by_bound = false;
+  std::vector<int> counts = {1, 2, 8, 64, 256, 1024};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--scene") scene_file = value;
@@ -117,6 +119,7 @@ int main(int argc, char** argv) {
     else if (flag == "--gap") replay_gap = std::stod(value);
     else if (flag == "--time-limit") replay_time = std::stod(value);
     else if (flag == "--delay") delay = std::stod(value);
+    else if (flag == "--speculation") by_bound = value == "bound";
     else {
       std::fprintf(stderr, "parallelism_benchmark: unknown flag %s\n", flag.c_str());
       return 2;
@@ -141,24 +144,32 @@ int main(int argc, char** argv) {
                 scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), record_gap,
                 std::string(sda::to_string(plan.status)).c_str());
   }
-  std::printf("replay: %.0f ms per job, gap %g, time limit %g s\n", delay * 1000, replay_gap, replay_time);
-  std::printf("%6s %9s %10s %9s %9s %11s %8s %10s  %s\n", "N", "wall s", "jobs run", "synthetic", "used",
-              "efficiency", "useful", "best", "best order");
+  std::printf("replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s\n",
+              delay * 1000, replay_gap, replay_time, by_bound ? "bound" : "visiting order");
+  std::printf("%6s %10s %9s %7s %10s %9s %9s %11s %8s %9s %8s %10s  %s\n", "N", "virtual s", "job times", "first",
+              "jobs run", "synthetic", "used", "efficiency", "useful", "limit", "ratio", "best", "best order");
+  std::int64_t one_worker_used = 0;
   for (int n : counts) {
-    const ReplaySimulator replay(recorded, delay);
+    const ReplaySimulator replay(recorded);
+    sda::VirtualFarmDispatcher farm(replay, {n, 2, 0, delay});
     sda::PlannerSettings settings;
     settings.gap = replay_gap;
     settings.time_limit = replay_time;
-    sda::ThreadPoolDispatcher dispatcher(replay, n);
-    sda::Planner planner(scene, dispatcher, settings);
-    const auto start = Clock::now();
+    settings.clock = [&farm] { return farm.now(); };
+    settings.speculation = by_bound ? sda::SpeculationOrder::bound : sda::SpeculationOrder::visit;
+    sda::Planner planner(scene, farm, settings);
     const sda::Plan plan = planner.plan(root);
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    const double wall = farm.now();
     const auto jobs = plan.statistics.simulations_run;
     const auto used = jobs - plan.statistics.simulations_unnecessary;
+    if (n == 1) one_worker_used = used;
     const auto busy = [&](std::int64_t count) { return static_cast<double>(count) * delay / (n * wall); };
-    std::printf("%6d %9.2f %10lld %9lld %9lld %11.3f %8.3f %10.4f  %s\n", n, wall, static_cast<long long>(jobs),
-                static_cast<long long>(replay.synthetic_jobs()), static_cast<long long>(used), busy(jobs), busy(used),
+    // A proof of W simulations on N workers takes at least max(W / N, D) job times.
+    const double depth = static_cast<double>(root.objects.size()) - 1;
+    const double limit = std::max(static_cast<double>(one_worker_used) / n, depth);
+    std::printf("%6d %10.2f %9.1f %7.1f %10lld %9lld %9lld %11.3f %8.3f %9.1f %8.2f %10.4f  %s\n", n, wall,
+                wall / delay, plan.time_to_first_sequence / delay, static_cast<long long>(jobs), static_cast<long long>(replay.synthetic_jobs()),
+                static_cast<long long>(used), busy(jobs), busy(used), limit, wall / delay / limit,
                 plan.ranked.empty() ? 0.0 : plan.ranked[0].cost, order_of(scene, plan).c_str());
     std::fflush(stdout);
   }

@@ -130,4 +130,9 @@ std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& fla
   return VirtualFarmSettings{flags.virtual_workers, threads, flags.virtual_latency, flags.virtual_job_time};
 }
 
+void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command) {
+  if (flags.virtual_workers != 0)
+    throw UsageError("--virtual-workers runs in sda plan only, not yet in " + command);
+}
+
 }  // namespace sda::cli

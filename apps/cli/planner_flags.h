@@ -41,6 +41,8 @@ struct PlannerFlags {
 // The virtual farm the flags ask for, on `threads` real simulator threads; nullopt without
 // --virtual-workers. Throws UsageError.
 std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& flags, int threads);
+// Throws UsageError when the flags ask for a virtual farm: `command` does not plan on one yet.
+void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command);
 
 // `independent_piles`: offer --piles (sda benchmark has a --piles of its own).
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,

@@ -195,6 +195,7 @@ int benchmark_command(const std::vector<std::string>& args) {
       Outcome settled;
       if (error.empty()) {
         try {
+          refuse_virtual_farm(flags, "sda benchmark");
           run = std::make_unique<PlanRun>(file.string(), vm, flags);
           settled = run->settle_root();
         } catch (const std::exception& e) {

@@ -76,6 +76,7 @@ int execute_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   return run_guarded("sda execute", [&] {
+    refuse_virtual_farm(flags, "sda execute");
     PlanRun run(vm["scene"].as<std::string>(), vm, flags);
     if (vm.count("piles")) throw UsageError("--piles runs in sda plan only");
     const PolicyKind kind = policy_from_flag(policy);

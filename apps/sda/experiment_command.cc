@@ -127,6 +127,7 @@ int experiment_command(const std::vector<std::string>& args) {
     if (vm.count("piles")) throw UsageError("--piles runs in sda plan only");
     // Every scene loads, and the flags are valid for each, before any work starts.
     std::vector<std::unique_ptr<PlanRun>> setups;
+    refuse_virtual_farm(flags, "sda experiment");
     for (const auto& file : vm["scenes"].as<std::vector<std::string>>())
       setups.push_back(std::make_unique<PlanRun>(file, vm, flags));
     std::filesystem::create_directories(out_dir);

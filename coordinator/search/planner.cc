@@ -383,6 +383,7 @@ class Search {
     c.node.visit_key = parent.visit_key;
     c.node.visit_key.emplace_back(step_cost(outcome), rank_[active]);
     c.value = c.node.cost + lower_bound_below(outcome);
+    c.by_bound = settings_.speculation == SpeculationOrder::bound;
     if (candidates_.size() >= kMaxCandidates) keep_useful_candidates();
     if (candidates_.size() < kMaxCandidates) candidates_.push(std::move(c));
   }
@@ -661,8 +662,13 @@ class Search {
   struct Candidate {
     double value = 0;  // cost so far + bound, for the cut
     Node node;         // without steps
-    // priority_queue's top is the greatest: here the node the search would visit first.
-    bool operator<(const Candidate& o) const { return o.node.visit_key < node.visit_key; }
+    bool by_bound = false;  // SpeculationOrder::bound
+    // priority_queue's top is the greatest: the node the search would visit first, or with
+    // SpeculationOrder::bound the one whose completions may cost least (ties: visiting order).
+    bool operator<(const Candidate& o) const {
+      if (by_bound && value != o.value) return o.value < value;
+      return o.node.visit_key < node.visit_key;
+    }
   };
   struct Prefetched {
     std::int64_t job;

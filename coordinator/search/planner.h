@@ -43,6 +43,13 @@ enum class PlanStatus {
 
 std::string_view to_string(PlanStatus status);
 
+// Which known nodes speculation asks for first while simulators would idle (the plan is the
+// same either way; docs/scaling.md#speculation).
+enum class SpeculationOrder {
+  visit,  // the order the depth-first search will visit them in
+  bound,  // the least cost so far plus bound first: the nodes a proof cannot do without
+};
+
 struct PlannerSettings {
   SearchMode mode = SearchMode::best;
   CostKind cost = CostKind::weighted_swept_volume;
@@ -58,6 +65,7 @@ struct PlannerSettings {
   // What a step that makes an object fall out costs (Job::drops): infinite, the paper's, ends
   // the order there; finite prices the fall and leaves the object out of the pile below.
   DropPolicy drops = DropPolicy::infinite;
+  SpeculationOrder speculation = SpeculationOrder::visit;
   // Termination. The search stops when the best sequence is within `gap` of the proven lower
   // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or
   // once *interrupt (borrowed, may be null) is true. The gap speaks of the best sequence only.

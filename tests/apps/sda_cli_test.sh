@@ -118,6 +118,11 @@ rm -f "$stuck_out"
 expect drops-rank 0 "^  [0-9]\. carton[0-9] .*; carton[0-9] fell out \([0-9.]+ m, drop cost [0-9.]+\)" -- "$sda" plan "$gen/stuck.yaml" --engine mujoco --report "$gen/dropped.json"
 expect drops-report 0 '"dropped": \[' -- cat "$gen/dropped.json"
 expect drops-setting 0 '"drops": "finite"' -- cat "$gen/dropped.json"
+# The virtual farm: the same plan as on real threads, its time virtual (docs/scaling.md).
+expect virtual-farm 0 "^virtual farm: 64 workers, [0-9.]+ virtual s in [0-9.]+ real s, lanes [0-9.]+ busy" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 64 --virtual-job-time 1
+expect virtual-farm-order 0 "^best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 2
+expect virtual-farm-bad 2 "--virtual-workers must be in 1..1000000" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --virtual-workers -3
+expect virtual-farm-plan-only 2 "--virtual-workers runs in sda plan only, not yet in sda execute" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --virtual-workers 4
 expect drops-bad 2 "--drops must be finite or infinite, not 'some'" -- "$sda" plan "$gen/stuck.yaml" --drops some
 expect generate-shelf 0 "shelf-3-seed1, 3 objects" -- "$sda" scene generate --kind shelf --objects 3 --seed 1 --mix cans -o "$gen/s.yaml"
 expect generate-bad-kind 2 "--kind must be container or shelf, not 'pallet'" -- "$sda" scene generate --kind pallet -o "$gen/x.yaml"
