@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/costs/cost_tracker.h"
 #include "common/scene/shape.h"
 
 namespace sda {
@@ -105,6 +106,36 @@ TEST(Costs, PassiveCostsTakeTheMaximumOverObjects) {
 TEST(Costs, NoPassiveObjectsCostNothing) {
   const Costs c = passive_costs({}, kUnweighted);
   for (CostKind k : kAllCostKinds) EXPECT_EQ(c.value(k), 0.0) << to_string(k);
+}
+
+// Two unit cubes fed to a CostTracker a sample at a time: the first slides 2 along x (c_v 3 by
+// the end, 1 + d), the second stays (c_v 1). Each would cost 2.5 if it fell out.
+TEST(CostTracker, WithDropsTheRunningBoundHoldsWhicheverObjectsFallLater) {
+  const SweepGenerator cube(hull_points(kUnitCube));
+  const auto slide = straight_line({2, 0, 0}, 40);
+  const auto run = [&](int samples, bool first_falls) {
+    CostTracker tracker({&cube, &cube}, kUnweighted);
+    tracker.set_drop_costs({2.5, 2.5});
+    for (int i = 0; i <= samples; ++i) tracker.add({slide[static_cast<std::size_t>(i)], Pose{}});
+    if (first_falls) tracker.drop(0);
+    return tracker;
+  };
+  // Halfway (c_v 2 so far), before anything fell: the first cube may stay (final c_v 3) or fall
+  // (1.5 more, the second's 1 left): the bound is the least of those, max(min(2, 1.5), min(1, 1.5)).
+  const double halfway = run(20, false).running(CostKind::swept_volume);
+  EXPECT_NEAR(halfway, 1.5, 1e-9);
+  const double stays = run(40, false).costs().swept_volume;           // nothing fell: 3
+  const double falls = run(40, true).costs().swept_volume + 2.5 - 1;  // less one per fall
+  EXPECT_NEAR(stays, 3, 1e-9);
+  EXPECT_NEAR(falls, 2.5, 1e-9);
+  EXPECT_LE(halfway, std::min(stays, falls));
+  // Once it fell, its drop cost less one counts, and it is out of the passive costs.
+  EXPECT_NEAR(run(40, true).running(CostKind::swept_volume), 2.5, 1e-9);
+  EXPECT_NEAR(run(40, true).costs().swept_volume, 1, 1e-9);
+  // Without drops nothing can fall: the running value is the cost so far.
+  CostTracker plain({&cube, &cube}, kUnweighted);
+  for (int i = 0; i <= 20; ++i) plain.add({slide[static_cast<std::size_t>(i)], Pose{}});
+  EXPECT_NEAR(plain.running(CostKind::swept_volume), 2, 1e-9);
 }
 
 TEST(Costs, CostKindNamesRoundTrip) {

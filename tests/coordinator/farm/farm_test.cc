@@ -105,6 +105,7 @@ TEST(Farm, WithFiniteDropsOutcomesWhoseObjectsFellOutAreAcceptedAndThePlanIsTheE
   const Configuration root = synthetic_configuration(6);
   PlannerSettings settings;
   settings.drops = DropPolicy::finite;
+  settings.time_limit = 20;  // it takes a tenth of a second; refused outcomes would never end it
   ZmqContext context;
   ZmqDispatcher dispatcher(context, "inproc://farm-drops", bundle_scene(kScene, scene), {"sda", "plan-d"});
   Workers workers(context, dispatcher.endpoint(), 2,
@@ -113,6 +114,7 @@ TEST(Farm, WithFiniteDropsOutcomesWhoseObjectsFellOutAreAcceptedAndThePlanIsTheE
   std::atomic<int> with_falls{0};
   planner.on_outcome([&](const Configuration&, int, const Outcome& o) { with_falls += !o.dropped.empty(); });
   const Plan farm = planner.plan(root);
+  EXPECT_EQ(farm.status, PlanStatus::optimal);
   ThreadPoolDispatcher pool(sim, 2);
   expect_same_plan(farm, Planner(scene, pool, settings).plan(root));
   EXPECT_GT(with_falls, 0);  // the instance tests what it says: such outcomes crossed
