@@ -5,7 +5,7 @@ add_library(sda::cli_loopback ALIAS sda_cli_loopback)
 target_include_directories(sda_cli_loopback PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sda_cli_loopback PRIVATE sda::options)
 
-add_library(sda_cli plan_run.cc planner_flags.cc scene_arguments.cc)
+add_library(sda_cli plan_run.cc planner_flags.cc scene_arguments.cc simulator_farm.cc)
 add_library(sda::cli ALIAS sda_cli)
 target_link_libraries(sda_cli PUBLIC sda::cli_loopback sda::coordinator_report sda::worker_engines Boost::program_options
                       PRIVATE sda::options)

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "apps/cli/exit_codes.h"
+#include "apps/cli/simulator_farm.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/sampling_simulator.h"
@@ -113,19 +114,12 @@ namespace {
 Plan plan_with(const PlanRun& run, const Simulator& simulator, PlannerSettings settings, const Configuration& root,
                int workers, const std::function<void(const PlanProgress&)>& progress) {
   const SamplingSimulator sampling(simulator);
-  if (const std::optional<VirtualFarmSettings> farm_settings = virtual_farm_settings(run.planner_flags, workers)) {
-    VirtualFarmDispatcher farm(sampling, *farm_settings);
-    settings.clock = [&farm] { return farm.now(); };
-    Planner planner(run.scene, farm, settings);
-    if (progress) planner.on_progress(progress);
-    Plan plan = planner.plan(root);
-    plan.virtual_farm = farm.figures();
-    return plan;
-  }
-  ThreadPoolDispatcher dispatcher(sampling, workers);
-  Planner planner(run.scene, dispatcher, settings);
+  const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(sampling, workers, run.planner_flags, settings);
+  Planner planner(run.scene, *dispatcher, settings);
   if (progress) planner.on_progress(progress);
-  return planner.plan(root);
+  Plan plan = planner.plan(root);
+  plan.virtual_farm = virtual_farm_figures(*dispatcher);
+  return plan;
 }
 
 }  // namespace

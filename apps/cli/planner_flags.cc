@@ -132,7 +132,7 @@ std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& fla
 
 void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command) {
   if (flags.virtual_workers != 0)
-    throw UsageError("--virtual-workers runs in sda plan only, not yet in " + command);
+    throw UsageError("--virtual-workers runs in sda plan, execute and benchmark, not yet in " + command);
 }
 
 }  // namespace sda::cli

@@ -3,10 +3,12 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -15,6 +17,7 @@
 #include "apps/cli/policy_flag.h"
 #include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
+#include "apps/cli/simulator_farm.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/scene_writer.h"
@@ -61,8 +64,11 @@ std::string minutes(double seconds) {
 BenchmarkRun run_policy(const PlanRun& run, const Outcome& settled, const std::string& policy, int workers,
                         const ExecutionSettings& settings, std::uint64_t seed, bool reuse) {
   const SamplingSimulator sampling(run.engine());
-  ThreadPoolDispatcher dispatcher(sampling, workers);
-  const auto chosen = make_policy(policy_from_flag(policy), {&run.scene, &dispatcher, run.settings, seed, reuse});
+  PlannerSettings planner_settings = run.settings;
+  const std::unique_ptr<JobDispatcher> dispatcher =
+      simulator_farm(sampling, workers, run.planner_flags, planner_settings);
+  const auto chosen =
+      make_policy(policy_from_flag(policy), {&run.scene, dispatcher.get(), planner_settings, seed, reuse});
   const Execution e = execute(run.scene, settled.child, *run.simulator, *chosen, settings);
   BenchmarkRun r;
   r.policy = policy;
@@ -92,6 +98,31 @@ void write_outputs(const std::filesystem::path& dir, const std::string& command,
   write_text_file(dir / "benchmark.json", benchmark_json(command, recorded, names, runs));
   std::cout << table << "\nwrote " << (dir / "table.md").string() << ", summary.csv, runs.csv, damage.svg, "
             << "benchmark.json\n";
+}
+
+// What a benchmark was started with, written next to its runs: its arguments less --resume.
+constexpr const char* kStartedBy = "started-by.txt";
+std::string started_by(const std::vector<std::string>& args) {
+  std::string text;
+  for (const auto& a : args)
+    if (a != "--resume") text += a + "\n";
+  return text;
+}
+
+// --resume: the runs of OUT/runs.csv, if they were made with these flags; the pairs they hold
+// are not run again. Throws UsageError otherwise.
+std::vector<BenchmarkRun> resumed_runs(const std::filesystem::path& dir, const std::vector<std::string>& args) {
+  const std::filesystem::path csv = dir / "runs.csv", by = dir / kStartedBy;
+  if (!std::filesystem::is_regular_file(csv) || !std::filesystem::is_regular_file(by))
+    throw UsageError("--resume: " + dir.string() + " holds no runs.csv and " + kStartedBy +
+                     " of a benchmark to continue");
+  if (read_text_file(by) != started_by(args))
+    throw UsageError("--resume: " + by.string() +
+                     " says the benchmark was started with other flags; resume it "
+                     "with the same ones, or give another --out");
+  std::vector<BenchmarkRun> runs = benchmark_runs_from_csv(read_text_file(csv));
+  std::cerr << "resuming: " << runs.size() << " runs kept from " << csv.string() << "\n";
+  return runs;
 }
 
 // --summarise: the outputs again from runs.csv alone, over the piles every policy finished.
@@ -134,7 +165,10 @@ int benchmark_command(const std::vector<std::string>& args) {
       "directory for table.md, summary.csv, runs.csv, damage.svg, benchmark.json and piles/")(
       "summarise",
       "write the outputs again from OUT/runs.csv alone (of a benchmark stopped early), over "
-      "the piles every one of --policies finished");
+      "the piles every one of --policies finished")(
+      "resume",
+      "continue a benchmark stopped early: keep OUT/runs.csv's runs and run only the (pile, policy) pairs "
+      "it lacks; the other flags must be the ones it was started with");
   add_planner_flags(options, flags, false);
   po::variables_map vm;
   try {
@@ -164,18 +198,29 @@ int benchmark_command(const std::vector<std::string>& args) {
     const std::string command = command_line("sda benchmark", args);
     const bool live = isatty(STDERR_FILENO);
     std::vector<BenchmarkRun> runs;
+    if (vm.count("resume")) runs = resumed_runs(dir, args);
+    write_text_file(dir / kStartedBy, started_by(args));
+    std::set<std::pair<int, std::string>> done_before;
+    for (const auto& r : runs) done_before.emplace(r.pile, r.policy);
     const auto started = std::chrono::steady_clock::now();
-    const int total = piles * static_cast<int>(names.size());
+    const int total = piles * static_cast<int>(names.size()) - static_cast<int>(runs.size());
+    int done_now = 0;
     for (int i = 0; i < piles; ++i) {
+      const bool all_done = std::all_of(names.begin(), names.end(), [&](const std::string& p) {
+        return done_before.count({i + 1, p}) > 0;
+      });
+      if (all_done) continue;
       const std::uint64_t seed = mix_seed(flags.seed, static_cast<std::uint64_t>(i));
       const int n = fewest + static_cast<int>(seed % static_cast<std::uint64_t>(most - fewest + 1));
       char file_name[32];
       std::snprintf(file_name, sizeof file_name, "pile_%03d.yaml", i + 1);
       const std::filesystem::path file = dir / "piles" / file_name;
-      // A draw with no room for its last objects, or that the loader refuses, is drawn again with
-      // the next seed, so that the benchmark has every pile it asks for; the scene's name records
-      // the seed that made it.
+      // A draw with no room for its last objects, that the loader refuses, or that does not come
+      // to rest in the benchmark's engine is drawn again with the next seed, so that the
+      // benchmark has every pile it asks for; the scene's name records the seed that made it.
       std::string error;
+      std::unique_ptr<PlanRun> run;
+      Outcome settled;
       for (int draw = 0; draw < kPileDraws; ++draw) {
         try {
           const std::uint64_t pile_seed = draw == 0 ? seed : mix_seed(seed, static_cast<std::uint64_t>(draw));
@@ -185,24 +230,17 @@ int benchmark_command(const std::vector<std::string>& args) {
           // workspace: the loader refuses such a pile, and it is drawn again.
           parse_scene(yaml, file.string(), dir / "piles");
           write_text_file(file, yaml);
+          run = std::make_unique<PlanRun>(file.string(), vm, flags);
+          settled = run->settle_root();  // a shelf product balanced on an edge may not rest
           error.clear();
           break;
-        } catch (const std::exception& e) {  // SceneError too
-          error = std::string("generating: ") + e.what();
-        }
-      }
-      std::unique_ptr<PlanRun> run;
-      Outcome settled;
-      if (error.empty()) {
-        try {
-          refuse_virtual_farm(flags, "sda benchmark");
-          run = std::make_unique<PlanRun>(file.string(), vm, flags);
-          settled = run->settle_root();
-        } catch (const std::exception& e) {
+        } catch (const std::exception& e) {  // SceneError, and UsageError from a pile that does not rest
           error = e.what();
+          run.reset();
         }
       }
       for (const auto& policy : names) {
+        if (done_before.count({i + 1, policy})) continue;
         BenchmarkRun r;
         if (error.empty()) {
           const ExecutionSettings settings = execution_settings(*run, noise, replan, seed);
@@ -217,7 +255,7 @@ int benchmark_command(const std::vector<std::string>& args) {
         runs.push_back(r);
         write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));  // an interrupted benchmark keeps its runs
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const int done = static_cast<int>(runs.size());
+        const int done = ++done_now;
         char line[256];
         std::snprintf(line, sizeof line, "pile %d/%d (%d objects) %-11s excess %7.3f, %d events  elapsed %s, ≈ %s left",
                       i + 1, piles, n, policy.c_str(), r.excess, r.events, minutes(elapsed).c_str(),
@@ -229,20 +267,30 @@ int benchmark_command(const std::vector<std::string>& args) {
       }
     }
     if (live) std::fprintf(stderr, "\n");
-    std::vector<std::pair<std::string, std::string>> recorded = {{"piles", std::to_string(piles)},
-                                                                 {"objects", objects},
-                                                                 {"kind", kind},
-                                                                 {"mix", mix.empty() ? "default" : mix},
-                                                                 {"policies", policies},
-                                                                 {"perception_noise", noise},
-                                                                 {"replan", replan},
-                                                                 {"seed", std::to_string(flags.seed)},
-                                                                 {"engine", flags.engine},
-                                                                 {"time_limit_s", std::to_string(flags.time_limit)},
-                                                                 {"gap", std::to_string(flags.gap)},
-                                                                 {"search", flags.search},
-                                                                 {"workers", std::to_string(workers)},
-                                                                 {"reuse", vm.count("no-reuse") ? "no" : "yes"}};
+    std::vector<std::pair<std::string, std::string>> recorded = {
+        {"piles", std::to_string(piles)},
+        {"objects", objects},
+        {"kind", kind},
+        {"mix", mix.empty() ? "default" : mix},
+        {"policies", policies},
+        {"perception_noise", noise},
+        {"replan", replan},
+        {"seed", std::to_string(flags.seed)},
+        {"engine", flags.engine},
+        {"time_limit_s", std::to_string(flags.time_limit)},
+        {"virtual_workers", std::to_string(flags.virtual_workers)},
+        {"gap", std::to_string(flags.gap)},
+        {"search", flags.search},
+        {"workers", std::to_string(workers)},
+        {"reuse", vm.count("no-reuse") ? "no" : "yes"},
+        {"drops", !flags.drops.empty()      ? flags.drops
+                  : flags.search == "paper" ? "infinite"
+                                            : "finite"}};
+    // Resumed runs came first: every pile's runs together again, in --policies order.
+    const auto rank = [&](const std::string& p) { return std::find(names.begin(), names.end(), p) - names.begin(); };
+    std::stable_sort(runs.begin(), runs.end(), [&](const BenchmarkRun& a, const BenchmarkRun& b) {
+      return a.pile != b.pile ? a.pile < b.pile : rank(a.policy) < rank(b.policy);
+    });
     write_outputs(dir, command, recorded, names, runs);
     return kExitOk;
   });

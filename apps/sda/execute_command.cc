@@ -11,6 +11,7 @@
 #include "apps/cli/policy_flag.h"
 #include "apps/cli/run_guarded.h"
 #include "apps/cli/scene_arguments.h"
+#include "apps/cli/simulator_farm.h"
 #include "apps/sda/commands.h"
 #include "common/search/pose_sampling.h"
 #include "common/search/sampling_simulator.h"
@@ -76,15 +77,15 @@ int execute_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   return run_guarded("sda execute", [&] {
-    refuse_virtual_farm(flags, "sda execute");
     PlanRun run(vm["scene"].as<std::string>(), vm, flags);
     if (vm.count("piles")) throw UsageError("--piles runs in sda plan only");
     const PolicyKind kind = policy_from_flag(policy);
     const ExecutionSettings settings = execution_settings(run, noise, replan, flags.seed);
     const Outcome settled = run.settle_root();
     const SamplingSimulator sampling(run.engine());
-    ThreadPoolDispatcher dispatcher(sampling, workers);
-    PolicyContext context{&run.scene, &dispatcher, run.settings, flags.seed, !vm.count("no-reuse")};
+    PlannerSettings planner_settings = run.settings;
+    const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(sampling, workers, flags, planner_settings);
+    PolicyContext context{&run.scene, dispatcher.get(), planner_settings, flags.seed, !vm.count("no-reuse")};
     const auto chosen = make_policy(kind, context);
     std::cerr << "executing " << run.scene.name << ": " << run.scene.objects.size() << " objects, policy " << policy
               << ", perception noise " << noise << ", replan " << replan << ", " << run.engine_name() << "\n";
@@ -96,14 +97,16 @@ int execute_command(const std::vector<std::string>& args) {
         });
     print_execution(run.scene, done, std::cout);
     if (!report.empty()) {
-      std::vector<std::pair<std::string, std::string>> recorded = {{"command", command_line("sda execute", args)},
-                                                                   {"policy", policy},
-                                                                   {"perception_noise", noise},
-                                                                   {"replan", replan},
-                                                                   {"seed", std::to_string(flags.seed)},
-                                                                   {"engine", run.engine_name()},
-                                                                   {"reuse", vm.count("no-reuse") ? "no" : "yes"},
-                                                                   {"time_limit_s", std::to_string(flags.time_limit)}};
+      std::vector<std::pair<std::string, std::string>> recorded = {
+          {"command", command_line("sda execute", args)},
+          {"policy", policy},
+          {"perception_noise", noise},
+          {"replan", replan},
+          {"seed", std::to_string(flags.seed)},
+          {"engine", run.engine_name()},
+          {"reuse", vm.count("no-reuse") ? "no" : "yes"},
+          {"time_limit_s", std::to_string(flags.time_limit)},
+          {"virtual_workers", std::to_string(flags.virtual_workers)}};
       for (const auto& [name, value] : run.settings_table())
         recorded.emplace_back("simulation." + name, std::to_string(value));
       write_text_file(report, execution_json(run.scene, done, recorded) + "\n");

@@ -12,8 +12,11 @@
 namespace sda {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+// [s] on the settings' clock (a virtual farm's: planning times in virtual seconds), else the steady clock.
+double now(const PlannerSettings& settings) {
+  return settings.clock ? settings.clock()
+                        : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 // top-first, front-first, random: an order from the perception alone, which is also the whole
 // order they would follow without perceiving again.
@@ -21,13 +24,13 @@ class RuleOfThumb final : public Policy {
  public:
   RuleOfThumb(PolicyKind kind, const PolicyContext& context) : kind_(kind), context_(context) {}
   Decision decide(const Configuration& perceived, bool) override {
-    const auto start = Clock::now();
+    const double start = now(context_.settings);
     Decision d;
     if (kind_ == PolicyKind::top_first) d.preference = top_first_order(*context_.scene, perceived);
     if (kind_ == PolicyKind::front_first) d.preference = front_first_order(*context_.scene, perceived);
     if (kind_ == PolicyKind::random) d.preference = random_order(perceived, context_.seed);
     d.order = d.preference;
-    d.planning_time = seconds_since(start);
+    d.planning_time = now(context_.settings) - start;
     return d;
   }
   PolicyKind kind() const override { return kind_; }
@@ -42,7 +45,7 @@ class Greedy final : public Policy {
  public:
   explicit Greedy(const PolicyContext& context) : context_(context) {}
   Decision decide(const Configuration& perceived, bool whole_order) override {
-    const auto start = Clock::now();
+    const double start = now(context_.settings);
     Decision d;
     d.simulated = simulate_removals(*context_.dispatcher, context_.settings, perceived, perceived.objects);
     d.simulations = static_cast<std::int64_t>(d.simulated.size());
@@ -57,7 +60,7 @@ class Greedy final : public Policy {
       for (int object : d.preference)  // a rollout stuck early still names every object
         if (std::find(d.order.begin(), d.order.end(), object) == d.order.end()) d.order.push_back(object);
     }
-    d.planning_time = seconds_since(start);
+    d.planning_time = now(context_.settings) - start;
     return d;
   }
   PolicyKind kind() const override { return PolicyKind::greedy; }
@@ -84,7 +87,7 @@ class Search final : public Policy {
  public:
   explicit Search(const PolicyContext& context) : context_(context) {}
   Decision decide(const Configuration& perceived, bool) override {
-    const auto start = Clock::now();
+    const double start = now(context_.settings);
     Planner planner(*context_.scene, *context_.dispatcher, context_.settings);
     if (context_.reuse_outcomes)
       for (const auto& k : known_) planner.preload(k.configuration, k.active, k.outcome);
@@ -133,7 +136,7 @@ class Search final : public Policy {
     if (d.order.empty()) d.order = d.preference;
     for (auto& k : used)
       if (known_.size() < kKeptOutcomes) known_.push_back(std::move(k));
-    d.planning_time = seconds_since(start);
+    d.planning_time = now(context_.settings) - start;
     return d;
   }
   PolicyKind kind() const override { return PolicyKind::sda; }

@@ -122,7 +122,10 @@ expect drops-setting 0 '"drops": "finite"' -- cat "$gen/dropped.json"
 expect virtual-farm 0 "^virtual farm: 64 workers, [0-9.]+ virtual s in [0-9.]+ real s, lanes [0-9.]+ busy" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 64 --virtual-job-time 1
 expect virtual-farm-order 0 "^best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 2
 expect virtual-farm-bad 2 "--virtual-workers must be in 1..1000000" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --virtual-workers -3
-expect virtual-farm-plan-only 2 "--virtual-workers runs in sda plan only, not yet in sda execute" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --virtual-workers 4
+expect virtual-farm-not-in-experiment 2 "--virtual-workers runs in sda plan, execute and benchmark, not yet in sda experiment" -- "$sda" experiment "$root/scenes/examples/three_cartons.yaml" --virtual-workers 4
+# In the closed loop each decision's time limit is in virtual seconds, and the report says so.
+expect virtual-farm-execute 0 "^emptied" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 8 --time-limit 2 --report "$gen/virtual-execute.json"
+expect virtual-farm-execute-report 0 '"virtual_workers": "8"' -- cat "$gen/virtual-execute.json"
 expect drops-bad 2 "--drops must be finite or infinite, not 'some'" -- "$sda" plan "$gen/stuck.yaml" --drops some
 expect generate-shelf 0 "shelf-3-seed1, 3 objects" -- "$sda" scene generate --kind shelf --objects 3 --seed 1 --mix cans -o "$gen/s.yaml"
 expect generate-bad-kind 2 "--kind must be container or shelf, not 'pallet'" -- "$sda" scene generate --kind pallet -o "$gen/x.yaml"
@@ -142,6 +145,14 @@ expect execute-bad-noise 2 "--perception-noise: " -- "$sda" execute "$root/scene
 expect execute-bad-replan 2 "--replan must be always or never, not 'sometimes'" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --replan sometimes
 expect benchmark 0 "\| greedy \| 2 \|" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench"
 expect benchmark-files 0 "" -- test -s "$gen/bench/damage.svg" -a -s "$gen/bench/summary.csv" -a -s "$gen/bench/runs.csv" -a -s "$gen/bench/piles/pile_002.yaml"
+# A benchmark stopped after its third run continues with the fourth, keeping the three.
+head -n 4 "$gen/bench/runs.csv" > "$gen/bench/runs.kept" && mv "$gen/bench/runs.kept" "$gen/bench/runs.csv"
+expect benchmark-resume 0 "resuming: 3 runs kept from" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench" --resume
+expect benchmark-resumed-runs 0 "^5$" -- bash -c "wc -l < '$gen/bench/runs.csv'"
+expect benchmark-resumed-table 0 "\| greedy \| 2 \|" -- cat "$gen/bench/table.md"
+expect benchmark-resume-other-flags 2 "was started with other flags" -- "$sda" benchmark --piles 3 --objects 3-4 --policies greedy,top-first --out "$gen/bench" --resume
+expect benchmark-resume-nothing 2 "holds no runs.csv" -- "$sda" benchmark --piles 2 --out "$gen/empty-bench" --resume
+expect benchmark-shelf 0 "\| greedy \| 1 \|" -- "$sda" benchmark --kind shelf --piles 1 --objects 3 --policies greedy --out "$gen/shelf-bench"
 expect benchmark-bad-objects 2 "--objects must be N or A-B" -- "$sda" benchmark --objects 6to10 --out "$gen/bench2"
 expect benchmark-bad-policy 2 "--policy must be sda, greedy" -- "$sda" benchmark --policies sda,psychic --out "$gen/bench2"
 rm -rf "$gen"
