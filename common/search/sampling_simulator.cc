@@ -115,6 +115,8 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
         std::find_if(samples.begin(), samples.end(), [](const Outcome& o) { return has_infinite_cost(o.status); });
     out.status = failed->status;
     out.message = "sample " + std::to_string(failed - samples.begin() + 1) + of + ": " + failed->message;
+    out.dropped.clear();  // a failed step loses nothing: falls belong to steps carried out
+    out.child = without(job.configuration, job.active);
   } else if (over_budget) {
     // A bound over the pile as it stood, as one budget-stopped simulation reports it.
     out.costs.value(job.cost) = running / planned;

@@ -111,17 +111,18 @@ class Removal {
       out_.status = OutcomeStatus::simulation_failed;
       out_.message = e.what();
     }
-    // A budget-stopped step proves only its running bound, over the pile as it stood: what fell
-    // so far is counted there, so the child keeps every passive object.
-    const bool stopped = out_.status == OutcomeStatus::exceeds_budget;
-    out_.costs = stopped ? costs_.running_costs() : costs_.costs();
+    // Only a step carried out loses what fell. A budget-stopped one proves only its running
+    // bound, over the pile as it stood (what fell so far is counted there); a failed one costs
+    // infinity. Both keep every passive object in the child, and report no falls.
+    const bool carried_out = out_.status == OutcomeStatus::ok;
+    out_.costs = out_.status == OutcomeStatus::exceeds_budget ? costs_.running_costs() : costs_.costs();
     out_.child.objects.clear();
     for (int slot : slots_.passive) {
-      if (fell_[slot] && !stopped) continue;
+      if (fell_[slot] && carried_out) continue;
       out_.child.objects.push_back(job_.configuration.objects[slot]);
       out_.child.poses.push_back(last_.empty() ? job_.configuration.poses[slot] : last_[slot]);
     }
-    if (stopped) out_.dropped.clear();
+    if (!carried_out) out_.dropped.clear();
   }
 
   // A robot that feels the approach blocked backs off and tries its next grasp: blocked by the

@@ -18,6 +18,7 @@ namespace {
 class PoseCostSimulator final : public Simulator {
  public:
   double fail_above = 1e9;
+  double drop_below = -1e9;      // with finite drops, x below it: the passive object falls (cost 2.5)
   int settles_that_rest = 1000;  // later settles report unstable_start
   mutable std::vector<Configuration> simulated;
   mutable int settles = 0;
@@ -32,6 +33,11 @@ class PoseCostSimulator final : public Simulator {
     o.costs.weighted_swept_volume = 1 + 10 * std::abs(x);
     o.costs.pose_shift = std::abs(x);
     if (x > fail_above) o.status = OutcomeStatus::out_of_workspace;
+    if (job.drops == DropPolicy::finite && x < drop_below) {
+      o.dropped = {{o.child.objects.front(), 0.1, 2.5}};
+      o.child = {};
+      o.costs = {};
+    }
     if (std::isfinite(job.budget) && o.costs.weighted_swept_volume > job.budget)
       o.status = OutcomeStatus::exceeds_budget;
     return o;
@@ -118,6 +124,37 @@ TEST(SamplingSimulator, AFailedSampleMakesTheMeanInfiniteButNotAHighQuantile) {
   EXPECT_EQ(low.status, OutcomeStatus::ok) << low.message;
   EXPECT_EQ(low.costs.weighted_swept_volume, 1.0);
   EXPECT_EQ(inner2.simulated.size(), 8u);  // a quantile runs every sample
+}
+
+TEST(SamplingSimulator, WithFiniteDropsTheStatisticIsOfWholeStepCostsAndAFailedOneLosesNothing) {
+  // Perturbed samples with x < 0 let the passive object fall (2.5); the given one (x = 0) does
+  // not. The mean is over each sample's whole cost, falls included; the chosen sample is the
+  // given one, so its passive cost carries the mean.
+  PoseCostSimulator inner;
+  inner.drop_below = 0.0;
+  Job job = two_object_job(8);
+  job.drops = DropPolicy::finite;
+  const Outcome mean = SamplingSimulator(inner).simulate(job);
+  ASSERT_EQ(mean.status, OutcomeStatus::ok) << mean.message;
+  double sum = 0;
+  int falls = 0;
+  for (const Configuration& c : inner.simulated) {
+    const double x = c.poses[1].position.x();
+    sum += x < 0 ? 2.5 : 1 + 10 * std::abs(x);
+    falls += x < 0;
+  }
+  ASSERT_GT(falls, 0);  // the seed makes some fall
+  EXPECT_NEAR(mean.cost(CostKind::weighted_swept_volume), sum / 8, 1e-12);
+  EXPECT_TRUE(mean.dropped.empty());  // the given sample's
+  // With samples failing too (x > 0), the mean is infinite: a failed step reports no falls and
+  // keeps the whole child, which the farm's checks require of it.
+  PoseCostSimulator failing;
+  failing.drop_below = 0.001;  // the given sample too: the chosen one has a fall
+  failing.fail_above = 0.0;
+  const Outcome failed = SamplingSimulator(failing).simulate(job);
+  EXPECT_TRUE(has_infinite_cost(failed.status)) << failed.message;
+  EXPECT_TRUE(failed.dropped.empty());
+  EXPECT_EQ(failed.child.objects, std::vector<int>{1});
 }
 
 TEST(SamplingSimulator, PerturbedCopiesThatDoNotRestAreLeftOutOfTheStatistic) {
