@@ -1,5 +1,6 @@
 #include "coordinator/report/plan_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -139,6 +140,14 @@ std::string simulated_step_line(const Scene& scene, const PlannerSettings& setti
   return text + "\n";
 }
 
+// The cost per step that costs anything: not the last object's removal, which is free, unless
+// the step before took the rest out with it (finite drops) and every step was simulated.
+double cost_per_node(const RankedSequence& seq) {
+  const auto simulated = std::count_if(seq.steps.begin(), seq.steps.end(),
+                                       [](const PlanStep& s) { return s.simulated || s.last_of_pile; });
+  return simulated > 0 ? seq.cost / static_cast<double>(simulated) : 0.0;
+}
+
 std::size_t dropped_count(const RankedSequence& seq) {
   std::size_t n = 0;
   for (const PlanStep& s : seq.steps) n += s.outcome.dropped.size();
@@ -150,8 +159,7 @@ std::size_t dropped_count(const RankedSequence& seq) {
 void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
                     std::ostream& out) {
   char line[256];
-  const double per_node = seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0;
-  std::snprintf(line, sizeof line, ": cost %.4f (%.4f per node)\n", seq.cost, per_node);
+  std::snprintf(line, sizeof line, ": cost %.4f (%.4f per node)\n", seq.cost, cost_per_node(seq));
   out << title << " " << names(scene, seq.order) << line;
   for (std::size_t i = 0; i < seq.steps.size(); ++i) {
     const PlanStep& s = seq.steps[i];
@@ -306,7 +314,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
     ranked.push_back({{"rank", r + 1},
                       {"order", order},
                       {"cost", seq.cost},
-                      {"mean_cost_per_node", seq.steps.size() > 1 ? seq.cost / (seq.steps.size() - 1) : 0.0},
+                      {"mean_cost_per_node", cost_per_node(seq)},
                       {"steps", steps}});
   }
   json partial = nullptr;  // the most that can be taken out, when no order avoids an infinite step
