@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coordinator/report/bootstrap.h"
 #include "coordinator/report/report_json.h"
 #include "coordinator/report/text_format.h"
 
@@ -94,14 +95,26 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
          << fixed(other.events_per_pile, 2) << " events per pile ("
          << (fewer >= 0 ? fixed(100 * fewer, 0, " % fewer") : fixed(-100 * fewer, 0, " % more")) << "); ";
       int better = 0, same = 0, worse = 0;
+      std::vector<double> events, excess;  // sda − other, pile by pile
       const auto mine = of_policy("sda", runs), theirs = of_policy(other.policy, runs);
       for (const auto* r : mine)
         if (const auto* o = on_pile(theirs, r->pile)) {
           better += r->events < o->events;
           same += r->events == o->events;
           worse += r->events > o->events;
+          events.push_back(r->events - o->events);
+          excess.push_back(r->excess - o->excess);
         }
-      md << "pile by pile, fewer events on " << better << ", as many on " << same << ", more on " << worse << "\n";
+      md << "pile by pile, fewer events on " << better << ", as many on " << same << ", more on " << worse;
+      // An aim is met only where the interval excludes 0.
+      const auto interval = [&](const char* what, const std::vector<double>& diffs) {
+        const MeanInterval m = bootstrap_mean(diffs);
+        md << what << fixed(m.mean, 2) << " [" << fixed(m.lo, 2) << ", " << fixed(m.hi, 2) << "]";
+      };
+      md << "; paired differences sda − " << other.policy << " per pile (mean, 95 % bootstrap interval): ";
+      interval("events ", events);
+      interval(", excess damage ", excess);
+      md << "\n";
     };
     if (best_heuristic) compare(*best_heuristic);
     if (greedy) compare(*greedy);

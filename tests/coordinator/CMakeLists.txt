@@ -14,6 +14,12 @@ sda_add_test(farm_test
   LIBS sda::coordinator_farm sda::worker_farm sda::worker_simbody sda::worker_synthetic
   LABELS coordinator farm fast)
 
+# The statistics of sda benchmark's tables.
+sda_add_test(report_test
+  SOURCES report/bootstrap_test.cc
+  LIBS sda::coordinator_report
+  LABELS coordinator fast)
+
 # The policies' choices: rules of thumb on a paper scene, greedy and the search on the synthetic simulator.
 sda_add_test(policy_test
   SOURCES policy/policy_test.cc
