@@ -4,20 +4,15 @@
 
 namespace sda {
 
-namespace {
-
-// The least height its centroid can rest at on a floor: the smallest half-extent along a body axis.
 double resting_height(const Shape& shape) {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : hull_points(shape)) half = half.cwiseMax(p.cwiseAbs());
   return half.minCoeff();
 }
 
-}  // namespace
-
-double fall_height(const Scene& scene, int object, double z) {
+double fall_height(const Scene& scene, double resting_height, double z) {
   const double floor = scene.drops.floor.value_or(scene.workspace.min.z());
-  return std::max(0.0, z - floor - resting_height(scene.objects.at(static_cast<std::size_t>(object)).shape));
+  return std::max(0.0, z - floor - resting_height);
 }
 
 double drop_cost(const Scene& scene, int object, double height) {

@@ -13,8 +13,10 @@
 
 namespace sda {
 
+// What each scene object needs of its shape in every removal, computed once.
 struct EngineSimulator::Generators {
   std::vector<SweepGenerator> of_object;
+  std::vector<double> resting_height;  // [m] for drop costs (common/scene/drop_cost.h)
 };
 
 namespace {
@@ -68,13 +70,15 @@ JobSlots slots_of(const Job& job) {
 class Removal {
  public:
   Removal(const PhysicsEngine& engine, const Scene& scene, const SimulationSettings& settings, const Job& job,
-          const JobSlots& slots, const GraspPlan& grasp, std::vector<const SweepGenerator*> generators, Outcome& out)
+          const JobSlots& slots, const GraspPlan& grasp, std::vector<const SweepGenerator*> generators,
+          const std::vector<Drop>& falls, Outcome& out)
       : engine_(engine),
         scene_(scene),
         settings_(settings),
         job_(job),
         slots_(slots),
         grasp_(grasp),
+        falls_(falls),
         out_(out),
         costs_(std::move(generators), job.weights),
         rest_samples_(static_cast<int>(std::lround(settings.rest_window / settings.record_interval))),
@@ -83,13 +87,9 @@ class Removal {
             std::max(1, static_cast<int>(std::lround(settings.budget_check_interval / settings.record_interval)))),
         // Only costs that never decrease can prove a budget exceeded before the end.
         has_budget_((std::isfinite(job.budget) || job.live_budget) && is_monotone_cost(job.cost)) {
-    if (job.drops == DropPolicy::finite) {
+    if (!falls.empty()) {
       std::vector<double> drop_costs;
-      for (int slot : slots.passive) {
-        const int object = job.configuration.objects[slot];
-        drop_costs.push_back(
-            drop_cost(scene, object, fall_height(scene, object, job.configuration.poses[slot].position.z())));
-      }
+      for (const Drop& d : falls) drop_costs.push_back(d.cost);
       costs_.set_drop_costs(std::move(drop_costs));
     }
     fell_.assign(job.configuration.objects.size(), false);
@@ -200,9 +200,7 @@ class Removal {
     frozen_[slot] = last_[slot];
     const auto at = std::find(slots_.passive.begin(), slots_.passive.end(), slot) - slots_.passive.begin();
     costs_.drop(static_cast<std::size_t>(at));
-    const int object = job_.configuration.objects[slot];
-    const double h = fall_height(scene_, object, job_.configuration.poses[slot].position.z());
-    out_.dropped.push_back({object, h, drop_cost(scene_, object, h)});
+    out_.dropped.push_back(falls_[static_cast<std::size_t>(at)]);
     for (std::vector<Pose>& sample : window_) sample[static_cast<std::size_t>(at)] = frozen_[slot];
   }
 
@@ -252,6 +250,7 @@ class Removal {
   const Job& job_;
   const JobSlots& slots_;
   const GraspPlan& grasp_;
+  const std::vector<Drop>& falls_;  // per passive object, what its fall would be; empty without finite drops
   Outcome& out_;
   std::unique_ptr<PhysicsWorld> world_;  // built by run()
   CostTracker costs_;
@@ -273,7 +272,10 @@ class Removal {
 
 EngineSimulator::EngineSimulator(const Scene& scene, SimulationSettings settings, std::unique_ptr<PhysicsEngine> engine)
     : scene_(&scene), settings_(settings), engine_(std::move(engine)), generators_(std::make_unique<Generators>()) {
-  for (const auto& o : scene.objects) generators_->of_object.emplace_back(hull_points(o.shape));
+  for (const auto& o : scene.objects) {
+    generators_->of_object.emplace_back(hull_points(o.shape));
+    generators_->resting_height.push_back(resting_height(o.shape));
+  }
 }
 
 EngineSimulator::~EngineSimulator() = default;
@@ -318,6 +320,16 @@ Outcome EngineSimulator::simulate_unguarded(const Job& job) const {
   if (feasible.empty()) return unsimulated(OutcomeStatus::planning_failure, rejections(grasps));
   std::vector<const SweepGenerator*> generators;
   for (int slot : slots.passive) generators.push_back(&generators_->of_object[job.configuration.objects[slot]]);
+  // With finite drops, each passive object's fall, should it leave the workspace: from where it
+  // starts, whichever grasp is tried.
+  std::vector<Drop> falls;
+  if (job.drops == DropPolicy::finite)
+    for (int slot : slots.passive) {
+      const int object = job.configuration.objects[slot];
+      const double h = fall_height(*scene_, generators_->resting_height[static_cast<std::size_t>(object)],
+                                   job.configuration.poses[slot].position.z());
+      falls.push_back({object, h, drop_cost(*scene_, object, h)});
+    }
   // Each candidate in turn, each from the job's configuration: only the one that is not blocked
   // on its approach (or the last) has an effect on the scene (docs/simulation.md#fallback-when-an-approach-is-blocked).
   std::vector<GraspAttempt> given_up;
@@ -332,7 +344,7 @@ Outcome EngineSimulator::simulate_unguarded(const Job& job) const {
     }
     const auto attempt_start = Clock::now();
     Outcome attempt = out;
-    Removal removal(*engine_, *scene_, settings_, job, slots, grasp, generators, attempt);
+    Removal removal(*engine_, *scene_, settings_, job, slots, grasp, generators, falls, attempt);
     removal.run();
     if (removal.blocked_on_approach() && i + 1 < feasible.size()) {
       given_up.push_back({grasp.name, attempt.status, attempt.message, seconds_since(attempt_start)});
