@@ -119,9 +119,9 @@ int main(int argc, char** argv) {
     else if (flag == "--gap") replay_gap = std::stod(value);
     else if (flag == "--time-limit") replay_time = std::stod(value);
     else if (flag == "--delay") delay = std::stod(value);
-    else if (flag == "--speculation") by_bound = value == "bound";
+    else if (flag == "--speculation" && (value == "bound" || value == "visit")) by_bound = value == "bound";
     else {
-      std::fprintf(stderr, "parallelism_benchmark: unknown flag %s\n", flag.c_str());
+      std::fprintf(stderr, "parallelism_benchmark: unknown flag or value: %s %s\n", flag.c_str(), value.c_str());
       return 2;
     }
   }
@@ -168,9 +168,10 @@ int main(int argc, char** argv) {
     const double depth = static_cast<double>(root.objects.size()) - 1;
     const double limit = std::max(static_cast<double>(one_worker_used) / n, depth);
     std::printf("%6d %10.2f %9.1f %7.1f %10lld %9lld %9lld %11.3f %8.3f %9.1f %8.2f %10.4f  %s\n", n, wall,
-                wall / delay, plan.time_to_first_sequence / delay, static_cast<long long>(jobs), static_cast<long long>(replay.synthetic_jobs()),
-                static_cast<long long>(used), busy(jobs), busy(used), limit, wall / delay / limit,
-                plan.ranked.empty() ? 0.0 : plan.ranked[0].cost, order_of(scene, plan).c_str());
+                wall / delay, plan.time_to_first_sequence / delay, static_cast<long long>(jobs),
+                static_cast<long long>(replay.synthetic_jobs()), static_cast<long long>(used), busy(jobs), busy(used),
+                limit, wall / delay / limit, plan.ranked.empty() ? 0.0 : plan.ranked[0].cost,
+                order_of(scene, plan).c_str());
     std::fflush(stdout);
   }
 }

@@ -17,39 +17,23 @@ Field array(Field f, const char* count) {
   return f;
 }
 
+// The tables below read as lcmtypes/ does, several fields a line: not for clang-format to redo.
+// clang-format off
 const Layout pose{"pose_t", {f64("position", 3), f64("orientation", 4)}};
-const Layout configuration{
-    "configuration_t",
-    {i32("num_objects"), array(i32("objects"), "num_objects"), array(sub("poses", pose), "num_objects")}};
-const Layout costs{"costs_t",
-                   {f64("pose_shift"), f64("path_length"), f64("swept_volume"), f64("weighted_swept_volume")}};
+const Layout configuration{"configuration_t",
+                           {i32("num_objects"), array(i32("objects"), "num_objects"),
+                            array(sub("poses", pose), "num_objects")}};
+const Layout costs{"costs_t", {f64("pose_shift"), f64("path_length"), f64("swept_volume"), f64("weighted_swept_volume")}};
 const Layout bound{"bound_t",
                    {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), f64("limit"), f64("best"), i32("top_k")}};
 const Layout outcome{"outcome_t",
-                     {i64("utime"),
-                      str("farm_id"),
-                      str("plan_id"),
-                      i64("seq"),
-                      i64("job_id"),
-                      str("worker_id"),
-                      i8("status"),
-                      sub("costs", costs),
-                      sub("child", configuration),
-                      str("grasp"),
-                      str("message"),
-                      f64("grasp_time"),
-                      f64("release_time"),
-                      f64("simulated_time"),
-                      f64("wall_time"),
-                      i64("steps"),
-                      i32("num_attempts"),
-                      array(str("attempt_grasps"), "num_attempts"),
-                      array(i8("attempt_statuses"), "num_attempts"),
-                      array(str("attempt_messages"), "num_attempts"),
-                      array(f64("attempt_wall_times"), "num_attempts"),
-                      i32("num_dropped"),
-                      array(i32("dropped_objects"), "num_dropped"),
-                      array(f64("dropped_fall_heights"), "num_dropped"),
+                     {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), i64("job_id"), str("worker_id"),
+                      i8("status"), sub("costs", costs), sub("child", configuration), str("grasp"), str("message"),
+                      f64("grasp_time"), f64("release_time"), f64("simulated_time"), f64("wall_time"), i64("steps"),
+                      i32("num_attempts"), array(str("attempt_grasps"), "num_attempts"),
+                      array(i8("attempt_statuses"), "num_attempts"), array(str("attempt_messages"), "num_attempts"),
+                      array(f64("attempt_wall_times"), "num_attempts"), i32("num_dropped"),
+                      array(i32("dropped_objects"), "num_dropped"), array(f64("dropped_fall_heights"), "num_dropped"),
                       array(f64("dropped_costs"), "num_dropped")}};
 const Layout cache_entry{"cache_entry_t",
                          {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("scene_hash"),
@@ -58,47 +42,30 @@ const Layout heartbeat{"heartbeat_t",
                        {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("sender_id"), i8("role"),
                         str("work_endpoint"), i32("threads"), i32("busy"), i64("refused"), str("engine"), i64("jobs")}};
 const Layout job{"job_t",
-                 {i64("utime"),
-                  str("farm_id"),
-                  str("plan_id"),
-                  i64("seq"),
-                  i64("job_id"),
-                  str("scene_hash"),
-                  str("engine"),
-                  sub("configuration", configuration),
-                  i32("active"),
-                  i8("cost"),
-                  f64("weights", 6),
-                  f64("budget"),
-                  f64("budget_offset"),
-                  flag("live_bounds"),
-                  flag("record_trajectories"),
-                  flag("local"),
-                  i64("priority"),
-                  i32("samples"),
-                  f64("position_noise"),
-                  f64("rotation_noise"),
-                  i64("sample_seed"),
-                  i8("statistic"),
-                  f64("quantile"),
+                 {i64("utime"),           str("farm_id"),         str("plan_id"),         i64("seq"),
+                  i64("job_id"),          str("scene_hash"),      str("engine"),          sub("configuration", configuration),
+                  i32("active"),          i8("cost"),             f64("weights", 6),      f64("budget"),
+                  f64("budget_offset"),   flag("live_bounds"),    flag("record_trajectories"),
+                  flag("local"),          i64("priority"),        i32("samples"),         f64("position_noise"),
+                  f64("rotation_noise"),  i64("sample_seed"),     i8("statistic"),        f64("quantile"),
                   i8("drops")}};
-const Layout plan_summary{
-    "plan_summary_t",
-    {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("scene_name"), i32("num_steps"),
-     array(str("object_names"), "num_steps"), array(i32("objects"), "num_steps"), array(f64("step_costs"), "num_steps"),
-     f64("cost"), str("status"), f64("lower_bound"), i64("simulated"), i64("full_tree"), f64("wall_time")}};
-const Layout progress{
-    "progress_t",
-    {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), i64("full_tree"), i64("simulated"), i64("pruned"),
-     i64("in_flight"), i32("workers"), f64("best_cost"), f64("lower_bound"), f64("elapsed"), str("scene_name")}};
+const Layout plan_summary{"plan_summary_t",
+                          {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("scene_name"),
+                           i32("num_steps"), array(str("object_names"), "num_steps"),
+                           array(i32("objects"), "num_steps"), array(f64("step_costs"), "num_steps"), f64("cost"),
+                           str("status"), f64("lower_bound"), i64("simulated"), i64("full_tree"), f64("wall_time")}};
+const Layout progress{"progress_t",
+                      {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), i64("full_tree"), i64("simulated"),
+                       i64("pruned"), i64("in_flight"), i32("workers"), f64("best_cost"), f64("lower_bound"),
+                       f64("elapsed"), str("scene_name")}};
 const Layout scene_file{"scene_file_t", {str("path"), i32("size"), array({"data", Kind::byte}, "size")}};
 const Layout scene_blob{"scene_blob_t",
                         {i64("utime"), str("farm_id"), i64("seq"), str("hash"), str("name"), str("yaml"),
                          i32("num_files"), array(sub("files", scene_file), "num_files")}};
-const Layout work_request{
-    "work_request_t",
-    {i64("utime"), str("farm_id"), str("worker_id"), i64("seq"), i32("threads"), i32("free_slots"), str("scene_hash"),
-     str("engine"), i32("num_jobs"), array(i64("jobs"), "num_jobs")}};
+const Layout work_request{"work_request_t",
+                          {i64("utime"), str("farm_id"), str("worker_id"), i64("seq"), i32("threads"),
+                           i32("free_slots"), str("scene_hash"), str("engine"), i32("num_jobs"), array(i64("jobs"), "num_jobs")}};
+// clang-format on
 
 // The fewest bytes one element of a kind can take: what a count is checked against.
 std::uint64_t least_size(const Field& f) {
