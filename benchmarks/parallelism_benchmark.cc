@@ -1,21 +1,28 @@
 // Search parallelism: does the planner keep N workers busy? Records the outcomes of a real
-// plan (Simbody with locality, 2 threads, --gap/--time-limit of the recording), then replays the
-// plan for each N on a virtual farm of N workers (common/search/virtual_farm_dispatcher.h) where
-// every job takes --delay virtual seconds: answered by its recorded outcome, or, for a job the
-// recording lacks, by the synthetic simulator's (a pure function of the job, no physics; named
-// in the output). Every N sees the same answers, so the plan must be the same. Efficiency = busy
-// lane time / (N · virtual time); "useful" counts only the simulations the search used, not
-// speculation it never needed. The limit is max(W / N, D) job times, W the simulations one
-// worker's search uses and D the removals of a sequence (a child is its parent's outcome).
+// plan (Simbody with locality, 2 threads, --gap/--time-limit of the recording; every removal
+// simulated to its end, and answered under its job's budget), then replays the plan for each N
+// on a virtual farm of N workers (common/search/virtual_farm_dispatcher.h) where every job takes
+// --delay virtual seconds: answered by its recorded outcome under the job's budget, or, for a
+// removal the recording lacks, by the synthetic simulator's (a pure function of the job, no
+// physics; named in the output). Every N sees the same answers, so the plan must be the same.
+// --save-recording FILE keeps a recording, --load-recording FILE replays one without
+// simulating. Efficiency = busy lane time / (N · virtual time); "useful" counts only the
+// simulations the search used, not speculation it never needed. The limit is max(W / N, D) job
+// times, W the simulations one worker's search uses and D the removals of a sequence (a child
+// is its parent's outcome).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "common/costs/cost_kind.h"
+#include "common/farm/wire.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
@@ -29,24 +36,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Recorded {
-  double budget;  // the job's
-  sda::Outcome outcome;
-};
-// Every outcome of each removal, with the budget it ran under.
-using Recording = std::map<std::vector<double>, std::vector<Recorded>>;
+// Every removal's complete outcome (simulated without a budget), by its exact configuration
+// and active object.
+using Recording = std::map<std::vector<double>, sda::Outcome>;
 
-// What a simulation of `job` may return, from the recording: a complete outcome is valid for any
-// budget; a budget-stopped one for a budget no larger than the one it was stopped by.
-const sda::Outcome* answer(const Recording& recording, const sda::Job& job, const std::vector<double>& key) {
-  const auto hit = recording.find(key);
-  if (hit == recording.end()) return nullptr;
-  const sda::Outcome* stopped = nullptr;
-  for (const auto& r : hit->second) {
-    if (r.outcome.status != sda::OutcomeStatus::exceeds_budget) return &r.outcome;
-    if (job.budget <= r.budget) stopped = &r.outcome;
-  }
-  return stopped;
+// What a simulation of `job` under its budget proves, from the complete outcome: a monotone
+// cost that ends above the budget passed it on the way, so the job would have stopped
+// (exceeds_budget, with the complete cost as its bound). Both the recording search and every
+// replay see this same answer, so a speculative job asked under a looser budget than the one
+// a single worker's search would have used is still answered by the physics, not made up.
+sda::Outcome under_budget(sda::Outcome complete, const sda::Job& job) {
+  if (complete.status != sda::OutcomeStatus::exceeds_budget && sda::is_monotone_cost(job.cost) &&
+      complete.dropped.empty() && complete.costs.value(job.cost) > job.budget)
+    complete.status = sda::OutcomeStatus::exceeds_budget;
+  complete.job_id = job.id;
+  return complete;
 }
 
 // A removal: the configuration to the bit and the object.
@@ -56,16 +60,21 @@ std::vector<double> key_of(const sda::Configuration& c, int active) {
   return key;
 }
 
-// Records every outcome the wrapped simulator returns.
+// Simulates every job to its end, records it, and answers under the job's budget.
 class RecordingSimulator final : public sda::Simulator {
  public:
   RecordingSimulator(const sda::Simulator& inner, Recording& recorded)
       : inner_(inner), recorded_(recorded) {}
   sda::Outcome simulate(const sda::Job& job) const override {
-    sda::Outcome out = inner_.simulate(job);
-    const std::lock_guard<std::mutex> lock(mutex_);
-    recorded_[key_of(job.configuration, job.active)].push_back({job.budget, out});
-    return out;
+    sda::Job complete = job;
+    complete.budget = std::numeric_limits<double>::infinity();
+    complete.live_budget = nullptr;
+    sda::Outcome out = inner_.simulate(complete);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      recorded_[key_of(job.configuration, job.active)] = out;
+    }
+    return under_budget(std::move(out), job);
   }
   sda::Outcome settle(const sda::Configuration& c) const override { return inner_.settle(c); }
 
@@ -79,14 +88,12 @@ class ReplaySimulator final : public sda::Simulator {
  public:
   explicit ReplaySimulator(const Recording& recorded) : recorded_(recorded), synthetic_(1, 0.1, 0) {}
   sda::Outcome simulate(const sda::Job& job) const override {
-    const sda::Outcome* recorded = answer(recorded_, job, key_of(job.configuration, job.active));
-    if (!recorded) {
+    const auto recorded = recorded_.find(key_of(job.configuration, job.active));
+    if (recorded == recorded_.end()) {
       ++synthetic_jobs_;
       return synthetic_.simulate(job);
     }
-    sda::Outcome out = *recorded;
-    out.job_id = job.id;
-    return out;
+    return under_budget(recorded->second, job);
   }
   sda::Outcome settle(const sda::Configuration& c) const override { return synthetic_.settle(c); }
   std::int64_t synthetic_jobs() const { return synthetic_jobs_; }
@@ -96,6 +103,52 @@ class ReplaySimulator final : public sda::Simulator {
   sda::SyntheticSimulator synthetic_;
   mutable std::atomic<std::int64_t> synthetic_jobs_{0};
 };
+
+// A recording on disk, so that one recording serves many replays: per removal, its key's
+// doubles and its outcome as an LCM outcome_t, each length-prefixed.
+void write_bytes(std::ofstream& out, const std::vector<std::uint8_t>& bytes) {
+  const auto size = static_cast<std::uint64_t>(bytes.size());
+  out.write(reinterpret_cast<const char*>(&size), sizeof size);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(size));
+}
+
+std::vector<std::uint8_t> read_bytes(std::ifstream& in) {
+  std::uint64_t size = 0;
+  if (!in.read(reinterpret_cast<char*>(&size), sizeof size)) return {};
+  if (size > (1u << 30)) throw std::runtime_error("recording: a record of more than 1 GiB");
+  std::vector<std::uint8_t> bytes(size);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+    throw std::runtime_error("recording: truncated");
+  return bytes;
+}
+
+void save(const Recording& recording, const std::string& file) {
+  std::ofstream out(file, std::ios::binary);
+  const sda::WireHeader header;
+  for (const auto& [key, outcome] : recording) {
+    write_bytes(out, std::vector<std::uint8_t>(reinterpret_cast<const std::uint8_t*>(key.data()),
+                                               reinterpret_cast<const std::uint8_t*>(key.data() + key.size())));
+    write_bytes(out, sda::encode(sda::to_wire(outcome, header, "recording")));
+  }
+  if (!out) throw std::runtime_error("could not write " + file);
+}
+
+Recording load(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("could not read " + file);
+  Recording recording;
+  for (;;) {
+    const std::vector<std::uint8_t> key_bytes = read_bytes(in);
+    if (key_bytes.empty()) break;
+    const std::vector<std::uint8_t> outcome_bytes = read_bytes(in);
+    if (key_bytes.size() % sizeof(double) != 0) throw std::runtime_error(file + ": not a recording");
+    std::vector<double> key(key_bytes.size() / sizeof(double));
+    std::copy(key_bytes.begin(), key_bytes.end(), reinterpret_cast<std::uint8_t*>(key.data()));
+    const auto message = sda::decode<sda::outcome_t>(outcome_bytes.data(), outcome_bytes.size(), "recorded outcome");
+    recording[key] = sda::from_wire(message);
+  }
+  return recording;
+}
 
 std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
   if (plan.ranked.empty()) return "(none)";
@@ -110,6 +163,7 @@ int main(int argc, char** argv) {
   std::string scene_file = "scenes/benchmark/block12.yaml";
   double record_gap = 0.01, record_time = 300, replay_gap = 0, delay = 0.02, replay_time = 600;
   bool by_bound = false;
+  std::string save_file, load_file;
   std::vector<int> counts = {1, 2, 8, 64, 256, 1024};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
@@ -119,6 +173,8 @@ int main(int argc, char** argv) {
     else if (flag == "--gap") replay_gap = std::stod(value);
     else if (flag == "--time-limit") replay_time = std::stod(value);
     else if (flag == "--delay") delay = std::stod(value);
+    else if (flag == "--save-recording") save_file = value;
+    else if (flag == "--load-recording") load_file = value;
     else if (flag == "--speculation" && (value == "bound" || value == "visit")) by_bound = value == "bound";
     else {
       std::fprintf(stderr, "parallelism_benchmark: unknown flag or value: %s %s\n", flag.c_str(), value.c_str());
@@ -131,7 +187,10 @@ int main(int argc, char** argv) {
   const sda::Configuration root = simbody.settle(sda::perceived_configuration(scene)).child;
 
   Recording recorded;
-  {
+  if (!load_file.empty()) {
+    recorded = load(load_file);
+    std::printf("loaded %zu removals of %s from %s\n", recorded.size(), scene.name.c_str(), load_file.c_str());
+  } else {
     const RecordingSimulator recording(local, recorded);
     sda::PlannerSettings settings;
     settings.gap = record_gap;
@@ -143,6 +202,7 @@ int main(int argc, char** argv) {
     std::printf("recorded %zu removals of %s in %.0f s (Simbody, --local, 2 threads, gap %g, %s)\n", recorded.size(),
                 scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), record_gap,
                 std::string(sda::to_string(plan.status)).c_str());
+    if (!save_file.empty()) save(recorded, save_file);
   }
   std::printf("replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s\n",
               delay * 1000, replay_gap, replay_time, by_bound ? "bound" : "visiting order");

@@ -145,6 +145,10 @@ class Search {
   }
   // Half a grid step: a budget this much looser stops only simulations whose rounded cost is cut.
   double half_step() const { return settings_.resolution / 2; }
+  // How much looser than the cut a job's budget is: enough that no sum's rounding stops a
+  // simulation whose cost ties with the K-th best (wall8's orders of the same cartons differ in
+  // the last bit), since a stop that does not cut is simulated again without a budget.
+  static double slack(double offset) { return 1e-9 * (1 + std::abs(offset)); }
 
   void expand(const Node& node) {
     const std::size_t k = node.configuration.objects.size();
@@ -301,7 +305,8 @@ class Search {
     job.cost = settings_.cost;
     job.weights = settings_.weights;
     const std::size_t k = node.configuration.objects.size();
-    job.budget_offset = node.cost + lower_bound(k - 1) - half_step();  // the farm's live budgets too
+    const double offset = node.cost + lower_bound(k - 1);
+    job.budget_offset = offset - half_step() - slack(offset);  // the farm's live budgets too
     job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
     job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
@@ -454,14 +459,19 @@ class Search {
     c.outcome = wait_for(c.job);
     c.have = true;
     const std::size_t k = node.configuration.objects.size();
-    const double budget = limit() - (node.cost + lower_bound(k - 1)) + half_step();
+    const double offset = node.cost + lower_bound(k - 1);
+    const double budget = limit() - offset + half_step() + slack(offset);
     if (c.speculative && c.outcome.status != OutcomeStatus::exceeds_budget && is_monotone_cost(settings_.cost) &&
         c.outcome.dropped.empty() && c.outcome.costs.value(settings_.cost) > budget) {
       // Asked for ahead of the search, under a looser budget than it has now, and its cost passed
       // the budget on the way to its end (ok, or a failure such as active_moved): a simulation
       // asked for now would have stopped there. Take what that one would have proven, so that the
-      // cache and the statistics do not depend on how far ahead the simulators ran.
-      c.outcome.status = OutcomeStatus::exceeds_budget;
+      // cache and the statistics do not depend on how far ahead the simulators ran. Where that
+      // proof would not cut (a tie with the K-th best, passed by a rounding), the simulation asked
+      // now would be asked again without a budget (below) and give this very outcome: keep it.
+      Outcome stopped = c.outcome;
+      stopped.status = OutcomeStatus::exceeds_budget;
+      if (cut(node.cost + step_cost(stopped) + lower_bound_below(stopped))) c.outcome = std::move(stopped);
     }
     if (c.outcome.status == OutcomeStatus::exceeds_budget &&
         !cut(node.cost + step_cost(c.outcome) + lower_bound_below(c.outcome))) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "common/search/sampling_simulator.h"
@@ -215,8 +216,9 @@ TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
   EXPECT_GE(cache_hits, 1);
 }
 
-// Synthetic: every step costs exactly 1, but a job with a finite budget reports exceeds_budget
-// at exactly its budget — a simulator whose running cost passes the budget by a rounding error.
+// Synthetic: every step costs exactly 1, but a job with a finite budget up to 1 + 10⁻⁶ reports
+// exceeds_budget at its budget — a worker whose running cost passes the budget by its own
+// rounding, more than the slack the search gives every budget.
 class BudgetAtTheEdgeSimulator final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
@@ -224,7 +226,7 @@ class BudgetAtTheEdgeSimulator final : public SettlesAsGiven {
     o.job_id = job.id;
     o.child = without(job.configuration, job.active);
     o.costs.weighted_swept_volume = 1;
-    if (std::isfinite(job.budget) && job.budget <= 1) {
+    if (std::isfinite(job.budget) && job.budget <= 1 + 1e-6) {
       o.status = OutcomeStatus::exceeds_budget;
       o.costs.weighted_swept_volume = job.budget;
     }
@@ -294,6 +296,64 @@ TEST(Planner, ABudgetExceededOnlyByRoundingIsSimulatedToTheEndOnce) {
   EXPECT_EQ(plan.ranked[1].order, (std::vector<int>{0, 1, 3, 2}));
   expect_adds_up(plan.statistics, 4);
   EXPECT_LE(plan.statistics.simulations_run, 2 * full_tree_size(4));
+}
+
+// Synthetic: as on a wall of cartons that do not move, each object's removal costs its own
+// value near 1 whatever the order, so orders of the same objects tie up to the rounding of
+// their sums (wall8's 7.0015 = 1.0004 + 1.0011 + 5 · 1). A job honours its budget as a worker
+// does. Every removal shifts the rest by a little that depends on the order, so that no two
+// paths reach bit-identical configurations.
+class TiesByRoundingSimulator final : public SettlesAsGiven {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o;
+    o.job_id = job.id;
+    o.child = without(job.configuration, job.active);
+    for (Pose& p : o.child.poses) p.position.x() = p.position.x() * (1 + 1e-9) + 1e-9 * (job.active + 1);
+    o.costs.weighted_swept_volume = 1 + std::sqrt(2.0) * 1e-4 * (job.active % 3);
+    if (o.costs.weighted_swept_volume > job.budget) o.status = OutcomeStatus::exceeds_budget;
+    std::vector<double> key{static_cast<double>(job.active)};
+    append_exact(key, job.configuration);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++ran_[key];
+    if (o.status == OutcomeStatus::ok) ++ran_to_the_end_[key];
+    return o;
+  }
+  int most_runs_of_one_removal() const { return most(ran_); }
+  int most_runs_to_the_end_of_one_removal() const { return most(ran_to_the_end_); }
+
+ private:
+  static int most(const std::map<std::vector<double>, int>& runs) {
+    int m = 0;
+    for (const auto& [key, n] : runs) m = std::max(m, n);
+    return m;
+  }
+  mutable std::mutex mutex_;
+  mutable std::map<std::vector<double>, int> ran_, ran_to_the_end_;
+};
+
+TEST(Planner, ARemovalThatTiesWithTheKthBestUpToARoundingIsSimulatedOnce) {
+  // A budget passed by a rounding stops a simulation that the cut then does not take, and it is
+  // asked for again without a budget: one job time more on the search's path. On one simulator
+  // every budget has a slack for that. On a farm, speculation asked for the removal before the
+  // K-th best was known, and its outcome, which passes today's budget, is kept as it is (these
+  // were 14 of wall8's 21 job times on 64 workers).
+  const Configuration root = synthetic_configuration(6);
+  const TiesByRoundingSimulator alone;
+  const Plan reference = plan_with(alone, root, PlannerSettings{}, 1);
+  EXPECT_EQ(alone.most_runs_of_one_removal(), 1);
+  const TiesByRoundingSimulator sim;
+  VirtualFarmDispatcher farm(sim, {64, 2, 0, 0.02});
+  PlannerSettings settings;
+  settings.clock = [&farm] { return farm.now(); };
+  const Scene scene;
+  const Plan plan = Planner(scene, farm, settings).plan(root);
+  ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
+  for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
+    EXPECT_EQ(plan.ranked[r].order, reference.ranked[r].order);
+    EXPECT_EQ(plan.ranked[r].cost, reference.ranked[r].cost);
+  }
+  EXPECT_EQ(sim.most_runs_to_the_end_of_one_removal(), 1);
 }
 
 TEST(Planner, TheTreeHoldsEveryNodeReachedWithItsParentFirstAndTheBestPath) {
