@@ -63,8 +63,7 @@ std::vector<double> key_of(const sda::Configuration& c, int active) {
 // Simulates every job to its end, records it, and answers under the job's budget.
 class RecordingSimulator final : public sda::Simulator {
  public:
-  RecordingSimulator(const sda::Simulator& inner, Recording& recorded)
-      : inner_(inner), recorded_(recorded) {}
+  RecordingSimulator(const sda::Simulator& inner, Recording& recorded) : inner_(inner), recorded_(recorded) {}
   sda::Outcome simulate(const sda::Job& job) const override {
     sda::Job complete = job;
     complete.budget = std::numeric_limits<double>::infinity();
@@ -167,15 +166,24 @@ int main(int argc, char** argv) {
   std::vector<int> counts = {1, 2, 8, 64, 256, 1024};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--scene") scene_file = value;
-    else if (flag == "--record-gap") record_gap = std::stod(value);
-    else if (flag == "--record-time") record_time = std::stod(value);
-    else if (flag == "--gap") replay_gap = std::stod(value);
-    else if (flag == "--time-limit") replay_time = std::stod(value);
-    else if (flag == "--delay") delay = std::stod(value);
-    else if (flag == "--save-recording") save_file = value;
-    else if (flag == "--load-recording") load_file = value;
-    else if (flag == "--speculation" && (value == "bound" || value == "visit")) by_bound = value == "bound";
+    if (flag == "--scene")
+      scene_file = value;
+    else if (flag == "--record-gap")
+      record_gap = std::stod(value);
+    else if (flag == "--record-time")
+      record_time = std::stod(value);
+    else if (flag == "--gap")
+      replay_gap = std::stod(value);
+    else if (flag == "--time-limit")
+      replay_time = std::stod(value);
+    else if (flag == "--delay")
+      delay = std::stod(value);
+    else if (flag == "--save-recording")
+      save_file = value;
+    else if (flag == "--load-recording")
+      load_file = value;
+    else if (flag == "--speculation" && (value == "bound" || value == "visit"))
+      by_bound = value == "bound";
     else {
       std::fprintf(stderr, "parallelism_benchmark: unknown flag or value: %s %s\n", flag.c_str(), value.c_str());
       return 2;

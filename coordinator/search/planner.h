@@ -7,7 +7,8 @@
 // once, and idle simulators speculate on the nodes the search would visit next, several levels
 // ahead. The search consumes outcomes in its own fixed order, only ever reuses outcomes it has
 // consumed, and reads a speculative outcome under the budget it has when it gets there. The
-// plan is the same for any number of simulators (docs/search.md).
+// plan is the same for any number of simulators (docs/search.md). The search itself is in
+// branch_and_bound.h; this is its interface.
 #pragma once
 
 #include <atomic>
@@ -154,6 +155,13 @@ struct Plan {
   double gap() const;
 };
 
+// An outcome known from before the search (a warm start), used as if the search had simulated it.
+struct KnownOutcome {
+  Configuration configuration;
+  int active = -1;
+  Outcome outcome;
+};
+
 // What a Planner calls back as the search goes on; any may be empty.
 struct PlannerHooks {
   std::function<void(const PlanProgress&)> progress;
@@ -184,12 +192,7 @@ class Planner {
   const Scene* scene_;
   JobDispatcher* dispatcher_;
   PlannerSettings settings_;
-  struct Known {
-    Configuration configuration;
-    int active;
-    Outcome outcome;
-  };
-  std::vector<Known> preloaded_;
+  std::vector<KnownOutcome> preloaded_;
   PlannerHooks hooks_;
 };
 

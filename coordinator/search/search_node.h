@@ -1,0 +1,41 @@
+// The tree as the branch-and-bound search (branch_and_bound.h) holds it while it runs: a node
+// on its path, and a child of the node being expanded.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "common/search/job.h"
+#include "coordinator/search/planner.h"
+
+namespace sda {
+
+// One node on the search path: the configuration before its children's removals.
+struct SearchNode {
+  Configuration configuration;
+  double cost = 0;           // accumulated from the root
+  std::vector<int> removed;  // objects taken out so far, in order
+  std::vector<PlanStep> steps;
+  bool under_reused = false;  // below a node whose outcome came from the cache
+  // Its place in the search's visiting order: each step's cost and its object's rank among its
+  // siblings. Cheapest child first, equal costs in object order, so a node is visited before
+  // every node whose key is lexicographically greater (when neither is cut).
+  std::vector<std::pair<double, int>> visit_key;
+};
+
+// A child of the node being expanded: removing `active`, with its outcome once known.
+struct SearchChild {
+  int active = -1;
+  std::int64_t job = -1;  // the simulation asked for it, or −1
+  bool have = false;
+  bool from_cache = false;
+  bool speculative = false;  // its job was asked for ahead of the search
+  Outcome outcome;
+};
+
+// The configuration's exact bits and the active object (−1: the node itself): jobs asked for
+// ahead of the search are matched to the bit.
+std::vector<double> exact_key(const Configuration& configuration, int active);
+
+}  // namespace sda

@@ -1,0 +1,78 @@
+// Speculation: while simulators would idle, the search asks for the children of nodes it knows
+// but has not reached (docs/scaling.md#speculation). This holds what speculation knows: the
+// nodes it may expand, the jobs it asked for by exact removal, the nodes it expanded, and where
+// each job sits in the tree until its outcome arrives. What is cut and what the search has left
+// behind is the search's to say (branch_and_bound.cc); the plan never depends on speculation.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "coordinator/search/planner.h"
+#include "coordinator/search/search_node.h"
+
+namespace sda {
+
+class Speculation {
+ public:
+  // [nodes] speculated on at once: each holds up to k outcomes until the search gets there.
+  Speculation(SpeculationOrder order, std::size_t max_nodes) : order_(order), max_nodes_(max_nodes) {}
+
+  using Cut = std::function<bool(double value)>;                   // a node worth `value` is cut
+  using Open = std::function<bool(const std::vector<int>& path)>;  // the search has still to visit it
+
+  // A node the search may expand, worth `value`: its cost so far plus the bound on the rest.
+  void propose(SearchNode node, double value, const Cut& cut, const Open& open);
+  // The next node to ask the children of: the first in the order that is neither cut nor left
+  // behind, nor already asked. Now and then, and when full, forgets the jobs below nodes the
+  // search has left, handing each to `forgotten`. Empty when there is none or no room.
+  std::optional<SearchNode> next(const Cut& cut, const Open& open,
+                                 const std::function<void(std::int64_t job)>& forgotten);
+
+  // Speculation asked for `job`: the removal `key` (exact_key), whose outcome gives the node at `path`.
+  void asked(std::vector<double> key, std::int64_t job, std::vector<int> path);
+  bool asked_for(const std::vector<double>& key) const { return prefetched_.count(key) > 0; }
+  // Hands the search the job asked for this removal, if any (−1).
+  std::int64_t take(const std::vector<double>& key);
+
+  // Where a job sits in the tree until its outcome arrives: its parent (without steps) and the
+  // object it removes.
+  void place(std::int64_t job, SearchNode parent, int active);
+  std::optional<std::pair<SearchNode, int>> arrived(std::int64_t job);
+
+ private:
+  struct Candidate {
+    double value = 0;  // cost so far + bound, for the cut
+    SearchNode node;   // without steps
+    bool by_bound = false;
+    // priority_queue's top is the greatest: the node the search would visit first, or with
+    // SpeculationOrder::bound the one whose completions may cost least (ties: visiting order).
+    bool operator<(const Candidate& o) const {
+      if (by_bound && value != o.value) return o.value < value;
+      return o.node.visit_key < node.visit_key;
+    }
+  };
+  struct Prefetched {
+    std::int64_t job;
+    std::vector<int> path;  // the node its outcome gives
+  };
+  void keep_useful_candidates(const Cut& cut, const Open& open);
+  void forget_closed(const Open& open, const std::function<void(std::int64_t)>& forgotten);
+
+  static constexpr std::size_t kMaxCandidates = 20000;  // each holds a configuration
+  static constexpr int kForgetEvery = 64;               // speculated nodes between two clean-ups
+  SpeculationOrder order_;
+  std::size_t max_nodes_;
+  int since_forgetting_ = 0;
+  std::priority_queue<Candidate> candidates_;
+  std::map<std::vector<double>, Prefetched> prefetched_;              // by exact removal
+  std::map<std::vector<double>, std::vector<int>> speculated_nodes_;  // exact configuration → path
+  std::map<std::int64_t, std::pair<SearchNode, int>> placed_;
+};
+
+}  // namespace sda
