@@ -9,5 +9,5 @@ add_executable(farm_benchmark farm_benchmark.cc)
 target_link_libraries(farm_benchmark PRIVATE sda::options sda::coordinator_farm)
 
 add_executable(parallelism_benchmark parallelism_benchmark.cc)
-target_link_libraries(parallelism_benchmark PRIVATE sda::options sda::common_farm sda::worker_simbody sda::worker_synthetic
+target_link_libraries(parallelism_benchmark PRIVATE sda::options sda::common_farm sda::worker_engines sda::worker_synthetic
                       sda::coordinator_search)

@@ -24,11 +24,12 @@
 #include "common/costs/cost_kind.h"
 #include "common/farm/wire.h"
 #include "common/scene/scene_loader.h"
+#include "common/search/engine_kind.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/search/virtual_farm_dispatcher.h"
 #include "coordinator/search/planner.h"
-#include "worker/simbody/simbody_simulator.h"
+#include "worker/engines/engines.h"
 #include "worker/simulation/local_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
@@ -161,8 +162,9 @@ std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
 int main(int argc, char** argv) {
   std::string scene_file = "scenes/benchmark/block12.yaml";
   double record_gap = 0.01, record_time = 300, replay_gap = 0, delay = 0.02, replay_time = 600;
-  bool by_bound = false;
-  std::string save_file, load_file;
+  std::string speculation = "visit";
+  std::string save_file, load_file, engine_name = "simbody";
+  sda::DropPolicy drops = sda::DropPolicy::finite;  // sda plan's default
   std::vector<int> counts = {1, 2, 8, 64, 256, 1024};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
@@ -182,17 +184,22 @@ int main(int argc, char** argv) {
       save_file = value;
     else if (flag == "--load-recording")
       load_file = value;
+    else if (flag == "--engine" && (value == "simbody" || value == "mujoco"))
+      engine_name = value;
+    else if (flag == "--drops" && (value == "finite" || value == "infinite"))
+      drops = value == "finite" ? sda::DropPolicy::finite : sda::DropPolicy::infinite;
     else if (flag == "--speculation" && (value == "bound" || value == "visit"))
-      by_bound = value == "bound";
+      speculation = value;
     else {
       std::fprintf(stderr, "parallelism_benchmark: unknown flag or value: %s %s\n", flag.c_str(), value.c_str());
       return 2;
     }
   }
   const sda::Scene scene = sda::load_scene(scene_file);
-  const sda::SimbodySimulator simbody(scene);
-  const sda::LocalSimulator local(scene, simbody, simbody.settings());
-  const sda::Configuration root = simbody.settle(sda::perceived_configuration(scene)).child;
+  const sda::EngineKind engine = engine_name == "mujoco" ? sda::EngineKind::mujoco : sda::EngineKind::simbody;
+  const std::unique_ptr<sda::EngineSimulator> physics = sda::make_simulator(engine, scene);
+  const sda::LocalSimulator local(scene, *physics, physics->settings());
+  const sda::Configuration root = physics->settle(sda::perceived_configuration(scene)).child;
 
   Recording recorded;
   if (!load_file.empty()) {
@@ -202,18 +209,19 @@ int main(int argc, char** argv) {
     const RecordingSimulator recording(local, recorded);
     sda::PlannerSettings settings;
     settings.gap = record_gap;
+    settings.drops = drops;
     settings.time_limit = record_time;
     sda::ThreadPoolDispatcher dispatcher(recording, 2);
     sda::Planner planner(scene, dispatcher, settings);
     const auto start = Clock::now();
     const sda::Plan plan = planner.plan(root);
-    std::printf("recorded %zu removals of %s in %.0f s (Simbody, --local, 2 threads, gap %g, %s)\n", recorded.size(),
-                scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), record_gap,
-                std::string(sda::to_string(plan.status)).c_str());
+    std::printf("recorded %zu removals of %s in %.0f s (%s, --local, 2 threads, gap %g, %s)\n", recorded.size(),
+                scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), engine_name.c_str(),
+                record_gap, std::string(sda::to_string(plan.status)).c_str());
     if (!save_file.empty()) save(recorded, save_file);
   }
   std::printf("replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s\n",
-              delay * 1000, replay_gap, replay_time, by_bound ? "bound" : "visiting order");
+              delay * 1000, replay_gap, replay_time, speculation.c_str());
   std::printf("%6s %10s %9s %7s %10s %9s %9s %11s %8s %9s %8s %10s  %s\n", "N", "virtual s", "job times", "first",
               "jobs run", "synthetic", "used", "efficiency", "useful", "limit", "ratio", "best", "best order");
   std::int64_t one_worker_used = 0;
@@ -222,9 +230,10 @@ int main(int argc, char** argv) {
     sda::VirtualFarmDispatcher farm(replay, {n, 2, 0, delay});
     sda::PlannerSettings settings;
     settings.gap = replay_gap;
+    settings.drops = drops;
     settings.time_limit = replay_time;
     settings.clock = [&farm] { return farm.now(); };
-    settings.speculation = by_bound ? sda::SpeculationOrder::bound : sda::SpeculationOrder::visit;
+    settings.speculation = speculation == "bound" ? sda::SpeculationOrder::bound : sda::SpeculationOrder::visit;
     sda::Planner planner(scene, farm, settings);
     const sda::Plan plan = planner.plan(root);
     const double wall = farm.now();

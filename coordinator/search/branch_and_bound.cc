@@ -39,7 +39,8 @@ class Search {
         cache_(settings.tolerance),
         jobs_(dispatcher),
         speculation_(settings.speculation,
-                     settings.record_trajectories ? kMaxSpeculatedNodesWithTrajectories : kMaxSpeculatedNodes),
+                     settings.record_trajectories ? kMaxSpeculatedNodesWithTrajectories : kMaxSpeculatedNodes,
+                     settings.use_cache ? std::optional(settings.tolerance) : std::nullopt),
         record_(settings.max_tree_nodes, stats_) {}
 
   void preload(const Configuration& configuration, int active, const Outcome& outcome) {
@@ -125,6 +126,7 @@ class Search {
       children.push_back(std::move(c));
     }
     for (SearchChild& c : children) request(node, c);
+    speculation_.expanding(node.configuration, node.removed);
 
     std::vector<SearchChild*> order;
     for (SearchChild& c : children) order.push_back(&c);
@@ -306,6 +308,7 @@ class Search {
         }
         std::vector<double> job_key = exact_key(next->configuration, object);
         if (speculation_.asked_for(job_key)) continue;
+        if (speculation_.similar_asked_before(next->configuration, object, next->visit_key)) continue;
         SearchChild g;
         g.active = object;
         submit(*next, g, kSpeculationPriority);  // among equals first asked, first run: visiting order
@@ -435,10 +438,16 @@ class Search {
         return std::nullopt;
       while (jobs_.lanes_idle() && speculate()) {
       }
-      const bool got = jobs_.receive(kTerminationCheck, [this](const Outcome& o) {
+      const auto on_arrival = [this](const Outcome& o) {
         if (auto placed = speculation_.arrived(o.job_id)) propose(placed->first, placed->second, o);
-      });
-      if (got) report_progress();  // nothing yet: the termination check runs again
+      };
+      if (!jobs_.receive(kTerminationCheck, on_arrival)) continue;  // nothing yet: check termination again
+      // Take in everything already there before speculating on any of it: each lane freed while
+      // the rest waited went to the best node known then, and the search's own next requests
+      // found every lane taken (one job time lost per level of block12's first sequence).
+      while (jobs_.receive(0, on_arrival)) {
+      }
+      report_progress();
     }
     return jobs_.take(job);
   }

@@ -11,6 +11,9 @@
 
 namespace sda {
 
+// A node's place in the search's visiting order (SearchNode::visit_key).
+using VisitKey = std::vector<std::pair<double, int>>;
+
 // One node on the search path: the configuration before its children's removals.
 struct SearchNode {
   Configuration configuration;
@@ -21,7 +24,7 @@ struct SearchNode {
   // Its place in the search's visiting order: each step's cost and its object's rank among its
   // siblings. Cheapest child first, equal costs in object order, so a node is visited before
   // every node whose key is lexicographically greater (when neither is cut).
-  std::vector<std::pair<double, int>> visit_key;
+  VisitKey visit_key;
 };
 
 // A child of the node being expanded: removing `active`, with its outcome once known.

@@ -47,6 +47,21 @@ void Speculation::forget_closed(const Open& open, const std::function<void(std::
     it = open(it->second) ? std::next(it) : speculated_nodes_.erase(it);
 }
 
+bool Speculation::similar_asked_before(const Configuration& configuration, int active, const VisitKey& visit_key) {
+  if (!tolerance_) return false;
+  if (asked_count_ >= kMaxAsked) asked_.clear(), asked_count_ = 0;
+  std::vector<Asked>& list = asked_[{configuration.objects, active}];
+  for (Asked& a : list) {
+    if (!similar(a.configuration, configuration, *tolerance_)) continue;
+    if (a.visit_key < visit_key) return true;
+    a.visit_key = visit_key;  // this one comes first: the later ones will find it
+    return false;
+  }
+  list.push_back({configuration, visit_key});
+  ++asked_count_;
+  return false;
+}
+
 void Speculation::asked(std::vector<double> key, std::int64_t job, std::vector<int> path) {
   prefetched_[std::move(key)] = {job, std::move(path)};
 }

@@ -15,13 +15,16 @@
 
 #include "coordinator/search/planner.h"
 #include "coordinator/search/search_node.h"
+#include "coordinator/search/similarity_cache.h"
 
 namespace sda {
 
 class Speculation {
  public:
   // [nodes] speculated on at once: each holds up to k outcomes until the search gets there.
-  Speculation(SpeculationOrder order, std::size_t max_nodes) : order_(order), max_nodes_(max_nodes) {}
+  // `tolerance`: the search's similarity cache's, or empty without one.
+  Speculation(SpeculationOrder order, std::size_t max_nodes, std::optional<SimilarityTolerance> tolerance)
+      : order_(order), max_nodes_(max_nodes), tolerance_(tolerance) {}
 
   using Cut = std::function<bool(double value)>;                   // a node worth `value` is cut
   using Open = std::function<bool(const std::vector<int>& path)>;  // the search has still to visit it
@@ -34,6 +37,17 @@ class Speculation {
   std::optional<SearchNode> next(const Cut& cut, const Open& open,
                                  const std::function<void(std::int64_t job)>& forgotten);
 
+  // The search is expanding the node at `path` and asks for its children itself: speculation
+  // need not (it asked for them again, on a lane the search's next request then waited for).
+  void expanding(const Configuration& configuration, const std::vector<int>& path) {
+    speculated_nodes_.emplace(exact_key(configuration, -1), path);
+  }
+  // Whether a removal similar to this one (within the cache's tolerance) was asked for below a
+  // node that the search visits before the one at `visit_key`. Orders that reach nearly the same
+  // configuration (a then b, b then a) abound, and the search, consuming in its order, takes the
+  // earlier one's outcome from its cache when it gets to the later one: asking for this one too
+  // would spend a simulator on nothing. Remembers this one otherwise.
+  bool similar_asked_before(const Configuration& configuration, int active, const VisitKey& visit_key);
   // Speculation asked for `job`: the removal `key` (exact_key), whose outcome gives the node at `path`.
   void asked(std::vector<double> key, std::int64_t job, std::vector<int> path);
   bool asked_for(const std::vector<double>& key) const { return prefetched_.count(key) > 0; }
@@ -64,7 +78,12 @@ class Speculation {
   void keep_useful_candidates(const Cut& cut, const Open& open);
   void forget_closed(const Open& open, const std::function<void(std::int64_t)>& forgotten);
 
+  struct Asked {
+    Configuration configuration;
+    VisitKey visit_key;  // the earliest node it was asked for below
+  };
   static constexpr std::size_t kMaxCandidates = 20000;  // each holds a configuration
+  static constexpr std::size_t kMaxAsked = 200000;      // removals remembered for similarity, then forgotten
   static constexpr int kForgetEvery = 64;               // speculated nodes between two clean-ups
   SpeculationOrder order_;
   std::size_t max_nodes_;
@@ -73,6 +92,9 @@ class Speculation {
   std::map<std::vector<double>, Prefetched> prefetched_;              // by exact removal
   std::map<std::vector<double>, std::vector<int>> speculated_nodes_;  // exact configuration → path
   std::map<std::int64_t, std::pair<SearchNode, int>> placed_;
+  std::optional<SimilarityTolerance> tolerance_;
+  std::map<std::pair<std::vector<int>, int>, std::vector<Asked>> asked_;  // by objects and active
+  std::size_t asked_count_ = 0;
 };
 
 }  // namespace sda

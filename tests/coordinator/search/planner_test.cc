@@ -356,6 +356,62 @@ TEST(Planner, ARemovalThatTiesWithTheKthBestUpToARoundingIsSimulatedOnce) {
   EXPECT_EQ(sim.most_runs_to_the_end_of_one_removal(), 1);
 }
 
+// Counts, for a farm's search, the jobs run and each exact removal's jobs (asked with a live
+// budget: not the search's own repeats without one).
+class CountingSimulator final : public Simulator {
+ public:
+  explicit CountingSimulator(const Simulator& inner) : inner_(inner) {}
+  Outcome simulate(const Job& job) const override {
+    std::vector<double> key{static_cast<double>(job.active)};
+    append_exact(key, job.configuration);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (job.live_bounds) most_ = std::max(most_, ++asked_[key]);
+    }
+    return inner_.simulate(job);
+  }
+  Outcome settle(const Configuration& c) const override { return inner_.settle(c); }
+  int most_jobs_for_one_removal() const { return most_; }
+
+ private:
+  const Simulator& inner_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::vector<double>, int> asked_;
+  mutable int most_ = 0;
+};
+
+TEST(Planner, OnAFarmSpeculationAsksNeitherForWhatTheSearchAskedNorForWhatItsCacheWillAnswer) {
+  // A farm of 64 workers on piles whose orders reach nearly the same configurations (a then b,
+  // b then a: within the cache's tolerance, not to the bit). Speculation must not ask again for
+  // the children of a node the search is expanding itself, must not ask for a removal that a
+  // similar one, below a node the search visits first, will answer from the cache, and must not
+  // take the lanes the search's own next requests need.
+  for (int objects : {5, 6}) {
+    SCOPED_TRACE(std::to_string(objects) + " objects");
+    const Configuration root = synthetic_configuration(objects);
+    const TiesByRoundingSimulator physics;
+    const Plan reference = plan_with(physics, root, PlannerSettings{}, 1);
+    const CountingSimulator sim(physics);
+    VirtualFarmDispatcher farm(sim, {64, 2, 0, 0.02});
+    PlannerSettings settings;
+    settings.clock = [&farm] { return farm.now(); };
+    const Scene scene;
+    const Plan plan = Planner(scene, farm, settings).plan(root);
+    ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
+    EXPECT_EQ(plan.ranked[0].order, reference.ranked[0].order);
+    EXPECT_EQ(sim.most_jobs_for_one_removal(), 1);
+    const auto used = plan.statistics.simulations_run - plan.statistics.simulations_unnecessary;
+    EXPECT_EQ(used, reference.statistics.simulations_run);
+    // Jobs run per job used: 1.27 and 1.13 here; 2.19 and 1.49 when speculation asked for the
+    // similar removals too. The virtual farm's order of events is its clock's, so these are exact.
+    EXPECT_LE(static_cast<double>(plan.statistics.simulations_run), 1.4 * static_cast<double>(used));
+    // No plan can take less than one job time per simulated removal of a sequence (a child is
+    // its parent's outcome), and this one takes no more: the search's own requests go before
+    // speculation on outcomes that arrive together (6 job times for 6 objects when they did not).
+    EXPECT_NEAR(plan.wall_time, 0.02 * (objects - 1), 1e-9);
+  }
+}
+
 TEST(Planner, TheTreeHoldsEveryNodeReachedWithItsParentFirstAndTheBestPath) {
   for (int instance = 0; instance < 20; ++instance) {
     const SyntheticSimulator sim(3000 + instance);
