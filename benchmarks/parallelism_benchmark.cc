@@ -104,8 +104,12 @@ class ReplaySimulator final : public sda::Simulator {
   mutable std::atomic<std::int64_t> synthetic_jobs_{0};
 };
 
+// The recording's entry that holds the root configuration (no removal has active −2).
+const std::vector<double> kRootKey{-2};
+
 // A recording on disk, so that one recording serves many replays: per removal, its key's
-// doubles and its outcome as an LCM outcome_t, each length-prefixed.
+// doubles, its outcome as an LCM outcome_t and its child's poses as doubles, each
+// length-prefixed.
 void write_bytes(std::ofstream& out, const std::vector<std::uint8_t>& bytes) {
   const auto size = static_cast<std::uint64_t>(bytes.size());
   out.write(reinterpret_cast<const char*>(&size), sizeof size);
@@ -122,13 +126,44 @@ std::vector<std::uint8_t> read_bytes(std::ifstream& in) {
   return bytes;
 }
 
+std::vector<std::uint8_t> bytes_of(const std::vector<double>& values) {
+  const auto* data = reinterpret_cast<const std::uint8_t*>(values.data());
+  return {data, data + values.size() * sizeof(double)};
+}
+
+std::vector<double> doubles_of(const std::vector<std::uint8_t>& bytes, const std::string& file) {
+  if (bytes.size() % sizeof(double) != 0) throw std::runtime_error(file + ": not a recording");
+  std::vector<double> values(bytes.size() / sizeof(double));
+  std::copy(bytes.begin(), bytes.end(), reinterpret_cast<std::uint8_t*>(values.data()));
+  return values;
+}
+
+// The child's poses to the bit: the wire normalizes quaternions, and MuJoCo's are unit only to
+// a rounding, so a child read back from outcome_t alone would match no recorded removal.
+std::vector<double> exact_poses(const sda::Configuration& c) {
+  std::vector<double> v;
+  for (const sda::Pose& p : c.poses) {
+    v.insert(v.end(), p.position.data(), p.position.data() + 3);
+    v.insert(v.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
+  }
+  return v;
+}
+
+void restore_poses(sda::Configuration& c, const std::vector<double>& v, const std::string& file) {
+  if (v.size() != 7 * c.poses.size()) throw std::runtime_error(file + ": poses and objects disagree");
+  for (std::size_t i = 0; i < c.poses.size(); ++i) {
+    c.poses[i].position = Eigen::Vector3d(v[7 * i], v[7 * i + 1], v[7 * i + 2]);
+    c.poses[i].orientation.coeffs() = Eigen::Vector4d(v[7 * i + 3], v[7 * i + 4], v[7 * i + 5], v[7 * i + 6]);
+  }
+}
+
 void save(const Recording& recording, const std::string& file) {
   std::ofstream out(file, std::ios::binary);
   const sda::WireHeader header;
   for (const auto& [key, outcome] : recording) {
-    write_bytes(out, std::vector<std::uint8_t>(reinterpret_cast<const std::uint8_t*>(key.data()),
-                                               reinterpret_cast<const std::uint8_t*>(key.data() + key.size())));
+    write_bytes(out, bytes_of(key));
     write_bytes(out, sda::encode(sda::to_wire(outcome, header, "recording")));
+    write_bytes(out, bytes_of(exact_poses(outcome.child)));
   }
   if (!out) throw std::runtime_error("could not write " + file);
 }
@@ -140,12 +175,11 @@ Recording load(const std::string& file) {
   for (;;) {
     const std::vector<std::uint8_t> key_bytes = read_bytes(in);
     if (key_bytes.empty()) break;
-    const std::vector<std::uint8_t> outcome_bytes = read_bytes(in);
-    if (key_bytes.size() % sizeof(double) != 0) throw std::runtime_error(file + ": not a recording");
-    std::vector<double> key(key_bytes.size() / sizeof(double));
-    std::copy(key_bytes.begin(), key_bytes.end(), reinterpret_cast<std::uint8_t*>(key.data()));
+    const std::vector<std::uint8_t> outcome_bytes = read_bytes(in), pose_bytes = read_bytes(in);
     const auto message = sda::decode<sda::outcome_t>(outcome_bytes.data(), outcome_bytes.size(), "recorded outcome");
-    recording[key] = sda::from_wire(message);
+    sda::Outcome outcome = sda::from_wire(message);
+    restore_poses(outcome.child, doubles_of(pose_bytes, file), file);
+    recording[doubles_of(key_bytes, file)] = std::move(outcome);
   }
   return recording;
 }
@@ -199,17 +233,20 @@ int main(int argc, char** argv) {
   const sda::EngineKind engine = engine_name == "mujoco" ? sda::EngineKind::mujoco : sda::EngineKind::simbody;
   const std::unique_ptr<sda::EngineSimulator> physics = sda::make_simulator(engine, scene);
   const sda::LocalSimulator local(scene, *physics, physics->settings());
-  const sda::Configuration root = physics->settle(sda::perceived_configuration(scene)).child;
+  sda::Configuration root = physics->settle(sda::perceived_configuration(scene)).child;
 
   Recording recorded;
   if (!load_file.empty()) {
     recorded = load(load_file);
+    // The recording's own root: a settle in another process need not agree to the bit.
+    if (const auto it = recorded.find(kRootKey); it != recorded.end()) root = it->second.child;
     std::printf("loaded %zu removals of %s from %s\n", recorded.size(), scene.name.c_str(), load_file.c_str());
   } else {
     const RecordingSimulator recording(local, recorded);
     sda::PlannerSettings settings;
     settings.gap = record_gap;
     settings.drops = drops;
+    settings.engine = engine;
     settings.time_limit = record_time;
     sda::ThreadPoolDispatcher dispatcher(recording, 2);
     sda::Planner planner(scene, dispatcher, settings);
@@ -218,6 +255,9 @@ int main(int argc, char** argv) {
     std::printf("recorded %zu removals of %s in %.0f s (%s, --local, 2 threads, gap %g, %s)\n", recorded.size(),
                 scene.name.c_str(), std::chrono::duration<double>(Clock::now() - start).count(), engine_name.c_str(),
                 record_gap, std::string(sda::to_string(plan.status)).c_str());
+    sda::Outcome settled;
+    settled.child = root;
+    recorded[kRootKey] = settled;
     if (!save_file.empty()) save(recorded, save_file);
   }
   std::printf("replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s\n",
@@ -231,6 +271,7 @@ int main(int argc, char** argv) {
     sda::PlannerSettings settings;
     settings.gap = replay_gap;
     settings.drops = drops;
+    settings.engine = engine;
     settings.time_limit = replay_time;
     settings.clock = [&farm] { return farm.now(); };
     settings.speculation = speculation == "bound" ? sda::SpeculationOrder::bound : sda::SpeculationOrder::visit;
