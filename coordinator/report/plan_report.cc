@@ -243,7 +243,7 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   if (s.other_failure) row(" - unstable or diverged", s.other_failure);
   if (s.unexplored) row("not reached (search stopped)", s.unexplored);
   if (s.by_piles) row("interleavings of independent piles", s.by_piles);
-  std::snprintf(line, sizeof line, "  simulated with %s > %g: %lld (%.1f%%)\n",
+  std::snprintf(line, sizeof line, "  kept nodes with %s > %g: %lld (%.1f%%)\n",
                 std::string(to_string(settings.cost)).c_str(), settings.threshold,
                 static_cast<long long>(s.significant), percent(s.significant, s.full_tree));
   out << line;

@@ -455,13 +455,10 @@ class Search {
   bool visit(const SearchNode& node, const SearchChild& c) {
     const std::size_t k = node.configuration.objects.size();
     const bool reused = node.under_reused || c.from_cache;
-    if (c.from_cache) {
+    if (c.from_cache)
       ++stats_.known_subtree;
-    } else {
+    else
       ++stats_.simulated;
-      const double cost = step_cost(c.outcome);
-      if (std::isfinite(cost) && cost > settings_.threshold) ++stats_.significant;
-    }
     const std::int64_t below = full_tree_size(k - 1) - 1;
     const double step = step_cost(c.outcome);
     if (has_infinite_cost(c.outcome.status)) {
@@ -474,6 +471,10 @@ class Search {
       record_.pruned(reused, below, "bound");
       return true;
     }
+    // Significant movement among the nodes the search keeps. A node the bound cuts may have been
+    // stopped at its budget or, asked ahead of the search, run to its end: its cost says how far
+    // the simulation went, which depends on the timing of a farm, not on the plan.
+    if (!c.from_cache && step > settings_.threshold) ++stats_.significant;
     // Objects that fell out take their subtrees with them: those orders do not exist.
     const std::size_t left = c.outcome.child.objects.size();
     if (left + 1 < k)

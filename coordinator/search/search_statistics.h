@@ -29,7 +29,8 @@ struct SearchStatistics {
   std::int64_t other_failure = 0;     // under a node that could not settle or diverged
   std::int64_t unexplored = 0;        // not reached: the search stopped before (gap, time, interrupt)
   std::int64_t by_piles = 0;          // interleavings of independent piles: their costs follow from the piles'
-  // For reference: simulated nodes whose (finite) cost is above the threshold.
+  // For reference: simulated nodes the search kept (not failed, not cut by the bound) whose
+  // cost is above the threshold.
   std::int64_t significant = 0;
   // Work done, including speculation for parallel simulators.
   std::int64_t simulations_run = 0;

@@ -482,6 +482,8 @@ TEST(Planner, ThePlanDoesNotDependOnTheNumberOfSimulators) {
           EXPECT_EQ(many.ranked[r].cost, one.ranked[r].cost);
         }
         EXPECT_EQ(many.statistics.simulated, one.statistics.simulated);
+        // Significant movement among the nodes kept: not how far a cut node's simulation ran.
+        EXPECT_EQ(many.statistics.significant, one.statistics.significant);
         expect_adds_up(many.statistics, n);
       }
     }
