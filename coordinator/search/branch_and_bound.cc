@@ -109,12 +109,15 @@ class Search {
     const double r = settings_.resolution;
     return r > 0 && std::isfinite(x) ? r * std::round(x / r) : x;
   }
-  // Half a grid step: a budget this much looser stops only simulations whose rounded cost is cut.
-  double half_step() const { return settings_.resolution / 2; }
-  // How much looser than the cut a job's budget is: enough that no sum's rounding stops a
-  // simulation whose cost ties with the K-th best (wall8's orders of the same cartons differ in
-  // the last bit), since a stop that does not cut is simulated again without a budget.
-  static double slack(double offset) { return 1e-9 * (1 + std::abs(offset)); }
+  // What the budget of a removal from `node` counts from (budget = limit − offset, on a farm too
+  // as the limit changes): the cost so far plus the bound below it, loosened by half a grid step,
+  // so that it stops only simulations whose rounded cost is cut, and by a slack, so that no sum's
+  // rounding stops a simulation whose cost ties with the K-th best (wall8's orders of the same
+  // cartons differ in the last bit): a stop that does not cut is simulated again without a budget.
+  double budget_offset(const SearchNode& node) const {
+    const double offset = node.cost + lower_bound(node.configuration.objects.size() - 1);
+    return offset - settings_.resolution / 2 - 1e-9 * (1 + std::abs(offset));
+  }
 
   // Expands a node: asks for every child's outcome, then visits the children in order.
   bool expand(const SearchNode& node) {
@@ -272,9 +275,7 @@ class Search {
     job.active = c.active;
     job.cost = settings_.cost;
     job.weights = settings_.weights;
-    const std::size_t k = node.configuration.objects.size();
-    const double offset = node.cost + lower_bound(k - 1);
-    job.budget_offset = offset - half_step() - slack(offset);  // the farm's live budgets too
+    job.budget_offset = budget_offset(node);  // the farm's live budgets too
     job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
     job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
@@ -388,9 +389,7 @@ class Search {
     if (!arrived) return false;
     c.outcome = std::move(*arrived);
     c.have = true;
-    const std::size_t k = node.configuration.objects.size();
-    const double offset = node.cost + lower_bound(k - 1);
-    const double budget = limit() - offset + half_step() + slack(offset);
+    const double budget = limit() - budget_offset(node);
     if (c.speculative && c.outcome.status != OutcomeStatus::exceeds_budget && is_monotone_cost(settings_.cost) &&
         c.outcome.dropped.empty() && c.outcome.costs.value(settings_.cost) > budget) {
       // Asked for ahead of the search, under a looser budget than it has now, and its cost passed

@@ -22,25 +22,48 @@ struct SimilarityTolerance {
 
 bool similar(const Configuration& a, const Configuration& b, const SimilarityTolerance& tolerance);
 
-class SimilarityCache {
+// Values by (configuration, active object), found again for any similar configuration.
+template <class Value>
+class SimilarityMap {
  public:
-  explicit SimilarityCache(SimilarityTolerance tolerance = {}) : tolerance_(tolerance) {}
+  explicit SimilarityMap(SimilarityTolerance tolerance = {}) : tolerance_(tolerance) {}
 
-  // The outcome stored for a configuration similar to `configuration`, removing `active`.
-  const Outcome* find(const Configuration& configuration, int active) const;
-  // Stores (or replaces, for a similar configuration) an outcome.
-  void store(const Configuration& configuration, int active, const Outcome& outcome);
+  // The value stored for a configuration similar to `configuration`, removing `active`.
+  const Value* find(const Configuration& configuration, int active) const {
+    const auto it = entries_.find({configuration.objects, active});
+    if (it == entries_.end()) return nullptr;
+    for (const Entry& e : it->second)
+      if (similar(e.configuration, configuration, tolerance_)) return &e.value;
+    return nullptr;
+  }
+  // Stores a value, or replaces the one of a similar configuration (which keeps its configuration).
+  void store(const Configuration& configuration, int active, const Value& value) {
+    auto& list = entries_[{configuration.objects, active}];
+    for (Entry& e : list)
+      if (similar(e.configuration, configuration, tolerance_)) {
+        e.value = value;
+        return;
+      }
+    list.push_back({configuration, value});
+    ++size_;
+  }
   std::size_t size() const { return size_; }
+  void clear() {
+    entries_.clear();
+    size_ = 0;
+  }
 
  private:
   using Key = std::pair<std::vector<int>, int>;  // objects, active
   struct Entry {
     Configuration configuration;
-    Outcome outcome;
+    Value value;
   };
   SimilarityTolerance tolerance_;
   std::map<Key, std::vector<Entry>> entries_;
   std::size_t size_ = 0;
 };
+
+using SimilarityCache = SimilarityMap<Outcome>;
 
 }  // namespace sda

@@ -48,17 +48,11 @@ void Speculation::forget_closed(const Open& open, const std::function<void(std::
 }
 
 bool Speculation::similar_asked_before(const Configuration& configuration, int active, const VisitKey& visit_key) {
-  if (!tolerance_) return false;
-  if (asked_count_ >= kMaxAsked) asked_.clear(), asked_count_ = 0;
-  std::vector<Asked>& list = asked_[{configuration.objects, active}];
-  for (Asked& a : list) {
-    if (!similar(a.configuration, configuration, *tolerance_)) continue;
-    if (a.visit_key < visit_key) return true;
-    a.visit_key = visit_key;  // this one comes first: the later ones will find it
-    return false;
-  }
-  list.push_back({configuration, visit_key});
-  ++asked_count_;
+  if (!similar_) return false;
+  if (asked_.size() >= kMaxAsked) asked_.clear();
+  const VisitKey* earlier = asked_.find(configuration, active);
+  if (earlier && *earlier < visit_key) return true;
+  asked_.store(configuration, active, visit_key);  // the first of its kind, or visited before it
   return false;
 }
 

@@ -24,7 +24,10 @@ class Speculation {
   // [nodes] speculated on at once: each holds up to k outcomes until the search gets there.
   // `tolerance`: the search's similarity cache's, or empty without one.
   Speculation(SpeculationOrder order, std::size_t max_nodes, std::optional<SimilarityTolerance> tolerance)
-      : order_(order), max_nodes_(max_nodes), tolerance_(tolerance) {}
+      : order_(order),
+        max_nodes_(max_nodes),
+        similar_(tolerance.has_value()),
+        asked_(tolerance.value_or(SimilarityTolerance{})) {}
 
   using Cut = std::function<bool(double value)>;                   // a node worth `value` is cut
   using Open = std::function<bool(const std::vector<int>& path)>;  // the search has still to visit it
@@ -78,10 +81,6 @@ class Speculation {
   void keep_useful_candidates(const Cut& cut, const Open& open);
   void forget_closed(const Open& open, const std::function<void(std::int64_t)>& forgotten);
 
-  struct Asked {
-    Configuration configuration;
-    VisitKey visit_key;  // the earliest node it was asked for below
-  };
   static constexpr std::size_t kMaxCandidates = 20000;  // each holds a configuration
   static constexpr std::size_t kMaxAsked = 200000;      // removals remembered for similarity, then forgotten
   static constexpr int kForgetEvery = 64;               // speculated nodes between two clean-ups
@@ -92,9 +91,8 @@ class Speculation {
   std::map<std::vector<double>, Prefetched> prefetched_;              // by exact removal
   std::map<std::vector<double>, std::vector<int>> speculated_nodes_;  // exact configuration → path
   std::map<std::int64_t, std::pair<SearchNode, int>> placed_;
-  std::optional<SimilarityTolerance> tolerance_;
-  std::map<std::pair<std::vector<int>, int>, std::vector<Asked>> asked_;  // by objects and active
-  std::size_t asked_count_ = 0;
+  bool similar_;                   // the search has a similarity cache
+  SimilarityMap<VisitKey> asked_;  // each removal asked for: the earliest node it was asked below
 };
 
 }  // namespace sda
