@@ -255,9 +255,7 @@ TEST(Farm, AHungJobIsRedoneElsewhereAfterItsLease) {
 class LiveBudgetProbe final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
-    Outcome o;
-    o.job_id = job.id;
-    o.child = without(job.configuration, job.active);
+    Outcome o = removed(job);
     o.costs.swept_volume = o.costs.weighted_swept_volume = 1.5;  // what passive objects cost at least: 1
     if (job.live_budget && job.live_budget() < 1.5) o.status = OutcomeStatus::exceeds_budget;
     return o;
@@ -556,9 +554,7 @@ TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
 class LiveBudgetReporter final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
-    Outcome o;
-    o.job_id = job.id;
-    o.child = without(job.configuration, job.active);
+    Outcome o = removed(job);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (job.live_budget && !std::isfinite(job.live_budget()) && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -85,6 +85,27 @@ Plan plan_with(const Simulator& sim, const Configuration& root, PlannerSettings 
   return Planner(scene, dispatcher, settings).plan(root);
 }
 
+// Plans on a virtual farm whose clock is the planner's; `virtual_end` (if given) gets the
+// farm's virtual time once the plan is done.
+Plan plan_on_virtual_farm(const Simulator& sim, const Configuration& root, VirtualFarmSettings farm_settings,
+                          PlannerSettings settings = {}, double* virtual_end = nullptr) {
+  VirtualFarmDispatcher farm(sim, farm_settings);
+  settings.clock = [&farm] { return farm.now(); };
+  const Scene scene;
+  Plan plan = Planner(scene, farm, settings).plan(root);
+  if (virtual_end) *virtual_end = farm.now();
+  return plan;
+}
+
+// The same sequences ranked in the same order at the same costs, to the bit.
+void expect_same_ranking(const Plan& plan, const Plan& reference) {
+  ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
+  for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
+    EXPECT_EQ(plan.ranked[r].order, reference.ranked[r].order);
+    EXPECT_EQ(plan.ranked[r].cost, reference.ranked[r].cost);
+  }
+}
+
 void expect_adds_up(const SearchStatistics& s, int objects) {
   EXPECT_EQ(s.full_tree, full_tree_size(objects));
   EXPECT_EQ(s.nodes_accounted(), s.full_tree)
@@ -222,9 +243,7 @@ TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
 class BudgetAtTheEdgeSimulator final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
-    Outcome o;
-    o.job_id = job.id;
-    o.child = without(job.configuration, job.active);
+    Outcome o = removed(job);
     o.costs.weighted_swept_volume = 1;
     if (std::isfinite(job.budget) && job.budget <= 1 + 1e-6) {
       o.status = OutcomeStatus::exceeds_budget;
@@ -306,9 +325,7 @@ TEST(Planner, ABudgetExceededOnlyByRoundingIsSimulatedToTheEndOnce) {
 class TiesByRoundingSimulator final : public SettlesAsGiven {
  public:
   Outcome simulate(const Job& job) const override {
-    Outcome o;
-    o.job_id = job.id;
-    o.child = without(job.configuration, job.active);
+    Outcome o = removed(job);
     for (Pose& p : o.child.poses) p.position.x() = p.position.x() * (1 + 1e-9) + 1e-9 * (job.active + 1);
     o.costs.weighted_swept_volume = 1 + std::sqrt(2.0) * 1e-4 * (job.active % 3);
     if (o.costs.weighted_swept_volume > job.budget) o.status = OutcomeStatus::exceeds_budget;
@@ -343,16 +360,7 @@ TEST(Planner, ARemovalThatTiesWithTheKthBestUpToARoundingIsSimulatedOnce) {
   const Plan reference = plan_with(alone, root, PlannerSettings{}, 1);
   EXPECT_EQ(alone.most_runs_of_one_removal(), 1);
   const TiesByRoundingSimulator sim;
-  VirtualFarmDispatcher farm(sim, {64, 2, 0, 0.02});
-  PlannerSettings settings;
-  settings.clock = [&farm] { return farm.now(); };
-  const Scene scene;
-  const Plan plan = Planner(scene, farm, settings).plan(root);
-  ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
-  for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
-    EXPECT_EQ(plan.ranked[r].order, reference.ranked[r].order);
-    EXPECT_EQ(plan.ranked[r].cost, reference.ranked[r].cost);
-  }
+  expect_same_ranking(plan_on_virtual_farm(sim, root, {64, 2, 0, 0.02}), reference);
   EXPECT_EQ(sim.most_runs_to_the_end_of_one_removal(), 1);
 }
 
@@ -392,13 +400,8 @@ TEST(Planner, OnAFarmSpeculationAsksNeitherForWhatTheSearchAskedNorForWhatItsCac
     const TiesByRoundingSimulator physics;
     const Plan reference = plan_with(physics, root, PlannerSettings{}, 1);
     const CountingSimulator sim(physics);
-    VirtualFarmDispatcher farm(sim, {64, 2, 0, 0.02});
-    PlannerSettings settings;
-    settings.clock = [&farm] { return farm.now(); };
-    const Scene scene;
-    const Plan plan = Planner(scene, farm, settings).plan(root);
-    ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
-    EXPECT_EQ(plan.ranked[0].order, reference.ranked[0].order);
+    const Plan plan = plan_on_virtual_farm(sim, root, {64, 2, 0, 0.02});
+    expect_same_ranking(plan, reference);
     EXPECT_EQ(sim.most_jobs_for_one_removal(), 1);
     const auto used = plan.statistics.simulations_run - plan.statistics.simulations_unnecessary;
     EXPECT_EQ(used, reference.statistics.simulations_run);
@@ -476,11 +479,7 @@ TEST(Planner, ThePlanDoesNotDependOnTheNumberOfSimulators) {
       for (int threads : {2, 4, 64}) {
         const Plan many = plan_with(sim, root, settings, threads);
         SCOPED_TRACE("instance " + std::to_string(instance) + " threads " + std::to_string(threads));
-        ASSERT_EQ(many.ranked.size(), one.ranked.size());
-        for (std::size_t r = 0; r < one.ranked.size(); ++r) {
-          EXPECT_EQ(many.ranked[r].order, one.ranked[r].order);
-          EXPECT_EQ(many.ranked[r].cost, one.ranked[r].cost);
-        }
+        expect_same_ranking(many, one);
         EXPECT_EQ(many.statistics.simulated, one.statistics.simulated);
         // Significant movement among the nodes kept: not how far a cut node's simulation ran.
         EXPECT_EQ(many.statistics.significant, one.statistics.significant);
@@ -500,18 +499,11 @@ TEST(Planner, OnAVirtualFarmThePlanIsTheSameForAnyNumberOfWorkersAndTimeIsVirtua
   double one_worker = 0;
   for (int lanes : {1, 8, 64}) {
     SCOPED_TRACE(std::to_string(lanes) + " virtual workers");
-    VirtualFarmDispatcher farm(sim, {lanes, 2, 0.001, 0.1});
-    PlannerSettings settings;
-    settings.clock = [&farm] { return farm.now(); };
-    const Scene scene;
-    const Plan plan = Planner(scene, farm, settings).plan(root);
-    ASSERT_EQ(plan.ranked.size(), reference.ranked.size());
-    for (std::size_t r = 0; r < plan.ranked.size(); ++r) {
-      EXPECT_EQ(plan.ranked[r].order, reference.ranked[r].order);
-      EXPECT_EQ(plan.ranked[r].cost, reference.ranked[r].cost);
-    }
+    double virtual_end = 0;
+    const Plan plan = plan_on_virtual_farm(sim, root, {lanes, 2, 0.001, 0.1}, {}, &virtual_end);
+    expect_same_ranking(plan, reference);
     // Every job takes 0.101 virtual seconds, and with one worker they run one after another.
-    EXPECT_NEAR(plan.wall_time, farm.now(), 1e-9);
+    EXPECT_NEAR(plan.wall_time, virtual_end, 1e-9);
     if (lanes == 1) {
       one_worker = plan.wall_time;
       EXPECT_NEAR(plan.wall_time, 0.101 * static_cast<double>(plan.statistics.simulations_run), 1e-6);
@@ -520,12 +512,9 @@ TEST(Planner, OnAVirtualFarmThePlanIsTheSameForAnyNumberOfWorkersAndTimeIsVirtua
     }
   }
   // 3 virtual seconds of 1 s jobs on one worker: three outcomes, then the stop.
-  VirtualFarmDispatcher slow(sim, {1, 2, 0, 1});
   PlannerSettings settings;
-  settings.clock = [&slow] { return slow.now(); };
   settings.time_limit = 3;
-  const Scene scene;
-  const Plan stopped = Planner(scene, slow, settings).plan(root);
+  const Plan stopped = plan_on_virtual_farm(sim, root, {1, 2, 0, 1}, settings);
   EXPECT_EQ(stopped.status, PlanStatus::time_limit);
   EXPECT_NEAR(stopped.wall_time, 3.0, 0.1 + 1e-9);  // checked every 0.1 virtual s
   EXPECT_LE(stopped.statistics.simulations_run - stopped.statistics.simulations_unnecessary, 3);
@@ -560,9 +549,7 @@ class FailureByObjectSimulator final : public SettlesAsGiven {
     return OutcomeStatus::ok;
   }
   Outcome simulate(const Job& job) const override {
-    Outcome o;
-    o.job_id = job.id;
-    o.child = without(job.configuration, job.active);
+    Outcome o = removed(job);
     o.status = status_of(job.configuration.objects, job.active);
     o.costs.weighted_swept_volume = 1 + job.active / 10.0;
     return o;
