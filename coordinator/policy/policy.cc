@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "coordinator/policy/heuristic_policies.h"
+#include "coordinator/search/heuristic_orders.h"
 #include "coordinator/policy/removals.h"
 #include "coordinator/policy/rollout.h"
 

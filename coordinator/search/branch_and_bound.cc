@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 
+#include "coordinator/search/heuristic_orders.h"
 #include "coordinator/search/job_book.h"
 #include "coordinator/search/search_node.h"
 #include "coordinator/search/search_record.h"
@@ -33,8 +34,9 @@ using Clock = std::chrono::steady_clock;
 // time limit, interrupt), with the status in stop_, so that it unwinds without throwing.
 class Search {
  public:
-  Search(JobDispatcher& dispatcher, const PlannerSettings& settings, const PlannerHooks& hooks)
-      : settings_(settings),
+  Search(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings, const PlannerHooks& hooks)
+      : scene_(scene),
+        settings_(settings),
         hooks_(hooks),
         cache_(settings.tolerance),
         jobs_(dispatcher),
@@ -128,22 +130,22 @@ class Search {
       c.active = object;
       children.push_back(std::move(c));
     }
-    for (SearchChild& c : children) request(node, c);
+    // The cache and speculation answer what they can; the rest is asked for as simulators
+    // are free (ask_while_idle), so that one or two of them are not kept on siblings the
+    // search may never need while it goes down.
+    for (SearchChild& c : children) answer_known(node, c);
     speculation_.expanding(node.configuration, node.removed);
 
     std::vector<SearchChild*> order;
     for (SearchChild& c : children) order.push_back(&c);
+    if (settings_.mode == SearchMode::best && settings_.gap > 0) order_by_rule_of_thumb(node, order);
     // On the stack from here, so that speculation while its children are awaited knows them open.
-    Frame frame{node.cost, k, &node.removed, &order, 0};
+    Frame frame{&node, k, &order, 0};
     const FrameOnStack on_stack(frames_, frame);
+    ask_while_idle();
     if (settings_.mode == SearchMode::best) {
       for (const SearchChild& c : children)
         if (c.have) propose(node, c.active, c.outcome);
-      for (SearchChild* c : order)
-        if (!obtain(node, *c)) return false;
-      std::stable_sort(order.begin(), order.end(), [&](const SearchChild* a, const SearchChild* b) {
-        return step_cost(a->outcome) < step_cost(b->outcome);  // equal costs keep object order
-      });
     }
     for (std::size_t i = 0; i < order.size(); ++i) {
       frame.current = i;
@@ -156,9 +158,11 @@ class Search {
             ++stats_.simulated, record_.pruned(node.under_reused, full_tree_size(k - 1) - 1, "bound");
           else
             record_.pruned(node.under_reused, full_tree_size(k - 1), "bound");
+          if (!order[j]->have && order[j]->job >= 0) jobs_.discard(order[j]->job);
         }
         return true;
       }
+      if (settings_.mode == SearchMode::best && !bring_forward_cheapest(node, order, i)) return false;
       SearchChild& c = *order[i];
       if (!obtain(node, c) || !visit(node, c)) return false;
     }
@@ -166,6 +170,42 @@ class Search {
                     [](const SearchChild* c) { return has_infinite_cost(c->outcome.status); }))
       dead_end(node, order);
     return true;
+  }
+
+  // Mode best visits the children cheapest first, equal costs in object order. Brings the next
+  // one to order[i]: the children from i on are obtained in their order (the object order)
+  // only until the cheapest so far costs no more than any child still out can (the least a
+  // step costs): the search goes down there without waiting for the rest, which may then be
+  // cut by what it finds. That is the order sorting every child would give. With a gap, a step
+  // within that fraction of the least is close enough, and the children come in the rule of
+  // thumb's order: the first sequences are then within the gap of the bound, and the gap test
+  // on the global bound decides the stop.
+  bool bring_forward_cheapest(const SearchNode& node, std::vector<SearchChild*>& order, std::size_t i) {
+    const std::size_t k = node.configuration.objects.size();
+    const double enough = (lower_bound(k) - lower_bound(k - 1)) * (1 + settings_.gap);
+    std::size_t cheapest = i;
+    for (std::size_t j = i; j < order.size(); ++j) {
+      if (!obtain(node, *order[j])) return false;
+      if (step_cost(order[j]->outcome) < step_cost(order[cheapest]->outcome)) cheapest = j;
+      if (step_cost(order[cheapest]->outcome) <= enough) break;
+    }
+    std::rotate(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(cheapest),
+                order.begin() + static_cast<std::ptrdiff_t>(cheapest) + 1);
+    return true;
+  }
+
+  // With a gap, the children are asked for and looked at in the order of a robot's rule of
+  // thumb (the front row first, highest first: heuristic_orders.h), so that a child close
+  // enough to the least a step costs comes early: block20's object order starts with its back
+  // row, whose every removal is blocked, four grasps each, while the front row stands. Without
+  // a scene that describes the objects (a synthetic simulator's), the object order.
+  void order_by_rule_of_thumb(const SearchNode& node, std::vector<SearchChild*>& order) const {
+    for (int object : node.configuration.objects)
+      if (object < 0 || static_cast<std::size_t>(object) >= scene_.objects.size()) return;
+    std::map<int, std::size_t> place;
+    for (int object : front_first_order(scene_, node.configuration)) place.emplace(object, place.size());
+    std::stable_sort(order.begin(), order.end(),
+                     [&](const SearchChild* a, const SearchChild* b) { return place[a->active] < place[b->active]; });
   }
 
   // A node none of whose removals can be done: the end of a partial plan. The longest is kept,
@@ -201,9 +241,8 @@ class Search {
   // A node being expanded, for the global lower bound: its children in visiting order, of which
   // `current` is being visited and those after it are still open.
   struct Frame {
-    double cost;
+    const SearchNode* node;
     std::size_t k;
-    const std::vector<int>* removed;  // the node's path from the root
     const std::vector<SearchChild*>* order;
     std::size_t current;
   };
@@ -233,8 +272,8 @@ class Search {
       for (std::size_t j = deepest ? frame.current : frame.current + 1; j < frame.order->size(); ++j) {
         const SearchChild& c = *(*frame.order)[j];
         if (c.have && has_infinite_cost(c.outcome.status)) continue;
-        const double value = c.have ? frame.cost + step_cost(c.outcome) + lower_bound_below(c.outcome)
-                                    : frame.cost + lower_bound(frame.k);
+        const double value = c.have ? frame.node->cost + step_cost(c.outcome) + lower_bound_below(c.outcome)
+                                    : frame.node->cost + lower_bound(frame.k);
         bound = std::min(bound, value);
       }
     }
@@ -257,15 +296,34 @@ class Search {
     return stop_.has_value();
   }
 
-  // Finds the child's outcome in the cache, or asks for its simulation.
-  void request(const SearchNode& node, SearchChild& c) {
-    if (take_from_cache(node, c)) return;
+  // Finds the child's outcome in the cache, or the job speculation asked for it; false when
+  // neither has it.
+  bool answer_known(const SearchNode& node, SearchChild& c) {
+    if (take_from_cache(node, c)) return true;
     if (const std::int64_t job = speculation_.take(exact_key(node.configuration, c.active)); job >= 0) {
       c.job = job;  // already asked for while a simulator was idle
       c.speculative = true;
-      return;
+      return true;
     }
-    submit(node, c, static_cast<std::int64_t>(node.removed.size()));  // deeper first; siblings in order
+    return false;
+  }
+
+  // Finds the child's outcome in the cache or speculation's jobs, or asks for its simulation.
+  void request(const SearchNode& node, SearchChild& c) {
+    if (!answer_known(node, c))
+      submit(node, c, static_cast<std::int64_t>(node.removed.size()));  // deeper first; siblings in order
+  }
+
+  // Asks, while simulators are free, for the open children not asked for yet: the deepest
+  // expansion's first, each in visiting order, before any speculation.
+  void ask_while_idle() {
+    for (std::size_t f = frames_.size(); f-- > 0 && jobs_.lanes_idle();) {
+      const Frame& frame = *frames_[f];
+      for (std::size_t j = frame.current; j < frame.order->size() && jobs_.lanes_idle(); ++j) {
+        SearchChild& c = *(*frame.order)[j];
+        if (!c.have && c.job < 0) request(*frame.node, c);
+      }
+    }
   }
 
   // budget < 0: the current limit's; otherwise that budget, and no later bound may stop it.
@@ -355,7 +413,7 @@ class Search {
   bool open(const std::vector<int>& path) const {
     for (std::size_t f = frames_.size(); f-- > 0;) {
       const Frame& frame = *frames_[f];
-      const std::vector<int>& at = *frame.removed;
+      const std::vector<int>& at = frame.node->removed;
       if (at.size() >= path.size() || !std::equal(at.begin(), at.end(), path.begin())) continue;
       const int next = path[at.size()];
       for (std::size_t j = frame.current; j < frame.order->size(); ++j)
@@ -435,6 +493,7 @@ class Search {
     while (!jobs_.arrived(job)) {
       if (((settings_.interrupt && settings_.interrupt->load()) || elapsed() >= settings_.time_limit) && stopping())
         return std::nullopt;
+      ask_while_idle();
       while (jobs_.lanes_idle() && speculate()) {
       }
       const auto on_arrival = [this](const Outcome& o) {
@@ -548,6 +607,7 @@ class Search {
     hooks_.progress(p);
   }
 
+  const Scene& scene_;  // for the rule of thumb alone; a synthetic simulator's is empty
   const PlannerSettings& settings_;
   const PlannerHooks& hooks_;
   SimilarityCache cache_;
@@ -576,9 +636,10 @@ std::vector<double> exact_key(const Configuration& configuration, int active) {
   return key;
 }
 
-Plan branch_and_bound(JobDispatcher& dispatcher, const PlannerSettings& settings, const PlannerHooks& hooks,
-                      const std::vector<KnownOutcome>& preloaded, const Configuration& root) {
-  Search search(dispatcher, settings, hooks);
+Plan branch_and_bound(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings,
+                      const PlannerHooks& hooks, const std::vector<KnownOutcome>& preloaded,
+                      const Configuration& root) {
+  Search search(scene, dispatcher, settings, hooks);
   for (const KnownOutcome& k : preloaded) search.preload(k.configuration, k.active, k.outcome);
   return search.run(root);
 }

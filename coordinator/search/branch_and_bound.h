@@ -14,8 +14,10 @@
 namespace sda {
 
 // Plans from `root` (the settled configuration of every object to remove) on the dispatcher's
-// simulators. Stops as the settings say; the plan says why.
-Plan branch_and_bound(JobDispatcher& dispatcher, const PlannerSettings& settings, const PlannerHooks& hooks,
-                      const std::vector<KnownOutcome>& preloaded, const Configuration& root);
+// simulators. Stops as the settings say; the plan says why. The scene gives, with a gap, the
+// rule of thumb's order of a node's children (heuristic_orders.h); an empty one, the object order.
+Plan branch_and_bound(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings,
+                      const PlannerHooks& hooks, const std::vector<KnownOutcome>& preloaded,
+                      const Configuration& root);
 
 }  // namespace sda

@@ -36,7 +36,7 @@ Planner::Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings 
 }
 
 Plan Planner::plan(const Configuration& root) {
-  return branch_and_bound(*dispatcher_, settings_, hooks_, preloaded_, root);
+  return branch_and_bound(*scene_, *dispatcher_, settings_, hooks_, preloaded_, root);
 }
 
 }  // namespace sda

@@ -9,7 +9,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
-#include "coordinator/policy/heuristic_policies.h"
+#include "coordinator/search/heuristic_orders.h"
 #include "coordinator/policy/rollout.h"
 #include "worker/synthetic/synthetic_simulator.h"
 

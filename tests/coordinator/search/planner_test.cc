@@ -364,6 +364,68 @@ TEST(Planner, ARemovalThatTiesWithTheKthBestUpToARoundingIsSimulatedOnce) {
   EXPECT_EQ(sim.most_runs_to_the_end_of_one_removal(), 1);
 }
 
+TEST(Planner, WithAGapTheSearchGoesDownAStepCloseEnoughToTheLeastOneCanCostWithoutWaitingForItsSiblings) {
+  // Every removal costs 1 to 1.0003, the least a step of a volume cost is 1: within a 1 % gap,
+  // the first child of each node is close enough, so that the search need not know its siblings
+  // to go down (block20's first sequence took every sibling of 19 levels: 211 simulations). The
+  // first sequence then proves the gap: one simulated node per level.
+  for (int objects : {5, 8}) {
+    SCOPED_TRACE(std::to_string(objects) + " objects");
+    const Configuration root = synthetic_configuration(objects);
+    const TiesByRoundingSimulator sim;
+    PlannerSettings settings;
+    settings.gap = 0.01;
+    double virtual_end = 0;
+    const Plan plan = plan_on_virtual_farm(sim, root, {1, 2, 0, 0.02}, settings, &virtual_end);
+    EXPECT_EQ(plan.status, PlanStatus::gap_reached);
+    EXPECT_EQ(plan.statistics.simulated, objects - 1);
+    ASSERT_EQ(plan.ranked.size(), 1u);
+    EXPECT_LE(plan.gap(), 0.01);
+    // On one lane, the siblings asked for wait behind the deeper nodes the search asks next.
+    EXPECT_LE(plan.wall_time, 0.02 * (objects - 1) + 1e-9);
+  }
+}
+
+// Synthetic: as in a wall reached from +x, a removal is blocked while another object stands
+// further along +x (in front of it); an object in front costs 1 to take out.
+class BlockedFromBehindSimulator final : public SettlesAsGiven {
+ public:
+  Outcome simulate(const Job& job) const override {
+    Outcome o = removed(job);
+    o.costs.weighted_swept_volume = 1;
+    const auto at = std::find(job.configuration.objects.begin(), job.configuration.objects.end(), job.active) -
+                    job.configuration.objects.begin();
+    const double x = job.configuration.poses[static_cast<std::size_t>(at)].position.x();
+    for (const Pose& p : job.configuration.poses)
+      if (p.position.x() > x) o.status = OutcomeStatus::gripper_blocked;
+    return o;
+  }
+};
+
+TEST(Planner, WithAGapTheChildrenAreAskedForFrontRowFirstAndOnlyAsSimulatorsAreFree) {
+  // The object order starts at the back (x = 0, reached from +x): asked in that order, every
+  // node's blocked removals come first, and on one simulator 5 + 4 + … job times pass before the
+  // first sequence. The rule of thumb asks for the front row first, and a child is asked for
+  // only when a simulator is free: one job per level.
+  const int objects = 6;
+  Scene scene;
+  scene.access.direction = Eigen::Vector3d::UnitX();
+  for (int i = 0; i < objects; ++i)
+    scene.objects.push_back({"o" + std::to_string(i), BoxShape{Eigen::Vector3d::Constant(0.4)}, 1, {}, 0.6});
+  const Configuration root = synthetic_configuration(objects);  // object i at x = 0.5 i
+  const BlockedFromBehindSimulator sim;
+  VirtualFarmDispatcher farm(sim, {1, 2, 0, 0.02});
+  PlannerSettings settings;
+  settings.gap = 0.01;
+  settings.clock = [&farm] { return farm.now(); };
+  const Plan plan = Planner(scene, farm, settings).plan(root);
+  ASSERT_EQ(plan.ranked.size(), 1u);
+  EXPECT_EQ(plan.ranked[0].order, (std::vector<int>{5, 4, 3, 2, 1, 0}));
+  EXPECT_EQ(plan.status, PlanStatus::gap_reached);
+  EXPECT_EQ(plan.statistics.simulations_run, objects - 1);
+  EXPECT_NEAR(plan.wall_time, 0.02 * (objects - 1), 1e-9);
+}
+
 // Counts, for a farm's search, the jobs run and each exact removal's jobs (asked with a live
 // budget: not the search's own repeats without one).
 class CountingSimulator final : public Simulator {
@@ -435,6 +497,29 @@ TEST(Planner, TheTreeHoldsEveryNodeReachedWithItsParentFirstAndTheBestPath) {
       EXPECT_EQ(it->outcome, depth == best.size() ? "last" : it->outcome == "cached" ? "cached" : "simulated");
     }
   }
+}
+
+TEST(Planner, InModeBestEveryNodesChildrenAreVisitedCheapestFirstInObjectOrderAmongEquals) {
+  // The search goes down before it knows every child once the cheapest so far costs the least a
+  // step can: never before a cheaper sibling, or one as cheap earlier in object order, is known.
+  // The children it went down to (simulated or cached) are in the tree in visiting order.
+  int instances_with_ties = 0;
+  for (int instance = 0; instance < 60; ++instance) {
+    const SyntheticSimulator sim(7000 + instance);
+    PlannerSettings settings;
+    settings.resolution = instance % 2 ? 0.5 : 0;  // coarse: many steps cost exactly 1, the least
+    const Plan plan = plan_with(sim, synthetic_configuration(4 + instance % 3), settings, 2);
+    std::map<std::vector<int>, std::vector<std::pair<double, int>>> visited;  // parent → (cost, object)
+    for (const auto& n : plan.tree)
+      if (n.outcome == "simulated" || n.outcome == "cached")
+        visited[std::vector<int>(n.path.begin(), n.path.end() - 1)].emplace_back(n.cost, n.path.back());
+    for (const auto& [parent, children] : visited) {
+      SCOPED_TRACE("instance " + std::to_string(instance));
+      EXPECT_TRUE(std::is_sorted(children.begin(), children.end()));
+      for (std::size_t i = 1; i < children.size(); ++i) instances_with_ties += children[i].first == children[0].first;
+    }
+  }
+  EXPECT_GT(instances_with_ties, 10);  // equal costs, the object order decides
 }
 
 TEST(Planner, TheReportsTreeIsCappedAndTheSearchIsNot) {

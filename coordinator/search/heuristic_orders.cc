@@ -1,4 +1,4 @@
-#include "coordinator/policy/heuristic_policies.h"
+#include "coordinator/search/heuristic_orders.h"
 
 #include <algorithm>
 #include <numeric>

@@ -1,4 +1,6 @@
-// The baselines that look without simulating: a robot's rule of thumb from the perceived poses.
+// Removal orders from the perceived poses alone, without simulating: the baseline policies' rules
+// of thumb, and the order in which the search asks for a node's children when a gap lets it
+// go down before it knows them all (branch_and_bound.cc).
 #pragma once
 
 #include <vector>
