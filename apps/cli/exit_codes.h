@@ -9,7 +9,8 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitNo = 1;
 inline constexpr int kExitError = 2;  // bad flags or input, or an error while running
 // `plan`/`sda-coordinator` stopped at --time-limit or on SIGINT/SIGTERM: the plan printed is the
-// best found, with its proven gap, not an optimum (nor one within --gap).
+// best found, with its proven gap, not an optimum (nor one within --gap). `benchmark` stopped
+// on SIGINT/SIGTERM: its table holds the piles it finished.
 inline constexpr int kExitUnproven = 3;
 
 }  // namespace sda::cli

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -61,15 +62,19 @@ std::string minutes(double seconds) {
   return text;
 }
 
-BenchmarkRun run_policy(const PlanRun& run, const Outcome& settled, const std::string& policy, int workers,
-                        const ExecutionSettings& settings, std::uint64_t seed, bool reuse) {
+// One policy's closed-loop run on one pile; empty when a signal stopped it before its end.
+std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settled, const std::string& policy,
+                                       int workers, ExecutionSettings settings, std::uint64_t seed, bool reuse) {
   const SamplingSimulator sampling(run.engine());
+  settings.interrupt = &stop_on_signals();
   PlannerSettings planner_settings = run.settings;
+  planner_settings.interrupt = settings.interrupt;  // sda's searches stop at once too
   const std::unique_ptr<JobDispatcher> dispatcher =
       simulator_farm(sampling, workers, run.planner_flags, planner_settings);
   const auto chosen =
       make_policy(policy_from_flag(policy), {&run.scene, dispatcher.get(), planner_settings, seed, reuse});
   const Execution e = execute(run.scene, settled.child, *run.simulator, *chosen, settings);
+  if (e.interrupted) return std::nullopt;
   BenchmarkRun r;
   r.policy = policy;
   r.excess = e.excess;
@@ -181,7 +186,9 @@ int benchmark_command(const std::vector<std::string>& args) {
     std::cout
         << options
         << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
-           "the same first perception. --time-limit bounds each of sda's searches. Exit codes: 0 done, 2 error.\n";
+           "the same first perception. --time-limit bounds each of sda's searches. SIGINT or SIGTERM stops it\n"
+           "after the step under way, with the table of the piles it finished. Exit codes: 0 done, 2 error,\n"
+           "3 stopped by a signal (go on with --resume).\n";
     return kExitOk;
   }
   return run_guarded("sda benchmark", [&] {
@@ -205,7 +212,8 @@ int benchmark_command(const std::vector<std::string>& args) {
     const auto started = std::chrono::steady_clock::now();
     const int total = piles * static_cast<int>(names.size()) - static_cast<int>(runs.size());
     int done_now = 0;
-    for (int i = 0; i < piles; ++i) {
+    const std::atomic<bool>& stop = stop_on_signals();
+    for (int i = 0; i < piles && !stop; ++i) {
       const bool all_done = std::all_of(names.begin(), names.end(), [&](const std::string& p) {
         return done_before.count({i + 1, p}) > 0;
       });
@@ -241,10 +249,14 @@ int benchmark_command(const std::vector<std::string>& args) {
       }
       for (const auto& policy : names) {
         if (done_before.count({i + 1, policy})) continue;
+        if (stop) break;
         BenchmarkRun r;
         if (error.empty()) {
           const ExecutionSettings settings = execution_settings(*run, noise, replan, seed);
-          r = run_policy(*run, settled, policy, workers, settings, seed, !vm.count("no-reuse"));
+          std::optional<BenchmarkRun> whole =
+              run_policy(*run, settled, policy, workers, settings, seed, !vm.count("no-reuse"));
+          if (!whole) break;  // a signal: this run is not kept, and --resume runs it again
+          r = std::move(*whole);
         } else {
           r.policy = policy;
           r.error = error;
@@ -257,8 +269,11 @@ int benchmark_command(const std::vector<std::string>& args) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const int done = ++done_now;
         char line[256];
-        std::snprintf(line, sizeof line, "pile %d/%d (%d objects) %-11s excess %7.3f, %d events  elapsed %s, ≈ %s left",
-                      i + 1, piles, n, policy.c_str(), r.excess, r.events, minutes(elapsed).c_str(),
+        // A run that could not empty its pile says so: its excess counts only what it took out.
+        const std::string stuck = r.emptied || !r.error.empty() ? "" : ", stuck: " + std::to_string(r.left) + " left";
+        std::snprintf(line, sizeof line,
+                      "pile %d/%d (%d objects) %-11s excess %7.3f, %d events%s  elapsed %s, ≈ %s left", i + 1, piles,
+                      n, policy.c_str(), r.excess, r.events, stuck.c_str(), minutes(elapsed).c_str(),
                       minutes(elapsed / done * (total - done)).c_str());
         if (live)
           std::fprintf(stderr, "\r%-110s", line);
@@ -267,6 +282,18 @@ int benchmark_command(const std::vector<std::string>& args) {
       }
     }
     if (live) std::fprintf(stderr, "\n");
+    if (stop) {
+      // Stopped by a signal: the table over the piles every policy finished; runs.csv keeps
+      // every whole run, and --resume goes on from there.
+      runs = complete_piles(names, runs);
+      std::set<int> finished;
+      for (const auto& r : runs) finished.insert(r.pile);
+      write_outputs(dir, command, {{"interrupted", "yes"}, {"piles_finished", std::to_string(finished.size())}}, names,
+                    runs);
+      std::cerr << "sda benchmark: interrupted after " << finished.size() << " of " << piles
+                << " piles (the table is theirs); go on with:\n  " << command << " --resume\n";
+      return kExitUnproven;
+    }
     std::vector<std::pair<std::string, std::string>> recorded = {
         {"piles", std::to_string(piles)},
         {"objects", objects},

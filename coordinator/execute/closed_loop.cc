@@ -204,6 +204,11 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
     const bool stuck = step.removed < 0 && step.dropped.empty();
     run.steps.push_back(step);
     if (on_step) on_step(run.steps.back());
+    if (settings.interrupt && settings.interrupt->load()) {
+      run.interrupted = true;
+      run.message = "interrupted";
+      break;
+    }
     if (stuck) {
       run.left = now.objects;
       run.message = "no object could be taken out: every choice failed (" +

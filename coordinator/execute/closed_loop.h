@@ -4,6 +4,7 @@
 // (docs/benchmark.md#closed-loop-execution).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -27,6 +28,8 @@ struct ExecutionSettings {
   PlannerSettings planner;     // cost and weights of the realised costs, the engine of the world
   // Perceptions drawn again when one does not settle, before the true poses are used instead.
   int perception_draws = 5;
+  // When set (SIGINT/SIGTERM), the run ends after the step under way: Execution::interrupted.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct Attempt {
@@ -57,6 +60,7 @@ struct Execution {
   bool emptied = false;       // every object was taken out or lost
   std::vector<int> left;      // objects left when no removal succeeded
   std::string message;        // why the run stopped early, or ""
+  bool interrupted = false;   // stopped by ExecutionSettings::interrupt: not a whole run
   double excess = 0;          // Σ step excess: the realised excess damage
   int events = 0, drops = 0;  // Σ over steps; drops: objects lost
   double planning_time = 0;   // [s]

@@ -152,6 +152,25 @@ expect benchmark-resumed-runs 0 "^5$" -- bash -c "wc -l < '$gen/bench/runs.csv'"
 expect benchmark-resumed-table 0 "\| greedy \| 2 \|" -- cat "$gen/bench/table.md"
 expect benchmark-resume-other-flags 2 "was started with other flags" -- "$sda" benchmark --piles 3 --objects 3-4 --policies greedy,top-first --out "$gen/bench" --resume
 expect benchmark-resume-nothing 2 "holds no runs.csv" -- "$sda" benchmark --piles 2 --out "$gen/empty-bench" --resume
+# A signal stops a benchmark within seconds: the table of the piles it finished, the hint to
+# go on, exit 3; the run under way is not kept, and --resume runs it again.
+"$sda" benchmark --piles 6 --objects 3-4 --policies greedy,top-first --out "$gen/stopped" > "$gen/stopped.out" 2>&1 &
+bench=$!
+for _ in $(seq 1 1200); do grep -q "^pile 1/6 .*top-first" "$gen/stopped.out" 2>/dev/null && break; sleep 0.05; done
+kill -INT "$bench"
+signalled=$(date +%s)
+wait "$bench"
+code=$?
+took=$(($(date +%s) - signalled))
+if [ "$code" -eq 3 ] && [ "$took" -le 15 ] && grep -qE "interrupted after [1-5] of 6 piles" "$gen/stopped.out" &&
+  grep -q -- "--resume" "$gen/stopped.out" && grep -q "| greedy |" "$gen/stopped/table.md"; then
+  echo "ok   benchmark-interrupted"
+else
+  echo "FAIL benchmark-interrupted: exit $code (want 3) after ${took} s, output:"
+  sed 's/^/    /' "$gen/stopped.out"
+  failures=$((failures + 1))
+fi
+expect benchmark-interrupted-resumes 0 "\| greedy \| 6 \|" -- "$sda" benchmark --piles 6 --objects 3-4 --policies greedy,top-first --out "$gen/stopped" --resume
 expect benchmark-shelf 0 "\| greedy \| 1 \|" -- "$sda" benchmark --kind shelf --piles 1 --objects 3 --policies greedy --out "$gen/shelf-bench"
 expect benchmark-bad-objects 2 "--objects must be N or A-B" -- "$sda" benchmark --objects 6to10 --out "$gen/bench2"
 expect benchmark-bad-policy 2 "--policy must be sda, greedy" -- "$sda" benchmark --policies sda,psychic --out "$gen/bench2"
