@@ -183,12 +183,11 @@ int benchmark_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   if (vm.count("help")) {
-    std::cout
-        << options
-        << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
-           "the same first perception. --time-limit bounds each of sda's searches. SIGINT or SIGTERM stops it\n"
-           "after the step under way, with the table of the piles it finished. Exit codes: 0 done, 2 error,\n"
-           "3 stopped by a signal (go on with --resume).\n";
+    std::cout << options
+              << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
+                 "the same first perception. --time-limit bounds each of sda's searches. SIGINT or SIGTERM stops it\n"
+                 "after the step under way, with the table of the piles it finished. Exit codes: 0 done, 2 error,\n"
+                 "3 stopped by a signal (go on with --resume).\n";
     return kExitOk;
   }
   return run_guarded("sda benchmark", [&] {
@@ -272,8 +271,8 @@ int benchmark_command(const std::vector<std::string>& args) {
         // A run that could not empty its pile says so: its excess counts only what it took out.
         const std::string stuck = r.emptied || !r.error.empty() ? "" : ", stuck: " + std::to_string(r.left) + " left";
         std::snprintf(line, sizeof line,
-                      "pile %d/%d (%d objects) %-11s excess %7.3f, %d events%s  elapsed %s, ≈ %s left", i + 1, piles,
-                      n, policy.c_str(), r.excess, r.events, stuck.c_str(), minutes(elapsed).c_str(),
+                      "pile %d/%d (%d objects) %-11s excess %7.3f, %d events%s  elapsed %s, ≈ %s left", i + 1, piles, n,
+                      policy.c_str(), r.excess, r.events, stuck.c_str(), minutes(elapsed).c_str(),
                       minutes(elapsed / done * (total - done)).c_str());
         if (live)
           std::fprintf(stderr, "\r%-110s", line);

@@ -17,7 +17,6 @@ namespace sda {
 // simulators. Stops as the settings say; the plan says why. The scene gives, with a gap, the
 // rule of thumb's order of a node's children (heuristic_orders.h); an empty one, the object order.
 Plan branch_and_bound(const Scene& scene, JobDispatcher& dispatcher, const PlannerSettings& settings,
-                      const PlannerHooks& hooks, const std::vector<KnownOutcome>& preloaded,
-                      const Configuration& root);
+                      const PlannerHooks& hooks, const std::vector<KnownOutcome>& preloaded, const Configuration& root);
 
 }  // namespace sda
