@@ -1,7 +1,9 @@
 #include "common/search/virtual_farm_dispatcher.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -10,15 +12,27 @@
 
 namespace sda {
 
-// The real simulator, timed: each job's wall time, measured around it on its own thread, by the
-// serial that stands in for its id.
+namespace {
+
+// [s] of CPU time this thread has used: a simulation runs on one thread, and its CPU time is
+// what a worker of its own would take, however many other processes share this machine's cores.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
+
+// The real simulator, timed: each job's CPU time on its own thread (not its wall time, which a
+// shared machine stretches), by the serial that stands in for its id.
 class VirtualFarmDispatcher::Timed final : public Simulator {
  public:
   explicit Timed(const Simulator& inner) : inner_(inner) {}
   Outcome simulate(const Job& job) const override {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = thread_cpu_seconds();
     Outcome out = inner_.simulate(job);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = thread_cpu_seconds() - start;
     const std::lock_guard<std::mutex> lock(mutex_);
     seconds_[job.id] = seconds;
     return out;

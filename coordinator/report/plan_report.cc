@@ -303,6 +303,8 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
     for (int i : n.path) path.push_back(scene.objects[i].name);
     tree.push_back({{"path", path}, {"outcome", n.outcome}, {"cost", number(n.cost)}});
   }
+  json improvements = json::array();  // the anytime curve: when the best got cheaper, and to what
+  for (const auto& [seconds, cost] : plan.improvements) improvements.push_back({{"time", seconds}, {"cost", cost}});
   json simulation = json::object();
   for (const auto& [name, value] : context.simulation_settings) simulation[name] = value;
   json ranked = json::array();
@@ -392,7 +394,8 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
       {"timings",
        {{"wall_time", plan.wall_time},
         {"time_to_first_sequence",
-         plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)}}}};
+         plan.time_to_first_sequence >= 0 ? json(plan.time_to_first_sequence) : json(nullptr)},
+        {"improvements", improvements}}}};
   if (!plan.piles.empty()) {
     json piles = json::array();
     for (const auto& pile : plan.piles) {

@@ -84,6 +84,7 @@ class Search {
     plan.tree_nodes_left_out = record_.left_out();
     plan.wall_time = elapsed();
     plan.time_to_first_sequence = first_sequence_time_;
+    plan.improvements = improvements_;
     return plan;
   }
 
@@ -583,6 +584,7 @@ class Search {
     const double old_limit = limit(), old_best = ranked_.empty() ? kInfinity : ranked_.front().cost;
     ranked_.insert(std::upper_bound(ranked_.begin(), ranked_.end(), s, before), s);
     if (static_cast<int>(ranked_.size()) > settings_.top_k) ranked_.pop_back();
+    if (ranked_.front().cost < old_best) improvements_.emplace_back(elapsed(), ranked_.front().cost);
     if (hooks_.bound && (limit() != old_limit || ranked_.front().cost != old_best))
       hooks_.bound(limit(), ranked_.front().cost);
     report_progress();
@@ -621,6 +623,7 @@ class Search {
   std::optional<PartialPlan> partial_;  // the best dead end so far (dead_end())
   std::optional<PlanStatus> stop_;      // why the search stopped, once it has
   double first_sequence_time_ = -1;
+  std::vector<std::pair<double, double>> improvements_;  // Plan::improvements
   double start_ = 0;
   std::vector<const Frame*> frames_;  // the expansions under way, root first
   double stopped_lower_bound_ = 0;

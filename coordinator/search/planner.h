@@ -139,6 +139,9 @@ struct Plan {
   SearchStatistics statistics;
   double wall_time = 0;               // [s]
   double time_to_first_sequence = 0;  // [s], or −1 when none was found
+  // Each time the best sequence got cheaper: when [s, on the plan's clock] and its cost. The
+  // anytime quality of the search: the best known at any time is the last entry before it.
+  std::vector<std::pair<double, double>> improvements;
   PlanStatus status = PlanStatus::optimal;
   // No removal order costs less than this: the best sequence's cost once optimal, infinity when
   // the search proved that no finite sequence exists.

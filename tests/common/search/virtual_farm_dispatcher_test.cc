@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <ctime>
 #include <thread>
 
 #include "tests/doubles/settles_as_given.h"
@@ -90,8 +91,35 @@ TEST(VirtualFarm, AWaitCountsVirtualSecondsAndAStopDropsWhatIsOut) {
   EXPECT_DOUBLE_EQ(farm.now(), 20.0);
 }
 
-TEST(VirtualFarm, MeasuredTimeIsTheSimulationsOwn) {
-  // Without a fixed job time a job takes what its simulation took on its real thread.
+// [s] of CPU time the calling thread has used.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+TEST(VirtualFarm, MeasuredTimeIsTheSimulationsOwnCpuTime) {
+  // Without a fixed job time a job takes the CPU time its simulation used on its real thread:
+  // what a worker of its own would take, however many processes share this machine's cores.
+  class Computes final : public SettlesAsGiven {
+   public:
+    Outcome simulate(const Job& j) const override {
+      const double start = thread_cpu_seconds();
+      while (thread_cpu_seconds() - start < 0.05) {
+      }
+      Outcome o;
+      o.job_id = j.id;
+      return o;
+    }
+  } computes;
+  VirtualFarmDispatcher farm(computes, {8, 2, 0.001, 0});
+  for (int i = 1; i <= 8; ++i) farm.submit(job(i));
+  for (int i = 0; i < 8; ++i) farm.wait_any();
+  // 8 lanes run the 8 at once: one job time, 50 ms of computing and what the loop overran, plus 1 ms.
+  EXPECT_GE(farm.now(), 0.051);
+  EXPECT_LT(farm.now(), 0.2);
+  EXPECT_GE(farm.figures().real_time, 0.2 - 0.01);  // 2 real threads: four rounds of at least 50 ms
+  // Waiting is not simulating: a job that sleeps 50 ms takes (nearly) no virtual time.
   class Sleeps final : public SettlesAsGiven {
    public:
     Outcome simulate(const Job& j) const override {
@@ -100,14 +128,12 @@ TEST(VirtualFarm, MeasuredTimeIsTheSimulationsOwn) {
       o.job_id = j.id;
       return o;
     }
-  } sim;
-  VirtualFarmDispatcher farm(sim, {8, 2, 0.001, 0});
-  for (int i = 1; i <= 8; ++i) farm.submit(job(i));
-  for (int i = 0; i < 8; ++i) farm.wait_any();
-  // 8 lanes run the 8 at once: one job time, 50 ms and what the sleep overran, plus 1 ms.
-  EXPECT_GE(farm.now(), 0.051);
-  EXPECT_LT(farm.now(), 0.2);
-  EXPECT_GE(farm.figures().real_time, 0.2 - 0.01);  // 2 real threads: four rounds of 50 ms
+  } sleeps;
+  VirtualFarmDispatcher idle(sleeps, {8, 2, 0.001, 0});
+  for (int i = 1; i <= 8; ++i) idle.submit(job(i));
+  for (int i = 0; i < 8; ++i) idle.wait_any();
+  EXPECT_LT(idle.now(), 0.02);
+  EXPECT_GE(idle.figures().real_time, 0.2 - 0.01);
 }
 
 TEST(VirtualFarm, ImpossibleSettingsAreRefused) {

@@ -731,6 +731,32 @@ TEST(Planner, AGapStopsTheSearchEarlyWithAValidCertificate) {
   EXPECT_LT(gap_simulations, exact_simulations);  // and it saved simulations
 }
 
+TEST(Planner, EveryImprovementOfTheBestSequenceIsRecordedWithItsTime) {
+  // The anytime curve: each entry cheaper than the one before, none earlier; the first is the
+  // first sequence, the last the plan's best.
+  int improved_more_than_once = 0;
+  for (int instance = 0; instance < 40; ++instance) {
+    const SyntheticSimulator sim(8000 + instance);
+    PlannerSettings settings;
+    settings.mode = instance % 2 ? SearchMode::paper : SearchMode::best;
+    const Plan plan = plan_on_virtual_farm(sim, synthetic_configuration(5), {4, 2, 0, 0.02}, settings);
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    if (plan.ranked.empty()) {
+      EXPECT_TRUE(plan.improvements.empty());
+      continue;
+    }
+    ASSERT_FALSE(plan.improvements.empty());
+    EXPECT_EQ(plan.improvements.front().first, plan.time_to_first_sequence);
+    EXPECT_EQ(plan.improvements.back().second, plan.ranked[0].cost);
+    for (std::size_t i = 1; i < plan.improvements.size(); ++i) {
+      EXPECT_GE(plan.improvements[i].first, plan.improvements[i - 1].first);
+      EXPECT_LT(plan.improvements[i].second, plan.improvements[i - 1].second);
+    }
+    improved_more_than_once += plan.improvements.size() > 1;
+  }
+  EXPECT_GT(improved_more_than_once, 5);
+}
+
 TEST(Planner, ATimeLimitStopsTheSearchAndSaysSo) {
   // A limit of 0 s: stopped at the first check, before any sequence, with the root's bound.
   const SyntheticSimulator sim(77);
