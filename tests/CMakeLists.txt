@@ -10,7 +10,10 @@ function(sda_add_test name)
   # and a stray argument. One word instead, "coordinator-farm-fast": ctest -L takes a regular
   # expression, so `-L farm` and `-L fast` both find it.
   string(REPLACE ";" "-" labels "${ARG_LABELS}")
+  # NO_PRETTY_VALUES: parameterised tests are named by their generator (…/simbody), without
+  # gtest's "# GetParam() = 4-byte object <00-00 00-00>" after the name.
   gtest_discover_tests(${name}
+    NO_PRETTY_VALUES
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ENVIRONMENT "LCM_DEFAULT_URL=memq://" LABELS "${labels}"
     DISCOVERY_TIMEOUT 60)
