@@ -39,7 +39,7 @@ void write_trajectory_csv(const Scene& scene, const Outcome& out, const std::str
     row(i * out.record_interval, "gripper", out.gripper_trajectory[i]);
 }
 
-std::string json_number(double v) {
+std::string six_digits(double v) {  // for the text verdict
   if (!std::isfinite(v)) return "null";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -110,19 +110,31 @@ int predict_command(const std::vector<std::string>& args) {
     const bool accepted = out.status == OutcomeStatus::ok && value <= threshold;
     const auto& c = out.costs;
     if (vm.count("json")) {
-      std::cout << "{\"scene\": \"" << scene.name << "\", \"active\": \"" << active << "\", \"status\": \""
-                << to_string(out.status) << "\", \"grasp\": \"" << out.grasp << "\", \"message\": \"" << out.message
-                << "\", \"cost\": \"" << to_string(cost) << "\", \"value\": " << json_number(value)
-                << ", \"threshold\": " << json_number(threshold) << ", \"accepted\": " << (accepted ? "true" : "false")
-                << ", \"costs\": {\"pose_shift\": " << json_number(c.pose_shift)
-                << ", \"path_length\": " << json_number(c.path_length)
-                << ", \"swept_volume\": " << json_number(c.swept_volume)
-                << ", \"weighted_swept_volume\": " << json_number(c.weighted_swept_volume)
-                << "}, \"stats\": {\"simulated_time\": " << json_number(out.stats.simulated_time)
-                << ", \"wall_time\": " << json_number(out.stats.wall_time) << ", \"steps\": " << out.stats.steps
-                << ", \"peak_gripper_force\": " << json_number(out.stats.peak_gripper_force)
-                << ", \"settle_wall_time\": " << json_number(settled.stats.wall_time)
-                << "}, \"attempts\": " << attempts_json(out).dump() << "}\n";
+      // Through the JSON library: a scene name or a message with a quote or a newline in it
+      // stays valid JSON. Non-finite numbers are null.
+      const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; };
+      const nlohmann::ordered_json result = {{"scene", scene.name},
+                                             {"active", active},
+                                             {"status", to_string(out.status)},
+                                             {"grasp", out.grasp},
+                                             {"message", out.message},
+                                             {"cost", to_string(cost)},
+                                             {"value", number(value)},
+                                             {"threshold", number(threshold)},
+                                             {"accepted", accepted},
+                                             {"costs",
+                                              {{"pose_shift", number(c.pose_shift)},
+                                               {"path_length", number(c.path_length)},
+                                               {"swept_volume", number(c.swept_volume)},
+                                               {"weighted_swept_volume", number(c.weighted_swept_volume)}}},
+                                             {"stats",
+                                              {{"simulated_time", number(out.stats.simulated_time)},
+                                               {"wall_time", number(out.stats.wall_time)},
+                                               {"steps", out.stats.steps},
+                                               {"peak_gripper_force", number(out.stats.peak_gripper_force)},
+                                               {"settle_wall_time", number(settled.stats.wall_time)}}},
+                                             {"attempts", attempts_json(out)}};
+      std::cout << result.dump(1) << "\n";
     } else {
       std::printf("remove '%s' from %s: %s%s%s\n", active.c_str(), scene.name.c_str(),
                   std::string(to_string(out.status)).c_str(), out.message.empty() ? "" : " — ", out.message.c_str());
@@ -136,7 +148,7 @@ int predict_command(const std::vector<std::string>& args) {
           c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
       std::printf("  verdict           %s (%s %s threshold %g)\n", accepted ? "accepted" : "rejected",
                   std::string(to_string(cost)).c_str(),
-                  std::isfinite(value) ? json_number(value).c_str() : "infinite, the step failed,", threshold);
+                  std::isfinite(value) ? six_digits(value).c_str() : "infinite, the step failed,", threshold);
       std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
                   out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
                   static_cast<long long>(out.stats.steps), settled.stats.wall_time);

@@ -30,6 +30,11 @@ expect unknown-flag 2 "unrecognised option|unrecognized option" -- "$sda" scene 
 expect help 0 "validate scene files" -- "$sda" scene --help
 expect predict-top-accepted 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top
 expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
+# The JSON is valid whatever the scene's name holds (a quote, a backslash).
+quoted="$(mktemp -d)"
+sed 's/^name: three-cartons$/name: "three \\"quoted\\" cartons \\\\ here"/' "$root/scenes/examples/three_cartons.yaml" > "$quoted/q.yaml"
+expect predict-json-escaped 0 "three \"quoted\" cartons \\\\ here" -- bash -c "'$sda' predict '$quoted/q.yaml' --active top --json | python3 -c 'import json, sys; print(json.load(sys.stdin)[\"scene\"])'"
+rm -rf "$quoted"
 expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active lid
 expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
 expect predict-mujoco 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine mujoco
