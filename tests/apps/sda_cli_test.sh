@@ -24,6 +24,11 @@ expect bad-scene-key 1 "bad_scene.yaml:7: objects\[1\].mas: unknown key" -- "$sd
 expect bad-scene-mass 1 "objects\[0\].mass: must be in \[0.001, 10000\] kg \(got -1\)" -- "$sda" scene check "$root/tests/data/bad_scene.yaml"
 expect bad-scene-count 1 "3 problem\(s\); scene not usable" -- "$sda" scene check "$root/tests/data/bad_scene.yaml"
 expect missing-file 1 "nope.yaml: cannot be read" -- "$sda" scene check "$root/nope.yaml"
+# The wrappers the README types: each runs its own program from this build.
+wrapper_build="$(cd "$(dirname "$sda")/../.." && pwd)"
+expect wrapper-sda 0 "validate scene files" -- env SDA_BUILD_DIR="$wrapper_build" "$root/scripts/sda" scene --help
+expect wrapper-coordinator 0 "^sda-coordinator" -- env SDA_BUILD_DIR="$wrapper_build" "$root/scripts/sda-coordinator" --help
+expect wrapper-worker 0 "^sda-worker" -- env SDA_BUILD_DIR="$wrapper_build" "$root/scripts/sda-worker" --help
 expect no-command 2 "usage: sda COMMAND" -- "$sda"
 expect unknown-command 2 "unknown command 'fly'" -- "$sda" fly
 expect unknown-flag 2 "unrecognised option|unrecognized option" -- "$sda" scene check --frobnicate x.yaml
