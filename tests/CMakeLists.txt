@@ -57,6 +57,11 @@ add_test(NAME netns_hosts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_hosts_t
 set_tests_properties(netns_hosts PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400
                      ENVIRONMENT "SDA_BUILD_DIR=${PROJECT_BINARY_DIR}")
 
+# The README's commands as typed (small sizes), its farm block in a namespace the test makes.
+add_test(NAME readme_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/readme_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_commands PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 600
+                     ENVIRONMENT "LCM_DEFAULT_URL=memq://")
+
 # Every repository path that README.md and docs/ name exists.
 add_test(NAME docs_paths COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs)
 set_tests_properties(docs_paths PROPERTIES LABELS docs)
