@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
               << (s.coordinator.empty() ? "discovering coordinators on " + bus.url() : "working for " + s.coordinator)
               << "\n";
     worker.run(stop);
-    std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs for " << worker.coordinators().size()
+    std::cerr << "sda-worker: stopped after " << worker.jobs() << " jobs run for " << worker.coordinators().size()
               << " coordinator(s)\n";
     const WorkerProcess::Refused r = worker.refused();
     std::cerr << "sda-worker: refused " << r.lcm_malformed << " malformed LCM messages, " << r.unauthenticated

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -244,6 +245,17 @@ Plan FarmCoordinator::plan(const Configuration& root) {
     publish_cache_entry(configuration, active, outcome);
   });
   Plan plan = planner.plan(root);
+  // The last progress holds the final counts, so that a status read from it (farm status, a
+  // log) agrees with the report; the progress above is sent at most once a second.
+  PlanProgress last;
+  last.simulated = plan.statistics.simulated;
+  last.pruned = plan.statistics.pruned();
+  last.in_flight = 0;
+  last.full_tree = plan.statistics.full_tree;
+  last.best_cost = plan.ranked.empty() ? std::numeric_limits<double>::infinity() : plan.ranked.front().cost;
+  last.lower_bound = plan.lower_bound;
+  last.elapsed = plan.wall_time;
+  publish_progress(last);
   publish_summary(plan);
   return plan;
 }

@@ -148,25 +148,26 @@ std::string FarmWatch::text(double now) const {
   std::string out = "farm " + (farm_id_.empty() ? std::string("(any)") : farm_id_) + ": " +
                     std::to_string(coordinators_.size()) + " coordinator(s), " + std::to_string(workers_.size()) +
                     " worker(s), listened " + format("%.1f s", listened) + "\n\n";
-  std::snprintf(line, sizeof line, "%-28s %-20s %-8s %-32s %-10s %-7s %-9s %s\n", "coordinator plan", "scene", "engine",
-                "progress", "best", "gap", "elapsed", "state");
+  std::snprintf(line, sizeof line, "%-28s %-20s %-8s %-36s %-10s %-7s %-9s %s\n", "coordinator plan", "scene", "engine",
+                "progress (nodes; jobs at workers)", "best", "gap", "elapsed", "state");
   out += line;
   for (const auto& [key, c] : coordinators_) {
+    // Nodes of the search tree (as the report counts them), then jobs at workers now.
     const std::string progress = std::to_string(c.simulated) + " simulated, " + std::to_string(c.pruned) + " pruned, " +
-                                 std::to_string(c.in_flight) + " out";
+                                 std::to_string(c.in_flight) + " jobs out";
     const double g = gap(c);
-    std::snprintf(line, sizeof line, "%-28s %-20s %-8s %-32s %-10s %-7s %-9s %s\n", c.plan_id.substr(0, 28).c_str(),
+    std::snprintf(line, sizeof line, "%-28s %-20s %-8s %-36s %-10s %-7s %-9s %s\n", c.plan_id.substr(0, 28).c_str(),
                   c.scene.substr(0, 20).c_str(), c.engine.c_str(), progress.c_str(),
                   c.best_cost < 0 ? "-" : format("%.4f", c.best_cost).c_str(),
                   g < 0 ? "-" : format("%.1f %%", 100 * g).c_str(), format("%.1f s", c.elapsed).c_str(),
                   c.finished.empty() ? "planning" : c.finished.c_str());
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-32s %-16s %7s %5s %-8s %7s %8s %s\n", "worker", "host", "threads", "busy",
-                "engine", "jobs", "refused", "last heard");
+  std::snprintf(line, sizeof line, "\n%-32s %-16s %7s %5s %-8s %8s %8s %s\n", "worker", "host", "threads", "busy",
+                "engine", "jobs run", "refused", "last heard");
   out += line;
   for (const auto& [key, w] : workers_) {
-    std::snprintf(line, sizeof line, "%-32s %-16s %7d %5d %-8s %7lld %8lld %.1f s ago\n",
+    std::snprintf(line, sizeof line, "%-32s %-16s %7d %5d %-8s %8lld %8lld %.1f s ago\n",
                   w.sender.substr(0, 32).c_str(), w.host.substr(0, 16).c_str(), w.threads, w.busy, w.engine.c_str(),
                   static_cast<long long>(w.jobs), static_cast<long long>(w.refused), now - w.last_heard);
     out += line;

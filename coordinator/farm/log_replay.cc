@@ -10,8 +10,8 @@
 
 #include "common/farm/lcm_bus.h"
 #include "common/farm/message_seal.h"
-#include "coordinator/farm/log_events.h"
 #include "common/farm/wire.h"
+#include "coordinator/farm/log_events.h"
 #include "coordinator/report/report_json.h"
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
@@ -337,9 +337,9 @@ std::string replay_summary(const Replay& r) {
                 static_cast<long long>(r.full_tree));
   out << line;
   if (r.malformed) out << "  " << r.malformed << " malformed messages skipped\n";
-  out << "workers:\n";
+  out << "workers (outcomes the search used; a worker's own count of jobs run may be higher):\n";
   for (const auto& w : r.workers) {
-    std::snprintf(line, sizeof line, "  %-32s %2d threads  %4lld jobs  busy %7.1f s  utilisation %5.1f%%\n",
+    std::snprintf(line, sizeof line, "  %-32s %2d threads  %4lld used  busy %7.1f s  utilisation %5.1f%%\n",
                   w.id.c_str(), w.threads, static_cast<long long>(w.jobs), w.busy_seconds, 100 * w.utilisation);
     out << line;
   }

@@ -69,6 +69,13 @@ check "played back: exit 0" "[ $code -eq 0 ]"
 check "played back: the plan, finished" \
   "json_check '$out/played.json' 's.coordinators.length === 1 && s.coordinators[0].scene === \"container-6\" && s.coordinators[0].finished !== \"\"'"
 check "played back: both workers" "json_check '$out/played.json' 's.workers.length === 2'"
+# One set of counts: the status of the finished plan says what the coordinator's report says.
+report_counts=$(node -e 'const r = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).statistics;
+  console.log(r.simulated + " " + r.pruned)' "$out/plan.json" 2>/dev/null)
+status_counts=$(node -e 'const c = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).coordinators[0];
+  console.log(c.simulated + " " + c.pruned)' "$out/played.json" 2>/dev/null)
+check "played back: simulated and pruned as the report counts them ($status_counts; report $report_counts)" \
+  "[ -n '$report_counts' ] && [ '$status_counts' = '$report_counts' ]"
 "$sda" replay "$out/farm.lcmlog" > "$out/replay.txt" 2>&1
 check "sda replay reads the same log" "grep -q 'best sequence' '$out/replay.txt'"
 
