@@ -29,6 +29,21 @@ namespace {
 std::atomic<bool> interrupted{false};
 void on_interrupt(int) { interrupted = true; }
 
+// " (68 messages refused: 68 sent more than a minute from now)", or "" when none was.
+std::string refusals(const LcmBus& bus) {
+  if (bus.unauthenticated() == 0) return "";
+  std::string text = " (" + std::to_string(bus.unauthenticated()) + " messages refused:";
+  const char* separator = " ";
+  for (int r = 1; r < kSealRefusals; ++r) {
+    const auto why = static_cast<SealRefusal>(r);
+    if (const long n = bus.refused(why)) {
+      text += separator + std::to_string(n) + " " + std::string(to_string(why));
+      separator = ", ";
+    }
+  }
+  return text + ")";
+}
+
 double seconds_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -45,7 +60,10 @@ int farm_status_command(const std::vector<std::string>& args) {
       "farm-id", po::value(&farm_id)->default_value(farm_id), "the farm to show; \"\" shows every farm")(
       "seconds", po::value(&seconds), "listen this long (default: 3; on a terminal, refresh until Ctrl-C)")(
       "json", "print one JSON object instead of the table")(
-      "farm-key", farm_key_value(key_file), "the farm's key, for an authenticated farm (default: $SDA_FARM_KEY)");
+      "farm-key", farm_key_value(key_file), "the farm's key, for an authenticated farm (default: $SDA_FARM_KEY)")(
+      "from-log",
+      "the bus carries a log played back (lcm-logplayer): a keyed farm's messages are checked by their "
+      "tag and each sender's counter order, not the clock, since a log is old by design");
   po::variables_map vm;
   try {
     vm = parse_arguments(args, options, "");
@@ -64,7 +82,7 @@ int farm_status_command(const std::vector<std::string>& args) {
   return run_guarded("sda farm status", [&] {
     LcmBus bus(lcm_url(url));
     const std::optional<FarmKey> key = farm_key_from(key_file);
-    if (key) bus.authenticate_with(*key);
+    if (key) bus.authenticate_with(*key, vm.count("from-log") > 0);
     const double start = seconds_now();
     FarmWatch watch(farm_id, start);
     bus.subscribe<heartbeat_t>(kHeartbeatChannel, [&](const heartbeat_t& m) { watch.heard(m, seconds_now()); });
@@ -93,11 +111,10 @@ int farm_status_command(const std::vector<std::string>& args) {
       char took[32];
       std::snprintf(took, sizeof took, "%.1f", now - start);
       std::cerr << "sda farm status: nothing heard from farm '" << farm_id << "' on " << bus.url() << " in " << took
-                << " s"
-                << (bus.unauthenticated()
-                        ? " (" + std::to_string(bus.unauthenticated()) + " messages without this farm key's tag)"
-                        : std::string())
-                << "\n";
+                << " s" << refusals(bus) << "\n";
+      if (key && !vm.count("from-log") && bus.refused(SealRefusal::stale) > 0)
+        std::cerr << "sda farm status: messages older than a minute are refused live; if this is a log played "
+                     "back, give --from-log\n";
       // Without a key, a keyed farm's messages do not decode: their tag follows the message.
       bool farm_channels = false;
       for (const auto& [channel, counted] : watch.channels()) farm_channels |= channel.rfind("SDA_", 0) == 0;

@@ -52,8 +52,13 @@ class LcmBus {
   LcmBus& operator=(const LcmBus&) = delete;
 
   // From now on, seal what is published and open what is received with `key`. Before the
-  // first publish() and handle(): the seal is not swapped under them.
-  void authenticate_with(const FarmKey& key) { seal_ = std::make_unique<MessageSeal>(key); }
+  // first publish() and handle(): the seal is not swapped under them. `from_log`: what arrives
+  // is a log played back (lcm-logplayer), old by design, so each message is opened as a logged
+  // one: its tag and each sender's counters in order, not the wall clock.
+  void authenticate_with(const FarmKey& key, bool from_log = false) {
+    seal_ = std::make_unique<MessageSeal>(key);
+    from_log_ = from_log;
+  }
 
   template <class Message>
   void publish(const std::string& channel, const Message& message) {
@@ -73,7 +78,8 @@ class LcmBus {
       long size = static_cast<long>(data.size());
       if (seal_) {
         SealRefusal why = SealRefusal::none;
-        size = seal_->open(channel, bytes, data.size(), why);
+        size = from_log_ ? seal_->open_logged(channel, bytes, data.size(), why)
+                         : seal_->open(channel, bytes, data.size(), why);
         if (size < 0) {
           ++refused_[static_cast<int>(why)];
           return;
@@ -132,6 +138,7 @@ class LcmBus {
   std::vector<std::unique_ptr<Holder>> holders_;
   std::mutex publish_mutex_;
   std::unique_ptr<MessageSeal> seal_;
+  bool from_log_ = false;  // authenticate_with()
   std::atomic<long> malformed_{0};
   std::array<std::atomic<long>, kSealRefusals> refused_{};
   // The inbox, filled by the reader thread.

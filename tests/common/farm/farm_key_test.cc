@@ -202,8 +202,8 @@ TEST(MessageSeal, ACaptureResentToANewReceiverIsRefused) {
   const auto captured = sender.seal("SDA_HEARTBEAT", some_message());
   SealRefusal why;
   EXPECT_GT(early.open("SDA_HEARTBEAT", captured.data(), captured.size(), why), 0);  // heard live
-  wait_for_the_clock_to_move();  // past the capture
-  MessageSeal late(key);                                      // started after the capture was made
+  wait_for_the_clock_to_move();                                                      // past the capture
+  MessageSeal late(key);  // started after the capture was made
   EXPECT_EQ(late.open("SDA_HEARTBEAT", captured.data(), captured.size(), why), -1);
   EXPECT_EQ(why, SealRefusal::before_start);
   const auto live = sender.seal("SDA_HEARTBEAT", some_message());  // what the sender says now still counts
@@ -266,6 +266,34 @@ TEST(MessageSeal, ACapturedMessageRepublishedOnABusIsCountedAndNeverDelivered) {
   EXPECT_EQ(bus.refused(SealRefusal::replayed), 1);
   EXPECT_EQ(bus.refused(SealRefusal::before_start), 1);
   EXPECT_EQ(bus.unauthenticated(), 2);
+}
+
+TEST(MessageSeal, ALogPlayedBackOnABusIsOpenedByItsTagsAndCounterOrderNotTheClock) {
+  // lcm-logplayer six minutes after the run: live, every message is refused as stale; read as a
+  // log (farm status --from-log), the farm's messages are delivered in their counters' order,
+  // and one spliced in again is still a replay.
+  const FarmKey key = generate_farm_key();
+  MessageSeal recorded(key, [] {
+    return std::chrono::duration_cast<std::chrono::microseconds>(
+               (std::chrono::system_clock::now() - std::chrono::minutes(6)).time_since_epoch())
+        .count();
+  });
+  const auto first = recorded.seal(kBoundChannel, some_message());
+  const auto second = recorded.seal(kBoundChannel, some_message());
+  for (bool from_log : {false, true}) {
+    SCOPED_TRACE(from_log ? "read as a log" : "live");
+    LcmBus bus("memq://");
+    bus.authenticate_with(key, from_log);
+    int delivered = 0;
+    bus.subscribe<bound_t>(kBoundChannel, [&](const bound_t&) { ++delivered; });
+    for (const auto* bytes : {&first, &second, &first}) bus.publish_bytes(kBoundChannel, *bytes);
+    for (const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+         delivered + bus.unauthenticated() < 3 && std::chrono::steady_clock::now() < deadline;)
+      bus.handle(50);
+    EXPECT_EQ(delivered, from_log ? 2 : 0);
+    EXPECT_EQ(bus.refused(SealRefusal::stale), from_log ? 0 : 3);
+    EXPECT_EQ(bus.refused(SealRefusal::replayed), from_log ? 1 : 0);
+  }
 }
 
 // The last round's flood took a worker to 762 MB: the inbox holds at most kInboxBytes, and
