@@ -497,6 +497,9 @@ class Search {
       ask_while_idle();
       while (jobs_.lanes_idle() && speculate()) {
       }
+      // With the lanes filled: the jobs in flight are those the simulators hold while it waits
+      // (a farm's heartbeat says so), not the fewer left just after an arrival.
+      report_progress();
       const auto on_arrival = [this](const Outcome& o) {
         if (auto placed = speculation_.arrived(o.job_id)) propose(placed->first, placed->second, o);
       };
@@ -506,7 +509,6 @@ class Search {
       // found every lane taken (one job time lost per level of block12's first sequence).
       while (jobs_.receive(0, on_arrival)) {
       }
-      report_progress();
     }
     return jobs_.take(job);
   }
