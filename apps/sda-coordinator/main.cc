@@ -106,11 +106,8 @@ int main(int argc, char** argv) {
     if (farm.work.key) std::cout << ", " << c.handshakes_refused << " CURVE handshakes refused";
     std::cout << "\n";
     if (bus.unauthenticated() || farm.work.key) {
-      std::cout << "control plane: " << bus.unauthenticated() << " messages without the farm key's tag ignored";
-      for (int r = 1; r < kSealRefusals; ++r)
-        if (const long n = bus.refused(static_cast<SealRefusal>(r)))
-          std::cout << (r == 1 ? " (" : "; ") << n << " " << to_string(static_cast<SealRefusal>(r));
-      std::cout << (bus.unauthenticated() ? ")\n" : "\n");
+      std::cout << "control plane: " << bus.unauthenticated() << " messages without the farm key's tag ignored"
+                << (bus.unauthenticated() ? " (" + bus.refusals_text() + ")" : std::string()) << "\n";
     }
     if (bus.overflowed())
       std::cout << "control plane: " << bus.overflowed() << " messages dropped with the inbox full (a flood)\n";

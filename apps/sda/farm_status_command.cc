@@ -32,16 +32,7 @@ void on_interrupt(int) { interrupted = true; }
 // " (68 messages refused: 68 sent more than a minute from now)", or "" when none was.
 std::string refusals(const LcmBus& bus) {
   if (bus.unauthenticated() == 0) return "";
-  std::string text = " (" + std::to_string(bus.unauthenticated()) + " messages refused:";
-  const char* separator = " ";
-  for (int r = 1; r < kSealRefusals; ++r) {
-    const auto why = static_cast<SealRefusal>(r);
-    if (const long n = bus.refused(why)) {
-      text += separator + std::to_string(n) + " " + std::string(to_string(why));
-      separator = ", ";
-    }
-  }
-  return text + ")";
+  return " (" + std::to_string(bus.unauthenticated()) + " messages refused: " + bus.refusals_text() + ")";
 }
 
 double seconds_now() {

@@ -110,4 +110,14 @@ long LcmBus::unauthenticated() const {
   return total;
 }
 
+std::string LcmBus::refusals_text() const {
+  std::string text;
+  for (int r = 1; r < kSealRefusals; ++r) {
+    const auto why = static_cast<SealRefusal>(r);
+    if (const long n = refused(why))
+      text += (text.empty() ? "" : ", ") + std::to_string(n) + " " + std::string(to_string(why));
+  }
+  return text;
+}
+
 }  // namespace sda

@@ -105,6 +105,9 @@ class LcmBus {
   // and by reason.
   long unauthenticated() const;
   long refused(SealRefusal why) const { return refused_[static_cast<int>(why)]; }
+  // Each reason with its count, for people: "68 sent more than a minute from now, 2 a replay";
+  // "" when nothing was refused.
+  std::string refusals_text() const;
   // Messages dropped because the inbox was full: a flood, or a caller that stopped handling.
   long overflowed() const { return overflowed_; }
   // Received messages thrown away by the test-only loss knob (SDA_TEST_LCM_DROP).

@@ -83,7 +83,7 @@ class Search {
     plan.tree = record_.take_tree();
     plan.tree_nodes_left_out = record_.left_out();
     plan.wall_time = elapsed();
-    plan.time_to_first_sequence = first_sequence_time_;
+    plan.time_to_first_sequence = improvements_.empty() ? -1 : improvements_.front().first;
     plan.improvements = improvements_;
     return plan;
   }
@@ -578,7 +578,6 @@ class Search {
 
   void record(const std::vector<int>& order, double cost, const std::vector<PlanStep>& steps) {
     if (!std::isfinite(cost)) return;
-    if (first_sequence_time_ < 0) first_sequence_time_ = elapsed();
     RankedSequence s{order, cost, steps};
     auto before = [](const RankedSequence& a, const RankedSequence& b) {
       return a.cost < b.cost || (a.cost == b.cost && a.order < b.order);
@@ -622,9 +621,8 @@ class Search {
   Speculation speculation_;
   SearchRecord record_;
   std::vector<RankedSequence> ranked_;
-  std::optional<PartialPlan> partial_;  // the best dead end so far (dead_end())
-  std::optional<PlanStatus> stop_;      // why the search stopped, once it has
-  double first_sequence_time_ = -1;
+  std::optional<PartialPlan> partial_;                   // the best dead end so far (dead_end())
+  std::optional<PlanStatus> stop_;                       // why the search stopped, once it has
   std::vector<std::pair<double, double>> improvements_;  // Plan::improvements
   double start_ = 0;
   std::vector<const Frame*> frames_;  // the expansions under way, root first
