@@ -33,7 +33,7 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
                 ? std::make_unique<LocalSimulator>(scene, both ? static_cast<const Simulator&>(*both) : *simulator,
                                                    simulator->settings())
                 : nullptr),
-      piles(vm.count("piles") > 0),
+      piles(flags.independent_piles),
       planner_flags(flags) {
   virtual_farm_settings(flags, 1);  // refuses bad values before any work
   if (piles && flags.virtual_workers > 0)
@@ -127,6 +127,8 @@ Plan plan_with(const PlanRun& run, const Simulator& simulator, PlannerSettings s
 Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
                const std::function<void(const PlanProgress&)>& progress, std::string& note) {
   note.clear();
+  if (run.piles && run.settings.horizon > 0)
+    throw UsageError("--piles and --depth do not go together: a lookahead's sequences are not whole orders to merge");
   const std::vector<std::vector<int>> piles =
       run.piles ? independent_piles(run.scene, root, run.simulator->settings(), LocalitySettings{}.margin)
                 : std::vector<std::vector<int>>{};

@@ -44,6 +44,9 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "(e.g. 0.01; 0: exact)")(
       "gap", po::value(&flags.gap)->default_value(0),
       "stop once the best sequence is within this fraction of the proven lower bound (0: prove the optimum)")(
+      "depth", po::value(&flags.depth)->default_value(0),
+      "look this many removals ahead, the rest priced at the bound: the best first removals of a "
+      "depth-limited search (0: whole orders)")(
       "time-limit", po::value(&flags.time_limit)->default_value(0),
       "[s] stop after this long with the best sequence so far and its proven gap (0: no limit); virtual seconds "
       "with --virtual-workers")(
@@ -55,7 +58,8 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "virtual-job-time", po::value(&flags.virtual_job_time)->default_value(0),
       "[s] every job takes this long on the virtual farm instead of its measured simulation time (0: measured)");
   if (independent_piles)
-    options.add_options()("piles", "plan independent piles apart and merge the plans, certified (docs/search.md)");
+    options.add_options()("piles", po::bool_switch(&flags.independent_piles),
+                          "plan independent piles apart and merge the plans, certified (docs/search.md)");
 }
 
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {
@@ -116,6 +120,8 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
     throw UsageError("--resolution must be a cost step in [0, 10], e.g. 0.01 (0: exact costs)");
   s.resolution = flags.resolution;
   if (flags.time_limit > 0) s.time_limit = flags.time_limit;
+  if (flags.depth < 0 || flags.depth > 999) throw UsageError("--depth must be in 0..999 (0: whole orders)");
+  s.horizon = flags.depth;
   return s;
 }
 

@@ -32,10 +32,14 @@ struct PlannerFlags {
   double gap = 0;
   double resolution = 0;
   double time_limit = 0;  // [s]; 0: none
+  int depth = 0;          // lookahead depth (PlannerSettings::horizon); 0: whole orders
   // A virtual farm (docs/scaling.md#the-virtual-farm): 0 runs on the real simulator threads.
   int virtual_workers = 0;
   double virtual_latency = 0.0004;  // [s] per job: the farm's measured round trip
   double virtual_job_time = 0;      // [s] > 0: every job takes this long instead of its measured time
+  // --piles: plan independent piles apart. Read from here, never from a variables map, where
+  // sda benchmark's --piles is a count.
+  bool independent_piles = false;
 };
 
 // The virtual farm the flags ask for, on `threads` real simulator threads; nullopt without

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> args(argv + 1, argv + argc);
   return cli::run_guarded("sda-coordinator", [&] {
-    if (vm.count("piles"))
+    if (flags.independent_piles)
       throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
     if (flags.engine == "both")
       throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");

@@ -67,12 +67,12 @@ std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settle
                                        int workers, ExecutionSettings settings, std::uint64_t seed, bool reuse) {
   const SamplingSimulator sampling(run.engine());
   settings.interrupt = &stop_on_signals();
-  PlannerSettings planner_settings = run.settings;
+  const PolicyChoice choice = policy_from_flag(policy);
+  PlannerSettings planner_settings = with_policy_depth(run.settings, choice);
   planner_settings.interrupt = settings.interrupt;  // sda's searches stop at once too
   const std::unique_ptr<JobDispatcher> dispatcher =
       simulator_farm(sampling, workers, run.planner_flags, planner_settings);
-  const auto chosen =
-      make_policy(policy_from_flag(policy), {&run.scene, dispatcher.get(), planner_settings, seed, reuse});
+  const auto chosen = make_policy(choice.kind, {&run.scene, dispatcher.get(), planner_settings, seed, reuse});
   const Execution e = execute(run.scene, settled.child, *run.simulator, *chosen, settings);
   if (e.interrupted) return std::nullopt;
   BenchmarkRun r;

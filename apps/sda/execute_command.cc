@@ -78,15 +78,15 @@ int execute_command(const std::vector<std::string>& args) {
   }
   return run_guarded("sda execute", [&] {
     PlanRun run(vm["scene"].as<std::string>(), vm, flags);
-    if (vm.count("piles")) throw UsageError("--piles runs in sda plan only");
-    const PolicyKind kind = policy_from_flag(policy);
+    if (flags.independent_piles) throw UsageError("--piles runs in sda plan only");
+    const PolicyChoice choice = policy_from_flag(policy);
     const ExecutionSettings settings = execution_settings(run, noise, replan, flags.seed);
     const Outcome settled = run.settle_root();
     const SamplingSimulator sampling(run.engine());
-    PlannerSettings planner_settings = run.settings;
+    PlannerSettings planner_settings = with_policy_depth(run.settings, choice);
     const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(sampling, workers, flags, planner_settings);
     PolicyContext context{&run.scene, dispatcher.get(), planner_settings, flags.seed, !vm.count("no-reuse")};
-    const auto chosen = make_policy(kind, context);
+    const auto chosen = make_policy(choice.kind, context);
     std::cerr << "executing " << run.scene.name << ": " << run.scene.objects.size() << " objects, policy " << policy
               << ", perception noise " << noise << ", replan " << replan << ", " << run.engine_name() << "\n";
     int step = 0;

@@ -124,7 +124,7 @@ int experiment_command(const std::vector<std::string>& args) {
     return kExitError;
   }
   return run_guarded("sda experiment", [&] {
-    if (vm.count("piles")) throw UsageError("--piles runs in sda plan only");
+    if (flags.independent_piles) throw UsageError("--piles runs in sda plan only");
     // Every scene loads, and the flags are valid for each, before any work starts.
     std::vector<std::unique_ptr<PlanRun>> setups;
     refuse_virtual_farm(flags, "sda experiment");

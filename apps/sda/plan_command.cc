@@ -119,13 +119,18 @@ int plan_command(const std::vector<std::string>& args) {
     if (!html.empty()) run.settings.record_trajectories = true;
     run.settings.interrupt = &stop_on_signals();
     const Outcome settled = run.settle_root();
-    if (const PolicyKind kind = policy_from_flag(policy); kind != PolicyKind::sda)
-      return plan_with_policy(run, kind, settled, workers, command_line("sda plan", args), {report, html});
+    const PolicyChoice choice = policy_from_flag(policy);
+    if (choice.kind != PolicyKind::sda)
+      return plan_with_policy(run, choice.kind, settled, workers, command_line("sda plan", args), {report, html});
+    run.settings = with_policy_depth(run.settings, choice);
     const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
     if (!vm.count("quiet"))
       std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
                 << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"
                 << (workers > 1 ? "s" : "") << "\n";
+    if (!vm.count("quiet") && run.settings.horizon > 0)
+      std::cerr << "lookahead " << run.settings.horizon << " removals deep: a sequence is its first "
+                << run.settings.horizon << " removals, the rest priced at the bound\n";
     std::string piles_note;
     const Plan plan = plan_root(run, settled.child, workers, live ? show_progress : nullptr, piles_note);
     if (live) std::fprintf(stderr, "\n");

@@ -133,7 +133,10 @@ class Search final : public Policy {
     for (int object : perceived.objects)
       if (std::find(d.preference.begin(), d.preference.end(), object) == d.preference.end())
         d.preference.push_back(object);
-    if (d.order.empty()) d.order = d.preference;
+    // A lookahead (PlannerSettings::horizon) plans its first removals only: the rest follow
+    // the preference.
+    for (int object : d.preference)
+      if (std::find(d.order.begin(), d.order.end(), object) == d.order.end()) d.order.push_back(object);
     for (auto& k : used)
       if (known_.size() < kKeptOutcomes) known_.push_back(std::move(k));
     d.planning_time = now(context_.settings) - start;

@@ -243,6 +243,7 @@ void print_plan_summary(const Scene& scene, const PlannerSettings& settings, con
   if (s.other_failure) row(" - unstable or diverged", s.other_failure);
   if (s.unexplored) row("not reached (search stopped)", s.unexplored);
   if (s.by_piles) row("interleavings of independent piles", s.by_piles);
+  if (s.beyond_horizon) row("beyond the lookahead depth, priced at the bound", s.beyond_horizon);
   std::snprintf(line, sizeof line, "  kept nodes with %s > %g: %lld (%.1f%%)\n",
                 std::string(to_string(settings.cost)).c_str(), settings.threshold,
                 static_cast<long long>(s.significant), percent(s.significant, s.full_tree));

@@ -27,6 +27,7 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s) {
           {"unstable_or_diverged", s.other_failure},
           {"unexplored", s.unexplored},
           {"by_piles", s.by_piles},
+          {"beyond_horizon", s.beyond_horizon},
           {"significant_movement", s.significant},
           {"simulations_run", s.simulations_run},
           {"simulations_unnecessary", s.simulations_unnecessary},

@@ -396,6 +396,7 @@ class Search {
   void propose(const SearchNode& parent, int active, const Outcome& outcome) {
     if (settings_.mode != SearchMode::best || outcome.status != OutcomeStatus::ok) return;
     if (outcome.child.objects.size() < 2) return;  // one object left or none: nothing to simulate below it
+    if (settings_.horizon > 0 && static_cast<int>(parent.removed.size()) + 1 >= settings_.horizon) return;
     SearchNode node;
     node.configuration = outcome.child;
     node.cost = on_grid(parent.cost + step_cost(outcome));
@@ -551,6 +552,9 @@ class Search {
     child.steps.push_back({c.active, step, true, c.outcome});
     if (left == 0) {  // the rest fell out with it
       record(child.removed, child.cost, child.steps);
+    } else if (at_horizon(child) && left > 1) {  // a lookahead's leaf: the rest at its bound
+      record_.pruned(reused, full_tree_size(static_cast<int>(left)) - 1, "horizon");
+      record(child.removed, child.cost + lower_bound(left), child.steps);
     } else if (left == 1) {
       const int last = child.configuration.objects.front();
       child.removed.push_back(last);
@@ -561,6 +565,10 @@ class Search {
       return expand(child);
     }
     return true;
+  }
+
+  bool at_horizon(const SearchNode& node) const {
+    return settings_.horizon > 0 && static_cast<int>(node.removed.size()) >= settings_.horizon;
   }
 
   void reached(const SearchNode& parent, int active, const std::string& outcome, double cost) {

@@ -67,6 +67,10 @@ struct PlannerSettings {
   // the order there; finite prices the fall and leaves the object out of the pile below.
   DropPolicy drops = DropPolicy::infinite;
   SpeculationOrder speculation = SpeculationOrder::visit;
+  // Lookahead depth: a node this many removals below the root is a leaf, the rest of its
+  // removals priced at the admissible bound, so that the "sequences" ranked are the best first
+  // `horizon` removals (what a depth-limited lookahead decides). 0: whole orders.
+  int horizon = 0;
   // Termination. The search stops when the best sequence is within `gap` of the proven lower
   // bound ((best − bound) / best ≤ gap; 0 proves the optimum), after `time_limit` seconds, or
   // once *interrupt (borrowed, may be null) is true. The gap speaks of the best sequence only.

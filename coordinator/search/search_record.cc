@@ -20,6 +20,7 @@ void SearchRecord::pruned(bool under_reused, std::int64_t nodes, std::string_vie
                         : reason == "out_of_workspace" ? s.out_of_workspace
                         : reason == "gripper_blocked"  ? s.gripper_blocked
                         : reason == "planning_failure" ? s.planning_failure
+                        : reason == "horizon"          ? s.beyond_horizon
                                                        : s.other_failure;
   count = saturating_add(count, nodes);
 }

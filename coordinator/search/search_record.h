@@ -21,7 +21,8 @@ class SearchRecord {
 
   // A node reached: `path` from the root, what came of it, and its step's cost.
   void reached(std::vector<int> path, std::string outcome, double cost);
-  // `nodes` nodes not simulated, cut for `reason` ("bound" or a failure status); under a node
+  // `nodes` nodes not simulated, cut for `reason` ("bound", "horizon" or a failure
+  // status); under a node
   // whose outcome came from the cache they are counted as known.
   void pruned(bool under_reused, std::int64_t nodes, std::string_view reason);
 

@@ -29,6 +29,7 @@ struct SearchStatistics {
   std::int64_t other_failure = 0;     // under a node that could not settle or diverged
   std::int64_t unexplored = 0;        // not reached: the search stopped before (gap, time, interrupt)
   std::int64_t by_piles = 0;          // interleavings of independent piles: their costs follow from the piles'
+  std::int64_t beyond_horizon = 0;    // below a node at the lookahead depth (--depth): priced at the bound
   // For reference: simulated nodes the search kept (not failed, not cut by the bound) whose
   // cost is above the threshold.
   std::int64_t significant = 0;
@@ -50,7 +51,7 @@ struct SearchStatistics {
     return known_subtree + bound + active_moved + out_of_workspace + planning_failure + gripper_blocked +
            other_failure;
   }
-  std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored + by_piles; }
+  std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored + by_piles + beyond_horizon; }
 };
 
 }  // namespace sda

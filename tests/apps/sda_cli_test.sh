@@ -146,7 +146,10 @@ expect generate-wrote-nothing 1 "" -- test -e "$gen/x.yaml"
 expect settle 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/settled.yaml"
 expect plan-policy-greedy 0 "greedy sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy greedy --engine mujoco
 expect plan-policy-top-first 0 "top-first sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco
-expect plan-bad-policy 2 "--policy must be sda, greedy, top-first, front-first or random, not 'lucky'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy lucky
+expect plan-bad-policy 2 "--policy must be sda, sda-depthN \(N from 1 to 999\), greedy, top-first, front-first or random, not 'lucky'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy lucky
+expect plan-bad-policy-depth 2 "not 'sda-depth0'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy sda-depth0
+expect plan-bad-depth 2 "--depth must be in 0..999" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --depth -1
+expect plan-depth-with-piles 2 "--piles and --depth do not go together" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --piles --depth 2
 expect plan-bad-resolution 2 "--resolution must be a cost step" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --resolution -1
 expect execute-top-first 0 "emptied: excess damage 0.0[0-9]*, 0 events" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco --seed 2 --report "$gen/run.json"
 expect execute-report 0 '"tipped": \[\]' -- cat "$gen/run.json"
@@ -154,6 +157,8 @@ expect execute-sda-open-loop 0 "^emptied" -- "$sda" execute "$root/scenes/exampl
 expect execute-bad-noise 2 "--perception-noise: " -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --perception-noise 3
 expect execute-bad-replan 2 "--replan must be always or never, not 'sometimes'" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --replan sometimes
 expect benchmark 0 "\| greedy \| 2 \|" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench"
+# On a virtual farm, with sda's lookahead: the benchmark's own --piles (a count) is not sda plan's.
+expect benchmark-virtual-farm 0 "\| sda-depth2 \| 1 \|" -- "$sda" benchmark --piles 1 --objects 3 --policies sda-depth2,greedy --virtual-workers 4 --time-limit 2 --out "$gen/bench-virtual"
 expect benchmark-files 0 "" -- test -s "$gen/bench/damage.svg" -a -s "$gen/bench/summary.csv" -a -s "$gen/bench/runs.csv" -a -s "$gen/bench/piles/pile_002.yaml"
 # A benchmark stopped after its third run continues with the fourth, keeping the three.
 head -n 4 "$gen/bench/runs.csv" > "$gen/bench/runs.kept" && mv "$gen/bench/runs.kept" "$gen/bench/runs.csv"
@@ -183,6 +188,6 @@ fi
 expect benchmark-interrupted-resumes 0 "\| greedy \| 6 \|" -- "$sda" benchmark --piles 6 --objects 3-4 --policies greedy,top-first --out "$gen/stopped" --resume
 expect benchmark-shelf 0 "\| greedy \| 1 \|" -- "$sda" benchmark --kind shelf --piles 1 --objects 3 --policies greedy --out "$gen/shelf-bench"
 expect benchmark-bad-objects 2 "--objects must be N or A-B" -- "$sda" benchmark --objects 6to10 --out "$gen/bench2"
-expect benchmark-bad-policy 2 "--policy must be sda, greedy" -- "$sda" benchmark --policies sda,psychic --out "$gen/bench2"
+expect benchmark-bad-policy 2 "--policy must be sda, sda-depthN" -- "$sda" benchmark --policies sda,psychic --out "$gen/bench2"
 rm -rf "$gen"
 [ "$failures" -eq 0 ] || exit 1

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -204,6 +205,90 @@ TEST(Planner, WithFiniteDropsBothModesFindTheExhaustiveTopThree) {
   // The instances exercise what they test: orders with falls rank, some ending in one.
   EXPECT_GT(plans_with_drops, 200);
   EXPECT_GT(emptied_by_a_drop, 20);
+}
+
+// A lookahead of `depth` removals, enumerated: every prefix of that many steps (or fewer, where
+// the pile is empty or one object is left, which is then taken last), priced at its steps'
+// costs plus `rest_bound(k)` for the k objects it leaves.
+void enumerate_prefixes(const Simulator& sim, CostKind kind, const Configuration& c, double cost,
+                        std::vector<int> order, int depth, DropPolicy drops,
+                        const std::function<double(std::size_t)>& rest_bound, std::vector<Ranked>& out) {
+  if (c.objects.size() <= 1) {
+    if (!c.objects.empty()) order.push_back(c.objects[0]);
+    out.push_back({cost, order});
+    return;
+  }
+  if (static_cast<int>(order.size()) == depth) {
+    out.push_back({cost + rest_bound(c.objects.size()), order});
+    return;
+  }
+  for (int active : c.objects) {
+    Job job;
+    job.configuration = c;
+    job.active = active;
+    job.cost = kind;
+    job.drops = drops;
+    const Outcome o = sim.simulate(job);
+    if (has_infinite_cost(o.status)) continue;
+    std::vector<int> next = order;
+    next.push_back(active);
+    enumerate_prefixes(sim, kind, o.child, cost + o.cost(kind), next, depth, drops, rest_bound, out);
+  }
+}
+
+// --depth d: the search ranks the first d removals, the rest at the admissible bound (k − 1 for
+// k objects left under a volume cost in mode best; 0 otherwise), exactly as enumerating every
+// prefix of d steps ranks them; with d at least the pile's size it is the whole search.
+TEST(Planner, ALookaheadRanksTheExhaustiveBestPrefixesOfItsDepth) {
+  int cut_at_the_horizon = 0;
+  for (int instance = 0; instance < 120; ++instance) {
+    const int n = 3 + instance % 4;
+    const int depth = 1 + instance % 3;
+    const CostKind kind = instance % 4 == 3 ? CostKind::path_length : CostKind::weighted_swept_volume;
+    const DropPolicy drops = instance % 2 ? DropPolicy::finite : DropPolicy::infinite;
+    const SyntheticSimulator sim(9000 + instance, 0.3);
+    const Configuration root = synthetic_configuration(n);
+    for (SearchMode mode : {SearchMode::paper, SearchMode::best}) {
+      const bool volume_bound = mode == SearchMode::best && is_volume_cost(kind);
+      const auto rest_bound = [&](std::size_t k) { return volume_bound && k > 0 ? k - 1.0 : 0.0; };
+      std::vector<Ranked> expected;
+      enumerate_prefixes(sim, kind, root, 0, {}, depth, drops, rest_bound, expected);
+      std::sort(expected.begin(), expected.end());
+      if (expected.size() > 2) expected.resize(2);
+      PlannerSettings settings;
+      settings.mode = mode;
+      settings.cost = kind;
+      settings.drops = drops;
+      settings.horizon = depth;
+      const Plan plan = plan_with(sim, root, settings, 1 + instance % 2);
+      SCOPED_TRACE("instance " + std::to_string(instance) + " depth " + std::to_string(depth) + " mode " +
+                   std::string(to_string(mode)));
+      ASSERT_EQ(plan.ranked.size(), expected.size());
+      for (std::size_t r = 0; r < expected.size(); ++r) {
+        EXPECT_EQ(plan.ranked[r].order, expected[r].order);
+        EXPECT_DOUBLE_EQ(plan.ranked[r].cost, expected[r].cost);
+      }
+      expect_adds_up(plan.statistics, n);
+      cut_at_the_horizon += plan.statistics.beyond_horizon > 0;
+    }
+  }
+  EXPECT_GT(cut_at_the_horizon, 100);  // the instances reach the horizon, and count what is below it
+}
+
+TEST(Planner, ALookaheadAsDeepAsThePileIsTheWholeSearch) {
+  for (int instance = 0; instance < 40; ++instance) {
+    const int n = 3 + instance % 4;
+    const SyntheticSimulator sim(9500 + instance, 0.3);
+    const Configuration root = synthetic_configuration(n);
+    PlannerSettings whole;
+    whole.drops = DropPolicy::finite;
+    PlannerSettings deep = whole;
+    deep.horizon = n;
+    SCOPED_TRACE("instance " + std::to_string(instance));
+    const Plan a = plan_with(sim, root, whole, 1), b = plan_with(sim, root, deep, 1);
+    expect_same_ranking(b, a);
+    EXPECT_EQ(b.statistics.beyond_horizon, 0);
+  }
 }
 
 TEST(Planner, RobustPlanningFindsTheExhaustiveTopTwoOfTheSampleMeans) {
