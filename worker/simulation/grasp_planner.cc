@@ -89,6 +89,11 @@ class CandidateBuilder {
 
     plan.path = GripperPath(start);
     const double speed = scene_.gripper.speed, min_time = settings_.min_segment_time;
+    // Through free space fast, as the way out does: until clear_margin from the nearest object
+    // the paddle could meet on its way in; from there at the gripper's speed.
+    const double near = near_distance(plan, approach) + paddle.size.x() / 2 + settings_.standoff + settings_.clear_margin;
+    if (near < clear + paddle.size.x() / 2 + settings_.standoff)
+      plan.path.move_to(plan.grasp_position + approach * near, settings_.free_space_speed, min_time);
     plan.grasp_time = plan.path.move_to(plan.grasp_position, speed, min_time);
     plan.path.move_to(lifted, speed, min_time);
     plan.release_time = plan.path.move_to(lifted + out * slow, speed, min_time);
@@ -191,6 +196,27 @@ class CandidateBuilder {
       best = std::min(best, need);
     }
     return best;
+  }
+
+  // How far out along the approach, from the grasp position, the furthest object the paddle
+  // could meet on its way in reaches: the objects whose extent across the approach comes within
+  // clear_margin of the paddle's at the grasp (0 when none does).
+  double near_distance(const GraspPlan& plan, const Eigen::Vector3d& approach) const {
+    const Eigen::Vector3d along = approach.normalized();
+    const Eigen::AlignedBox3d paddle = placed(paddle_hull_, paddle_pose(plan, plan.grasp_position)).bounds;
+    double near = 0;
+    for (std::size_t i = 0; i < config_.objects.size(); ++i) {
+      if (config_.objects[i] == active_) continue;
+      const Eigen::AlignedBox3d& other = hulls_[i].bounds;
+      bool in_corridor = true;  // overlapping on every axis the approach does not run along
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(along[k]) < 0.5 && (other.min()[k] > paddle.max()[k] + settings_.clear_margin ||
+                                         other.max()[k] < paddle.min()[k] - settings_.clear_margin))
+          in_corridor = false;
+      if (!in_corridor) continue;
+      for (const auto& v : hulls_[i].vertices) near = std::max(near, (v - plan.grasp_position).dot(along));
+    }
+    return near;
   }
 
   // How far along `out` the active object, shifted by `offset`, must travel until it is

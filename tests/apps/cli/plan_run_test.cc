@@ -11,6 +11,7 @@
 namespace sda::cli {
 namespace {
 
+using ::testing::AnyOf;
 using ::testing::HasSubstr;
 
 TEST(PlanRoot, PilesThatASimulationJoinsArePlannedWholeAndTheNoteSaysWhy) {
@@ -32,8 +33,12 @@ TEST(PlanRoot, PilesThatASimulationJoinsArePlannedWholeAndTheNoteSaysWhy) {
     std::string note;
     const Plan plan = plan_root(run, settled.child, 2, {}, note);
     EXPECT_THAT(note, HasSubstr("piles: planned whole, since"));
-    EXPECT_THAT(note,
-                HasSubstr(drops == "infinite" ? "within reach of 'cube'" : "made 'panel' fall out of the workspace"));
+    // With finite drops the panel, dragged towards the cube, may be seen within its reach before
+    // it falls: either breaks the certificate, and the note names the one met first.
+    if (drops == "infinite")
+      EXPECT_THAT(note, HasSubstr("within reach of 'cube'"));
+    else
+      EXPECT_THAT(note, AnyOf(HasSubstr("within reach of 'cube'"), HasSubstr("made 'panel' fall out of the workspace")));
     EXPECT_TRUE(plan.piles.empty()) << "planned by piles after all";
     ASSERT_FALSE(plan.ranked.empty());
     std::size_t fell = 0;

@@ -11,6 +11,7 @@
 #include "common/search/thread_pool_dispatcher.h"
 #include "coordinator/search/pile_merge.h"
 #include "coordinator/search/planner.h"
+#include "tests/doubles/settles_as_given.h"
 #include "tests/worker/simulation/locality_scenes.h"
 #include "worker/simbody/simbody_simulator.h"
 
@@ -111,6 +112,39 @@ TEST(IndependentPiles, ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate)
   pile.simulate(job);
   EXPECT_FALSE(pile.independent());
   EXPECT_NE(pile.breach().find("moved 'panel' within reach of 'cube'"), std::string::npos) << pile.breach();
+}
+
+// A test double, not physics: every removal makes the panel fall out of the workspace, as a
+// step with finite drops may (Job::drops). Where it went is not followed, so the pile
+// simulator cannot vouch for the other pile, and says so by that reason.
+class PanelFallsOut final : public SettlesAsGiven {
+ public:
+  explicit PanelFallsOut(const Scene& scene) : panel_(scene.object_index("panel")) {}
+  Outcome simulate(const Job& job) const override {
+    Outcome o = removed(job);
+    o.child = without(o.child, panel_);
+    o.dropped.push_back({panel_, 0.3, 1.5});
+    return o;
+  }
+
+ private:
+  int panel_;
+};
+
+TEST(IndependentPiles, AnObjectThatFallsOutBreaksTheCertificate) {
+  const Scene scene = panel_dragged_past_a_cube(0.33);
+  const PanelFallsOut falls(scene);
+  const Configuration root = perceived_configuration(scene);
+  const int cube = scene.object_index("cube");
+  const PileSimulator pile(scene, falls, restricted(root, {cube}));
+  Job job;
+  job.configuration = restricted(root, {scene.object_index("box"), scene.object_index("panel")});
+  job.active = scene.object_index("box");
+  EXPECT_TRUE(pile.independent());
+  pile.simulate(job);
+  EXPECT_FALSE(pile.independent());
+  EXPECT_NE(pile.breach().find("removing 'box' made 'panel' fall out of the workspace"), std::string::npos)
+      << pile.breach();
 }
 
 }  // namespace
