@@ -63,11 +63,11 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
 }
 
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {
-  if (flags.search != "best" && flags.search != "paper")
-    throw UsageError("--search must be best or paper, not '" + flags.search + "'");
+  const std::optional<SearchMode> mode = parse_search_mode(flags.search);
+  if (!mode) throw UsageError("--search must be best or paper, not '" + flags.search + "'");
   if (flags.top_k < 1) throw UsageError("--top-k must be at least 1");
   PlannerSettings s;
-  s.mode = flags.search == "paper" ? SearchMode::paper : SearchMode::best;
+  s.mode = *mode;
   s.cost = scene.planner.cost;
   if (vm.count("cost")) {
     const auto kind = parse_cost_kind(flags.cost);

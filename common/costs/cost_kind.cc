@@ -1,26 +1,20 @@
 #include "common/costs/cost_kind.h"
 
+#include "common/util/enum_names.h"
+
 namespace sda {
+namespace {
 
-std::string_view to_string(CostKind kind) {
-  switch (kind) {
-    case CostKind::pose_shift:
-      return "pose_shift";
-    case CostKind::path_length:
-      return "path_length";
-    case CostKind::swept_volume:
-      return "swept_volume";
-    case CostKind::weighted_swept_volume:
-      return "weighted_swept_volume";
-  }
-  return "?";
-}
+constexpr EnumNames<CostKind, 4> kNames{{{CostKind::pose_shift, "pose_shift"},
+                                         {CostKind::path_length, "path_length"},
+                                         {CostKind::swept_volume, "swept_volume"},
+                                         {CostKind::weighted_swept_volume, "weighted_swept_volume"}}};
 
-std::optional<CostKind> parse_cost_kind(std::string_view name) {
-  for (CostKind k : kAllCostKinds)
-    if (to_string(k) == name) return k;
-  return std::nullopt;
-}
+}  // namespace
+
+std::string_view to_string(CostKind kind) { return name_of(kNames, kind); }
+
+std::optional<CostKind> parse_cost_kind(std::string_view name) { return parse_name(kNames, name); }
 
 bool is_volume_cost(CostKind kind) { return kind == CostKind::swept_volume || kind == CostKind::weighted_swept_volume; }
 

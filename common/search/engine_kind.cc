@@ -1,21 +1,16 @@
 #include "common/search/engine_kind.h"
 
+#include "common/util/enum_names.h"
+
 namespace sda {
+namespace {
 
-std::string_view to_string(EngineKind engine) {
-  switch (engine) {
-    case EngineKind::simbody:
-      return "simbody";
-    case EngineKind::mujoco:
-      return "mujoco";
-  }
-  return "?";
-}
+constexpr EnumNames<EngineKind, 2> kNames{{{EngineKind::simbody, "simbody"}, {EngineKind::mujoco, "mujoco"}}};
 
-std::optional<EngineKind> parse_engine_kind(std::string_view name) {
-  for (EngineKind e : kAllEngineKinds)
-    if (to_string(e) == name) return e;
-  return std::nullopt;
-}
+}  // namespace
+
+std::string_view to_string(EngineKind engine) { return name_of(kNames, engine); }
+
+std::optional<EngineKind> parse_engine_kind(std::string_view name) { return parse_name(kNames, name); }
 
 }  // namespace sda

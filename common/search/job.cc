@@ -2,29 +2,24 @@
 
 #include <algorithm>
 
-namespace sda {
+#include "common/util/enum_names.h"
 
-std::string_view to_string(OutcomeStatus status) {
-  switch (status) {
-    case OutcomeStatus::ok:
-      return "ok";
-    case OutcomeStatus::exceeds_budget:
-      return "exceeds_budget";
-    case OutcomeStatus::active_moved:
-      return "active_moved";
-    case OutcomeStatus::out_of_workspace:
-      return "out_of_workspace";
-    case OutcomeStatus::planning_failure:
-      return "planning_failure";
-    case OutcomeStatus::unstable_start:
-      return "unstable_start";
-    case OutcomeStatus::simulation_failed:
-      return "simulation_failed";
-    case OutcomeStatus::gripper_blocked:
-      return "gripper_blocked";
-  }
-  return "?";
-}
+namespace sda {
+namespace {
+
+constexpr EnumNames<OutcomeStatus, 8> kStatusNames{{{OutcomeStatus::ok, "ok"},
+                                                    {OutcomeStatus::exceeds_budget, "exceeds_budget"},
+                                                    {OutcomeStatus::active_moved, "active_moved"},
+                                                    {OutcomeStatus::out_of_workspace, "out_of_workspace"},
+                                                    {OutcomeStatus::planning_failure, "planning_failure"},
+                                                    {OutcomeStatus::unstable_start, "unstable_start"},
+                                                    {OutcomeStatus::simulation_failed, "simulation_failed"},
+                                                    {OutcomeStatus::gripper_blocked, "gripper_blocked"}}};
+constexpr EnumNames<DropPolicy, 2> kDropNames{{{DropPolicy::finite, "finite"}, {DropPolicy::infinite, "infinite"}}};
+
+}  // namespace
+
+std::string_view to_string(OutcomeStatus status) { return name_of(kStatusNames, status); }
 
 Configuration merged(const Configuration& a, const Configuration& b) {
   Configuration m;
@@ -80,13 +75,9 @@ double Outcome::drop_cost() const {
   return sum;
 }
 
-std::string_view to_string(DropPolicy policy) { return policy == DropPolicy::finite ? "finite" : "infinite"; }
+std::string_view to_string(DropPolicy policy) { return name_of(kDropNames, policy); }
 
-std::optional<DropPolicy> parse_drop_policy(std::string_view name) {
-  if (name == "finite") return DropPolicy::finite;
-  if (name == "infinite") return DropPolicy::infinite;
-  return std::nullopt;
-}
+std::optional<DropPolicy> parse_drop_policy(std::string_view name) { return parse_name(kDropNames, name); }
 
 Outcome failed_outcome(const Job& job, const std::string& why) {
   Outcome out;

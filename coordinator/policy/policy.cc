@@ -5,12 +5,19 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/util/enum_names.h"
 #include "coordinator/search/heuristic_orders.h"
 #include "coordinator/policy/removals.h"
 #include "coordinator/policy/rollout.h"
 
 namespace sda {
 namespace {
+
+constexpr EnumNames<PolicyKind, 5> kPolicyNames{{{PolicyKind::sda, "sda"},
+                                                 {PolicyKind::greedy, "greedy"},
+                                                 {PolicyKind::top_first, "top-first"},
+                                                 {PolicyKind::front_first, "front-first"},
+                                                 {PolicyKind::random, "random"}}};
 
 // [s] on the settings' clock (a virtual farm's: planning times in virtual seconds), else the steady clock.
 double now(const PlannerSettings& settings) {
@@ -158,28 +165,9 @@ class Search final : public Policy {
 
 }  // namespace
 
-std::string_view to_string(PolicyKind kind) {
-  switch (kind) {
-    case PolicyKind::sda:
-      return "sda";
-    case PolicyKind::greedy:
-      return "greedy";
-    case PolicyKind::top_first:
-      return "top-first";
-    case PolicyKind::front_first:
-      return "front-first";
-    case PolicyKind::random:
-      return "random";
-  }
-  return "?";
-}
+std::string_view to_string(PolicyKind kind) { return name_of(kPolicyNames, kind); }
 
-std::optional<PolicyKind> parse_policy_kind(std::string_view name) {
-  for (PolicyKind k :
-       {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first, PolicyKind::random})
-    if (name == to_string(k)) return k;
-  return std::nullopt;
-}
+std::optional<PolicyKind> parse_policy_kind(std::string_view name) { return parse_name(kPolicyNames, name); }
 
 std::unique_ptr<Policy> make_policy(PolicyKind kind, const PolicyContext& context) {
   if (!context.scene) throw std::invalid_argument("a policy needs its scene");

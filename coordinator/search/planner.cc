@@ -3,25 +3,26 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/util/enum_names.h"
 #include "coordinator/search/branch_and_bound.h"
 
 namespace sda {
 
-std::string_view to_string(SearchMode mode) { return mode == SearchMode::paper ? "paper" : "best"; }
+namespace {
 
-std::string_view to_string(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::optimal:
-      return "optimal";
-    case PlanStatus::gap_reached:
-      return "gap_reached";
-    case PlanStatus::time_limit:
-      return "time_limit";
-    case PlanStatus::interrupted:
-      return "interrupted";
-  }
-  return "?";
-}
+constexpr EnumNames<SearchMode, 2> kModeNames{{{SearchMode::paper, "paper"}, {SearchMode::best, "best"}}};
+constexpr EnumNames<PlanStatus, 4> kStatusNames{{{PlanStatus::optimal, "optimal"},
+                                                 {PlanStatus::gap_reached, "gap_reached"},
+                                                 {PlanStatus::time_limit, "time_limit"},
+                                                 {PlanStatus::interrupted, "interrupted"}}};
+
+}  // namespace
+
+std::string_view to_string(SearchMode mode) { return name_of(kModeNames, mode); }
+
+std::optional<SearchMode> parse_search_mode(std::string_view name) { return parse_name(kModeNames, name); }
+
+std::string_view to_string(PlanStatus status) { return name_of(kStatusNames, status); }
 
 double Plan::gap() const {
   if (ranked.empty()) return std::numeric_limits<double>::infinity();

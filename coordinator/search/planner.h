@@ -33,6 +33,7 @@ enum class SearchMode {
 };
 
 std::string_view to_string(SearchMode mode);
+std::optional<SearchMode> parse_search_mode(std::string_view name);  // "paper", "best"
 
 // Why a search stopped, as OMPL's PlannerStatus or a MIP solver's status says it.
 enum class PlanStatus {

@@ -11,7 +11,7 @@ sda_add_test(common_test
 
 # Robust planning's sampling, over a synthetic simulator: no physics engine.
 sda_add_test(common_search_test
-  SOURCES search/sampling_simulator_test.cc search/virtual_farm_dispatcher_test.cc
+  SOURCES search/sampling_simulator_test.cc search/virtual_farm_dispatcher_test.cc util/enum_names_test.cc
   LIBS sda::common_search
   LABELS common fast)
 

@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <array>
 
+#include "common/util/enum_names.h"
+
 namespace sda {
 namespace {
+
+constexpr EnumNames<Product, 3> kProductNames{{{Product::carton, "carton"}, {Product::can, "can"}, {Product::box, "box"}}};
+constexpr EnumNames<Product, 3> kProductPlurals{
+    {{Product::carton, "cartons"}, {Product::can, "cans"}, {Product::box, "boxes"}}};
 
 // Outer sizes of common shipping cartons (FEFCO 0201 stock sizes, metres).
 constexpr std::array<std::array<double, 3>, 6> kCartons{{
@@ -36,23 +42,11 @@ const auto& pick(const Table& table, SeededRandom& random) {
 
 }  // namespace
 
-std::string_view to_string(Product product) {
-  switch (product) {
-    case Product::carton:
-      return "carton";
-    case Product::can:
-      return "can";
-    case Product::box:
-      return "box";
-  }
-  return "?";
-}
+std::string_view to_string(Product product) { return name_of(kProductNames, product); }
 
 std::optional<Product> parse_product(std::string_view name) {
-  if (name == "carton" || name == "cartons") return Product::carton;
-  if (name == "can" || name == "cans") return Product::can;
-  if (name == "box" || name == "boxes") return Product::box;
-  return std::nullopt;
+  if (const auto p = parse_name(kProductNames, name)) return p;
+  return parse_name(kProductPlurals, name);  // --mix cartons,cans
 }
 
 SceneObject draw_product(Product product, SeededRandom& random, const std::string& name) {

@@ -18,6 +18,13 @@ namespace {
 
 Scene paper_scene1() { return load_scene(std::string(SDA_SOURCE_DIR) + "/scenes/logistics/scene1.yaml"); }
 
+TEST(Policies, EveryPolicyReadsItsNameBothWays) {
+  for (PolicyKind k :
+       {PolicyKind::sda, PolicyKind::greedy, PolicyKind::top_first, PolicyKind::front_first, PolicyKind::random})
+    EXPECT_EQ(parse_policy_kind(to_string(k)), k) << to_string(k);
+  EXPECT_EQ(parse_policy_kind("top_first"), std::nullopt);  // the command line's names only
+}
+
 TEST(RulesOfThumb, TopFirstTakesTheTallCartonsFirst) {
   // Cartons 0 and 1 are 0.45 m tall, 2 and 3 0.25 m: the tall ones' tops are highest.
   const Scene scene = paper_scene1();

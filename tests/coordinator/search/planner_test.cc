@@ -116,6 +116,15 @@ void expect_adds_up(const SearchStatistics& s, int objects) {
   EXPECT_EQ(s.simulations_run - s.simulations_unnecessary, s.simulated);
 }
 
+TEST(Planner, SearchModesAndStatusesReadTheirNames) {
+  EXPECT_EQ(parse_search_mode("paper"), SearchMode::paper);
+  EXPECT_EQ(parse_search_mode(to_string(SearchMode::best)), SearchMode::best);
+  EXPECT_EQ(parse_search_mode("fastest"), std::nullopt);
+  for (PlanStatus s : {PlanStatus::optimal, PlanStatus::gap_reached, PlanStatus::time_limit, PlanStatus::interrupted})
+    EXPECT_NE(to_string(s), "?") << static_cast<int>(s);
+  EXPECT_EQ(to_string(PlanStatus::gap_reached), "gap_reached");  // the reports' and the wire's word
+}
+
 TEST(SearchStatistics, FullTreeSizeIsTheSumOfPermutationPrefixes) {
   // Σ n!/i!: n = 4 gives 1 + 4 + 12 + 24 = 41 (the paper's Fig. 3); n = 6 gives 1 + 6 + 30 + 120 + 360 + 720.
   EXPECT_EQ(full_tree_size(1), 1);
