@@ -198,6 +198,17 @@ class CandidateBuilder {
     return best;
   }
 
+  // Whether `other` lies in the corridor of `moving` along `direction`: within clear_margin of it
+  // on every axis the motion does not run along.
+  bool in_corridor(const Eigen::AlignedBox3d& moving, const Eigen::AlignedBox3d& other,
+                   const Eigen::Vector3d& direction) const {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(direction[k]) < 0.5 && (other.min()[k] > moving.max()[k] + settings_.clear_margin ||
+                                           other.max()[k] < moving.min()[k] - settings_.clear_margin))
+        return false;
+    return true;
+  }
+
   // How far out along the approach, from the grasp position, the furthest object the paddle
   // could meet on its way in reaches: the objects whose extent across the approach comes within
   // clear_margin of the paddle's at the grasp (0 when none does).
@@ -207,13 +218,7 @@ class CandidateBuilder {
     double near = 0;
     for (std::size_t i = 0; i < config_.objects.size(); ++i) {
       if (config_.objects[i] == active_) continue;
-      const Eigen::AlignedBox3d& other = hulls_[i].bounds;
-      bool in_corridor = true;  // overlapping on every axis the approach does not run along
-      for (int k = 0; k < 3; ++k)
-        if (std::abs(along[k]) < 0.5 && (other.min()[k] > paddle.max()[k] + settings_.clear_margin ||
-                                         other.max()[k] < paddle.min()[k] - settings_.clear_margin))
-          in_corridor = false;
-      if (!in_corridor) continue;
+      if (!in_corridor(paddle, hulls_[i].bounds, along)) continue;
       for (const auto& v : hulls_[i].vertices) near = std::max(near, (v - plan.grasp_position).dot(along));
     }
     return near;
@@ -229,12 +234,7 @@ class CandidateBuilder {
     for (std::size_t i = 0; i < config_.objects.size(); ++i) {
       if (config_.objects[i] == active_) continue;
       const Eigen::AlignedBox3d& other = hulls_[i].bounds;
-      bool in_corridor = true;  // overlapping on every axis the motion does not run along
-      for (int k = 0; k < 3; ++k)
-        if (std::abs(out[k]) < 0.5 && (other.min()[k] > carried.max()[k] + settings_.clear_margin ||
-                                       other.max()[k] < carried.min()[k] - settings_.clear_margin))
-          in_corridor = false;
-      if (!in_corridor) continue;
+      if (!in_corridor(carried, other, out)) continue;
       const double leading = other.max().dot(out.cwiseMax(0)) + other.min().dot(out.cwiseMin(0));
       need = std::max(need, leading - trailing + settings_.clear_margin);
     }

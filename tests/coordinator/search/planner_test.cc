@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -36,12 +37,20 @@ Outcome removal(const Simulator& sim, const Configuration& c, int active) {
 
 // Every removal order, simulated step by step with no cache and no pruning; finite ones only.
 // With finite drops an order ends when nothing is left: its last step may take the rest out.
+// Given a `depth`, every prefix of that many steps instead (or fewer, where the pile is empty
+// or one object is left, which is then taken last), priced at its steps' costs plus
+// `rest_bound(k)` for the k objects it leaves: what a lookahead ranks.
 void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
                std::vector<Ranked>& out, const SamplingSettings& sampling = {},
-               DropPolicy drops = DropPolicy::infinite) {
+               DropPolicy drops = DropPolicy::infinite, int depth = std::numeric_limits<int>::max(),
+               const std::function<double(std::size_t)>& rest_bound = {}) {
   if (c.objects.size() <= 1) {
     if (!c.objects.empty()) order.push_back(c.objects[0]);
     out.push_back({cost, order});
+    return;
+  }
+  if (static_cast<int>(order.size()) == depth) {
+    out.push_back({cost + rest_bound(c.objects.size()), order});
     return;
   }
   for (int active : c.objects) {
@@ -55,7 +64,7 @@ void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, doub
     if (has_infinite_cost(o.status)) continue;
     std::vector<int> next = order;
     next.push_back(active);
-    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling, drops);
+    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling, drops, depth, rest_bound);
   }
 }
 
@@ -216,35 +225,6 @@ TEST(Planner, WithFiniteDropsBothModesFindTheExhaustiveTopThree) {
   EXPECT_GT(emptied_by_a_drop, 20);
 }
 
-// A lookahead of `depth` removals, enumerated: every prefix of that many steps (or fewer, where
-// the pile is empty or one object is left, which is then taken last), priced at its steps'
-// costs plus `rest_bound(k)` for the k objects it leaves.
-void enumerate_prefixes(const Simulator& sim, CostKind kind, const Configuration& c, double cost,
-                        std::vector<int> order, int depth, DropPolicy drops,
-                        const std::function<double(std::size_t)>& rest_bound, std::vector<Ranked>& out) {
-  if (c.objects.size() <= 1) {
-    if (!c.objects.empty()) order.push_back(c.objects[0]);
-    out.push_back({cost, order});
-    return;
-  }
-  if (static_cast<int>(order.size()) == depth) {
-    out.push_back({cost + rest_bound(c.objects.size()), order});
-    return;
-  }
-  for (int active : c.objects) {
-    Job job;
-    job.configuration = c;
-    job.active = active;
-    job.cost = kind;
-    job.drops = drops;
-    const Outcome o = sim.simulate(job);
-    if (has_infinite_cost(o.status)) continue;
-    std::vector<int> next = order;
-    next.push_back(active);
-    enumerate_prefixes(sim, kind, o.child, cost + o.cost(kind), next, depth, drops, rest_bound, out);
-  }
-}
-
 // --depth d: the search ranks the first d removals, the rest at the admissible bound (k − 1 for
 // k objects left under a volume cost in mode best; 0 otherwise), exactly as enumerating every
 // prefix of d steps ranks them; with d at least the pile's size it is the whole search.
@@ -261,7 +241,7 @@ TEST(Planner, ALookaheadRanksTheExhaustiveBestPrefixesOfItsDepth) {
       const bool volume_bound = mode == SearchMode::best && is_volume_cost(kind);
       const auto rest_bound = [&](std::size_t k) { return volume_bound && k > 0 ? k - 1.0 : 0.0; };
       std::vector<Ranked> expected;
-      enumerate_prefixes(sim, kind, root, 0, {}, depth, drops, rest_bound, expected);
+      enumerate(sim, kind, root, 0, {}, expected, {}, drops, depth, rest_bound);
       std::sort(expected.begin(), expected.end());
       if (expected.size() > 2) expected.resize(2);
       PlannerSettings settings;
