@@ -87,6 +87,9 @@ std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settle
   r.simulations = e.simulations;
   r.reused = e.reused;
   r.wall_time = e.wall_time;
+  r.predicted_attempts = e.predicted_attempts;
+  r.prediction_error = e.prediction_error;
+  r.prediction_bias = e.prediction_bias;
   return r;
 }
 

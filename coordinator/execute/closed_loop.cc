@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 
 #include "common/costs/cost_kind.h"
 #include "common/search/pose_sampling.h"
@@ -136,6 +137,7 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
   Configuration now = truth;
   SeededRandom random(settings.seed);
   std::vector<int> open_loop_order;
+  std::map<int, double> open_loop_predicted;  // each planned step's cost, by object
   bool decided_once = false;
   // Every step takes out at least one object or ends the run: at most one step per object.
   const std::size_t objects = truth.objects.size();
@@ -151,6 +153,7 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
     // Decide, try the choices in turn; after an attempt that disturbed the pile, perceive again.
     for (std::size_t round = 0; round <= objects && step.removed < 0 && !now.objects.empty(); ++round) {
       std::vector<int> preference;
+      std::map<int, double> predicted;
       if (settings.replan || !decided_once) {
         const Configuration perceived = perceive(world, now, settings, random, step);
         const Decision d = policy.decide(perceived, !settings.replan);
@@ -158,10 +161,18 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
         step.simulations += d.simulations;
         step.reused += d.reused;
         preference = d.preference;
-        if (!decided_once) open_loop_order = d.order;
+        predicted = d.predicted;
+        if (!decided_once) {
+          open_loop_order = d.order;
+          for (std::size_t i = 0; i < d.order.size() && i < d.order_predicted.size(); ++i)
+            open_loop_predicted[d.order[i]] = d.order_predicted[i];
+        }
         decided_once = true;
       }
-      if (!settings.replan) preference = open_loop_order;
+      if (!settings.replan) {
+        preference = open_loop_order;
+        predicted = open_loop_predicted;
+      }
       for (int object : now.objects)  // whatever the policy left out comes last
         if (!contains(preference, object)) preference.push_back(object);
       bool disturbed = false;
@@ -169,6 +180,7 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
         if (contains(tried, object) || !contains(now.objects, object)) continue;
         tried.push_back(object);
         WorldRemoval r = remove_in_world(scene, world, now, object, settings);
+        if (const auto p = predicted.find(object); p != predicted.end()) r.attempt.predicted = p->second;
         step.attempts.push_back(r.attempt);
         for (int lost : r.lost)
           if (!contains(step.dropped, lost)) step.dropped.push_back(lost);
@@ -187,6 +199,11 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
     count_events(before, now, step.removed, step);
     for (const auto& a : step.attempts) {
       if (!std::isfinite(a.cost)) continue;
+      if (std::isfinite(a.predicted)) {
+        ++run.predicted_attempts;
+        run.prediction_error += std::abs(a.cost - a.predicted);
+        run.prediction_bias += a.cost - a.predicted;
+      }
       step.cost += a.cost;
       if (a.cost > 0) step.excess += is_volume_cost(settings.planner.cost) ? std::max(0.0, a.cost - 1) : a.cost;
     }

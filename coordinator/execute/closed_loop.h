@@ -4,6 +4,8 @@
 // (docs/benchmark.md#closed-loop-execution).
 #pragma once
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -37,6 +39,9 @@ struct Attempt {
   OutcomeStatus status = OutcomeStatus::ok;  // in the world
   std::string message;
   double cost = 0;  // realised, under the settings' cost; finite even when the status is not ok
+  // What the policy predicted it would cost, on the perception it decided on; NaN where it did
+  // not simulate it (the rules of thumb, a choice made after the pile changed under it).
+  double predicted = NAN;
 };
 
 struct ExecutedStep {
@@ -66,6 +71,10 @@ struct Execution {
   double planning_time = 0;   // [s]
   std::int64_t simulations = 0, reused = 0;
   double wall_time = 0;  // [s]
+  // The predictions against the world, over the attempts with a prediction and a finite
+  // realised cost: how many, Σ |realised − predicted| and Σ (realised − predicted).
+  int predicted_attempts = 0;
+  double prediction_error = 0, prediction_bias = 0;
 };
 
 // Runs `policy` on the scene's settled perceived configuration as the true state, simulated by

@@ -25,6 +25,13 @@ double now(const PlannerSettings& settings) {
                         : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The planned cost of each of `sequence`'s steps, then NaN up to `size`.
+std::vector<double> step_costs(const RankedSequence& sequence, std::size_t size) {
+  std::vector<double> costs(size, NAN);
+  for (std::size_t i = 0; i < sequence.steps.size() && i < size; ++i) costs[i] = sequence.steps[i].cost;
+  return costs;
+}
+
 // top-first, front-first, random: an order from the perception alone, which is also the whole
 // order they would follow without perceiving again.
 class RuleOfThumb final : public Policy {
@@ -59,10 +66,12 @@ class Greedy final : public Policy {
     d.preference = perceived.objects;
     const auto cost = [&](int object) { return d.simulated.at(object).cost(context_.settings.cost); };
     std::stable_sort(d.preference.begin(), d.preference.end(), [&](int a, int b) { return cost(a) < cost(b); });
+    for (int object : d.preference) d.predicted[object] = cost(object);
     if (whole_order) {
       Greedy again(context_);
       const Rollout r = roll_out(again, perceived, *context_.dispatcher, context_.settings);
       d.order = r.sequence.order;
+      d.order_predicted = step_costs(r.sequence, d.order.size());
       d.simulations += r.simulations;
       for (int object : d.preference)  // a rollout stuck early still names every object
         if (std::find(d.order.begin(), d.order.end(), object) == d.order.end()) d.order.push_back(object);
@@ -127,8 +136,10 @@ class Search final : public Policy {
     std::vector<std::pair<double, int>> firsts;
     for (const auto& [object, cost] : first_costs) firsts.emplace_back(cost, object);
     std::stable_sort(firsts.begin(), firsts.end());
+    d.predicted = first_costs;
     if (!plan.ranked.empty()) {
       d.order = plan.ranked.front().order;
+      d.order_predicted = step_costs(plan.ranked.front(), d.order.size());
       d.preference.push_back(d.order.front());
     } else if (plan.partial && !plan.partial->taken.order.empty()) {
       // No order avoids an infinite step: the one that takes out the most, least damaged, first.
@@ -144,6 +155,7 @@ class Search final : public Policy {
     // the preference.
     for (int object : d.preference)
       if (std::find(d.order.begin(), d.order.end(), object) == d.order.end()) d.order.push_back(object);
+    d.order_predicted.resize(d.order.size(), NAN);
     for (auto& k : used)
       if (known_.size() < kKeptOutcomes) known_.push_back(std::move(k));
     d.planning_time = now(context_.settings) - start;

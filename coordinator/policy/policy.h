@@ -36,6 +36,12 @@ struct Decision {
   std::vector<int> order;
   // Outcomes it simulated on the perceived configuration, by object (greedy).
   std::map<int, Outcome> simulated;
+  // What it predicts removing each object next costs, where it simulated that (sda, greedy);
+  // and, with the whole order, what each step of `order` costs as planned (NaN where the plan
+  // does not say: a lookahead's later steps, a rollout stuck early). The closed loop holds
+  // these against what the world then did (docs/benchmark.md#how-far-the-predictions-hold).
+  std::map<int, double> predicted;
+  std::vector<double> order_predicted;
   double planning_time = 0;      // [s]
   std::int64_t simulations = 0;  // simulations run to decide
   std::int64_t reused = 0;       // outcomes of earlier decisions reused (sda's warm start)

@@ -27,7 +27,9 @@ const BenchmarkRun* on_pile(const std::vector<const BenchmarkRun*>& runs, int pi
   return nullptr;
 }
 
-bool is_heuristic(const std::string& policy) { return policy != "sda" && policy != "greedy"; }
+// sda and its variants (sda-depthN): the search, compared with the baselines.
+bool is_search(const std::string& policy) { return policy.rfind("sda", 0) == 0; }
+bool is_heuristic(const std::string& policy) { return !is_search(policy) && policy != "greedy"; }
 
 }  // namespace
 
@@ -40,6 +42,7 @@ std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, c
     s.piles = static_cast<int>(mine.size());
     std::vector<double> excess;
     double events = 0, drops = 0, clean = 0, emptied = 0, planning = 0, steps = 0;
+    double predicted = 0, error = 0, bias = 0;
     for (const auto* r : mine) {
       excess.push_back(r->excess);
       events += r->events;
@@ -48,6 +51,9 @@ std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, c
       emptied += r->emptied;
       planning += r->planning_time;
       steps += r->decisions;
+      predicted += r->predicted_attempts;
+      error += r->prediction_error;
+      bias += r->prediction_bias;
     }
     const double n = std::max(1, s.piles);
     s.excess_mean = mean_sd(excess).mean;
@@ -60,6 +66,7 @@ std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, c
     s.emptied = emptied / n;
     s.planning_per_pile = planning / n;
     s.planning_per_step = steps > 0 ? planning / steps : 0;
+    if (predicted > 0) s.prediction_error = error / predicted, s.prediction_bias = bias / predicted;
     out.push_back(s);
   }
   return out;
@@ -69,34 +76,41 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
   const auto summary = summarise(policies, runs);
   std::ostringstream md;
   md << "| policy | piles | excess damage, mean | median [IQR] | drop and tip events per pile | drops per pile "
-        "| emptied without a drop | emptied | planning per step | planning per pile |\n"
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "| emptied without a drop | emptied | planning per step | planning per pile | step cost realised − predicted, "
+        "mean |x| (mean) |\n"
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const auto& s : summary)
     md << "| " << s.policy << " | " << s.piles << " | " << fixed(s.excess_mean, 3) << " | " << fixed(s.excess_median, 3)
        << " [" << fixed(s.excess_q25, 3) << ", " << fixed(s.excess_q75, 3) << "] | " << fixed(s.events_per_pile, 2)
        << " | " << fixed(s.drops_per_pile, 2) << " | " << fixed(100 * s.emptied_without_drop, 0, " %") << " | "
        << fixed(100 * s.emptied, 0, " %") << " | " << fixed(s.planning_per_step, 2, " s") << " | "
-       << fixed(s.planning_per_pile, 1, " s") << " |\n";
-  // The aims: sda against the best rule of thumb, and against greedy; pile by pile too.
-  const PolicySummary* sda = nullptr;
+       << fixed(s.planning_per_pile, 1, " s") << " | "
+       << (std::isfinite(s.prediction_error)
+               ? fixed(s.prediction_error, 3) + " (" + fixed(s.prediction_bias, 3) + ")"
+               : std::string("–"))
+       << " |\n";
+  // The aims: each sda variant against the best rule of thumb, and against greedy; pile by pile too.
   const PolicySummary* greedy = nullptr;
   const PolicySummary* best_heuristic = nullptr;
   for (const auto& s : summary) {
-    if (s.policy == "sda") sda = &s;
     if (s.policy == "greedy") greedy = &s;
     if (is_heuristic(s.policy) && (!best_heuristic || s.events_per_pile < best_heuristic->events_per_pile))
       best_heuristic = &s;
   }
-  if (sda) {
-    md << "\n";
+  bool first = true;
+  for (const auto& search : summary) {
+    if (!is_search(search.policy)) continue;
+    const PolicySummary* sda = &search;
+    if (first) md << "\n";
+    first = false;
     const auto compare = [&](const PolicySummary& other) {
       const double fewer = other.events_per_pile > 0 ? 1 - sda->events_per_pile / other.events_per_pile : NAN;
-      md << "- sda against " << other.policy << ": " << fixed(sda->events_per_pile, 2) << " against "
+      md << "- " << sda->policy << " against " << other.policy << ": " << fixed(sda->events_per_pile, 2) << " against "
          << fixed(other.events_per_pile, 2) << " events per pile ("
          << (fewer >= 0 ? fixed(100 * fewer, 0, " % fewer") : fixed(-100 * fewer, 0, " % more")) << "); ";
       int better = 0, same = 0, worse = 0;
       std::vector<double> events, excess;  // sda − other, pile by pile
-      const auto mine = of_policy("sda", runs), theirs = of_policy(other.policy, runs);
+      const auto mine = of_policy(sda->policy, runs), theirs = of_policy(other.policy, runs);
       for (const auto* r : mine)
         if (const auto* o = on_pile(theirs, r->pile)) {
           better += r->events < o->events;
@@ -111,7 +125,8 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
         const MeanInterval m = bootstrap_mean(diffs);
         md << what << fixed(m.mean, 2) << " [" << fixed(m.lo, 2) << ", " << fixed(m.hi, 2) << "]";
       };
-      md << "; paired differences sda − " << other.policy << " per pile (mean, 95 % bootstrap interval): ";
+      md << "; paired differences " << sda->policy << " − " << other.policy
+         << " per pile (mean, 95 % bootstrap interval): ";
       interval("events ", events);
       interval(", excess damage ", excess);
       md << "\n";
@@ -138,12 +153,13 @@ std::string benchmark_summary_csv(const std::vector<std::string>& policies, cons
 std::string benchmark_runs_csv(const std::vector<BenchmarkRun>& runs) {
   std::ostringstream csv;
   csv << "pile,scene_file,objects,policy,excess,events,drops,emptied,left,steps,planning_s,simulations,reused,"
-         "wall_s,error\n";
+         "wall_s,error,predicted_attempts,prediction_error,prediction_bias\n";
   for (const auto& r : runs)
     csv << r.pile << "," << csv_field(r.scene_file) << "," << r.objects << "," << csv_field(r.policy) << ","
         << csv_number(r.excess, 4) << "," << r.events << "," << r.drops << "," << (r.emptied ? 1 : 0) << "," << r.left
         << "," << r.decisions << "," << csv_number(r.planning_time, 3) << "," << r.simulations << "," << r.reused << ","
-        << csv_number(r.wall_time, 2) << "," << csv_field(r.error) << "\n";
+        << csv_number(r.wall_time, 2) << "," << csv_field(r.error) << "," << r.predicted_attempts << ","
+        << csv_number(r.prediction_error, 4) << "," << csv_number(r.prediction_bias, 4) << "\n";
   return csv.str();
 }
 
@@ -175,11 +191,12 @@ std::vector<BenchmarkRun> benchmark_runs_from_csv(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   std::vector<BenchmarkRun> runs;
-  constexpr std::size_t kFields = 15;
+  // 18 fields; 15 in files written before the predictions were recorded.
+  constexpr std::size_t kFields = 18, kFieldsBefore = 15;
   for (int n = 1; std::getline(in, line); ++n) {
     if (n == 1 || line.empty()) continue;  // the header
     const auto f = csv_fields(line);
-    if (f.size() != kFields)
+    if (f.size() != kFields && f.size() != kFieldsBefore)
       throw std::invalid_argument("runs.csv:" + std::to_string(n) + ": " + std::to_string(f.size()) + " fields, not " +
                                   std::to_string(kFields));
     try {
@@ -199,6 +216,11 @@ std::vector<BenchmarkRun> benchmark_runs_from_csv(const std::string& text) {
       r.reused = std::stoll(f[12]);
       r.wall_time = f[13].empty() ? 0 : std::stod(f[13]);
       r.error = f[14];
+      if (f.size() == kFields) {
+        r.predicted_attempts = std::stoi(f[15]);
+        r.prediction_error = f[16].empty() ? 0 : std::stod(f[16]);
+        r.prediction_bias = f[17].empty() ? 0 : std::stod(f[17]);
+      }
       runs.push_back(r);
     } catch (const std::logic_error&) {  // stoi and stod: not a number, or out of range
       throw std::invalid_argument("runs.csv:" + std::to_string(n) + ": a field is not a number");
@@ -282,7 +304,9 @@ std::string benchmark_json(const std::string& command, const std::vector<std::pa
                        {"drops_per_pile", p.drops_per_pile},
                        {"emptied_without_drop", p.emptied_without_drop},
                        {"emptied", p.emptied},
-                       {"planning_per_step_s", p.planning_per_step}});
+                       {"planning_per_step_s", p.planning_per_step},
+                       {"prediction_error", std::isfinite(p.prediction_error) ? json(p.prediction_error) : json(nullptr)},
+                       {"prediction_bias", std::isfinite(p.prediction_bias) ? json(p.prediction_bias) : json(nullptr)}});
   json all = json::array();
   for (const auto& r : runs)
     all.push_back({{"pile", r.pile},

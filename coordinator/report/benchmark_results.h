@@ -2,6 +2,8 @@
 // table (markdown and CSV), one SVG plot of the damage per policy, and JSON.
 #pragma once
 
+#include <cmath>
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -25,6 +27,10 @@ struct BenchmarkRun {
   std::int64_t simulations = 0, reused = 0;
   double wall_time = 0;  // [s]
   std::string error;     // a run that could not be made (the pile did not rest, …)
+  // Its predictions against the world (Execution): attempts with one, Σ |realised − predicted|,
+  // Σ (realised − predicted). runs.csv written before these were recorded reads 0.
+  int predicted_attempts = 0;
+  double prediction_error = 0, prediction_bias = 0;
 };
 
 // Per policy, in `policies` order.
@@ -36,6 +42,9 @@ struct PolicySummary {
   double emptied_without_drop = 0;  // share of piles
   double emptied = 0;               // share of piles
   double planning_per_step = 0;     // [s]
+  // Over every attempt with a prediction: mean |realised − predicted| and mean (realised −
+  // predicted); NaN when none had one.
+  double prediction_error = NAN, prediction_bias = NAN;
   double planning_per_pile = 0;     // [s]
 };
 

@@ -59,7 +59,8 @@ std::string execution_json(const Scene& scene, const Execution& run,
       attempts.push_back({{"object", scene.objects[a.object].name},
                           {"status", std::string(to_string(a.status))},
                           {"message", a.message},
-                          {"cost", finite(a.cost)}});
+                          {"cost", finite(a.cost)},
+                          {"predicted", finite(a.predicted)}});
     steps.push_back({{"removed", s.removed >= 0 ? json(scene.objects[s.removed].name) : json(nullptr)},
                      {"cost", s.cost},
                      {"excess", s.excess},

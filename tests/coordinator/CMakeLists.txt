@@ -16,7 +16,7 @@ sda_add_test(farm_test
 
 # The statistics of sda benchmark's tables.
 sda_add_test(report_test
-  SOURCES report/bootstrap_test.cc
+  SOURCES report/bootstrap_test.cc report/benchmark_results_test.cc
   LIBS sda::coordinator_report
   LABELS coordinator fast)
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/scene/scene_loader.h"
 #include "common/search/job.h"
@@ -104,6 +105,40 @@ TEST_F(Stack, GreedyFindsTheTopDownOrderItself) {
   ASSERT_TRUE(run.emptied);
   EXPECT_EQ(run.steps[0].removed, 2);  // the only removal that drops nothing
   EXPECT_EQ(run.events, 0);
+}
+
+// With no perception noise the robot perceives the world's own state, and MuJoCo is
+// deterministic: greedy's prediction of each removal it carries out is the world's removal, to
+// the bit. Every step but the last (taken with nothing left to simulate) has one.
+TEST_F(Stack, WithoutNoiseGreedyPredictsWhatTheWorldDoesExactly) {
+  ThreadPoolDispatcher dispatcher(*world, 2);
+  PlannerSettings planner;
+  planner.engine = EngineKind::mujoco;
+  const auto greedy = make_policy(PolicyKind::greedy, {&scene, &dispatcher, planner, 0, true});
+  const Execution run = execute(scene, truth, *world, *greedy, settings);
+  ASSERT_TRUE(run.emptied);
+  EXPECT_EQ(run.predicted_attempts, 2);
+  EXPECT_EQ(run.prediction_error, 0.0);
+  for (std::size_t s = 0; s + 1 < run.steps.size(); ++s)
+    EXPECT_EQ(run.steps[s].attempts.back().predicted, run.steps[s].attempts.back().cost) << "step " << s;
+  EXPECT_TRUE(std::isnan(run.steps.back().attempts.back().predicted));  // the last object: nothing predicted
+}
+
+// Open-loop, the search's plan says what each of its steps costs; with no noise the world
+// carries out exactly the configurations it planned on, so each step costs what the plan said.
+// A rule of thumb simulates nothing and predicts nothing.
+TEST_F(Stack, OpenLoopThePlansStepsAreWhatTheWorldDoesAndARuleOfThumbPredictsNothing) {
+  settings.replan = false;
+  ThreadPoolDispatcher dispatcher(*world, 2);
+  PlannerSettings planner;
+  planner.engine = EngineKind::mujoco;
+  const auto search = make_policy(PolicyKind::sda, {&scene, &dispatcher, planner, 0, true});
+  const Execution run = execute(scene, truth, *world, *search, settings);
+  ASSERT_TRUE(run.emptied);
+  EXPECT_EQ(run.predicted_attempts, 2);
+  EXPECT_EQ(run.prediction_error, 0.0);
+  FixedOrder top_down({2, 1, 0});
+  EXPECT_EQ(execute(scene, truth, *world, top_down, settings).predicted_attempts, 0);
 }
 
 // A pillar (0.08 × 0.08 × 0.5 m) stands behind a 0.3 m carton, its foot on the floor and its
