@@ -1,6 +1,7 @@
 # The search against exhaustive enumeration, on a synthetic simulator: links no physics engine.
 sda_add_test(coordinator_test
   SOURCES search/planner_test.cc search/pile_merge_test.cc search/speculation_test.cc search/job_book_test.cc
+    search/similarity_cache_test.cc
   LIBS sda::coordinator_search sda::worker_synthetic
   LABELS coordinator fast)
 

@@ -4,7 +4,7 @@ sda_add_test(worker_test
     engines/both_engines_test.cc
     engines/physics_test.cc
     engines/physics_validation_test.cc
-    simbody/grasp_candidates_test.cc
+    simulation/grasp_planner_test.cc
     simulation/gripper_path_test.cc
   LIBS sda::worker_engines sda::worker_simbody sda::worker_farm
   LABELS worker)

@@ -36,7 +36,7 @@ using Physics = Removal;
 
 // The paddle straight in at the access face's centre, and no other candidate: for what the paddle
 // does to an object in its way. By default the candidates' order avoids such objects
-// (grasp_candidates_test.cc): grasp_clearance −1 counts every candidate as clear, which keeps the
+// (grasp_planner_test.cc): grasp_clearance −1 counts every candidate as clear, which keeps the
 // access centre first, and one attempt allows no fallback.
 SimulationSettings access_centre_only() {
   SimulationSettings settings;
