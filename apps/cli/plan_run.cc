@@ -26,7 +26,7 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
       scene(load_scene(scene_file)),
       settings(planner_settings(scene, vm, flags)),
       simulator(make_simulator(settings.engine, scene)),
-      both(flags.engine == "both"
+      both(cli::engine_choice(flags) == EngineChoice::both
                ? std::make_unique<BothEnginesSimulator>(scene, simulator->settings(), settings.threshold)
                : nullptr),
       local(vm.count("local")
@@ -46,13 +46,18 @@ const Simulator& PlanRun::engine() const {
   return *simulator;
 }
 
-std::string PlanRun::engine_name() const { return both ? "both" : std::string(to_string(simulator->engine())); }
+EngineChoice PlanRun::engine_choice() const {
+  if (both) return EngineChoice::both;
+  return simulator->engine() == EngineKind::mujoco ? EngineChoice::mujoco : EngineChoice::simbody;
+}
+
+std::string PlanRun::engine_name() const { return std::string(to_string(engine_choice())); }
 
 ReportContext PlanRun::report_context(const std::string& command, int simulators, const Outcome& settled) const {
   ReportContext context;
   context.command = command;
   context.simulators = simulators;
-  context.engine = engine_name();
+  context.engine = engine_choice();
   context.simulation_settings = settings_table();
   context.settle = settled;
   if (both) {

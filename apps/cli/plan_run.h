@@ -44,8 +44,8 @@ class PlanRun {
 
   // What in-process runs simulate with: the simulator, or locality around it.
   const Simulator& engine() const;
-  // --engine as given: "simbody", "mujoco" or "both".
-  std::string engine_name() const;
+  EngineChoice engine_choice() const;  // --engine
+  std::string engine_name() const;     // "simbody", "mujoco" or "both"
   // The report's context for `simulators` threads: command, engine, settings, settling, and
   // with both engines what they disagreed on.
   ReportContext report_context(const std::string& command, int simulators, const Outcome& settled) const;

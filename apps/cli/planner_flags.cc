@@ -88,9 +88,7 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.record_trajectories = vm.count("record-trajectories") > 0;
   s.local = vm.count("local") > 0;
   // "both" (sda plan only) plans on Simbody's jobs, each also simulated on MuJoCo (PlanRun).
-  if (flags.engine != "both" && !parse_engine_kind(flags.engine))
-    throw UsageError("--engine must be simbody, mujoco or both, not '" + flags.engine + "'");
-  s.engine = flags.engine == "both" ? EngineKind::simbody : engine_from_flag(flags.engine);
+  s.engine = jobs_engine(engine_choice(flags));
   if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
   s.sampling.samples = flags.samples;
   try {
@@ -123,6 +121,11 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   if (flags.depth < 0 || flags.depth > 999) throw UsageError("--depth must be in 0..999 (0: whole orders)");
   s.horizon = flags.depth;
   return s;
+}
+
+EngineChoice engine_choice(const PlannerFlags& flags) {
+  if (const auto choice = parse_engine_choice(flags.engine)) return *choice;
+  throw UsageError("--engine must be simbody, mujoco or both, not '" + flags.engine + "'");
 }
 
 std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& flags, int threads) {

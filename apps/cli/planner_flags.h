@@ -52,6 +52,9 @@ void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command);
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,
                        bool independent_piles = true);
 
+// --engine as an engine choice. Throws UsageError.
+EngineChoice engine_choice(const PlannerFlags& flags);
+
 // The settings the flags ask for, the scene's planner defaults filling in. Throws UsageError.
 PlannerSettings planner_settings(const Scene& scene, const boost::program_options::variables_map& vm,
                                  const PlannerFlags& flags);

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   return cli::run_guarded("sda-coordinator", [&] {
     if (flags.independent_piles)
       throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
-    if (flags.engine == "both")
+    if (cli::engine_choice(flags) == EngineChoice::both)
       throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");
     cli::refuse_virtual_farm(flags, "sda-coordinator");
     cli::PlanRun run(vm["scene"].as<std::string>(), vm, flags);

@@ -6,11 +6,21 @@ namespace sda {
 namespace {
 
 constexpr EnumNames<EngineKind, 2> kNames{{{EngineKind::simbody, "simbody"}, {EngineKind::mujoco, "mujoco"}}};
+constexpr EnumNames<EngineChoice, 3> kChoiceNames{
+    {{EngineChoice::simbody, "simbody"}, {EngineChoice::mujoco, "mujoco"}, {EngineChoice::both, "both"}}};
 
 }  // namespace
 
 std::string_view to_string(EngineKind engine) { return name_of(kNames, engine); }
 
 std::optional<EngineKind> parse_engine_kind(std::string_view name) { return parse_name(kNames, name); }
+
+std::string_view to_string(EngineChoice choice) { return name_of(kChoiceNames, choice); }
+
+std::optional<EngineChoice> parse_engine_choice(std::string_view name) { return parse_name(kChoiceNames, name); }
+
+EngineKind jobs_engine(EngineChoice choice) {
+  return choice == EngineChoice::mujoco ? EngineKind::mujoco : EngineKind::simbody;
+}
 
 }  // namespace sda

@@ -366,7 +366,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
           {"seed", settings.sampling.seed},
           {"statistic", std::string(to_string(settings.sampling.statistic))},
           {"quantile", settings.sampling.quantile}}},
-        {"engine", context.engine.empty() ? std::string(to_string(settings.engine)) : context.engine},
+        {"engine", context.engine ? to_string(*context.engine) : to_string(settings.engine)},
         {"simulators", context.simulators},
         {"simulation", simulation}}},
       {"root",
@@ -406,7 +406,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
     }
     report["piles"] = piles;
   }
-  if (context.engine == "both") {
+  if (context.engine == EngineChoice::both) {
     json disagreements = json::array();
     for (const auto& d : context.disagreements) {
       json remaining = json::array();

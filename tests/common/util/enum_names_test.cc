@@ -36,6 +36,9 @@ TEST(EnumNames, EveryEnumeratorOfCommonHasAName) {
                      CostKind::weighted_swept_volume},
                     parse_cost_kind);
   expect_round_trip({EngineKind::simbody, EngineKind::mujoco}, parse_engine_kind);
+  expect_round_trip({EngineChoice::simbody, EngineChoice::mujoco, EngineChoice::both}, parse_engine_choice);
+  EXPECT_EQ(jobs_engine(EngineChoice::both), EngineKind::simbody);  // each job also runs on MuJoCo
+  EXPECT_EQ(jobs_engine(EngineChoice::mujoco), EngineKind::mujoco);
   expect_round_trip({DropPolicy::finite, DropPolicy::infinite}, parse_drop_policy);
   for (OutcomeStatus s : {OutcomeStatus::ok, OutcomeStatus::exceeds_budget, OutcomeStatus::active_moved,
                           OutcomeStatus::out_of_workspace, OutcomeStatus::planning_failure,
