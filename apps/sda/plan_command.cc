@@ -50,8 +50,8 @@ void show_progress(const PlanProgress& p) {
 }
 
 // A baseline's removal order: the policy's choice at every configuration the simulation leaves.
-int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled, int workers, const std::string& command,
-                     const PlanOutputs& outputs) {
+int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled, int workers,
+                     const std::string& command, const PlanOutputs& outputs) {
   const SamplingSimulator sampling(run.engine());
   ThreadPoolDispatcher dispatcher(sampling, workers);
   const auto policy = make_policy(kind, {&run.scene, &dispatcher, run.settings, run.settings.sampling.seed, true});
@@ -88,9 +88,10 @@ int plan_command(const std::vector<std::string>& args) {
                                                      "simulator threads (default: the core count)")(
       "report", po::value(&report), "write the full JSON report to this file")(
       "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")(
-      "quiet", "no header and no progress line on stderr")("policy", po::value(&policy)->default_value(policy),
-                                   "sda: the search; greedy, top-first, front-first, random: a baseline's order, "
-                                   "each choice simulated (docs/benchmark.md#policies)");
+      "quiet", "no header and no progress line on stderr")(
+      "policy", po::value(&policy)->default_value(policy),
+      "sda: the search; greedy, top-first, front-first, random: a baseline's order, "
+      "each choice simulated (docs/benchmark.md#policies)");
   add_planner_flags(options, flags);
   po::variables_map vm;
   try {

@@ -155,8 +155,8 @@ int predict_command(const std::vector<std::string>& args) {
                   out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
                   static_cast<long long>(out.stats.steps), settled.stats.wall_time);
       if (out.release_time > 0)  // the gripper's timeline: what of the simulated time is its path, what settling
-        std::printf("  timeline          grasped at %.2f s, released at %.2f s, at rest %.2f s later\n",
-                    out.grasp_time, out.release_time, out.stats.simulated_time - out.release_time);
+        std::printf("  timeline          grasped at %.2f s, released at %.2f s, at rest %.2f s later\n", out.grasp_time,
+                    out.release_time, out.stats.simulated_time - out.release_time);
       std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
       if (vm.count("local"))
         std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated,

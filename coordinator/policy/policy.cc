@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "common/util/enum_names.h"
-#include "coordinator/search/heuristic_orders.h"
 #include "coordinator/policy/removals.h"
 #include "coordinator/policy/rollout.h"
+#include "coordinator/search/heuristic_orders.h"
 
 namespace sda {
 namespace {

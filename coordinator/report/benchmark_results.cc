@@ -85,9 +85,8 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
        << " | " << fixed(s.drops_per_pile, 2) << " | " << fixed(100 * s.emptied_without_drop, 0, " %") << " | "
        << fixed(100 * s.emptied, 0, " %") << " | " << fixed(s.planning_per_step, 2, " s") << " | "
        << fixed(s.planning_per_pile, 1, " s") << " | "
-       << (std::isfinite(s.prediction_error)
-               ? fixed(s.prediction_error, 3) + " (" + fixed(s.prediction_bias, 3) + ")"
-               : std::string("–"))
+       << (std::isfinite(s.prediction_error) ? fixed(s.prediction_error, 3) + " (" + fixed(s.prediction_bias, 3) + ")"
+                                             : std::string("–"))
        << " |\n";
   // The aims: each sda variant against the best rule of thumb, and against greedy; pile by pile too.
   const PolicySummary* greedy = nullptr;
@@ -296,17 +295,18 @@ std::string benchmark_json(const std::string& command, const std::vector<std::pa
   for (const auto& [k, v] : settings) s[k] = v;
   json summary = json::array();
   for (const auto& p : summarise(policies, runs))
-    summary.push_back({{"policy", p.policy},
-                       {"piles", p.piles},
-                       {"excess_mean", p.excess_mean},
-                       {"excess_median", p.excess_median},
-                       {"events_per_pile", p.events_per_pile},
-                       {"drops_per_pile", p.drops_per_pile},
-                       {"emptied_without_drop", p.emptied_without_drop},
-                       {"emptied", p.emptied},
-                       {"planning_per_step_s", p.planning_per_step},
-                       {"prediction_error", std::isfinite(p.prediction_error) ? json(p.prediction_error) : json(nullptr)},
-                       {"prediction_bias", std::isfinite(p.prediction_bias) ? json(p.prediction_bias) : json(nullptr)}});
+    summary.push_back(
+        {{"policy", p.policy},
+         {"piles", p.piles},
+         {"excess_mean", p.excess_mean},
+         {"excess_median", p.excess_median},
+         {"events_per_pile", p.events_per_pile},
+         {"drops_per_pile", p.drops_per_pile},
+         {"emptied_without_drop", p.emptied_without_drop},
+         {"emptied", p.emptied},
+         {"planning_per_step_s", p.planning_per_step},
+         {"prediction_error", std::isfinite(p.prediction_error) ? json(p.prediction_error) : json(nullptr)},
+         {"prediction_bias", std::isfinite(p.prediction_bias) ? json(p.prediction_bias) : json(nullptr)}});
   json all = json::array();
   for (const auto& r : runs)
     all.push_back({{"pile", r.pile},

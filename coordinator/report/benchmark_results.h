@@ -45,7 +45,7 @@ struct PolicySummary {
   // Over every attempt with a prediction: mean |realised − predicted| and mean (realised −
   // predicted); NaN when none had one.
   double prediction_error = NAN, prediction_bias = NAN;
-  double planning_per_pile = 0;     // [s]
+  double planning_per_pile = 0;  // [s]
 };
 
 std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs);

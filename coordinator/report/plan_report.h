@@ -24,7 +24,7 @@ struct ReportContext {
   std::string command;         // the command line that produced the plan
   std::string policy = "sda";  // sda plan --policy: "sda" is the search, the others a rollout
   int simulators = 1;
-  std::optional<EngineChoice> engine;  // none: the settings' engine
+  std::optional<EngineChoice> engine;                               // none: the settings' engine
   std::vector<std::pair<std::string, double>> simulation_settings;  // name, value
   Outcome settle;                                                   // the root configuration's settling
   // With both engines: the removals simulated, how many the engines disagreed on, and those

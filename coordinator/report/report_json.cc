@@ -5,12 +5,9 @@
 namespace sda {
 
 nlohmann::ordered_json versions_json() {
-  return {{"version", build_info::kVersion},
-          {"git_revision", build_info::kGitRevision},
-          {"simbody", build_info::kSimbodyVersion},
-          {"mujoco", build_info::kMujocoVersion},
-          {"compiler", build_info::kCompiler},
-          {"build_type", build_info::kBuildType}};
+  return {{"version", build_info::kVersion},        {"git_revision", build_info::kGitRevision},
+          {"simbody", build_info::kSimbodyVersion}, {"mujoco", build_info::kMujocoVersion},
+          {"compiler", build_info::kCompiler},      {"build_type", build_info::kBuildType}};
 }
 
 nlohmann::ordered_json statistics_json(const SearchStatistics& s) {

@@ -44,12 +44,11 @@ struct SearchStatistics {
   // or more blocked ones, how many candidates were given up, their wall time and all wall time.
   std::int64_t fallbacks = 0;
   std::int64_t grasps_given_up = 0;
-  double given_up_wall_time = 0;  // [s]
+  double given_up_wall_time = 0;    // [s]
   double simulation_wall_time = 0;  // [s]
 
   std::int64_t pruned() const {
-    return known_subtree + bound + active_moved + out_of_workspace + planning_failure + gripper_blocked +
-           other_failure;
+    return known_subtree + bound + active_moved + out_of_workspace + planning_failure + gripper_blocked + other_failure;
   }
   std::int64_t nodes_accounted() const { return root + simulated + pruned() + unexplored + by_piles + beyond_horizon; }
 };

@@ -8,7 +8,8 @@
 namespace sda {
 namespace {
 
-constexpr EnumNames<Product, 3> kProductNames{{{Product::carton, "carton"}, {Product::can, "can"}, {Product::box, "box"}}};
+constexpr EnumNames<Product, 3> kProductNames{
+    {{Product::carton, "carton"}, {Product::can, "can"}, {Product::box, "box"}}};
 constexpr EnumNames<Product, 3> kProductPlurals{
     {{Product::carton, "cartons"}, {Product::can, "cans"}, {Product::box, "boxes"}}};
 

@@ -43,8 +43,8 @@ class CandidateBuilder {
   // One candidate: the paddle comes in along `approach`, rolled `roll` about it, onto the face
   // that looks most that way, at `shift` (in the face's axes u, v, as multiples of the offset
   // that face allows: −1, 0 or 1). Empty when that shift is the same as no shift.
-  std::optional<GraspPlan> candidate(const std::string& name, const Eigen::Vector3d& approach, bool roll,
-                                     int shift_u, int shift_v) {
+  std::optional<GraspPlan> candidate(const std::string& name, const Eigen::Vector3d& approach, bool roll, int shift_u,
+                                     int shift_v) {
     GraspPlan plan;
     plan.name = name;
     const Eigen::Vector3d& out = scene_.access.direction;
@@ -91,7 +91,8 @@ class CandidateBuilder {
     const double speed = scene_.gripper.speed, min_time = settings_.min_segment_time;
     // Through free space fast, as the way out does: until clear_margin from the nearest object
     // the paddle could meet on its way in; from there at the gripper's speed.
-    const double near = near_distance(plan, approach) + paddle.size.x() / 2 + settings_.standoff + settings_.clear_margin;
+    const double near =
+        near_distance(plan, approach) + paddle.size.x() / 2 + settings_.standoff + settings_.clear_margin;
     if (near < clear + paddle.size.x() / 2 + settings_.standoff)
       plan.path.move_to(plan.grasp_position + approach * near, settings_.free_space_speed, min_time);
     plan.grasp_time = plan.path.move_to(plan.grasp_position, speed, min_time);
@@ -271,7 +272,7 @@ class CandidateBuilder {
   const SimulationSettings& settings_;
   EnvironmentOverlap environment_;
   Pose active_pose_;
-  std::vector<ConvexPolytope> hulls_;  // every object's, in the configuration's order
+  std::vector<ConvexPolytope> hulls_;           // every object's, in the configuration's order
   std::vector<Eigen::Vector3d> active_points_;  // the active object's hull points, in its frame
   ConvexPolytope active_hull_, paddle_hull_;    // in their own frames
 };

@@ -38,7 +38,8 @@ TEST(PlanRoot, PilesThatASimulationJoinsArePlannedWholeAndTheNoteSaysWhy) {
     if (drops == "infinite")
       EXPECT_THAT(note, HasSubstr("within reach of 'cube'"));
     else
-      EXPECT_THAT(note, AnyOf(HasSubstr("within reach of 'cube'"), HasSubstr("made 'panel' fall out of the workspace")));
+      EXPECT_THAT(note,
+                  AnyOf(HasSubstr("within reach of 'cube'"), HasSubstr("made 'panel' fall out of the workspace")));
     EXPECT_TRUE(plan.piles.empty()) << "planned by piles after all";
     ASSERT_FALSE(plan.ranked.empty());
     std::size_t fell = 0;

@@ -32,18 +32,18 @@ void expect_round_trip(std::initializer_list<Enum> all, Parse parse) {
 }
 
 TEST(EnumNames, EveryEnumeratorOfCommonHasAName) {
-  expect_round_trip({CostKind::pose_shift, CostKind::path_length, CostKind::swept_volume,
-                     CostKind::weighted_swept_volume},
-                    parse_cost_kind);
+  expect_round_trip(
+      {CostKind::pose_shift, CostKind::path_length, CostKind::swept_volume, CostKind::weighted_swept_volume},
+      parse_cost_kind);
   expect_round_trip({EngineKind::simbody, EngineKind::mujoco}, parse_engine_kind);
   expect_round_trip({EngineChoice::simbody, EngineChoice::mujoco, EngineChoice::both}, parse_engine_choice);
   EXPECT_EQ(jobs_engine(EngineChoice::both), EngineKind::simbody);  // each job also runs on MuJoCo
   EXPECT_EQ(jobs_engine(EngineChoice::mujoco), EngineKind::mujoco);
   expect_round_trip({DropPolicy::finite, DropPolicy::infinite}, parse_drop_policy);
-  for (OutcomeStatus s : {OutcomeStatus::ok, OutcomeStatus::exceeds_budget, OutcomeStatus::active_moved,
-                          OutcomeStatus::out_of_workspace, OutcomeStatus::planning_failure,
-                          OutcomeStatus::unstable_start, OutcomeStatus::simulation_failed,
-                          OutcomeStatus::gripper_blocked})
+  for (OutcomeStatus s :
+       {OutcomeStatus::ok, OutcomeStatus::exceeds_budget, OutcomeStatus::active_moved, OutcomeStatus::out_of_workspace,
+        OutcomeStatus::planning_failure, OutcomeStatus::unstable_start, OutcomeStatus::simulation_failed,
+        OutcomeStatus::gripper_blocked})
     EXPECT_NE(to_string(s), "?") << static_cast<int>(s);
 }
 

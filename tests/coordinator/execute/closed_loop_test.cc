@@ -42,6 +42,14 @@ struct Stack : ::testing::Test {
   Configuration truth = world->settle(perceived_configuration(scene)).child;
   ExecutionSettings settings;
   Stack() { settings.planner.engine = EngineKind::mujoco; }
+  // `kind` run closed-loop, simulating on the world's engine with two threads.
+  Execution run_simulating(PolicyKind kind) {
+    ThreadPoolDispatcher dispatcher(*world, 2);
+    PlannerSettings planner;
+    planner.engine = EngineKind::mujoco;
+    const auto policy = make_policy(kind, {&scene, &dispatcher, planner, 0, true});
+    return execute(scene, truth, *world, *policy, settings);
+  }
 };
 
 TEST_F(Stack, TopDownEmptiesItWithoutAnEvent) {
@@ -97,11 +105,7 @@ TEST_F(Stack, OpenLoopDecidesOnce) {
 }
 
 TEST_F(Stack, GreedyFindsTheTopDownOrderItself) {
-  ThreadPoolDispatcher dispatcher(*world, 2);
-  PlannerSettings planner;
-  planner.engine = EngineKind::mujoco;
-  const auto greedy = make_policy(PolicyKind::greedy, {&scene, &dispatcher, planner, 0, true});
-  const Execution run = execute(scene, truth, *world, *greedy, settings);
+  const Execution run = run_simulating(PolicyKind::greedy);
   ASSERT_TRUE(run.emptied);
   EXPECT_EQ(run.steps[0].removed, 2);  // the only removal that drops nothing
   EXPECT_EQ(run.events, 0);
@@ -111,11 +115,7 @@ TEST_F(Stack, GreedyFindsTheTopDownOrderItself) {
 // deterministic: greedy's prediction of each removal it carries out is the world's removal, to
 // the bit. Every step but the last (taken with nothing left to simulate) has one.
 TEST_F(Stack, WithoutNoiseGreedyPredictsWhatTheWorldDoesExactly) {
-  ThreadPoolDispatcher dispatcher(*world, 2);
-  PlannerSettings planner;
-  planner.engine = EngineKind::mujoco;
-  const auto greedy = make_policy(PolicyKind::greedy, {&scene, &dispatcher, planner, 0, true});
-  const Execution run = execute(scene, truth, *world, *greedy, settings);
+  const Execution run = run_simulating(PolicyKind::greedy);
   ASSERT_TRUE(run.emptied);
   EXPECT_EQ(run.predicted_attempts, 2);
   EXPECT_EQ(run.prediction_error, 0.0);
@@ -129,11 +129,7 @@ TEST_F(Stack, WithoutNoiseGreedyPredictsWhatTheWorldDoesExactly) {
 // A rule of thumb simulates nothing and predicts nothing.
 TEST_F(Stack, OpenLoopThePlansStepsAreWhatTheWorldDoesAndARuleOfThumbPredictsNothing) {
   settings.replan = false;
-  ThreadPoolDispatcher dispatcher(*world, 2);
-  PlannerSettings planner;
-  planner.engine = EngineKind::mujoco;
-  const auto search = make_policy(PolicyKind::sda, {&scene, &dispatcher, planner, 0, true});
-  const Execution run = execute(scene, truth, *world, *search, settings);
+  const Execution run = run_simulating(PolicyKind::sda);
   ASSERT_TRUE(run.emptied);
   EXPECT_EQ(run.predicted_attempts, 2);
   EXPECT_EQ(run.prediction_error, 0.0);

@@ -9,8 +9,8 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
-#include "coordinator/search/heuristic_orders.h"
 #include "coordinator/policy/rollout.h"
+#include "coordinator/search/heuristic_orders.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
 namespace sda {

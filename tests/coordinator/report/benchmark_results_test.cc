@@ -46,7 +46,8 @@ TEST(BenchmarkResults, RunsWrittenBeforeThePredictionsStillRead) {
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].events, 5);
   EXPECT_EQ(back[0].predicted_attempts, 0);
-  EXPECT_THROW(benchmark_runs_from_csv(before.substr(0, before.size() - 1) + ",1\n"), std::invalid_argument);  // 16 fields
+  EXPECT_THROW(benchmark_runs_from_csv(before.substr(0, before.size() - 1) + ",1\n"),
+               std::invalid_argument);  // 16 fields
 }
 
 TEST(BenchmarkResults, EverySearchVariantIsComparedWithGreedyAndTheMeanPredictionErrorIsShown) {

@@ -41,9 +41,8 @@ Outcome removal(const Simulator& sim, const Configuration& c, int active) {
 // or one object is left, which is then taken last), priced at its steps' costs plus
 // `rest_bound(k)` for the k objects it leaves: what a lookahead ranks.
 void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
-               std::vector<Ranked>& out, const SamplingSettings& sampling = {},
-               DropPolicy drops = DropPolicy::infinite, int depth = std::numeric_limits<int>::max(),
-               const std::function<double(std::size_t)>& rest_bound = {}) {
+               std::vector<Ranked>& out, const SamplingSettings& sampling = {}, DropPolicy drops = DropPolicy::infinite,
+               int depth = std::numeric_limits<int>::max(), const std::function<double(std::size_t)>& rest_bound = {}) {
   if (c.objects.size() <= 1) {
     if (!c.objects.empty()) order.push_back(c.objects[0]);
     out.push_back({cost, order});

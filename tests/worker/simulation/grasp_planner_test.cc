@@ -119,7 +119,8 @@ TEST(GraspCandidates, AnApproachBlockedInSimulationFallsBackToTheNextCandidate) 
   const Removed fallback = remove(scene, "box", keep_order);
   ASSERT_EQ(fallback.outcome.attempts.size(), 1u) << fallback.outcome.grasp;
   EXPECT_EQ(fallback.outcome.attempts[0].grasp, "access");
-  EXPECT_EQ(fallback.outcome.attempts[0].status, OutcomeStatus::gripper_blocked) << fallback.outcome.attempts[0].message;
+  EXPECT_EQ(fallback.outcome.attempts[0].status, OutcomeStatus::gripper_blocked)
+      << fallback.outcome.attempts[0].message;
   EXPECT_NE(fallback.outcome.grasp.find("shifted up 5.0 cm"), std::string::npos) << fallback.outcome.grasp;
   // Each attempt starts from the job's configuration, so the blocked one leaves no trace: the
   // outcome equals, to the bit, that of the default order, which ranks the blocked candidate
