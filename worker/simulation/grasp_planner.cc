@@ -77,11 +77,7 @@ class CandidateBuilder {
 
     // Start clear of every object along the approach.
     double clear = 0;
-    for (const auto& hull : hulls_) {
-      double reach = -INFINITY;
-      for (const auto& v : hull.vertices) reach = std::max(reach, (v - plan.grasp_position).dot(approach));
-      clear = std::max(clear, reach);
-    }
+    for (const auto& hull : hulls_) clear = std::max(clear, reach(hull, plan.grasp_position, approach));
     const Eigen::Vector3d start = plan.grasp_position + approach * (clear + paddle.size.x() / 2 + settings_.standoff);
     const Eigen::Vector3d lifted = plan.grasp_position + Eigen::Vector3d::UnitZ() * settings_.lift;
     const double exit = exit_distance(lifted - plan.grasp_position, out);
@@ -199,6 +195,13 @@ class CandidateBuilder {
     return best;
   }
 
+  // How far `hull` reaches beyond `from` along `direction`.
+  static double reach(const ConvexPolytope& hull, const Eigen::Vector3d& from, const Eigen::Vector3d& direction) {
+    double furthest = -INFINITY;
+    for (const auto& v : hull.vertices) furthest = std::max(furthest, (v - from).dot(direction));
+    return furthest;
+  }
+
   // Whether `other` lies in the corridor of `moving` along `direction`: within clear_margin of it
   // on every axis the motion does not run along.
   bool in_corridor(const Eigen::AlignedBox3d& moving, const Eigen::AlignedBox3d& other,
@@ -220,7 +223,7 @@ class CandidateBuilder {
     for (std::size_t i = 0; i < config_.objects.size(); ++i) {
       if (config_.objects[i] == active_) continue;
       if (!in_corridor(paddle, hulls_[i].bounds, along)) continue;
-      for (const auto& v : hulls_[i].vertices) near = std::max(near, (v - plan.grasp_position).dot(along));
+      near = std::max(near, reach(hulls_[i], plan.grasp_position, along));
     }
     return near;
   }
