@@ -1,12 +1,14 @@
 sda_add_test(worker_test
   SOURCES
+    farm/coordinator_discovery_test.cc
     farm/live_bounds_test.cc
+    farm/worker_thread_test.cc
     engines/both_engines_test.cc
     engines/physics_test.cc
     engines/physics_validation_test.cc
     simulation/grasp_planner_test.cc
     simulation/gripper_path_test.cc
-  LIBS sda::worker_engines sda::worker_simbody sda::worker_farm
+  LIBS sda::worker_engines sda::worker_simbody sda::worker_farm sda::worker_synthetic
   LABELS worker)
 
 # Simbody geometry, below the simulator's interface.

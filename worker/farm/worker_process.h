@@ -4,11 +4,16 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "common/farm/lcm_bus.h"
 #include "common/farm/zmq_context.h"
+#include "worker/farm/coordinator_discovery.h"
 #include "worker/farm/farm_worker.h"
+#include "worker/farm/worker_thread.h"
 
 namespace sda {
 
@@ -44,16 +49,25 @@ class WorkerProcess {
   Refused refused() const;
 
  private:
+  // Stops the current worker, if any, and works for `endpoint` on a new one. False when ZeroMQ
+  // cannot connect there (a discovered endpoint; the user's own --coordinator throws).
+  bool work_for(std::string endpoint);
+  void stop_working();
+  void publish_heartbeat(std::int64_t seq);
+
   ZmqContext& context_;
   LcmBus& bus_;
   WorkerProcessSettings settings_;
   SimulatorFactory factory_;
-  mutable std::mutex mutex_;
+  CoordinatorDiscovery discovery_;  // fed by the heartbeats bus_.handle() delivers to run()
+  std::shared_ptr<LiveBounds> bounds_ = std::make_shared<LiveBounds>();  // heard on LCM, for running jobs
+  mutable std::mutex mutex_;               // guards what refused() and coordinators() read: the two below
+  std::unique_ptr<WorkerThread> current_;  // working for endpoint_, or none
   std::vector<std::string> history_;
+  std::string endpoint_;
   std::atomic<std::int64_t> jobs_{0};
   std::int64_t answered_ = 0;  // outcomes sent by the workers already stopped
   std::atomic<std::int64_t> work_malformed_{0}, bad_endpoints_{0}, work_loop_failures_{0};
-  std::atomic<FarmWorker*> worker_{nullptr};  // the current one, for refused()
 };
 
 }  // namespace sda
