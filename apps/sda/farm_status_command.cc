@@ -17,6 +17,7 @@
 #include "apps/cli/scene_arguments.h"
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
+#include "common/farm/control_plane.h"
 #include "common/farm/farm_key.h"
 #include "common/farm/lcm_bus.h"
 #include "coordinator/farm/farm_watch.h"
@@ -76,9 +77,9 @@ int farm_status_command(const std::vector<std::string>& args) {
     if (key) bus.authenticate_with(*key, vm.count("from-log") > 0);
     const double start = seconds_now();
     FarmWatch watch(farm_id, start);
-    bus.subscribe<heartbeat_t>(kHeartbeatChannel, [&](const heartbeat_t& m) { watch.heard(m, seconds_now()); });
-    bus.subscribe<progress_t>(kProgressChannel, [&](const progress_t& m) { watch.heard(m, seconds_now()); });
-    bus.subscribe<plan_summary_t>(kPlanChannel, [&](const plan_summary_t& m) { watch.heard(m, seconds_now()); });
+    on_heartbeat(bus, [&](const Heartbeat& m) { watch.heard(m, seconds_now()); });
+    on_progress(bus, [&](const Progress& m) { watch.heard(m, seconds_now()); });
+    on_plan_summary(bus, [&](const PlanSummary& m) { watch.heard(m, seconds_now()); });
     bus.count_every_channel([&](const std::string& channel, std::size_t bytes) { watch.counted(channel, bytes); });
     // On a terminal, the table refreshes in place every second until Ctrl-C (or --seconds).
     const bool live = isatty(STDOUT_FILENO) && !vm.count("json");

@@ -4,6 +4,7 @@ add_library(sda_common_search
   engine_kind.cc
   job.cc
   perceived_configuration.cc
+  plan_status.cc
   pose_sampling.cc
   sampling_simulator.cc
   seeded_random.cc

@@ -15,14 +15,10 @@
 #include <mutex>
 #include <thread>
 
+#include "common/farm/control_plane.h"
 #include "common/farm/lcm_bus.h"
 #include "common/farm/wire.h"
 #include "coordinator/farm/log_events.h"
-#include "sda/bound_t.hpp"
-#include "sda/cache_entry_t.hpp"
-#include "sda/heartbeat_t.hpp"
-#include "sda/plan_summary_t.hpp"
-#include "sda/progress_t.hpp"
 
 namespace sda {
 namespace {
@@ -45,7 +41,8 @@ std::string host_address() {
   return found;
 }
 
-double or_negative(double v) { return std::isfinite(v) ? v : -1.0; }
+// A cost the search holds as infinity while there is none.
+std::optional<double> if_finite(double v) { return std::isfinite(v) ? std::optional<double>(v) : std::nullopt; }
 
 }  // namespace
 
@@ -57,18 +54,14 @@ WarmStart FarmCoordinator::warm_start(const std::string& log_file) {
   w.unauthenticated = static_cast<int>(unauthenticated);
   for (const LoggedMessage& event : messages) {
     if (event.channel != kCacheChannel) continue;
-    try {
-      const auto m = decode<cache_entry_t>(event.data.data(), event.data.size(), "cache entry");
-      if (m.scene_hash != scene_hash_) {
-        ++w.other_scenes;
-        continue;
-      }
-      Configuration configuration = from_wire(m.configuration, "cache entry");
-      require_active_in(configuration, m.active, "cache entry");
-      preloaded_.push_back({std::move(configuration), m.active, from_wire(m.outcome)});
-      ++w.entries;
-    } catch (const WireError&) {
+    std::optional<CacheEntry> m = decode_cache_entry(event.data, event.channel);
+    if (!m) {
       ++w.malformed;
+    } else if (m->scene_hash != scene_hash_) {
+      ++w.other_scenes;
+    } else {
+      preloaded_.push_back({std::move(m->configuration), m->active, std::move(m->outcome)});
+      ++w.entries;
     }
   }
   return w;
@@ -109,20 +102,16 @@ FarmCoordinator::FarmCoordinator(ZmqContext& context, LcmBus& bus, const Scene& 
 FarmCoordinator::~FarmCoordinator() = default;
 
 void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
-  heartbeat_t m;
-  m.utime = now_utime();
-  m.farm_id = settings_.work.farm_id;
-  m.plan_id = settings_.work.plan_id;
-  m.seq = seq;
+  Heartbeat m;
+  m.header = {now_utime(), settings_.work.farm_id, settings_.work.plan_id, seq};
   m.sender_id = sender_id_;
-  m.role = heartbeat_t::ROLE_COORDINATOR;
+  m.role = SenderRole::coordinator;
   m.work_endpoint = advertise_;
-  m.threads = 0;
   m.busy = in_flight;
   // The work plane's refusals are counted on the planner's thread, and read here as of its last progress.
   m.refused = bus_.malformed() + bus_.unauthenticated() + bus_.overflowed() + work_refused_;
   m.engine = std::string(to_string(settings_.work.engine));
-  bus_.publish(kHeartbeatChannel, m);
+  publish(bus_, m);
 }
 
 namespace {
@@ -160,68 +149,53 @@ class PeriodicThread {
 
 }  // namespace
 
-template <class Message>
-void FarmCoordinator::stamp(Message& m) {
-  m.utime = now_utime();
-  m.farm_id = settings_.work.farm_id;
-  m.plan_id = settings_.work.plan_id;
-  m.seq = seq_++;
+ControlHeader FarmCoordinator::next_header() {
+  return {now_utime(), settings_.work.farm_id, settings_.work.plan_id, seq_++};
 }
 
 void FarmCoordinator::publish_progress(const PlanProgress& p) {
-  progress_t m;
-  stamp(m);
+  Progress m;
+  m.header = next_header();
   m.full_tree = p.full_tree;
   m.simulated = p.simulated;
   m.pruned = p.pruned;
   m.in_flight = p.in_flight;
   m.workers = dispatcher_.workers();
-  m.best_cost = or_negative(p.best_cost);
-  m.lower_bound = or_negative(p.lower_bound);
+  m.best_cost = if_finite(p.best_cost);
+  m.lower_bound = p.lower_bound;
   m.elapsed = p.elapsed;
   m.scene_name = scene_.name;
-  bus_.publish(kProgressChannel, m);
+  publish(bus_, m);
 }
 
 void FarmCoordinator::publish_bound(double limit, double best) {
-  bound_t m;
-  stamp(m);
-  m.limit = or_negative(limit);
-  m.best = or_negative(best);
+  Bound m;
+  m.header = next_header();
+  m.limit = if_finite(limit);
+  m.best = if_finite(best);
   m.top_k = planner_.top_k;
-  bus_.publish(kBoundChannel, m);
+  publish(bus_, m);
 }
 
 void FarmCoordinator::publish_cache_entry(const Configuration& configuration, int active, const Outcome& outcome) {
-  const WorkPlaneSettings& w = settings_.work;
-  cache_entry_t m;
-  stamp(m);
-  m.scene_hash = scene_hash_;
-  m.configuration = to_wire(configuration);
-  m.active = active;
-  m.outcome = to_wire(outcome, {w.farm_id, w.plan_id, 0, now_utime()}, outcome.worker);
-  bus_.publish(kCacheChannel, m);
+  publish(bus_, CacheEntry{next_header(), scene_hash_, configuration, active, outcome});
 }
 
 void FarmCoordinator::publish_summary(const Plan& plan) {
-  plan_summary_t summary;
-  stamp(summary);
+  PlanSummary summary;
+  summary.header = next_header();
   summary.scene_name = scene_.name;
   if (!plan.ranked.empty()) {
-    for (const auto& step : plan.ranked[0].steps) {
-      summary.object_names.push_back(scene_.objects[step.object].name);
-      summary.objects.push_back(step.object);
-      summary.step_costs.push_back(step.cost);
-    }
+    for (const auto& step : plan.ranked[0].steps)
+      summary.steps.push_back({scene_.objects[step.object].name, step.object, step.cost});
+    summary.cost = plan.ranked[0].cost;
   }
-  summary.num_steps = static_cast<std::int32_t>(summary.object_names.size());
-  summary.cost = plan.ranked.empty() ? -1 : plan.ranked[0].cost;
-  summary.status = std::string(to_string(plan.status));
-  summary.lower_bound = or_negative(plan.lower_bound);
+  summary.status = plan.status;
+  summary.lower_bound = plan.lower_bound;
   summary.simulated = plan.statistics.simulated;
   summary.full_tree = plan.statistics.full_tree;
   summary.wall_time = plan.wall_time;
-  bus_.publish(kPlanChannel, summary);
+  publish(bus_, summary);
 }
 
 Plan FarmCoordinator::plan(const Configuration& root) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <string>
 
+#include "common/farm/control_plane.h"
 #include "common/farm/scene_bundle.h"
 #include "common/farm/zmq_context.h"
 #include "coordinator/farm/zmq_dispatcher.h"
@@ -49,9 +50,8 @@ class FarmCoordinator {
 
  private:
   void heartbeat(std::int64_t seq, int in_flight);
-  // Fills the header every control-plane message of a plan has: time, farm, plan, sequence.
-  template <class Message>
-  void stamp(Message& m);
+  // The header every control-plane message of a plan has: time, farm, plan, the next sequence number.
+  ControlHeader next_header();
   void publish_progress(const PlanProgress& p);
   void publish_bound(double limit, double best);
   void publish_cache_entry(const Configuration& configuration, int active, const Outcome& outcome);

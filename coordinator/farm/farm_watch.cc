@@ -22,9 +22,10 @@ std::string format(const char* pattern, double v) {
   return buffer;
 }
 
-double gap(const WatchedCoordinator& c) {
-  if (c.best_cost <= 0 || c.lower_bound < 0) return -1;
-  return std::max(0.0, (c.best_cost - c.lower_bound) / c.best_cost);
+// The proven gap, when a sequence and a finite bound are known.
+std::optional<double> gap(const WatchedCoordinator& c) {
+  if (!c.best_cost || *c.best_cost <= 0 || !c.lower_bound || !std::isfinite(*c.lower_bound)) return std::nullopt;
+  return std::max(0.0, (*c.best_cost - *c.lower_bound) / *c.best_cost);
 }
 
 }  // namespace
@@ -41,22 +42,22 @@ WatchedCoordinator& FarmWatch::coordinator_of(const std::string& plan_id) {
   return c;
 }
 
-void FarmWatch::heard(const heartbeat_t& m, double now) {
-  if (!ours(m.farm_id)) return;
-  if (m.role == heartbeat_t::ROLE_COORDINATOR) {
-    WatchedCoordinator& c = coordinator_of(m.plan_id.empty() ? m.sender_id : m.plan_id);
+void FarmWatch::heard(const Heartbeat& m, double now) {
+  if (!ours(m.header.farm_id)) return;
+  if (m.role == SenderRole::coordinator) {
+    WatchedCoordinator& c = coordinator_of(m.header.plan_id.empty() ? m.sender_id : m.header.plan_id);
     c.sender = shown(m.sender_id);
     c.engine = shown(m.engine);
     c.in_flight = m.busy;
     c.refused = m.refused;
     c.last_heard = now;
-  } else if (m.role == heartbeat_t::ROLE_WORKER) {
+  } else if (m.role == SenderRole::worker) {
     if (!workers_.count(m.sender_id) && workers_.size() >= kMaxWorkers) return;
     WatchedWorker& w = workers_[m.sender_id];
     w.sender = shown(m.sender_id);
     w.host = host_of(m.sender_id);
     w.engine = shown(m.engine);
-    w.plan_id = shown(m.plan_id);
+    w.plan_id = shown(m.header.plan_id);
     w.threads = m.threads;
     w.busy = m.busy;
     w.jobs = m.jobs;
@@ -65,9 +66,9 @@ void FarmWatch::heard(const heartbeat_t& m, double now) {
   }
 }
 
-void FarmWatch::heard(const progress_t& m, double now) {
-  if (!ours(m.farm_id)) return;
-  WatchedCoordinator& c = coordinator_of(m.plan_id);
+void FarmWatch::heard(const Progress& m, double now) {
+  if (!ours(m.header.farm_id)) return;
+  WatchedCoordinator& c = coordinator_of(m.header.plan_id);
   c.scene = shown(m.scene_name);
   c.simulated = m.simulated;
   c.pruned = m.pruned;
@@ -80,11 +81,11 @@ void FarmWatch::heard(const progress_t& m, double now) {
   c.last_heard = now;
 }
 
-void FarmWatch::heard(const plan_summary_t& m, double now) {
-  if (!ours(m.farm_id)) return;
-  WatchedCoordinator& c = coordinator_of(m.plan_id);
+void FarmWatch::heard(const PlanSummary& m, double now) {
+  if (!ours(m.header.farm_id)) return;
+  WatchedCoordinator& c = coordinator_of(m.header.plan_id);
   c.scene = shown(m.scene_name);
-  c.finished = shown(m.status);
+  c.finished = m.status ? std::string(to_string(*m.status)) : "unknown status";
   c.best_cost = m.cost;
   c.lower_bound = m.lower_bound;
   c.simulated = m.simulated;
@@ -103,7 +104,8 @@ void FarmWatch::counted(const std::string& channel, std::size_t bytes) {
 
 nlohmann::ordered_json FarmWatch::json(double now) const {
   using json = nlohmann::ordered_json;
-  const auto number = [](double v) { return v < 0 || !std::isfinite(v) ? json(nullptr) : json(v); };
+  // None yet, or infinite: null.
+  const auto number = [](std::optional<double> v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); };
   const double listened = std::max(now - start_, 1e-3);
   json coordinators = json::array(), workers = json::array(), channels = json::object();
   for (const auto& [key, c] : coordinators_)
@@ -155,11 +157,11 @@ std::string FarmWatch::text(double now) const {
     // Nodes of the search tree (as the report counts them), then jobs at workers now.
     const std::string progress = std::to_string(c.simulated) + " simulated, " + std::to_string(c.pruned) + " pruned, " +
                                  std::to_string(c.in_flight) + " jobs out";
-    const double g = gap(c);
+    const std::optional<double> g = gap(c);
     std::snprintf(line, sizeof line, "%-28s %-20s %-8s %-36s %-10s %-7s %-9s %s\n", c.plan_id.substr(0, 28).c_str(),
                   c.scene.substr(0, 20).c_str(), c.engine.c_str(), progress.c_str(),
-                  c.best_cost < 0 ? "-" : format("%.4f", c.best_cost).c_str(),
-                  g < 0 ? "-" : format("%.1f %%", 100 * g).c_str(), format("%.1f s", c.elapsed).c_str(),
+                  c.best_cost ? format("%.4f", *c.best_cost).c_str() : "-",
+                  g ? format("%.1f %%", 100 * *g).c_str() : "-", format("%.1f s", c.elapsed).c_str(),
                   c.finished.empty() ? "planning" : c.finished.c_str());
     out += line;
   }

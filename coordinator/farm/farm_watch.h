@@ -6,11 +6,10 @@
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
-#include "sda/heartbeat_t.hpp"
-#include "sda/plan_summary_t.hpp"
-#include "sda/progress_t.hpp"
+#include "common/farm/control_plane.h"
 
 namespace sda {
 
@@ -18,9 +17,11 @@ struct WatchedCoordinator {
   std::string sender, plan_id, scene, engine;
   std::int64_t simulated = 0, pruned = 0, full_tree = 0, in_flight = 0, refused = 0;
   int workers = 0;
-  double best_cost = -1, lower_bound = -1, elapsed = 0;  // < 0: none yet / infinite
-  std::string finished;                                  // the plan's status once SDA_PLAN arrived; "" while it runs
-  double last_heard = 0;                                 // [s] on the watch's clock
+  std::optional<double> best_cost;    // empty while no sequence is complete
+  std::optional<double> lower_bound;  // empty until heard; infinity when no finite order exists
+  double elapsed = 0;
+  std::string finished;   // the plan's status once SDA_PLAN arrived; "" while it runs
+  double last_heard = 0;  // [s] on the watch's clock
 };
 
 struct WatchedWorker {
@@ -39,9 +40,9 @@ class FarmWatch {
   // `farm_id` "": every farm's messages. `start`: the clock when listening began [s].
   FarmWatch(std::string farm_id, double start);
 
-  void heard(const heartbeat_t& m, double now);
-  void heard(const progress_t& m, double now);
-  void heard(const plan_summary_t& m, double now);
+  void heard(const Heartbeat& m, double now);
+  void heard(const Progress& m, double now);
+  void heard(const PlanSummary& m, double now);
   void counted(const std::string& channel, std::size_t bytes);
 
   bool empty() const { return coordinators_.empty() && workers_.empty(); }

@@ -8,41 +8,26 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/farm/control_plane.h"
 #include "common/farm/lcm_bus.h"
 #include "common/farm/message_seal.h"
-#include "common/farm/wire.h"
 #include "coordinator/farm/log_events.h"
 #include "coordinator/report/report_json.h"
-#include "sda/bound_t.hpp"
-#include "sda/cache_entry_t.hpp"
-#include "sda/heartbeat_t.hpp"
-#include "sda/plan_summary_t.hpp"
-#include "sda/progress_t.hpp"
 
 namespace sda {
 namespace {
 
 using Event = LoggedMessage;
 
-template <typename T>
-bool decode_event(const Event& e, T& out) {
-  try {
-    out = decode<T>(e.data.data(), e.data.size(), e.channel.c_str());
-    return true;
-  } catch (const WireError&) {
-    return false;
-  }
-}
-
 // The plan id of a message on one of the plan's channels, or "" for other channels.
 std::string plan_of(const Event& e) {
   if (e.channel == kPlanChannel) {
-    plan_summary_t m;
-    return decode_event(e, m) ? m.plan_id : "";
+    const std::optional<PlanSummary> m = decode_plan_summary(e.data, e.channel);
+    return m ? m->header.plan_id : "";
   }
   if (e.channel == kProgressChannel) {
-    progress_t m;
-    return decode_event(e, m) ? m.plan_id : "";
+    const std::optional<Progress> m = decode_progress(e.data, e.channel);
+    return m ? m->header.plan_id : "";
   }
   return "";
 }
@@ -140,73 +125,69 @@ class PlanFold {
   }
 
   bool finished() const { return summary_time_ >= 0; }
-  const plan_summary_t& summary() const { return summary_; }
+  const PlanSummary& summary() const { return summary_; }
   double time_to_summary() const { return (summary_time_ - start_) / 1e6; }
   const std::vector<Entry>& entries() const { return entries_; }
 
  private:
-  // Decodes `e` as a T of this plan; false (counted when malformed) for anything else.
+  // `m`, decoded, if it is of this plan; empty (counted when it did not decode) otherwise.
   template <typename T>
-  bool decode_of_plan(const Event& e, T& m) {
-    if (!decode_event(e, m)) {
+  std::optional<T> of_plan(std::optional<T> m) {
+    if (!m) {
       ++r_.malformed;
-      return false;
+      return std::nullopt;
     }
-    return m.plan_id == r_.plan_id;
+    if (m->header.plan_id != r_.plan_id) return std::nullopt;
+    return m;
   }
 
   // The plan starts where its first progress message says it did, or at its first message.
   void add_progress(const Event& e) {
-    progress_t m;
-    if (!decode_of_plan(e, m)) return;
-    r_.farm_id = m.farm_id;
-    const std::int64_t began = e.time - static_cast<std::int64_t>(m.elapsed * 1e6);
+    const std::optional<Progress> m = of_plan(decode_progress(e.data, e.channel));
+    if (!m) return;
+    r_.farm_id = m->header.farm_id;
+    const std::int64_t began = e.time - static_cast<std::int64_t>(m->elapsed * 1e6);
     if (start_ < 0 || began < start_) start_ = began;
-    r_.progress.push_back({m.elapsed, m.simulated, m.pruned, m.in_flight, m.full_tree, m.workers, m.best_cost});
+    r_.progress.push_back({m->elapsed, m->simulated, m->pruned, m->in_flight, m->full_tree, m->workers, m->best_cost});
   }
 
   void add_bound(const Event& e) {
-    bound_t m;
-    if (!decode_of_plan(e, m)) return;
+    const std::optional<Bound> m = of_plan(decode_bound(e.data, e.channel));
+    if (!m) return;
     if (start_ < 0) start_ = e.time;
-    if (m.best >= 0 && r_.time_to_first_sequence < 0) r_.time_to_first_sequence = (e.time - start_) / 1e6;
+    if (m->best && r_.time_to_first_sequence < 0) r_.time_to_first_sequence = (e.time - start_) / 1e6;
   }
 
   void add_cache_entry(const Event& e) {
-    cache_entry_t m;
-    if (!decode_of_plan(e, m)) return;
+    std::optional<CacheEntry> m = of_plan(decode_cache_entry(e.data, e.channel));
+    if (!m) return;
     if (start_ < 0) start_ = e.time;
-    try {
-      Entry entry{from_wire(m.configuration, "cache entry"), m.active, from_wire(m.outcome)};
-      require_active_in(entry.configuration, m.active, "cache entry");
-      if (!entry.outcome.worker.empty()) {
-        auto& w = workers_[entry.outcome.worker];
-        w.id = entry.outcome.worker;
-        ++w.jobs;
-        w.busy_seconds += entry.outcome.stats.wall_time;
-      }
-      entries_.push_back(std::move(entry));
-    } catch (const WireError&) {
-      ++r_.malformed;
+    Entry entry{std::move(m->configuration), m->active, std::move(m->outcome)};
+    if (!entry.outcome.worker.empty()) {
+      auto& w = workers_[entry.outcome.worker];
+      w.id = entry.outcome.worker;
+      ++w.jobs;
+      w.busy_seconds += entry.outcome.stats.wall_time;
     }
+    entries_.push_back(std::move(entry));
   }
 
   // Workers beat whether or not they have work: those during the plan count, whatever plan they name.
   void add_heartbeat(const Event& e) {
-    heartbeat_t m;
-    if (!decode_event(e, m)) {
+    const std::optional<Heartbeat> m = decode_heartbeat(e.data, e.channel);
+    if (!m) {
       ++r_.malformed;
       return;
     }
-    if (m.role == heartbeat_t::ROLE_WORKER && m.threads > 0 &&
-        m.farm_id == (r_.farm_id.empty() ? m.farm_id : r_.farm_id))
-      beats_.push_back({e.time, m.sender_id, m.threads});
+    if (m->role == SenderRole::worker && m->threads > 0 &&
+        m->header.farm_id == (r_.farm_id.empty() ? m->header.farm_id : r_.farm_id))
+      beats_.push_back({e.time, m->sender_id, m->threads});
   }
 
   void add_summary(const Event& e) {
-    plan_summary_t m;
-    if (!decode_of_plan(e, m)) return;
-    summary_ = m;
+    std::optional<PlanSummary> m = of_plan(decode_plan_summary(e.data, e.channel));
+    if (!m) return;
+    summary_ = std::move(*m);
     summary_time_ = e.time;
   }
 
@@ -217,7 +198,7 @@ class PlanFold {
   };
   Replay& r_;
   std::int64_t start_ = -1;  // the logger's clock [µs]
-  plan_summary_t summary_;
+  PlanSummary summary_;
   std::int64_t summary_time_ = -1;
   std::vector<Entry> entries_;
   std::map<std::string, ReplayWorker> workers_;
@@ -243,17 +224,16 @@ const Entry* logged_step(const std::vector<Entry>& entries, const Entry* previou
 
 // Walks the best sequence through the logged outcomes: step i is removed from the child of step
 // i − 1. Stops after the first simulated step that is not in the log.
-std::vector<ReplayStep> walk_sequence(const plan_summary_t& summary, const std::vector<Entry>& entries) {
+std::vector<ReplayStep> walk_sequence(const PlanSummary& summary, const std::vector<Entry>& entries) {
   std::vector<ReplayStep> steps;
   const Entry* previous = nullptr;
-  for (int i = 0; i < summary.num_steps; ++i) {
+  for (std::size_t i = 0; i < summary.steps.size(); ++i) {
     ReplayStep step;
-    step.object_name = summary.object_names[i];
-    step.cost = summary.step_costs[i];
-    step.simulated = i + 1 < summary.num_steps;
-    const int object = i < static_cast<int>(summary.objects.size()) ? summary.objects[i] : -1;
+    step.object_name = summary.steps[i].object_name;
+    step.cost = summary.steps[i].cost;
+    step.simulated = i + 1 < summary.steps.size();
     if (step.simulated) {
-      const Entry* match = logged_step(entries, previous, object, static_cast<std::size_t>(summary.num_steps));
+      const Entry* match = logged_step(entries, previous, summary.steps[i].object, summary.steps.size());
       if (match) {
         step.found = true;
         step.outcome = match->outcome;
@@ -278,12 +258,12 @@ Replay replay_log(const std::string& log_file, const std::string& plan_id, const
   fold.add_workers(events.empty() ? 0 : events.back().time);
   if (!fold.finished()) return r;  // not finished: the timeline so far
 
-  const plan_summary_t& summary = fold.summary();
+  const PlanSummary& summary = fold.summary();
   r.finished = true;
   r.scene = summary.scene_name;
-  r.farm_id = summary.farm_id;
+  r.farm_id = summary.header.farm_id;
   r.cost = summary.cost;
-  r.status = summary.status;
+  r.status = summary.status ? std::string(to_string(*summary.status)) : "unknown";
   r.lower_bound = summary.lower_bound;
   r.simulated = summary.simulated;
   r.full_tree = summary.full_tree;
@@ -300,14 +280,14 @@ std::string replay_summary(const Replay& r) {
   if (!r.finished) out << "  the log ends before the plan did\n";
   if (r.finished && !r.status.empty() && r.status != "optimal") {
     std::snprintf(line, sizeof line, "  the search stopped (%s) with a proven lower bound of %.4f\n", r.status.c_str(),
-                  r.lower_bound);
+                  r.lower_bound.value_or(0));
     out << line;
   }
   if (r.finished) {
-    if (r.cost < 0) {
+    if (!r.cost) {
       out << "  no finite removal order\n";
     } else {
-      std::snprintf(line, sizeof line, "  best sequence, cost %.4f:\n", r.cost);
+      std::snprintf(line, sizeof line, "  best sequence, cost %.4f:\n", *r.cost);
       out << line;
       for (std::size_t i = 0; i < r.steps.size(); ++i) {
         const auto& s = r.steps[i];
@@ -348,7 +328,8 @@ std::string replay_summary(const Replay& r) {
 
 std::string replay_report_json(const Replay& r, const std::string& log_file) {
   using json = nlohmann::ordered_json;
-  auto number = [](double v) { return std::isfinite(v) && v >= 0 ? json(v) : json(nullptr); };
+  // None, not yet, or infinite: null.
+  auto number = [](std::optional<double> v) { return v && std::isfinite(*v) && *v >= 0 ? json(*v) : json(nullptr); };
   json steps = json::array();
   for (const auto& s : r.steps) {
     json j = {{"object", s.object_name}, {"cost", s.cost}, {"simulated", s.simulated}};
@@ -391,10 +372,9 @@ std::string replay_report_json(const Replay& r, const std::string& log_file) {
       {"plan_id", r.plan_id},
       {"scene", r.scene},
       {"finished", r.finished},
-      {"ranked", r.cost >= 0 ? json::array({{{"rank", 1}, {"order", order}, {"cost", r.cost}, {"steps", steps}}})
-                             : json::array()},
-      {"termination",
-       {{"status", r.status}, {"lower_bound", r.lower_bound >= 0 ? json(r.lower_bound) : json(nullptr)}}},
+      {"ranked",
+       r.cost ? json::array({{{"rank", 1}, {"order", order}, {"cost", *r.cost}, {"steps", steps}}}) : json::array()},
+      {"termination", {{"status", r.status}, {"lower_bound", number(r.lower_bound)}}},
       {"statistics",
        {{"full_tree", r.full_tree},
         {"simulated", r.simulated},

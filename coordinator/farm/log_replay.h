@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,23 +34,23 @@ struct ReplayProgress {
   double t = 0;  // [s] since the plan started
   std::int64_t simulated = 0, pruned = 0, in_flight = 0, full_tree = 0;
   int workers = 0;
-  double best = -1;  // < 0: no sequence yet
+  std::optional<double> best;  // empty while no sequence is complete
 };
 
 struct Replay {
   std::string farm_id, plan_id, scene;
   bool finished = false;  // a plan summary was logged
   std::vector<ReplayStep> steps;
-  double cost = -1;         // < 0: no finite sequence (or not finished)
-  std::string status;       // how the search stopped: optimal | gap_reached | time_limit | interrupted
-  double lower_bound = -1;  // proven; < 0 when infinite or unknown
+  std::optional<double> cost;         // empty: no finite sequence (or not finished)
+  std::string status;                 // how the search stopped: optimal | gap_reached | time_limit | interrupted
+  std::optional<double> lower_bound;  // proven; empty while not finished, infinity when infinite
   std::int64_t simulated = 0, full_tree = 0, cache_entries = 0;
   double wall_time = 0;                // [s] as the coordinator measured it
   double time_to_first_sequence = -1;  // [s] first bound with a complete sequence
   double time_to_proof = -1;           // [s] the plan summary: the search ended, the optimum proven
   std::vector<ReplayWorker> workers;
   std::vector<ReplayProgress> progress;
-  std::int64_t malformed = 0;  // messages of the plan that did not decode (counted, skipped)
+  std::int64_t malformed = 0;        // messages of the plan that did not decode (counted, skipped)
   std::int64_t unauthenticated = 0;  // with a farm key: messages without its tag (skipped)
 };
 

@@ -11,18 +11,12 @@ namespace sda {
 namespace {
 
 constexpr EnumNames<SearchMode, 2> kModeNames{{{SearchMode::paper, "paper"}, {SearchMode::best, "best"}}};
-constexpr EnumNames<PlanStatus, 4> kStatusNames{{{PlanStatus::optimal, "optimal"},
-                                                 {PlanStatus::gap_reached, "gap_reached"},
-                                                 {PlanStatus::time_limit, "time_limit"},
-                                                 {PlanStatus::interrupted, "interrupted"}}};
 
 }  // namespace
 
 std::string_view to_string(SearchMode mode) { return name_of(kModeNames, mode); }
 
 std::optional<SearchMode> parse_search_mode(std::string_view name) { return parse_name(kModeNames, name); }
-
-std::string_view to_string(PlanStatus status) { return name_of(kStatusNames, status); }
 
 double Plan::gap() const {
   if (ranked.empty()) return std::numeric_limits<double>::infinity();

@@ -21,6 +21,7 @@
 #include "common/scene/scene.h"
 #include "common/search/job.h"
 #include "common/search/job_dispatcher.h"
+#include "common/search/plan_status.h"
 #include "common/search/virtual_farm_dispatcher.h"
 #include "coordinator/search/search_statistics.h"
 #include "coordinator/search/similarity_cache.h"
@@ -34,16 +35,6 @@ enum class SearchMode {
 
 std::string_view to_string(SearchMode mode);
 std::optional<SearchMode> parse_search_mode(std::string_view name);  // "paper", "best"
-
-// Why a search stopped, as OMPL's PlannerStatus or a MIP solver's status says it.
-enum class PlanStatus {
-  optimal,      // the search ended: the best sequence is proven optimal
-  gap_reached,  // (best − lower bound) / best ≤ the settings' gap
-  time_limit,   // stopped at the time limit: the best found so far, with its proven gap
-  interrupted,  // stopped on request (SIGINT, SIGTERM): likewise
-};
-
-std::string_view to_string(PlanStatus status);
 
 // Which known nodes speculation asks for first while simulators would idle (the plan is the
 // same either way; docs/scaling.md#speculation).

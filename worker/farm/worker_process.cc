@@ -3,8 +3,8 @@
 #include <chrono>
 #include <optional>
 
-#include "sda/bound_t.hpp"
-#include "sda/heartbeat_t.hpp"
+#include "common/farm/control_plane.h"
+#include "common/farm/wire.h"
 
 namespace sda {
 
@@ -25,13 +25,13 @@ std::vector<std::string> WorkerProcess::coordinators() const {
 }
 
 void WorkerProcess::run(const std::atomic<bool>& stop) {
-  bus_.subscribe<heartbeat_t>(kHeartbeatChannel, [this](const heartbeat_t& m) {
-    if (m.farm_id == settings_.worker.farm_id && m.role == heartbeat_t::ROLE_COORDINATOR)
+  on_heartbeat(bus_, [this](const Heartbeat& m) {
+    if (m.header.farm_id == settings_.worker.farm_id && m.role == SenderRole::coordinator)
       discovery_.heard(m.work_endpoint, Clock::now());
   });
   // Bounds found after a job started stop it early (exceeds_budget) instead of at its end.
-  bus_.subscribe<bound_t>(kBoundChannel, [this](const bound_t& m) {
-    if (m.farm_id == settings_.worker.farm_id) bounds_->update(m.plan_id, m.limit);
+  on_bound(bus_, [this](const Bound& m) {
+    if (m.header.farm_id == settings_.worker.farm_id && m.limit) bounds_->update(m.header.plan_id, *m.limit);
   });
 
   const bool told = !settings_.coordinator.empty();  // told where to work: no discovery
@@ -90,18 +90,16 @@ void WorkerProcess::stop_working() {
 }
 
 void WorkerProcess::publish_heartbeat(std::int64_t seq) {
-  heartbeat_t m;
-  m.utime = now_utime();
-  m.farm_id = settings_.worker.farm_id;
-  m.seq = seq;
+  Heartbeat m;
+  m.header = {now_utime(), settings_.worker.farm_id, "", seq};
   m.sender_id = settings_.worker.worker_id;
-  m.role = heartbeat_t::ROLE_WORKER;
+  m.role = SenderRole::worker;
   m.threads = settings_.worker.threads;
   m.busy = current_ ? current_->worker().busy() : 0;
   m.refused = refused().total();
   m.engine = std::string(to_string(settings_.worker.engine));
   m.jobs = answered_ + (current_ ? current_->worker().outcomes_sent() : 0);
-  bus_.publish(kHeartbeatChannel, m);
+  publish(bus_, m);
 }
 
 WorkerProcess::Refused WorkerProcess::refused() const {

@@ -3,33 +3,35 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace sda {
 namespace {
 
-heartbeat_t beat(const std::string& sender, std::int8_t role, const std::string& plan = "") {
-  heartbeat_t m{};
-  m.farm_id = "sda";
+Heartbeat beat(const std::string& sender, SenderRole role, const std::string& plan = "") {
+  Heartbeat m;
+  m.header.farm_id = "sda";
   m.sender_id = sender;
   m.role = role;
-  m.plan_id = plan;
+  m.header.plan_id = plan;
   m.engine = "simbody";
   return m;
 }
 
 TEST(FarmWatch, APlanItsWorkersAndTheirFiguresAreShown) {
   FarmWatch watch("sda", 100.0);
-  heartbeat_t c = beat("lab1:42:coordinator", heartbeat_t::ROLE_COORDINATOR, "plan-a");
+  Heartbeat c = beat("lab1:42:coordinator", SenderRole::coordinator, "plan-a");
   c.busy = 3;
   watch.heard(c, 100.5);
-  heartbeat_t w = beat("lab2:7:worker", heartbeat_t::ROLE_WORKER, "plan-a");
+  Heartbeat w = beat("lab2:7:worker", SenderRole::worker, "plan-a");
   w.threads = 8;
   w.busy = 5;
   w.jobs = 120;
   w.refused = 2;
   watch.heard(w, 100.6);
-  progress_t p{};
-  p.farm_id = "sda";
-  p.plan_id = "plan-a";
+  Progress p;
+  p.header.farm_id = "sda";
+  p.header.plan_id = "plan-a";
   p.scene_name = "container-6";
   p.simulated = 40;
   p.pruned = 300;
@@ -55,10 +57,34 @@ TEST(FarmWatch, APlanItsWorkersAndTheirFiguresAreShown) {
   EXPECT_NE(table.find("20.0 %"), std::string::npos) << table;
 }
 
+TEST(FarmWatch, NoSequenceYetAndNoFiniteOrderAreShownApart) {
+  // While it runs, a plan has no best sequence and a finite bound; a finished one may have
+  // proven that no finite order exists (infinite bound). Neither has a gap.
+  FarmWatch watch("sda", 0);
+  Progress p;
+  p.header = {0, "sda", "plan-b", 0};
+  p.lower_bound = 4.0;
+  watch.heard(p, 1);
+  auto j = watch.json(2);
+  EXPECT_TRUE(j["coordinators"][0]["best_cost"].is_null());
+  EXPECT_EQ(j["coordinators"][0]["lower_bound"], 4.0);
+  EXPECT_TRUE(j["coordinators"][0]["gap"].is_null());
+  PlanSummary done;
+  done.header = {0, "sda", "plan-b", 1};
+  done.status = PlanStatus::optimal;
+  done.lower_bound = std::numeric_limits<double>::infinity();
+  watch.heard(done, 3);
+  j = watch.json(4);
+  EXPECT_TRUE(j["coordinators"][0]["best_cost"].is_null());
+  EXPECT_TRUE(j["coordinators"][0]["lower_bound"].is_null());
+  EXPECT_EQ(j["coordinators"][0]["finished"], "optimal");
+  EXPECT_EQ(watch.coordinators().at("plan-b").lower_bound, std::numeric_limits<double>::infinity());
+}
+
 TEST(FarmWatch, OtherFarmsAreNotShown) {
   FarmWatch watch("sda", 0);
-  heartbeat_t other = beat("x:1:worker", heartbeat_t::ROLE_WORKER);
-  other.farm_id = "elsewhere";
+  Heartbeat other = beat("x:1:worker", SenderRole::worker);
+  other.header.farm_id = "elsewhere";
   watch.heard(other, 1);
   EXPECT_TRUE(watch.empty());
 }
@@ -67,8 +93,7 @@ TEST(FarmWatch, AFloodOfSendersAndLongNamesIsBounded) {
   // A stranger on a shared network can send heartbeats under any number of names: the watch
   // keeps 4,096 workers and shows 64 characters of each name.
   FarmWatch watch("", 0);
-  for (int i = 0; i < 5000; ++i)
-    watch.heard(beat(std::string(200, 'h') + std::to_string(i), heartbeat_t::ROLE_WORKER), 1);
+  for (int i = 0; i < 5000; ++i) watch.heard(beat(std::string(200, 'h') + std::to_string(i), SenderRole::worker), 1);
   EXPECT_EQ(watch.workers().size(), 4096u);
   EXPECT_EQ(watch.workers().begin()->second.sender.size(), 64u);
 }
