@@ -1,4 +1,5 @@
-// The `sda` subcommands. Each takes the arguments after its name and returns the exit code.
+// The `sda` subcommands. Each takes the arguments after its name and returns the exit code;
+// each is written as a Command (apps/cli/command.h), and apps/sda/main.cc lists them.
 #pragma once
 
 #include <string>
@@ -12,7 +13,7 @@
 namespace sda::cli {
 
 // sda scene check FILE...: 0 all valid, 1 a scene has problems, 2 usage.
-int scene_command(const std::vector<std::string>& args);
+int scene_check_command(const std::vector<std::string>& args);
 // sda scene generate -o FILE: 0 written, 2 error.
 int scene_generate_command(const std::vector<std::string>& args);
 // sda scene settle FILE -o OUT: 0 written, 1 it does not rest, 2 error.
@@ -33,8 +34,8 @@ int view_command(const std::vector<std::string>& args);
 int tree_command(const std::vector<std::string>& args);
 // sda replay LOG: 0 the plan finished, 1 the log ends before, 2 error.
 int replay_command(const std::vector<std::string>& args);
-// sda farm keygen -o FILE: 0 written, 2 error. sda farm status: see below.
-int farm_command(const std::vector<std::string>& args);
+// sda farm keygen -o FILE: 0 written, 2 error.
+int farm_keygen_command(const std::vector<std::string>& args);
 // sda farm status: 0 something was heard, 1 nothing, 2 error.
 int farm_status_command(const std::vector<std::string>& args);
 // sda execute SCENE --policy P: 0 emptied, 1 stuck, 2 error.

@@ -1,6 +1,7 @@
 // sda tree REPORT: the search tree of a plan report as Graphviz DOT, on standard output.
 #include <iostream>
 
+#include "apps/cli/command.h"
 #include "apps/sda/commands.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/plan_page.h"
@@ -8,19 +9,19 @@
 namespace sda::cli {
 
 int tree_command(const std::vector<std::string>& args) {
-  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h") {
-    std::cerr << "usage: sda tree REPORT > tree.dot   (then: dot -Tsvg tree.dot -o tree.svg)\n";
-    return args.size() == 1 ? kExitOk : kExitError;
-  }
-  std::string text;
-  try {
-    text = read_text_file(args[0]);  // its error names the file
-    std::cout << tree_dot(text);
+  Command command{"sda tree", "sda tree REPORT", "the search tree of a plan report as Graphviz DOT", "report"};
+  command.notes = "\nusage: sda tree REPORT > tree.dot   (then: dot -Tsvg tree.dot -o tree.svg)\n";
+  command.run = [](const CommandLine& line) {
+    const std::string report = line.vm["report"].as<std::string>();
+    const std::string text = read_text_file(report);  // its error names the file
+    try {
+      std::cout << tree_dot(text);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(report + ": " + e.what());
+    }
     return kExitOk;
-  } catch (const std::exception& e) {
-    std::cerr << "sda tree: " << (text.empty() ? "" : args[0] + ": ") << e.what() << "\n";
-    return kExitError;
-  }
+  };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli

@@ -1,10 +1,10 @@
 // sda view REPORT -o plan.html: the plan as a self-contained page (scene in 3-D, each step
 // replayed from its recorded trajectories, the search tree).
-#include <boost/program_options.hpp>
-
 #include <iostream>
+#include <memory>
 
-#include "apps/cli/scene_arguments.h"
+#include "apps/cli/command.h"
+#include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/plan_page.h"
@@ -14,36 +14,27 @@ namespace po = boost::program_options;
 namespace sda::cli {
 
 int view_command(const std::vector<std::string>& args) {
-  std::string report, out;
-  po::options_description options("sda view REPORT -o plan.html — the plan as a page that opens from disk");
-  options.add_options()("help,h", "print this help")("output,o", po::value(&out), "the HTML file to write");
-  try {
-    const po::variables_map vm = parse_arguments(args, options, "report");
-    if (vm.count("report")) report = vm["report"].as<std::string>();
-    if (vm.count("help")) {
-      std::cout << options
-                << "\nThe report comes from sda plan --report (add --record-trajectories to replay the steps).\n";
-      return kExitOk;
+  auto out = std::make_shared<std::string>();
+  Command command{"sda view", "sda view REPORT -o plan.html", "the plan as a page that opens from disk", "report"};
+  command.notes = "\nThe report comes from sda plan --report (add --record-trajectories to replay the steps).\n";
+  command.options = [out](po::options_description& o) {
+    o.add_options()("output,o", po::value(out.get()), "the HTML file to write");
+  };
+  command.run = [out](const CommandLine& line) {
+    if (out->empty()) throw UsageError("expected `sda view REPORT -o plan.html`");
+    const std::string report = line.vm["report"].as<std::string>();
+    const std::string text = read_text_file(report);  // its error names the file
+    std::string page;
+    try {
+      page = plan_page_html(text);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(report + ": " + e.what());
     }
-  } catch (const po::error& e) {
-    std::cerr << "sda view: " << e.what() << "\n" << options;
-    return kExitError;
-  }
-  if (report.empty() || out.empty()) {
-    std::cerr << "sda view: expected `sda view REPORT -o plan.html`\n" << options;
-    return kExitError;
-  }
-  std::string text;
-  try {
-    text = read_text_file(report);  // its error names the file
-    const std::string page = plan_page_html(text);
-    write_text_file(out, page);
-    std::cout << "wrote " << out << " (" << page.size() / 1024 << " KiB)\n";
+    write_text_file(*out, page);
+    std::cout << "wrote " << *out << " (" << page.size() / 1024 << " KiB)\n";
     return kExitOk;
-  } catch (const std::exception& e) {
-    std::cerr << "sda view: " << (text.empty() ? "" : report + ": ") << e.what() << "\n";
-    return kExitError;
-  }
+  };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli
