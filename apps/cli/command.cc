@@ -16,12 +16,9 @@ int run_command(const Command& command, const std::vector<std::string>& args) {
   if (command.options) command.options(options);
   po::variables_map vm;
   try {
-    if (command.positional.empty()) {
-      po::store(po::command_line_parser(args).options(options).run(), vm);
-      po::notify(vm);
-    } else {
-      vm = parse_arguments(args, options, command.positional, command.max_positional);
-    }
+    // Without positional arguments, any one is refused ("too many positional options").
+    vm = command.positional.empty() ? parse_arguments(args, options, "unexpected", 0)
+                                    : parse_arguments(args, options, command.positional, command.max_positional);
   } catch (const po::error& e) {
     std::cerr << command.name << ": " << e.what() << "\n" << options;
     return kExitError;

@@ -1,18 +1,15 @@
 // sda compare-engines SCENE...: every first-level removal in Simbody and in MuJoCo, from the
 // same settled configuration, side by side, with whether they agree (engine_agreement.h).
-#include <boost/program_options.hpp>
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "apps/cli/command.h"
 #include "apps/cli/plan_run.h"
-#include "apps/cli/run_guarded.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
 #include "worker/engines/both_engines.h"
-
-namespace po = boost::program_options;
 
 namespace sda::cli {
 namespace {
@@ -70,39 +67,24 @@ SceneAgreement compare_scene(const std::string& file, std::ostream& out) {
 }  // namespace
 
 int compare_engines_command(const std::vector<std::string>& args) {
-  po::options_description options(
-      "sda compare-engines SCENE... — every first removal in Simbody and in MuJoCo, side by side");
-  options.add_options()("help,h", "print this help")("scene", po::value<std::vector<std::string>>(), "scene files");
-  po::positional_options_description positional;
-  positional.add("scene", -1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "sda compare-engines: " << e.what() << "\n" << options;
-    return kExitError;
-  }
-  if (vm.count("help")) {
-    std::cout << options
-              << "\nTwo engines agree on a removal when both fail or both succeed, and both costs lie on the same "
-                 "side of the scene's threshold.\nexit codes: 0 they agree on every removal, 1 not, 2 error\n";
-    return kExitOk;
-  }
-  if (!vm.count("scene")) {
-    std::cerr << "sda compare-engines: expected one or more SCENE files\n" << options;
-    return kExitError;
-  }
-  return run_guarded("sda compare-engines", [&] {
+  Command command{"sda compare-engines", "sda compare-engines SCENE...",
+                  "every first removal in Simbody and in MuJoCo, side by side", "scene"};
+  command.max_positional = -1;
+  command.missing = "expected one or more SCENE files";
+  command.notes =
+      "\nTwo engines agree on a removal when both fail or both succeed, and both costs lie on the same "
+      "side of the scene's threshold.\nexit codes: 0 they agree on every removal, 1 not, 2 error\n";
+  command.run = [](const CommandLine& line) {
     SceneAgreement all;
-    for (const auto& file : vm["scene"].as<std::vector<std::string>>()) {
+    for (const auto& file : line.vm["scene"].as<std::vector<std::string>>()) {
       const SceneAgreement a = compare_scene(file, std::cout);
       all.removals += a.removals;
       all.agreed += a.agreed;
     }
     std::cout << "verdict: the engines agree on " << all.agreed << " of " << all.removals << " removals\n";
     return all.agreed == all.removals ? kExitOk : kExitNo;
-  });
+  };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli

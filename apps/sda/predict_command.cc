@@ -1,13 +1,13 @@
 // sda predict SCENE --active NAME: simulate one removal and judge it (paper §V).
-#include <boost/program_options.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
+#include "apps/cli/command.h"
+#include "apps/cli/engine_flag.h"
 #include "apps/cli/plan_run.h"
-#include "apps/cli/run_guarded.h"
-#include "apps/cli/scene_arguments.h"
+#include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_error.h"
 #include "common/scene/scene_loader.h"
@@ -46,124 +46,113 @@ std::string six_digits(double v) {  // for the text verdict
   return buf;
 }
 
+struct PredictFlags {
+  std::string active, cost_name, trajectory, engine = "simbody";
+  double threshold = 0;
+  bool threshold_given = false, local = false, json = false;
+};
+
+struct Prediction {
+  Outcome settled, out;
+  CostKind cost = CostKind::weighted_swept_volume;
+  double threshold = 0;
+  bool accepted = false;
+  std::size_t objects = 0;  // in the settled configuration
+};
+
+// Settles the scene's perceived poses and simulates the removal the flags name.
+Prediction predict(const Scene& scene, const PredictFlags& f) {
+  const int index = scene.object_index(f.active);
+  if (index < 0) throw UsageError("the scene has no object '" + f.active + "'");
+  Prediction p;
+  p.cost = scene.planner.cost;
+  if (!f.cost_name.empty()) {
+    const auto parsed = parse_cost_kind(f.cost_name);
+    if (!parsed) throw UsageError("--cost: unknown cost '" + f.cost_name + "'");
+    p.cost = *parsed;
+  }
+  p.threshold = f.threshold_given ? f.threshold : scene.planner.threshold;
+  const auto simulator = make_simulator(engine_from_flag(f.engine), scene);
+  p.settled = settle_perceived(*simulator, scene);
+  Job job;
+  job.configuration = p.settled.child;
+  job.active = index;
+  job.cost = p.cost;
+  job.weights = scene.planner.weights;
+  job.record_trajectories = !f.trajectory.empty();
+  job.engine = simulator->engine();
+  const LocalSimulator local(scene, *simulator, simulator->settings());
+  p.out = f.local ? local.simulate(job) : simulator->simulate(job);
+  p.objects = job.configuration.objects.size();
+  p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
+  return p;
+}
+
+void print_prediction(const Scene& scene, const PredictFlags& f, const Prediction& p) {
+  const Outcome& out = p.out;
+  const double value = out.cost(p.cost);
+  const auto& c = out.costs;
+  std::printf("remove '%s' from %s: %s%s%s\n", f.active.c_str(), scene.name.c_str(),
+              std::string(to_string(out.status)).c_str(), out.message.empty() ? "" : " — ", out.message.c_str());
+  if (!out.grasp.empty()) std::printf("  grasp             %s\n", out.grasp.c_str());
+  for (const GraspAttempt& a : out.attempts)
+    std::printf("  given up          %s: %s, %s (%.2f s wall)\n", a.grasp.c_str(),
+                std::string(to_string(a.status)).c_str(), a.message.c_str(), a.wall_time);
+  std::printf(
+      "  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
+      "  weighted_swept    %.4f\n",
+      c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
+  std::printf("  verdict           %s (%s %s threshold %g)\n", p.accepted ? "accepted" : "rejected",
+              std::string(to_string(p.cost)).c_str(),
+              std::isfinite(value) ? six_digits(value).c_str() : "infinite, the step failed,", p.threshold);
+  std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
+              out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
+              static_cast<long long>(out.stats.steps), p.settled.stats.wall_time);
+  if (out.release_time > 0)  // the gripper's timeline: what of the simulated time is its path, what settling
+    std::printf("  timeline          grasped at %.2f s, released at %.2f s, at rest %.2f s later\n", out.grasp_time,
+                out.release_time, out.stats.simulated_time - out.release_time);
+  std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
+  if (f.local)
+    std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated, p.objects,
+                out.stats.local_runs, out.stats.local_runs == 1 ? "" : "s");
+}
+
+int run_predict(const std::string& file, const PredictFlags& f) {
+  const Scene scene = load_scene(file);
+  const Prediction p = predict(scene, f);
+  if (!f.trajectory.empty()) write_trajectory_csv(scene, p.out, f.trajectory);
+  if (f.json)
+    std::cout << judged_removal_json(
+                     {scene.name, f.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time})
+                     .dump(1)
+              << "\n";
+  else
+    print_prediction(scene, f, p);
+  return p.accepted ? kExitOk : kExitNo;
+}
+
 }  // namespace
 
 int predict_command(const std::vector<std::string>& args) {
-  po::options_description options("sda predict SCENE --active NAME — simulate one removal and judge it");
-  std::string cost_name, trajectory, engine = "simbody";
-  double threshold = 0;
-  options.add_options()("help,h", "print this help")("active", po::value<std::string>(),
-                                                     "the object to remove (required)")(
-      "cost", po::value(&cost_name), "cost to judge by (default: the scene's planner.cost)")(
-      "engine", po::value(&engine)->default_value(engine), kEngineHelp)(
-      "threshold", po::value(&threshold), "accept at or below this cost (default: the scene's planner.threshold)")(
-      "trajectory", po::value(&trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
-      "local", "simulate with only the objects the removal can reach, certified (docs/simulation.md)")(
-      "json", "print the result as JSON");
-  po::variables_map vm;
-  try {
-    vm = parse_scene_arguments(args, options);
-  } catch (const po::error& e) {
-    std::cerr << "sda predict: " << e.what() << "\n" << options;
-    return kExitError;
-  }
-  if (vm.count("help")) {
-    std::cout << options << "\nexit codes: 0 accepted, 1 rejected, 2 error\n";
-    return kExitOk;
-  }
-  if (!vm.count("scene") || !vm.count("active")) {
-    std::cerr << "sda predict: expected `sda predict SCENE --active NAME`\n" << options;
-    return kExitError;
-  }
-  return run_guarded("sda predict", [&] {
-    const Scene scene = load_scene(vm["scene"].as<std::string>());
-    const std::string active = vm["active"].as<std::string>();
-    const int index = scene.object_index(active);
-    if (index < 0) {
-      std::cerr << "sda predict: the scene has no object '" << active << "'\n";
-      return kExitError;
-    }
-    CostKind cost = scene.planner.cost;
-    if (vm.count("cost")) {
-      auto parsed = parse_cost_kind(cost_name);
-      if (!parsed) {
-        std::cerr << "sda predict: --cost: unknown cost '" << cost_name << "'\n";
-        return kExitError;
-      }
-      cost = *parsed;
-    }
-    if (!vm.count("threshold")) threshold = scene.planner.threshold;
-
-    const auto simulator = make_simulator(engine_from_flag(engine), scene);
-    const Outcome settled = settle_perceived(*simulator, scene);
-    Job job;
-    job.configuration = settled.child;
-    job.active = index;
-    job.cost = cost;
-    job.weights = scene.planner.weights;
-    job.record_trajectories = !trajectory.empty();
-    job.engine = simulator->engine();
-    const LocalSimulator local(scene, *simulator, simulator->settings());
-    const Outcome out = vm.count("local") ? local.simulate(job) : simulator->simulate(job);
-    if (!trajectory.empty()) write_trajectory_csv(scene, out, trajectory);
-    const double value = out.cost(cost);
-    const bool accepted = out.status == OutcomeStatus::ok && value <= threshold;
-    const auto& c = out.costs;
-    if (vm.count("json")) {
-      // Through the JSON library: a scene name or a message with a quote or a newline in it
-      // stays valid JSON. Non-finite numbers are null.
-      const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; };
-      const nlohmann::ordered_json result = {{"scene", scene.name},
-                                             {"active", active},
-                                             {"status", to_string(out.status)},
-                                             {"grasp", out.grasp},
-                                             {"message", out.message},
-                                             {"cost", to_string(cost)},
-                                             {"value", number(value)},
-                                             {"threshold", number(threshold)},
-                                             {"accepted", accepted},
-                                             {"costs",
-                                              {{"pose_shift", number(c.pose_shift)},
-                                               {"path_length", number(c.path_length)},
-                                               {"swept_volume", number(c.swept_volume)},
-                                               {"weighted_swept_volume", number(c.weighted_swept_volume)}}},
-                                             {"stats",
-                                              {{"simulated_time", number(out.stats.simulated_time)},
-                                               {"grasp_time", number(out.grasp_time)},
-                                               {"release_time", number(out.release_time)},
-                                               {"wall_time", number(out.stats.wall_time)},
-                                               {"steps", out.stats.steps},
-                                               {"peak_gripper_force", number(out.stats.peak_gripper_force)},
-                                               {"settle_wall_time", number(settled.stats.wall_time)}}},
-                                             {"attempts", attempts_json(out)}};
-      std::cout << result.dump(1) << "\n";
-    } else {
-      std::printf("remove '%s' from %s: %s%s%s\n", active.c_str(), scene.name.c_str(),
-                  std::string(to_string(out.status)).c_str(), out.message.empty() ? "" : " — ", out.message.c_str());
-      if (!out.grasp.empty()) std::printf("  grasp             %s\n", out.grasp.c_str());
-      for (const GraspAttempt& a : out.attempts)
-        std::printf("  given up          %s: %s, %s (%.2f s wall)\n", a.grasp.c_str(),
-                    std::string(to_string(a.status)).c_str(), a.message.c_str(), a.wall_time);
-      std::printf(
-          "  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
-          "  weighted_swept    %.4f\n",
-          c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
-      std::printf("  verdict           %s (%s %s threshold %g)\n", accepted ? "accepted" : "rejected",
-                  std::string(to_string(cost)).c_str(),
-                  std::isfinite(value) ? six_digits(value).c_str() : "infinite, the step failed,", threshold);
-      std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
-                  out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
-                  static_cast<long long>(out.stats.steps), settled.stats.wall_time);
-      if (out.release_time > 0)  // the gripper's timeline: what of the simulated time is its path, what settling
-        std::printf("  timeline          grasped at %.2f s, released at %.2f s, at rest %.2f s later\n", out.grasp_time,
-                    out.release_time, out.stats.simulated_time - out.release_time);
-      std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
-      if (vm.count("local"))
-        std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated,
-                    job.configuration.objects.size(), out.stats.local_runs, out.stats.local_runs == 1 ? "" : "s");
-    }
-    return accepted ? kExitOk : kExitNo;
-  });
+  auto f = std::make_shared<PredictFlags>();
+  Command command{"sda predict", "sda predict SCENE --active NAME", "simulate one removal and judge it", "scene"};
+  command.notes = "\nexit codes: 0 accepted, 1 rejected, 2 error\n";
+  command.options = [f](po::options_description& o) {
+    o.add_options()("active", po::value(&f->active), "the object to remove (required)")(
+        "cost", po::value(&f->cost_name), "cost to judge by (default: the scene's planner.cost)")(
+        "engine", po::value(&f->engine)->default_value(f->engine), kEngineHelp)(
+        "threshold", po::value(&f->threshold)->notifier([f](double) { f->threshold_given = true; }),
+        "accept at or below this cost (default: the scene's planner.threshold)")(
+        "trajectory", po::value(&f->trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
+        "local", po::bool_switch(&f->local),
+        "simulate with only the objects the removal can reach, certified (docs/simulation.md)")(
+        "json", po::bool_switch(&f->json), "print the result as JSON");
+  };
+  command.run = [f](const CommandLine& line) {
+    if (f->active.empty()) throw UsageError("expected `sda predict SCENE --active NAME`");
+    return run_predict(line.vm["scene"].as<std::string>(), *f);
+  };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli

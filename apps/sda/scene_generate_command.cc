@@ -1,17 +1,15 @@
 // sda scene generate: a messy pile of realistic objects, dropped and settled, as a scene file;
 // sda scene settle: a hand-made scene with its objects where they come to rest.
-#include <boost/program_options.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
+#include "apps/cli/command.h"
 #include "apps/cli/engine_flag.h"
-#include "apps/cli/run_guarded.h"
-#include "apps/cli/scene_arguments.h"
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
@@ -57,102 +55,98 @@ PileRequest pile_request(const std::string& kind, int objects, const std::string
   return r;
 }
 
-int scene_generate_command(const std::vector<std::string>& args) {
+namespace {
+
+struct GenerateFlags {
   // MuJoCo by default: Simbody's mesh contact lets tumbled cartons' edges sink into each other
   // (40 mm at --seed 1), and leaning piles creep there instead of resting (docs/benchmark.md).
   std::string kind = "container", mix, output, engine = "mujoco";
   int objects = 8;
   std::uint64_t seed = 0;
-  po::options_description options(
-      "sda scene generate -o FILE — a messy pile: realistic objects dropped at random poses, each drop settled");
-  options.add_options()("help,h", "print this help")("kind", po::value(&kind)->default_value(kind),
-                                                     "container (cartons on a floor, walls behind and beside) or "
-                                                     "shelf (two boards)")(
-      "objects", po::value(&objects)->default_value(objects), "how many objects, 1..40")(
-      "mix", po::value(&mix), "kinds drawn from, e.g. cartons,cans,boxes (default: cartons; shelf: cans,boxes)")(
-      "seed", po::value(&seed)->default_value(0), "the same seed gives the same file")(
-      "engine", po::value(&engine)->default_value(engine), kEngineHelp)("output,o", po::value(&output),
-                                                                        "the scene file to write");
-  po::variables_map vm;
-  try {
-    vm = parse_arguments(args, options, "unexpected", 0);
-  } catch (const po::error& e) {
-    std::cerr << "sda scene generate: " << e.what() << "\n" << options;
-    return kExitError;
+};
+
+int generate(const GenerateFlags& f) {
+  if (f.output.empty()) throw UsageError("expected -o FILE");
+  const PileRequest request = pile_request(f.kind, f.objects, f.mix, f.seed, f.engine);
+  const auto start = std::chrono::steady_clock::now();
+  const GeneratedPile pile = generate_pile(
+      request, [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); });
+  std::fprintf(stderr, "\n");
+  const std::string yaml = scene_yaml(pile.scene);
+  parse_scene(yaml, f.output, ".");  // what is written must load: a SceneError names the problem
+  write_text_file(f.output, yaml);
+  std::printf("%s: %s, %zu objects, %d leaning, %d tipped, %d stacked, %d drops redrawn, %.1f s\n", f.output.c_str(),
+              pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped,
+              pile.shape.stacked, pile.shape.redrawn,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return kExitOk;
+}
+
+int settle(const std::string& file, const std::string& output, const std::string& engine) {
+  if (output.empty()) throw UsageError("expected `sda scene settle FILE -o OUT`");
+  Scene scene = load_scene(file);
+  // Roughly placed objects may slide or tip far before they rest: only the result must rest
+  // under the usual settings, as every scene a plan starts from.
+  SimulationSettings far;
+  far.unstable_distance = 100;
+  far.max_settle_time = 6;
+  const EngineKind kind = engine_from_flag(engine);
+  const Outcome settled = make_simulator(kind, scene, far)->settle(perceived_configuration(scene));
+  Outcome again = settled;
+  if (settled.status == OutcomeStatus::ok) again = make_simulator(kind, scene)->settle(settled.child);
+  if (again.status != OutcomeStatus::ok) {
+    std::cerr << scene.source << " does not come to rest: " << again.message << "\n";
+    return kExitNo;
   }
-  if (vm.count("help")) {
-    std::cout << options << "\nexit codes: 0 written, 2 error\n";
-    return kExitOk;
+  double most = 0;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    most = std::max(most, (settled.child.poses[i].position - scene.objects[i].pose.position).norm());
+    scene.objects[i].pose = settled.child.poses[i];
   }
-  if (output.empty()) {
-    std::cerr << "sda scene generate: expected -o FILE\n" << options;
-    return kExitError;
-  }
-  return run_guarded("sda scene generate", [&] {
-    const PileRequest request = pile_request(kind, objects, mix, seed, engine);
-    const auto start = std::chrono::steady_clock::now();
-    const GeneratedPile pile = generate_pile(
-        request, [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); });
-    std::fprintf(stderr, "\n");
-    const std::string yaml = scene_yaml(pile.scene);
-    parse_scene(yaml, output, ".");  // what is written must load: a SceneError names the problem
-    write_text_file(output, yaml);
-    std::printf("%s: %s, %zu objects, %d leaning, %d tipped, %d stacked, %d drops redrawn, %.1f s\n", output.c_str(),
-                pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped,
-                pile.shape.stacked, pile.shape.redrawn,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    return kExitOk;
-  });
+  const std::string yaml = scene_yaml(scene);
+  parse_scene(yaml, output, std::filesystem::path(scene.source).parent_path());
+  write_text_file(output, yaml);
+  std::printf("%s: %zu objects at rest, the furthest moved %.1f mm\n", output.c_str(), scene.objects.size(),
+              1000 * most);
+  return kExitOk;
+}
+
+}  // namespace
+
+int scene_generate_command(const std::vector<std::string>& args) {
+  auto f = std::make_shared<GenerateFlags>();
+  Command command{"sda scene generate", "sda scene generate -o FILE",
+                  "a messy pile: realistic objects dropped at random poses, each drop settled"};
+  command.notes = "\nexit codes: 0 written, 2 error\n";
+  command.options = [f](po::options_description& o) {
+    o.add_options()("kind", po::value(&f->kind)->default_value(f->kind),
+                    "container (cartons on a floor, walls behind and beside) or shelf (two boards)")(
+        "objects", po::value(&f->objects)->default_value(f->objects), "how many objects, 1..40")(
+        "mix", po::value(&f->mix), "kinds drawn from, e.g. cartons,cans,boxes (default: cartons; shelf: cans,boxes)")(
+        "seed", po::value(&f->seed)->default_value(0), "the same seed gives the same file")(
+        "engine", po::value(&f->engine)->default_value(f->engine), kEngineHelp)("output,o", po::value(&f->output),
+                                                                                "the scene file to write");
+  };
+  command.run = [f](const CommandLine&) { return generate(*f); };
+  return run_command(command, args);
 }
 
 int scene_settle_command(const std::vector<std::string>& args) {
-  std::string output, engine = "mujoco";
-  po::options_description options("sda scene settle FILE -o OUT — the scene with every object where it comes to rest");
-  options.add_options()("help,h", "print this help")("engine", po::value(&engine)->default_value(engine), kEngineHelp)(
-      "output,o", po::value(&output), "the scene file to write");
-  po::variables_map vm;
-  try {
-    vm = parse_scene_arguments(args, options);
-  } catch (const po::error& e) {
-    std::cerr << "sda scene settle: " << e.what() << "\n" << options;
-    return kExitError;
-  }
-  if (vm.count("help")) {
-    std::cout << options << "\nFor hand-made scenes: objects placed roughly come to rest leaning on each other.\n"
-              << "exit codes: 0 written, 1 it does not come to rest, 2 error\n";
-    return kExitOk;
-  }
-  if (!vm.count("scene") || output.empty()) {
-    std::cerr << "sda scene settle: expected `sda scene settle FILE -o OUT`\n" << options;
-    return kExitError;
-  }
-  return run_guarded("sda scene settle", [&] {
-    Scene scene = load_scene(vm["scene"].as<std::string>());
-    // Roughly placed objects may slide or tip far before they rest: only the result must rest
-    // under the usual settings, as every scene a plan starts from.
-    SimulationSettings far;
-    far.unstable_distance = 100;
-    far.max_settle_time = 6;
-    const EngineKind kind = engine_from_flag(engine);
-    const Outcome settled = make_simulator(kind, scene, far)->settle(perceived_configuration(scene));
-    Outcome again = settled;
-    if (settled.status == OutcomeStatus::ok) again = make_simulator(kind, scene)->settle(settled.child);
-    if (again.status != OutcomeStatus::ok) {
-      std::cerr << scene.source << " does not come to rest: " << again.message << "\n";
-      return kExitNo;
-    }
-    double most = 0;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      most = std::max(most, (settled.child.poses[i].position - scene.objects[i].pose.position).norm());
-      scene.objects[i].pose = settled.child.poses[i];
-    }
-    const std::string yaml = scene_yaml(scene);
-    parse_scene(yaml, output, std::filesystem::path(scene.source).parent_path());
-    write_text_file(output, yaml);
-    std::printf("%s: %zu objects at rest, the furthest moved %.1f mm\n", output.c_str(), scene.objects.size(),
-                1000 * most);
-    return kExitOk;
-  });
+  auto output = std::make_shared<std::string>();
+  auto engine = std::make_shared<std::string>("mujoco");
+  Command command{"sda scene settle", "sda scene settle FILE -o OUT",
+                  "the scene with every object where it comes to rest", "scene"};
+  command.notes =
+      "\nFor hand-made scenes: objects placed roughly come to rest leaning on each other.\n"
+      "exit codes: 0 written, 1 it does not come to rest, 2 error\n";
+  command.options = [output, engine](po::options_description& o) {
+    o.add_options()("engine", po::value(engine.get())->default_value(*engine), kEngineHelp)(
+        "output,o", po::value(output.get()), "the scene file to write");
+  };
+  command.run = [output, engine](const CommandLine& line) {
+    return settle(line.vm["scene"].as<std::string>(), *output, *engine);
+  };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli

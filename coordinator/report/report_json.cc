@@ -47,4 +47,33 @@ nlohmann::ordered_json attempts_json(const Outcome& o) {
   return list;
 }
 
+nlohmann::ordered_json judged_removal_json(const JudgedRemoval& r) {
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; };
+  const Outcome& out = r.outcome;
+  const Costs& c = out.costs;
+  return {{"scene", r.scene},
+          {"active", r.active},
+          {"status", to_string(out.status)},
+          {"grasp", out.grasp},
+          {"message", out.message},
+          {"cost", to_string(r.cost)},
+          {"value", number(out.cost(r.cost))},
+          {"threshold", number(r.threshold)},
+          {"accepted", r.accepted},
+          {"costs",
+           {{"pose_shift", number(c.pose_shift)},
+            {"path_length", number(c.path_length)},
+            {"swept_volume", number(c.swept_volume)},
+            {"weighted_swept_volume", number(c.weighted_swept_volume)}}},
+          {"stats",
+           {{"simulated_time", number(out.stats.simulated_time)},
+            {"grasp_time", number(out.grasp_time)},
+            {"release_time", number(out.release_time)},
+            {"wall_time", number(out.stats.wall_time)},
+            {"steps", out.stats.steps},
+            {"peak_gripper_force", number(out.stats.peak_gripper_force)},
+            {"settle_wall_time", number(r.settle_wall_time)}}},
+          {"attempts", attempts_json(out)}};
+}
+
 }  // namespace sda

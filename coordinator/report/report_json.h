@@ -16,4 +16,16 @@ nlohmann::ordered_json statistics_json(const SearchStatistics& s);
 // The grasp candidates an outcome gave up before its own: grasp, status, message, wall_time.
 nlohmann::ordered_json attempts_json(const Outcome& o);
 
+// One removal judged (sda predict --json): what was removed from which scene, the outcome, the
+// cost judged by and its threshold. Strings are escaped by the library; infinities are null.
+struct JudgedRemoval {
+  std::string scene, active;
+  const Outcome& outcome;
+  CostKind cost;
+  double threshold;
+  bool accepted;
+  double settle_wall_time;  // [s] settling the perceived scene first
+};
+nlohmann::ordered_json judged_removal_json(const JudgedRemoval& r);
+
 }  // namespace sda
