@@ -1,24 +1,23 @@
 // sda benchmark: every policy closed-loop on the same generated piles, and how much each damaged.
 #include <unistd.h>
 
-#include <boost/program_options.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
+#include <tuple>
 
+#include "apps/cli/command.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/policy_flag.h"
-#include "apps/cli/run_guarded.h"
-#include "apps/cli/scene_arguments.h"
 #include "apps/cli/simulator_farm.h"
+#include "apps/cli/workers_flag.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/scene_writer.h"
@@ -147,182 +146,238 @@ int summarise_runs(const std::filesystem::path& dir, const std::vector<std::stri
   return kExitOk;
 }
 
+struct BenchmarkFlags {
+  int workers = 1, piles = 50;
+  std::string objects = "6-10", kind = "container", mix, policies = "sda,greedy,top-first,front-first,random";
+  std::string noise = "0.003,1", replan = "always", out_dir = "benchmark";
+  bool no_reuse = false, summarise = false, resume = false;
+  PlannerFlags planner;
+};
+
+// The flags checked once, before any pile is made.
+struct Benchmark {
+  const BenchmarkFlags& f;
+  const CommandLine& line;
+  int fewest = 0, most = 0;
+  std::vector<std::string> names;  // the policies
+  std::filesystem::path dir;
+  std::string command;
+};
+
+Benchmark checked(const BenchmarkFlags& f, const CommandLine& line) {
+  if (f.piles < 1 || f.piles > 10000) throw UsageError("--piles must be in 1..10000");
+  check_workers(f.workers);
+  Benchmark b{f, line, 0, 0, split(f.policies), f.out_dir, command_line(line.name, line.args)};
+  std::tie(b.fewest, b.most) = object_range(f.objects);
+  if (b.names.empty()) throw UsageError("--policies names none");
+  for (const auto& p : b.names) policy_from_flag(p);
+  pile_request(f.kind, b.fewest, f.mix, f.planner.seed, f.planner.engine);  // checks --kind, --mix and --engine first
+  return b;
+}
+
+// Pile i, made and settled, or the error of its last draw.
+struct MadePile {
+  std::string file_name;  // piles/pile_001.yaml
+  int objects = 0;
+  std::uint64_t seed = 0;
+  std::unique_ptr<PlanRun> run;
+  Outcome settled;
+  std::string error;
+};
+
+MadePile make_pile(const Benchmark& b, int i) {
+  MadePile m;
+  m.seed = mix_seed(b.f.planner.seed, static_cast<std::uint64_t>(i));
+  m.objects = b.fewest + static_cast<int>(m.seed % static_cast<std::uint64_t>(b.most - b.fewest + 1));
+  char name[32];
+  std::snprintf(name, sizeof name, "pile_%03d.yaml", i + 1);
+  m.file_name = std::string("piles/") + name;
+  const std::filesystem::path file = b.dir / m.file_name;
+  // A draw with no room for its last objects, that the loader refuses, or that does not come
+  // to rest in the benchmark's engine is drawn again with the next seed, so that the
+  // benchmark has every pile it asks for; the scene's name records the seed that made it.
+  for (int draw = 0; draw < kPileDraws; ++draw) {
+    try {
+      const std::uint64_t pile_seed = draw == 0 ? m.seed : mix_seed(m.seed, static_cast<std::uint64_t>(draw));
+      const GeneratedPile pile =
+          generate_pile(pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine));
+      const std::string yaml = scene_yaml(pile.scene);
+      // A carton that slid out of the container's mouth can end reaching out of the
+      // workspace: the loader refuses such a pile, and it is drawn again.
+      parse_scene(yaml, file.string(), b.dir / "piles");
+      write_text_file(file, yaml);
+      m.run = std::make_unique<PlanRun>(file.string(), b.line.vm, b.f.planner);
+      m.settled = m.run->settle_root();  // a shelf product balanced on an edge may not rest
+      m.error.clear();
+      break;
+    } catch (const std::exception& e) {  // SceneError, and UsageError from a pile that does not rest
+      m.error = e.what();
+      m.run.reset();
+    }
+  }
+  return m;
+}
+
+// What one finished run prints: a line rewritten in place on a terminal, else one per run.
+class Progress {
+ public:
+  Progress(int piles, int total) : piles_(piles), total_(total), live_(isatty(STDERR_FILENO)) {}
+  ~Progress() {
+    if (live_) std::fprintf(stderr, "\n");
+  }
+  void ran(const BenchmarkRun& r) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const int done = ++done_;
+    char line[256];
+    // A run that could not empty its pile says so: its excess counts only what it took out.
+    const std::string stuck = r.emptied || !r.error.empty() ? "" : ", stuck: " + std::to_string(r.left) + " left";
+    std::snprintf(line, sizeof line, "pile %d/%d (%d objects) %-11s excess %7.3f, %d events%s  elapsed %s, ≈ %s left",
+                  r.pile, piles_, r.objects, r.policy.c_str(), r.excess, r.events, stuck.c_str(),
+                  minutes(elapsed).c_str(), minutes(elapsed / done * (total_ - done)).c_str());
+    if (live_)
+      std::fprintf(stderr, "\r%-110s", line);
+    else
+      std::fprintf(stderr, "%s%s\n", line, r.error.empty() ? "" : ("  (" + r.error + ")").c_str());
+  }
+
+ private:
+  int piles_, total_, done_ = 0;
+  bool live_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+};
+
+// Every policy not run before on pile i; false when a signal stopped one (it is not kept).
+bool run_pile(const Benchmark& b, int i, const std::set<std::pair<int, std::string>>& done_before,
+              std::vector<BenchmarkRun>& runs, Progress& progress) {
+  const bool all_done = std::all_of(b.names.begin(), b.names.end(), [&](const std::string& p) {
+    return done_before.count({i + 1, p}) > 0;
+  });
+  if (all_done) return true;
+  const MadePile m = make_pile(b, i);
+  for (const auto& policy : b.names) {
+    if (done_before.count({i + 1, policy})) continue;
+    if (stop_on_signals()) return false;
+    BenchmarkRun r;
+    if (m.error.empty()) {
+      const ExecutionSettings settings = execution_settings(*m.run, b.f.noise, b.f.replan, m.seed);
+      std::optional<BenchmarkRun> whole =
+          run_policy(*m.run, m.settled, policy, b.f.workers, settings, m.seed, !b.f.no_reuse);
+      if (!whole) return false;  // a signal: this run is not kept, and --resume runs it again
+      r = std::move(*whole);
+    } else {
+      r.policy = policy;
+      r.error = m.error;
+    }
+    r.pile = i + 1;
+    r.scene_file = m.file_name;
+    r.objects = m.objects;
+    runs.push_back(r);
+    write_text_file(b.dir / "runs.csv", benchmark_runs_csv(runs));  // an interrupted benchmark keeps its runs
+    progress.ran(r);
+  }
+  return true;
+}
+
+// Stopped by a signal: the table over the piles every policy finished; runs.csv keeps every
+// whole run, and --resume goes on from there.
+int stopped(const Benchmark& b, std::vector<BenchmarkRun> runs) {
+  runs = complete_piles(b.names, runs);
+  std::set<int> finished;
+  for (const auto& r : runs) finished.insert(r.pile);
+  write_outputs(b.dir, b.command, {{"interrupted", "yes"}, {"piles_finished", std::to_string(finished.size())}},
+                b.names, runs);
+  std::cerr << "sda benchmark: interrupted after " << finished.size() << " of " << b.f.piles
+            << " piles (the table is theirs); go on with:\n  " << b.command << " --resume\n";
+  return kExitUnproven;
+}
+
+int finished(const Benchmark& b, std::vector<BenchmarkRun> runs) {
+  const BenchmarkFlags& f = b.f;
+  std::vector<std::pair<std::string, std::string>> recorded = {
+      {"piles", std::to_string(f.piles)},
+      {"objects", f.objects},
+      {"kind", f.kind},
+      {"mix", f.mix.empty() ? "default" : f.mix},
+      {"policies", f.policies},
+      {"perception_noise", f.noise},
+      {"replan", f.replan},
+      {"seed", std::to_string(f.planner.seed)},
+      {"engine", f.planner.engine},
+      {"time_limit_s", std::to_string(f.planner.time_limit)},
+      {"virtual_workers", std::to_string(f.planner.virtual_workers)},
+      {"gap", std::to_string(f.planner.gap)},
+      {"search", f.planner.search},
+      {"workers", std::to_string(f.workers)},
+      {"reuse", f.no_reuse ? "no" : "yes"},
+      {"drops", !f.planner.drops.empty()      ? f.planner.drops
+                : f.planner.search == "paper" ? "infinite"
+                                              : "finite"}};
+  // Resumed runs came first: every pile's runs together again, in --policies order.
+  const auto rank = [&](const std::string& p) {
+    return std::find(b.names.begin(), b.names.end(), p) - b.names.begin();
+  };
+  std::stable_sort(runs.begin(), runs.end(), [&](const BenchmarkRun& x, const BenchmarkRun& y) {
+    return x.pile != y.pile ? x.pile < y.pile : rank(x.policy) < rank(y.policy);
+  });
+  write_outputs(b.dir, b.command, recorded, b.names, runs);
+  return kExitOk;
+}
+
+int run_benchmark(const BenchmarkFlags& f, const CommandLine& line) {
+  const Benchmark b = checked(f, line);
+  if (f.summarise) return summarise_runs(b.dir, b.names, b.command);
+  std::filesystem::create_directories(b.dir / "piles");
+  std::vector<BenchmarkRun> runs;
+  if (f.resume) runs = resumed_runs(b.dir, line.args);
+  write_text_file(b.dir / kStartedBy, started_by(line.args));
+  std::set<std::pair<int, std::string>> done_before;
+  for (const auto& r : runs) done_before.emplace(r.pile, r.policy);
+  bool whole = true;
+  {
+    Progress progress(f.piles, f.piles * static_cast<int>(b.names.size()) - static_cast<int>(runs.size()));
+    for (int i = 0; i < f.piles && whole && !stop_on_signals(); ++i)
+      whole = run_pile(b, i, done_before, runs, progress);
+  }
+  return stop_on_signals() ? stopped(b, std::move(runs)) : finished(b, std::move(runs));
+}
+
+void add_benchmark_flags(po::options_description& o, BenchmarkFlags& f) {
+  o.add_options()("piles", po::value(&f.piles)->default_value(f.piles), "generated piles")(
+      "objects", po::value(&f.objects)->default_value(f.objects), "objects per pile: N, or A-B drawn per pile")(
+      "kind", po::value(&f.kind)->default_value(f.kind), "container or shelf")(
+      "mix", po::value(&f.mix), "kinds of object, e.g. cartons,cans,boxes (sda scene generate)")(
+      "policies", po::value(&f.policies)->default_value(f.policies), "the policies to run, comma-separated")(
+      "perception-noise", po::value(&f.noise)->default_value(f.noise), "POS,ROT at every perception (sda execute)")(
+      "replan", po::value(&f.replan)->default_value(f.replan), "always or never (sda execute)")(
+      "no-reuse", po::bool_switch(&f.no_reuse), "sda: no warm start from earlier decisions' outcomes");
+  add_workers_flag(o, f.workers, "simulator threads for each policy");
+  o.add_options()("out", po::value(&f.out_dir)->default_value(f.out_dir),
+                  "directory for table.md, summary.csv, runs.csv, damage.svg, benchmark.json and piles/")(
+      "summarise", po::bool_switch(&f.summarise),
+      "write the outputs again from OUT/runs.csv alone (of a benchmark stopped early), over "
+      "the piles every one of --policies finished")(
+      "resume", po::bool_switch(&f.resume),
+      "continue a benchmark stopped early: keep OUT/runs.csv's runs and run only the (pile, policy) pairs "
+      "it lacks; the other flags must be the ones it was started with");
+  add_planner_flags(o, f.planner, false);
+}
+
 }  // namespace
 
 int benchmark_command(const std::vector<std::string>& args) {
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
-  int workers = cores, piles = 50;
-  std::string objects = "6-10", kind = "container", mix, policies = "sda,greedy,top-first,front-first,random";
-  std::string noise = "0.003,1", replan = "always", out_dir = "benchmark";
-  PlannerFlags flags;
-  flags.engine = "mujoco";  // the piles are generated and settled in MuJoCo (sda scene generate)
-  flags.time_limit = 4;     // [s] per decision: a robot waits seconds, not minutes, for its next move
-  po::options_description options(
-      "sda benchmark — every policy closed-loop on the same generated piles: the damage each does");
-  options.add_options()("help,h", "print this help")("piles", po::value(&piles)->default_value(piles),
-                                                     "generated piles")(
-      "objects", po::value(&objects)->default_value(objects), "objects per pile: N, or A-B drawn per pile")(
-      "kind", po::value(&kind)->default_value(kind), "container or shelf")(
-      "mix", po::value(&mix), "kinds of object, e.g. cartons,cans,boxes (sda scene generate)")(
-      "policies", po::value(&policies)->default_value(policies), "the policies to run, comma-separated")(
-      "perception-noise", po::value(&noise)->default_value(noise), "POS,ROT at every perception (sda execute)")(
-      "replan", po::value(&replan)->default_value(replan), "always or never (sda execute)")(
-      "no-reuse", "sda: no warm start from earlier decisions' outcomes")(
-      "workers", po::value(&workers)->default_value(cores), "simulator threads for each policy")(
-      "out", po::value(&out_dir)->default_value(out_dir),
-      "directory for table.md, summary.csv, runs.csv, damage.svg, benchmark.json and piles/")(
-      "summarise",
-      "write the outputs again from OUT/runs.csv alone (of a benchmark stopped early), over "
-      "the piles every one of --policies finished")(
-      "resume",
-      "continue a benchmark stopped early: keep OUT/runs.csv's runs and run only the (pile, policy) pairs "
-      "it lacks; the other flags must be the ones it was started with");
-  add_planner_flags(options, flags, false);
-  po::variables_map vm;
-  try {
-    vm = parse_arguments(args, options, "unexpected", 0);
-  } catch (const po::error& e) {
-    std::cerr << "sda benchmark: " << e.what() << "\n" << options;
-    return kExitError;
-  }
-  if (vm.count("help")) {
-    std::cout << options
-              << "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
-                 "the same first perception. --time-limit bounds each of sda's searches. SIGINT or SIGTERM stops it\n"
-                 "after the step under way, with the table of the piles it finished. Exit codes: 0 done, 2 error,\n"
-                 "3 stopped by a signal (go on with --resume).\n";
-    return kExitOk;
-  }
-  return run_guarded("sda benchmark", [&] {
-    if (piles < 1 || piles > 10000) throw UsageError("--piles must be in 1..10000");
-    if (workers < 1) throw UsageError("--workers must be at least 1");
-    const auto [fewest, most] = object_range(objects);
-    const std::vector<std::string> names = split(policies);
-    if (names.empty()) throw UsageError("--policies names none");
-    for (const auto& p : names) policy_from_flag(p);
-    pile_request(kind, fewest, mix, flags.seed, flags.engine);  // checks --kind, --mix and --engine first
-    const std::filesystem::path dir(out_dir);
-    if (vm.count("summarise")) return summarise_runs(dir, names, command_line("sda benchmark", args));
-    std::filesystem::create_directories(dir / "piles");
-    const std::string command = command_line("sda benchmark", args);
-    const bool live = isatty(STDERR_FILENO);
-    std::vector<BenchmarkRun> runs;
-    if (vm.count("resume")) runs = resumed_runs(dir, args);
-    write_text_file(dir / kStartedBy, started_by(args));
-    std::set<std::pair<int, std::string>> done_before;
-    for (const auto& r : runs) done_before.emplace(r.pile, r.policy);
-    const auto started = std::chrono::steady_clock::now();
-    const int total = piles * static_cast<int>(names.size()) - static_cast<int>(runs.size());
-    int done_now = 0;
-    const std::atomic<bool>& stop = stop_on_signals();
-    for (int i = 0; i < piles && !stop; ++i) {
-      const bool all_done = std::all_of(names.begin(), names.end(), [&](const std::string& p) {
-        return done_before.count({i + 1, p}) > 0;
-      });
-      if (all_done) continue;
-      const std::uint64_t seed = mix_seed(flags.seed, static_cast<std::uint64_t>(i));
-      const int n = fewest + static_cast<int>(seed % static_cast<std::uint64_t>(most - fewest + 1));
-      char file_name[32];
-      std::snprintf(file_name, sizeof file_name, "pile_%03d.yaml", i + 1);
-      const std::filesystem::path file = dir / "piles" / file_name;
-      // A draw with no room for its last objects, that the loader refuses, or that does not come
-      // to rest in the benchmark's engine is drawn again with the next seed, so that the
-      // benchmark has every pile it asks for; the scene's name records the seed that made it.
-      std::string error;
-      std::unique_ptr<PlanRun> run;
-      Outcome settled;
-      for (int draw = 0; draw < kPileDraws; ++draw) {
-        try {
-          const std::uint64_t pile_seed = draw == 0 ? seed : mix_seed(seed, static_cast<std::uint64_t>(draw));
-          const GeneratedPile pile = generate_pile(pile_request(kind, n, mix, pile_seed, flags.engine));
-          const std::string yaml = scene_yaml(pile.scene);
-          // A carton that slid out of the container's mouth can end reaching out of the
-          // workspace: the loader refuses such a pile, and it is drawn again.
-          parse_scene(yaml, file.string(), dir / "piles");
-          write_text_file(file, yaml);
-          run = std::make_unique<PlanRun>(file.string(), vm, flags);
-          settled = run->settle_root();  // a shelf product balanced on an edge may not rest
-          error.clear();
-          break;
-        } catch (const std::exception& e) {  // SceneError, and UsageError from a pile that does not rest
-          error = e.what();
-          run.reset();
-        }
-      }
-      for (const auto& policy : names) {
-        if (done_before.count({i + 1, policy})) continue;
-        if (stop) break;
-        BenchmarkRun r;
-        if (error.empty()) {
-          const ExecutionSettings settings = execution_settings(*run, noise, replan, seed);
-          std::optional<BenchmarkRun> whole =
-              run_policy(*run, settled, policy, workers, settings, seed, !vm.count("no-reuse"));
-          if (!whole) break;  // a signal: this run is not kept, and --resume runs it again
-          r = std::move(*whole);
-        } else {
-          r.policy = policy;
-          r.error = error;
-        }
-        r.pile = i + 1;
-        r.scene_file = std::string("piles/") + file_name;
-        r.objects = n;
-        runs.push_back(r);
-        write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));  // an interrupted benchmark keeps its runs
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const int done = ++done_now;
-        char line[256];
-        // A run that could not empty its pile says so: its excess counts only what it took out.
-        const std::string stuck = r.emptied || !r.error.empty() ? "" : ", stuck: " + std::to_string(r.left) + " left";
-        std::snprintf(line, sizeof line,
-                      "pile %d/%d (%d objects) %-11s excess %7.3f, %d events%s  elapsed %s, ≈ %s left", i + 1, piles, n,
-                      policy.c_str(), r.excess, r.events, stuck.c_str(), minutes(elapsed).c_str(),
-                      minutes(elapsed / done * (total - done)).c_str());
-        if (live)
-          std::fprintf(stderr, "\r%-110s", line);
-        else
-          std::fprintf(stderr, "%s%s\n", line, r.error.empty() ? "" : ("  (" + r.error + ")").c_str());
-      }
-    }
-    if (live) std::fprintf(stderr, "\n");
-    if (stop) {
-      // Stopped by a signal: the table over the piles every policy finished; runs.csv keeps
-      // every whole run, and --resume goes on from there.
-      runs = complete_piles(names, runs);
-      std::set<int> finished;
-      for (const auto& r : runs) finished.insert(r.pile);
-      write_outputs(dir, command, {{"interrupted", "yes"}, {"piles_finished", std::to_string(finished.size())}}, names,
-                    runs);
-      std::cerr << "sda benchmark: interrupted after " << finished.size() << " of " << piles
-                << " piles (the table is theirs); go on with:\n  " << command << " --resume\n";
-      return kExitUnproven;
-    }
-    std::vector<std::pair<std::string, std::string>> recorded = {
-        {"piles", std::to_string(piles)},
-        {"objects", objects},
-        {"kind", kind},
-        {"mix", mix.empty() ? "default" : mix},
-        {"policies", policies},
-        {"perception_noise", noise},
-        {"replan", replan},
-        {"seed", std::to_string(flags.seed)},
-        {"engine", flags.engine},
-        {"time_limit_s", std::to_string(flags.time_limit)},
-        {"virtual_workers", std::to_string(flags.virtual_workers)},
-        {"gap", std::to_string(flags.gap)},
-        {"search", flags.search},
-        {"workers", std::to_string(workers)},
-        {"reuse", vm.count("no-reuse") ? "no" : "yes"},
-        {"drops", !flags.drops.empty()      ? flags.drops
-                  : flags.search == "paper" ? "infinite"
-                                            : "finite"}};
-    // Resumed runs came first: every pile's runs together again, in --policies order.
-    const auto rank = [&](const std::string& p) { return std::find(names.begin(), names.end(), p) - names.begin(); };
-    std::stable_sort(runs.begin(), runs.end(), [&](const BenchmarkRun& a, const BenchmarkRun& b) {
-      return a.pile != b.pile ? a.pile < b.pile : rank(a.policy) < rank(b.policy);
-    });
-    write_outputs(dir, command, recorded, names, runs);
-    return kExitOk;
-  });
+  auto f = std::make_shared<BenchmarkFlags>();
+  f->planner.engine = "mujoco";  // the piles are generated and settled in MuJoCo (sda scene generate)
+  f->planner.time_limit = 4;     // [s] per decision: a robot waits seconds, not minutes, for its next move
+  Command command{"sda benchmark", "sda benchmark",
+                  "every policy closed-loop on the same generated piles: the damage each does"};
+  command.notes =
+      "\nPile i is generated with seed mix(--seed, i); every policy starts from the same settled pile and\n"
+      "the same first perception. --time-limit bounds each of sda's searches. SIGINT or SIGTERM stops it\n"
+      "after the step under way, with the table of the piles it finished. Exit codes: 0 done, 2 error,\n"
+      "3 stopped by a signal (go on with --resume).\n";
+  command.options = [f](po::options_description& o) { add_benchmark_flags(o, *f); };
+  command.run = [f](const CommandLine& line) { return run_benchmark(*f, line); };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli

@@ -1,19 +1,17 @@
 // sda plan SCENE: the gentlest removal order, on an embedded farm of simulator threads.
 #include <unistd.h>
 
-#include <boost/program_options.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <thread>
+#include <memory>
 
+#include "apps/cli/command.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/policy_flag.h"
-#include "apps/cli/run_guarded.h"
-#include "apps/cli/scene_arguments.h"
+#include "apps/cli/workers_flag.h"
 #include "apps/sda/commands.h"
 #include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
@@ -76,70 +74,65 @@ int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled
   return rollout.complete ? kExitOk : kExitNo;
 }
 
+struct PlanFlags {
+  int workers = 1;
+  std::string report, html, policy = "sda";
+  bool quiet = false;
+  PlannerFlags planner;
+};
+
+void say_what_is_planned(const PlanRun& run, const PlanFlags& f) {
+  std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
+            << f.planner.search << ", " << to_string(run.settings.cost) << ", " << f.workers << " simulator"
+            << (f.workers > 1 ? "s" : "") << "\n";
+  if (run.settings.horizon > 0)
+    std::cerr << "lookahead " << run.settings.horizon << " removals deep: a sequence is its first "
+              << run.settings.horizon << " removals, the rest priced at the bound\n";
+}
+
+int run_plan(const PlanFlags& f, const CommandLine& line) {
+  check_workers(f.workers);
+  PlanRun run(line.vm["scene"].as<std::string>(), line.vm, f.planner);
+  if (!f.html.empty()) run.settings.record_trajectories = true;
+  run.settings.interrupt = &stop_on_signals();
+  const Outcome settled = run.settle_root();
+  const std::string command = command_line(line.name, line.args);
+  const PolicyChoice choice = policy_from_flag(f.policy);
+  if (choice.kind != PolicyKind::sda)
+    return plan_with_policy(run, choice.kind, settled, f.workers, command, {f.report, f.html});
+  run.settings = with_policy_depth(run.settings, choice);
+  const bool live = !f.quiet && isatty(STDERR_FILENO);
+  if (!f.quiet) say_what_is_planned(run, f);
+  std::string piles_note;
+  const Plan plan = plan_root(run, settled.child, f.workers, live ? show_progress : nullptr, piles_note);
+  if (live) std::fprintf(stderr, "\n");
+  const ReportContext context = run.report_context(command, f.workers, settled);
+  write_plan_outputs(run, plan, context, {f.report, f.html}, std::cout);
+  std::cout << run.locality_summary() << run.engines_summary(context) << piles_note;
+  return plan_exit_code(plan);
+}
+
 }  // namespace
 
 int plan_command(const std::vector<std::string>& args) {
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
-  int workers = cores;
-  std::string report, html, policy = "sda";
-  PlannerFlags flags;
-  po::options_description options("sda plan SCENE — the removal order that disturbs the other objects least");
-  options.add_options()("help,h", "print this help")("workers", po::value(&workers)->default_value(cores),
-                                                     "simulator threads (default: the core count)")(
-      "report", po::value(&report), "write the full JSON report to this file")(
-      "html", po::value(&html), "write the plan as a self-contained page (as sda view); implies --record-trajectories")(
-      "quiet", "no header and no progress line on stderr")(
-      "policy", po::value(&policy)->default_value(policy),
-      "sda: the search; greedy, top-first, front-first, random: a baseline's order, "
-      "each choice simulated (docs/benchmark.md#policies)");
-  add_planner_flags(options, flags);
-  po::variables_map vm;
-  try {
-    vm = parse_scene_arguments(args, options);
-  } catch (const po::error& e) {
-    std::cerr << "sda plan: " << e.what() << "\n" << options;
-    return kExitError;
-  }
-  if (vm.count("help")) {
-    std::cout
-        << options
-        << "\nexit codes: 0 a plan was found (optimal, or within --gap), 1 every removal order has an infinite-cost\n"
-           "step, 2 error, 3 stopped by --time-limit or a signal (the best so far, with its proven gap)\n";
-    return kExitOk;
-  }
-  if (!vm.count("scene")) {
-    std::cerr << "sda plan: expected `sda plan SCENE`\n" << options;
-    return kExitError;
-  }
-  if (workers < 1) {
-    std::cerr << "sda plan: --workers must be at least 1\n";
-    return kExitError;
-  }
-  return run_guarded("sda plan", [&] {
-    PlanRun run(vm["scene"].as<std::string>(), vm, flags);
-    if (!html.empty()) run.settings.record_trajectories = true;
-    run.settings.interrupt = &stop_on_signals();
-    const Outcome settled = run.settle_root();
-    const PolicyChoice choice = policy_from_flag(policy);
-    if (choice.kind != PolicyKind::sda)
-      return plan_with_policy(run, choice.kind, settled, workers, command_line("sda plan", args), {report, html});
-    run.settings = with_policy_depth(run.settings, choice);
-    const bool live = !vm.count("quiet") && isatty(STDERR_FILENO);
-    if (!vm.count("quiet"))
-      std::cerr << "planning " << run.scene.name << ": " << run.scene.objects.size() << " objects, search "
-                << flags.search << ", " << to_string(run.settings.cost) << ", " << workers << " simulator"
-                << (workers > 1 ? "s" : "") << "\n";
-    if (!vm.count("quiet") && run.settings.horizon > 0)
-      std::cerr << "lookahead " << run.settings.horizon << " removals deep: a sequence is its first "
-                << run.settings.horizon << " removals, the rest priced at the bound\n";
-    std::string piles_note;
-    const Plan plan = plan_root(run, settled.child, workers, live ? show_progress : nullptr, piles_note);
-    if (live) std::fprintf(stderr, "\n");
-    const ReportContext context = run.report_context(command_line("sda plan", args), workers, settled);
-    write_plan_outputs(run, plan, context, {report, html}, std::cout);
-    std::cout << run.locality_summary() << run.engines_summary(context) << piles_note;
-    return plan_exit_code(plan);
-  });
+  auto f = std::make_shared<PlanFlags>();
+  Command command{"sda plan", "sda plan SCENE", "the removal order that disturbs the other objects least", "scene"};
+  command.notes =
+      "\nexit codes: 0 a plan was found (optimal, or within --gap), 1 every removal order has an infinite-cost\n"
+      "step, 2 error, 3 stopped by --time-limit or a signal (the best so far, with its proven gap)\n";
+  command.options = [f](po::options_description& o) {
+    add_workers_flag(o, f->workers);
+    o.add_options()("report", po::value(&f->report), "write the full JSON report to this file")(
+        "html", po::value(&f->html),
+        "write the plan as a self-contained page (as sda view); implies --record-trajectories")(
+        "quiet", po::bool_switch(&f->quiet), "no header and no progress line on stderr")(
+        "policy", po::value(&f->policy)->default_value(f->policy),
+        "sda: the search; greedy, top-first, front-first, random: a baseline's order, "
+        "each choice simulated (docs/benchmark.md#policies)");
+    add_planner_flags(o, f->planner);
+  };
+  command.run = [f](const CommandLine& line) { return run_plan(*f, line); };
+  return run_command(command, args);
 }
 
 }  // namespace sda::cli
