@@ -20,19 +20,6 @@ double or_negative(std::optional<double> v) { return v && std::isfinite(*v) ? *v
 std::optional<double> unless_negative(double v) { return v < 0 ? std::nullopt : std::optional<double>(v); }
 double infinite_if_negative(double v) { return v < 0 ? kInfinity : v; }
 
-template <class Message>
-void stamp(Message& m, const ControlHeader& h) {
-  m.utime = h.utime;
-  m.farm_id = h.farm_id;
-  m.plan_id = h.plan_id;
-  m.seq = h.seq;
-}
-
-template <class Message>
-ControlHeader header_of(const Message& m) {
-  return {m.utime, m.farm_id, m.plan_id, m.seq};
-}
-
 heartbeat_t to_wire(const Heartbeat& h) {
   heartbeat_t m;
   stamp(m, h.header);

@@ -11,24 +11,17 @@
 #include <vector>
 
 #include "common/farm/lcm_bus.h"
+#include "common/farm/wire_header.h"
 #include "common/search/job.h"
 #include "common/search/plan_status.h"
 
 namespace sda {
 
-// The fields every control-plane message carries.
-struct ControlHeader {
-  std::int64_t utime = 0;  // the sender's clock when sent [µs since the Unix epoch]
-  std::string farm_id;     // receivers ignore other farms
-  std::string plan_id;     // "" while a process is idle
-  std::int64_t seq = 0;    // per sender, from 0
-};
-
 enum class SenderRole { coordinator, worker };
 
 // SDA_HEARTBEAT, about once a second from every process: liveness, and a coordinator's endpoint.
 struct Heartbeat {
-  ControlHeader header;
+  WireHeader header;
   std::string sender_id;           // "<host>:<pid>:<role>"
   std::optional<SenderRole> role;  // empty: a role this build does not know
   std::string work_endpoint;       // a coordinator's ZeroMQ endpoint; "" from a worker
@@ -41,7 +34,7 @@ struct Heartbeat {
 
 // SDA_PROGRESS, about once a second while a plan runs, and once with its final counts.
 struct Progress {
-  ControlHeader header;
+  WireHeader header;
   std::int64_t full_tree = 0, simulated = 0, pruned = 0, in_flight = 0;
   int workers = 0;                  // heard from in the last few seconds
   std::optional<double> best_cost;  // empty while no sequence is complete
@@ -52,7 +45,7 @@ struct Progress {
 
 // SDA_BOUND, on every improvement: what a branch must beat.
 struct Bound {
-  ControlHeader header;
+  WireHeader header;
   std::optional<double> limit;  // the K-th best sequence's cost; empty while fewer than K exist
   std::optional<double> best;   // the best one's; empty while none exists
   int top_k = 0;
@@ -65,7 +58,7 @@ struct PlanSummary {
     int object = 0;   // index into the scene's objects
     double cost = 0;  // the last step's is 0: nothing is left to disturb
   };
-  ControlHeader header;
+  WireHeader header;
   std::string scene_name;
   std::vector<Step> steps;           // the best sequence, first removed first; empty when none
   std::optional<double> cost;        // Σ step costs; empty when no finite sequence exists
@@ -77,7 +70,7 @@ struct PlanSummary {
 
 // SDA_CACHE, per outcome the search consumed: enough to rebuild its similarity cache from a log.
 struct CacheEntry {
-  ControlHeader header;
+  WireHeader header;
   std::string scene_hash;       // the scene bundle's: entries of other scenes are never reused
   Configuration configuration;  // before the removal
   int active = -1;              // one of its objects

@@ -8,18 +8,7 @@
 #include <limits>
 
 namespace sda {
-namespace {
-
-// The header every planned message carries.
-template <class Message>
-void stamp(Message& m, const WireHeader& h) {
-  m.utime = h.utime;
-  m.farm_id = h.farm_id;
-  m.plan_id = h.plan_id;
-  m.seq = h.seq;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 configuration_t to_wire(const Configuration& c) {
   configuration_t m;

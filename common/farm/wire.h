@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/farm/scene_bundle.h"
+#include "common/farm/wire_header.h"
 #include "common/farm/wire_schema.h"
 #include "common/search/job.h"
 #include "sda/job_t.hpp"
@@ -21,14 +22,6 @@ namespace sda {
 class WireError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// The fields every message carries.
-struct WireHeader {
-  std::string farm_id;
-  std::string plan_id;
-  std::int64_t seq = 0;
-  std::int64_t utime = 0;  // [µs since the Unix epoch]
 };
 
 std::int64_t now_utime();
@@ -74,7 +67,8 @@ Message decode(const void* data, std::size_t size, const char* what) {
   } catch (const std::exception& e) {
     throw malformed(e.what());
   }
-  if (decoded != static_cast<int>(size)) throw malformed(decoded < 0 ? "not a " + std::string(Message::getTypeName()) : "trailing bytes");
+  if (decoded != static_cast<int>(size))
+    throw malformed(decoded < 0 ? "not a " + std::string(Message::getTypeName()) : "trailing bytes");
   return message;
 }
 

@@ -103,7 +103,7 @@ FarmCoordinator::~FarmCoordinator() = default;
 
 void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   Heartbeat m;
-  m.header = {now_utime(), settings_.work.farm_id, settings_.work.plan_id, seq};
+  m.header = {settings_.work.farm_id, settings_.work.plan_id, seq, now_utime()};
   m.sender_id = sender_id_;
   m.role = SenderRole::coordinator;
   m.work_endpoint = advertise_;
@@ -149,8 +149,8 @@ class PeriodicThread {
 
 }  // namespace
 
-ControlHeader FarmCoordinator::next_header() {
-  return {now_utime(), settings_.work.farm_id, settings_.work.plan_id, seq_++};
+WireHeader FarmCoordinator::next_header() {
+  return {settings_.work.farm_id, settings_.work.plan_id, seq_++, now_utime()};
 }
 
 void FarmCoordinator::publish_progress(const PlanProgress& p) {

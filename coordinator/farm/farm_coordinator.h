@@ -51,7 +51,7 @@ class FarmCoordinator {
  private:
   void heartbeat(std::int64_t seq, int in_flight);
   // The header every control-plane message of a plan has: time, farm, plan, the next sequence number.
-  ControlHeader next_header();
+  WireHeader next_header();
   void publish_progress(const PlanProgress& p);
   void publish_bound(double limit, double best);
   void publish_cache_entry(const Configuration& configuration, int active, const Outcome& outcome);

@@ -91,7 +91,7 @@ void WorkerProcess::stop_working() {
 
 void WorkerProcess::publish_heartbeat(std::int64_t seq) {
   Heartbeat m;
-  m.header = {now_utime(), settings_.worker.farm_id, "", seq};
+  m.header = {settings_.worker.farm_id, "", seq, now_utime()};
   m.sender_id = settings_.worker.worker_id;
   m.role = SenderRole::worker;
   m.threads = settings_.worker.threads;

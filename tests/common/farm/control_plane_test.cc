@@ -32,7 +32,7 @@ Message round_trip(const Message& sent, Subscribe subscribe) {
 
 TEST(ControlPlane, AHeartbeatAndABoundComeBackAsSent) {
   Heartbeat h;
-  h.header = {1700000000000000, "lab", "", 4};
+  h.header = {"lab", "", 4, 1700000000000000};
   h.sender_id = "host:12:worker";
   h.role = SenderRole::worker;
   h.threads = 8;
@@ -135,7 +135,7 @@ TEST(ControlPlane, ACacheEntryWhoseActiveObjectIsNotInItsConfigurationIsNoEntry)
   o.child.objects = {0};
   o.child.poses = {Pose{}};
   o.worker = "host:1:worker";
-  CacheEntry sent{{1, "sda", "p", 3}, "hash", c, 1, o};
+  CacheEntry sent{{"sda", "p", 3, 1}, "hash", c, 1, o};
   LcmBus bus("memq://");
   std::vector<std::uint8_t> bytes;
   bus.subscribe<cache_entry_t>(kCacheChannel, [&](const cache_entry_t& m) { bytes = encode(m); });

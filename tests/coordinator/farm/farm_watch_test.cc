@@ -62,7 +62,7 @@ TEST(FarmWatch, NoSequenceYetAndNoFiniteOrderAreShownApart) {
   // proven that no finite order exists (infinite bound). Neither has a gap.
   FarmWatch watch("sda", 0);
   Progress p;
-  p.header = {0, "sda", "plan-b", 0};
+  p.header = {"sda", "plan-b", 0, 0};
   p.lower_bound = 4.0;
   watch.heard(p, 1);
   auto j = watch.json(2);
@@ -70,7 +70,7 @@ TEST(FarmWatch, NoSequenceYetAndNoFiniteOrderAreShownApart) {
   EXPECT_EQ(j["coordinators"][0]["lower_bound"], 4.0);
   EXPECT_TRUE(j["coordinators"][0]["gap"].is_null());
   PlanSummary done;
-  done.header = {0, "sda", "plan-b", 1};
+  done.header = {"sda", "plan-b", 1, 0};
   done.status = PlanStatus::optimal;
   done.lower_bound = std::numeric_limits<double>::infinity();
   watch.heard(done, 3);
