@@ -3,3 +3,9 @@ sda_add_test(cli_test
   SOURCES cli/plan_run_test.cc
   LIBS sda::cli
   LABELS apps simbody)
+
+# The one command shape: parsing, --help, usage errors and exit codes. No physics.
+sda_add_test(command_test
+  SOURCES cli/command_test.cc
+  LIBS sda::cli_command
+  LABELS apps fast)
