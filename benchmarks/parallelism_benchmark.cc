@@ -6,10 +6,11 @@
 // removal the recording lacks, by the synthetic simulator's (a pure function of the job, no
 // physics; named in the output). Every N sees the same answers, so the plan must be the same.
 // --save-recording FILE keeps a recording, --load-recording FILE replays one without
-// simulating. Efficiency = busy lane time / (N · virtual time); "useful" counts only the
-// simulations the search used, not speculation it never needed. The limit is max(W / N, D) job
-// times, W the simulations one worker's search uses and D the removals of a sequence (a child
-// is its parent's outcome).
+// simulating. --unrecorded simulate answers what the recording lacks by simulating it (and
+// recording it) instead, so that speculation follows physics, never a made-up subtree;
+// --virtual-workers 64,256 replays those farm sizes only. Efficiency = busy lane time / (N · virtual time); "useful"
+// counts only the simulations the search used, not speculation it never needed. The limit is max(W / N, D) job times, W
+// the simulations one worker's search uses and D the removals of a sequence (a child is its parent's outcome).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -84,24 +85,41 @@ class RecordingSimulator final : public sda::Simulator {
   mutable std::mutex mutex_;
 };
 
+// Answers a job by its recorded outcome under the job's budget. A removal the recording lacks
+// (speculation ahead of what one worker's search asked) is simulated and recorded when `fill`
+// is given, so that every answer is physics; else made up by the synthetic simulator.
 class ReplaySimulator final : public sda::Simulator {
  public:
-  explicit ReplaySimulator(const Recording& recorded) : recorded_(recorded), synthetic_(1, 0.1, 0) {}
+  ReplaySimulator(Recording& recorded, const sda::Simulator* fill)
+      : recorded_(recorded), fill_(fill), synthetic_(1, 0.1, 0) {}
   sda::Outcome simulate(const sda::Job& job) const override {
-    const auto recorded = recorded_.find(key_of(job.configuration, job.active));
-    if (recorded == recorded_.end()) {
-      ++synthetic_jobs_;
-      return synthetic_.simulate(job);
+    const std::vector<double> key = key_of(job.configuration, job.active);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const auto recorded = recorded_.find(key);
+      if (recorded != recorded_.end()) return under_budget(recorded->second, job);
     }
-    return under_budget(recorded->second, job);
+    ++unrecorded_jobs_;
+    if (!fill_) return synthetic_.simulate(job);
+    sda::Job complete = job;
+    complete.budget = std::numeric_limits<double>::infinity();
+    complete.live_budget = nullptr;
+    sda::Outcome out = fill_->simulate(complete);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      recorded_[key] = out;
+    }
+    return under_budget(std::move(out), job);
   }
   sda::Outcome settle(const sda::Configuration& c) const override { return synthetic_.settle(c); }
-  std::int64_t synthetic_jobs() const { return synthetic_jobs_; }
+  std::int64_t unrecorded_jobs() const { return unrecorded_jobs_; }
 
  private:
-  const Recording& recorded_;
+  Recording& recorded_;
+  const sda::Simulator* fill_;
   sda::SyntheticSimulator synthetic_;
-  mutable std::atomic<std::int64_t> synthetic_jobs_{0};
+  mutable std::mutex mutex_;
+  mutable std::atomic<std::int64_t> unrecorded_jobs_{0};
 };
 
 // The recording's entry that holds the root configuration (no removal has active −2).
@@ -184,6 +202,20 @@ Recording load(const std::string& file) {
   return recording;
 }
 
+// "1,8,64": the farm sizes to replay.
+std::vector<int> parse_counts(const std::string& list) {
+  std::vector<int> counts;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const int n = std::stoi(list.substr(at, comma - at));
+    if (n < 1 || n > 1 << 20) throw std::invalid_argument("--virtual-workers: " + list + ": each count from 1 to 2^20");
+    counts.push_back(n);
+    at = comma + 1;
+  }
+  return counts;
+}
+
 std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
   if (plan.ranked.empty()) return "(none)";
   std::string s;
@@ -200,6 +232,7 @@ int main(int argc, char** argv) {
   std::string save_file, load_file, engine_name = "simbody";
   sda::DropPolicy drops = sda::DropPolicy::finite;  // sda plan's default
   std::vector<int> counts = {1, 2, 8, 64, 256, 1024};
+  bool simulate_unrecorded = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--scene")
@@ -222,6 +255,10 @@ int main(int argc, char** argv) {
       engine_name = value;
     else if (flag == "--drops" && (value == "finite" || value == "infinite"))
       drops = value == "finite" ? sda::DropPolicy::finite : sda::DropPolicy::infinite;
+    else if (flag == "--unrecorded" && (value == "synthetic" || value == "simulate"))
+      simulate_unrecorded = value == "simulate";
+    else if (flag == "--virtual-workers")
+      counts = parse_counts(value);
     else if (flag == "--speculation" && (value == "bound" || value == "visit"))
       speculation = value;
     else {
@@ -260,13 +297,17 @@ int main(int argc, char** argv) {
     recorded[kRootKey] = settled;
     if (!save_file.empty()) save(recorded, save_file);
   }
-  std::printf("replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s\n",
-              delay * 1000, replay_gap, replay_time, speculation.c_str());
+  std::printf(
+      "replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s, unrecorded "
+      "removals %s\n",
+      delay * 1000, replay_gap, replay_time, speculation.c_str(),
+      simulate_unrecorded ? "simulated (and recorded)" : "made up by the synthetic simulator");
   std::printf("%6s %10s %9s %7s %10s %9s %9s %11s %8s %9s %8s %10s  %s\n", "N", "virtual s", "job times", "first",
-              "jobs run", "synthetic", "used", "efficiency", "useful", "limit", "ratio", "best", "best order");
+              "jobs run", simulate_unrecorded ? "simulated" : "synthetic", "used", "efficiency", "useful", "limit",
+              "ratio", "best", "best order");
   std::int64_t one_worker_used = 0;
   for (int n : counts) {
-    const ReplaySimulator replay(recorded);
+    const ReplaySimulator replay(recorded, simulate_unrecorded ? &local : nullptr);
     sda::VirtualFarmDispatcher farm(replay, {n, 2, 0, delay});
     sda::PlannerSettings settings;
     settings.gap = replay_gap;
@@ -287,9 +328,10 @@ int main(int argc, char** argv) {
     const double limit = std::max(static_cast<double>(one_worker_used) / n, depth);
     std::printf("%6d %10.2f %9.1f %7.1f %10lld %9lld %9lld %11.3f %8.3f %9.1f %8.2f %10.4f  %s\n", n, wall,
                 wall / delay, plan.time_to_first_sequence / delay, static_cast<long long>(jobs),
-                static_cast<long long>(replay.synthetic_jobs()), static_cast<long long>(used), busy(jobs), busy(used),
+                static_cast<long long>(replay.unrecorded_jobs()), static_cast<long long>(used), busy(jobs), busy(used),
                 limit, wall / delay / limit, plan.ranked.empty() ? 0.0 : plan.ranked[0].cost,
                 order_of(scene, plan).c_str());
     std::fflush(stdout);
   }
+  if (simulate_unrecorded && !save_file.empty()) save(recorded, save_file);  // with what the replays simulated
 }
