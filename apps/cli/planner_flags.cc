@@ -62,6 +62,51 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
                           "plan independent piles apart and merge the plans, certified (docs/search.md)");
 }
 
+namespace {
+
+// Robust planning: --samples, --pose-noise, --seed and --statistic.
+SamplingSettings sampling_settings(const PlannerFlags& flags) {
+  SamplingSettings sampling;
+  if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
+  sampling.samples = flags.samples;
+  try {
+    sampling.noise = parse_pose_noise(flags.pose_noise);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--pose-noise: ") + e.what());
+  }
+  if (flags.samples > 1 && !sampling.noise.any())
+    throw UsageError("--samples " + std::to_string(flags.samples) + " needs a --pose-noise above 0,0");
+  sampling.seed = flags.seed;
+  if (flags.statistic == "mean") {
+    sampling.statistic = SampleStatistic::mean;
+  } else {
+    char* end = nullptr;
+    const double q =
+        flags.statistic.size() > 1 && flags.statistic[0] == 'q' ? std::strtod(flags.statistic.c_str() + 1, &end) : -1;
+    if (!end || *end != '\0' || !(q > 0 && q <= 1))
+      throw UsageError("--statistic must be mean or qQ with 0 < Q ≤ 1 (e.g. q0.9), not '" + flags.statistic + "'");
+    sampling.statistic = SampleStatistic::quantile;
+    sampling.quantile = q;
+  }
+  return sampling;
+}
+
+// When the search stops: --gap, --time-limit, --resolution and --depth.
+void set_termination(const PlannerFlags& flags, PlannerSettings& s) {
+  if (!(flags.gap >= 0 && flags.gap < 1)) throw UsageError("--gap must be in [0, 1), e.g. 0.01 for 1 %");
+  if (!(flags.time_limit >= 0) || !std::isfinite(flags.time_limit))
+    throw UsageError("--time-limit must be a number of seconds, 0 for none");
+  s.gap = flags.gap;
+  if (!(flags.resolution >= 0 && flags.resolution <= 10))
+    throw UsageError("--resolution must be a cost step in [0, 10], e.g. 0.01 (0: exact costs)");
+  s.resolution = flags.resolution;
+  if (flags.time_limit > 0) s.time_limit = flags.time_limit;
+  if (flags.depth < 0 || flags.depth > 999) throw UsageError("--depth must be in 0..999 (0: whole orders)");
+  s.horizon = flags.depth;
+}
+
+}  // namespace
+
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {
   const std::optional<SearchMode> mode = parse_search_mode(flags.search);
   if (!mode) throw UsageError("--search must be best or paper, not '" + flags.search + "'");
@@ -89,37 +134,8 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.local = vm.count("local") > 0;
   // "both" (sda plan only) plans on Simbody's jobs, each also simulated on MuJoCo (PlanRun).
   s.engine = jobs_engine(engine_choice(flags));
-  if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
-  s.sampling.samples = flags.samples;
-  try {
-    s.sampling.noise = parse_pose_noise(flags.pose_noise);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--pose-noise: ") + e.what());
-  }
-  if (flags.samples > 1 && !s.sampling.noise.any())
-    throw UsageError("--samples " + std::to_string(flags.samples) + " needs a --pose-noise above 0,0");
-  s.sampling.seed = flags.seed;
-  if (flags.statistic == "mean") {
-    s.sampling.statistic = SampleStatistic::mean;
-  } else {
-    char* end = nullptr;
-    const double q =
-        flags.statistic.size() > 1 && flags.statistic[0] == 'q' ? std::strtod(flags.statistic.c_str() + 1, &end) : -1;
-    if (!end || *end != '\0' || !(q > 0 && q <= 1))
-      throw UsageError("--statistic must be mean or qQ with 0 < Q ≤ 1 (e.g. q0.9), not '" + flags.statistic + "'");
-    s.sampling.statistic = SampleStatistic::quantile;
-    s.sampling.quantile = q;
-  }
-  if (!(flags.gap >= 0 && flags.gap < 1)) throw UsageError("--gap must be in [0, 1), e.g. 0.01 for 1 %");
-  if (!(flags.time_limit >= 0) || !std::isfinite(flags.time_limit))
-    throw UsageError("--time-limit must be a number of seconds, 0 for none");
-  s.gap = flags.gap;
-  if (!(flags.resolution >= 0 && flags.resolution <= 10))
-    throw UsageError("--resolution must be a cost step in [0, 10], e.g. 0.01 (0: exact costs)");
-  s.resolution = flags.resolution;
-  if (flags.time_limit > 0) s.time_limit = flags.time_limit;
-  if (flags.depth < 0 || flags.depth > 999) throw UsageError("--depth must be in 0..999 (0: whole orders)");
-  s.horizon = flags.depth;
+  s.sampling = sampling_settings(flags);
+  set_termination(flags, s);
   return s;
 }
 
