@@ -228,7 +228,7 @@ std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
 int main(int argc, char** argv) {
   std::string scene_file = "scenes/benchmark/block12.yaml";
   double record_gap = 0.01, record_time = 300, replay_gap = 0, delay = 0.02, replay_time = 600;
-  std::string speculation = "visit";
+  std::string speculation = "bound";  // the planner's default
   std::string save_file, load_file, engine_name = "simbody";
   sda::DropPolicy drops = sda::DropPolicy::finite;  // sda plan's default
   std::vector<int> counts = {1, 2, 8, 64, 256, 1024};

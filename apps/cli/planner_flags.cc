@@ -50,6 +50,9 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "time-limit", po::value(&flags.time_limit)->default_value(0),
       "[s] stop after this long with the best sequence so far and its proven gap (0: no limit); virtual seconds "
       "with --virtual-workers")(
+      "speculation", po::value(&flags.speculation)->default_value(flags.speculation),
+      "what idle simulators ask for ahead of the search: bound (the least cost so far plus bound first) or visit "
+      "(the order the search will visit); the plan is the same (docs/scaling.md#speculation-order)")(
       "virtual-workers", po::value(&flags.virtual_workers)->default_value(0),
       "plan on a virtual farm of N workers: every job simulated for real, scheduled on a virtual clock "
       "(docs/scaling.md#the-virtual-farm); 0: none")(
@@ -135,6 +138,9 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   // "both" (sda plan only) plans on Simbody's jobs, each also simulated on MuJoCo (PlanRun).
   s.engine = jobs_engine(engine_choice(flags));
   s.sampling = sampling_settings(flags);
+  if (flags.speculation != "bound" && flags.speculation != "visit")
+    throw UsageError("--speculation must be bound or visit, not '" + flags.speculation + "'");
+  s.speculation = flags.speculation == "bound" ? SpeculationOrder::bound : SpeculationOrder::visit;
   set_termination(flags, s);
   return s;
 }

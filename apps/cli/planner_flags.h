@@ -31,8 +31,9 @@ struct PlannerFlags {
   // Termination.
   double gap = 0;
   double resolution = 0;
-  double time_limit = 0;  // [s]; 0: none
-  int depth = 0;          // lookahead depth (PlannerSettings::horizon); 0: whole orders
+  double time_limit = 0;              // [s]; 0: none
+  int depth = 0;                      // lookahead depth (PlannerSettings::horizon); 0: whole orders
+  std::string speculation = "bound";  // what idle simulators ask for first (PlannerSettings::speculation)
   // A virtual farm (docs/scaling.md#the-virtual-farm): 0 runs on the real simulator threads.
   int virtual_workers = 0;
   double virtual_latency = 0.0004;  // [s] per job: the farm's measured round trip

@@ -37,7 +37,9 @@ std::string_view to_string(SearchMode mode);
 std::optional<SearchMode> parse_search_mode(std::string_view name);  // "paper", "best"
 
 // Which known nodes speculation asks for first while simulators would idle (the plan is the
-// same either way; docs/scaling.md#speculation).
+// same either way). bound is the default: replayed with every answer physics, it was as fast or
+// faster than visit on wall8 and two generated containers at 64 and 256 workers, and within
+// 2 % at 2 and 8 (docs/scaling.md#every-answer-physics).
 enum class SpeculationOrder {
   visit,  // the order the depth-first search will visit them in
   bound,  // the least cost so far plus bound first: the nodes a proof cannot do without
@@ -58,7 +60,7 @@ struct PlannerSettings {
   // What a step that makes an object fall out costs (Job::drops): infinite, the paper's, ends
   // the order there; finite prices the fall and leaves the object out of the pile below.
   DropPolicy drops = DropPolicy::infinite;
-  SpeculationOrder speculation = SpeculationOrder::visit;
+  SpeculationOrder speculation = SpeculationOrder::bound;
   // Lookahead depth: a node this many removals below the root is a leaf, the rest of its
   // removals priced at the admissible bound, so that the "sequences" ranked are the best first
   // `horizon` removals (what a depth-limited lookahead decides). 0: whole orders.

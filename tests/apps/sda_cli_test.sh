@@ -80,6 +80,7 @@ expect plan-both-mujoco-settings 0 '"mujoco_timestep_s": 0.001' -- cat "$both"
 rm -f "$both"
 expect plan-bad-engine 2 "--engine must be simbody, mujoco or both, not 'bullet'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine bullet
 expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
+expect plan-bad-speculation 2 "--speculation must be bound or visit, not 'deep'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --speculation deep
 expect plan-bad-workers 2 "workers must be at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
 expect plan-report-optimal 0 '"status": "optimal"' -- cat "$report"
 expect plan-bad-gap 2 "--gap must be in \[0, 1\)" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --gap 2
