@@ -202,7 +202,7 @@ Recording load(const std::string& file) {
   return recording;
 }
 
-// "1,8,64": the farm sizes to replay.
+// "1,8,64": the farm sizes to replay, smallest first.
 std::vector<int> parse_counts(const std::string& list) {
   std::vector<int> counts;
   std::size_t at = 0;
@@ -213,6 +213,7 @@ std::vector<int> parse_counts(const std::string& list) {
     counts.push_back(n);
     at = comma + 1;
   }
+  std::sort(counts.begin(), counts.end());  // one worker first: the limits need its W
   return counts;
 }
 
@@ -305,6 +306,10 @@ int main(int argc, char** argv) {
   std::printf("%6s %10s %9s %7s %10s %9s %9s %11s %8s %9s %8s %10s  %s\n", "N", "virtual s", "job times", "first",
               "jobs run", simulate_unrecorded ? "simulated" : "synthetic", "used", "efficiency", "useful", "limit",
               "ratio", "best", "best order");
+  // The limit needs W, the simulations one worker's search uses: a replay on one worker comes
+  // first, printed only when asked for.
+  const bool one_asked = std::find(counts.begin(), counts.end(), 1) != counts.end();
+  if (!one_asked) counts.insert(counts.begin(), 1);
   std::int64_t one_worker_used = 0;
   for (int n : counts) {
     const ReplaySimulator replay(recorded, simulate_unrecorded ? &local : nullptr);
@@ -322,6 +327,7 @@ int main(int argc, char** argv) {
     const auto jobs = plan.statistics.simulations_run;
     const auto used = jobs - plan.statistics.simulations_unnecessary;
     if (n == 1) one_worker_used = used;
+    if (n == 1 && !one_asked) continue;
     const auto busy = [&](std::int64_t count) { return static_cast<double>(count) * delay / (n * wall); };
     // A proof of W simulations on N workers takes at least max(W / N, D) job times.
     const double depth = static_cast<double>(root.objects.size()) - 1;
