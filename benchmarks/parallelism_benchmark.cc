@@ -62,20 +62,27 @@ std::vector<double> key_of(const sda::Configuration& c, int active) {
   return key;
 }
 
+// `job` simulated to its end, with no budget, recorded in `recorded` (under `mutex`), and
+// answered under the job's budget.
+sda::Outcome simulate_and_record(const sda::Simulator& inner, const sda::Job& job, Recording& recorded,
+                                 std::mutex& mutex) {
+  sda::Job complete = job;
+  complete.budget = std::numeric_limits<double>::infinity();
+  complete.live_budget = nullptr;
+  sda::Outcome out = inner.simulate(complete);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    recorded[key_of(job.configuration, job.active)] = out;
+  }
+  return under_budget(std::move(out), job);
+}
+
 // Simulates every job to its end, records it, and answers under the job's budget.
 class RecordingSimulator final : public sda::Simulator {
  public:
   RecordingSimulator(const sda::Simulator& inner, Recording& recorded) : inner_(inner), recorded_(recorded) {}
   sda::Outcome simulate(const sda::Job& job) const override {
-    sda::Job complete = job;
-    complete.budget = std::numeric_limits<double>::infinity();
-    complete.live_budget = nullptr;
-    sda::Outcome out = inner_.simulate(complete);
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      recorded_[key_of(job.configuration, job.active)] = out;
-    }
-    return under_budget(std::move(out), job);
+    return simulate_and_record(inner_, job, recorded_, mutex_);
   }
   sda::Outcome settle(const sda::Configuration& c) const override { return inner_.settle(c); }
 
@@ -100,16 +107,7 @@ class ReplaySimulator final : public sda::Simulator {
       if (recorded != recorded_.end()) return under_budget(recorded->second, job);
     }
     ++unrecorded_jobs_;
-    if (!fill_) return synthetic_.simulate(job);
-    sda::Job complete = job;
-    complete.budget = std::numeric_limits<double>::infinity();
-    complete.live_budget = nullptr;
-    sda::Outcome out = fill_->simulate(complete);
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      recorded_[key] = out;
-    }
-    return under_budget(std::move(out), job);
+    return fill_ ? simulate_and_record(*fill_, job, recorded_, mutex_) : synthetic_.simulate(job);
   }
   sda::Outcome settle(const sda::Configuration& c) const override { return synthetic_.settle(c); }
   std::int64_t unrecorded_jobs() const { return unrecorded_jobs_; }

@@ -246,23 +246,23 @@ class Progress {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
-// Every policy not run before on pile i; false when a signal stopped one (it is not kept).
-bool run_pile(const Benchmark& b, int i, const std::set<std::pair<int, std::string>>& done_before,
+// Every policy not run before on pile i, until a signal stops one (that run is not kept).
+void run_pile(const Benchmark& b, int i, const std::set<std::pair<int, std::string>>& done_before,
               std::vector<BenchmarkRun>& runs, Progress& progress) {
   const bool all_done = std::all_of(b.names.begin(), b.names.end(), [&](const std::string& p) {
     return done_before.count({i + 1, p}) > 0;
   });
-  if (all_done) return true;
+  if (all_done) return;
   const MadePile m = make_pile(b, i);
   for (const auto& policy : b.names) {
     if (done_before.count({i + 1, policy})) continue;
-    if (stop_on_signals()) return false;
+    if (stop_on_signals()) return;
     BenchmarkRun r;
     if (m.error.empty()) {
       const ExecutionSettings settings = execution_settings(*m.run, b.f.noise, b.f.replan, m.seed);
       std::optional<BenchmarkRun> whole =
           run_policy(*m.run, m.settled, policy, b.f.workers, settings, m.seed, !b.f.no_reuse);
-      if (!whole) return false;  // a signal: this run is not kept, and --resume runs it again
+      if (!whole) return;  // a signal: this run is not kept, and --resume runs it again
       r = std::move(*whole);
     } else {
       r.policy = policy;
@@ -275,7 +275,6 @@ bool run_pile(const Benchmark& b, int i, const std::set<std::pair<int, std::stri
     write_text_file(b.dir / "runs.csv", benchmark_runs_csv(runs));  // an interrupted benchmark keeps its runs
     progress.ran(r);
   }
-  return true;
 }
 
 // Stopped by a signal: the table over the piles every policy finished; runs.csv keeps every
@@ -332,11 +331,9 @@ int run_benchmark(const BenchmarkFlags& f, const CommandLine& line) {
   write_text_file(b.dir / kStartedBy, started_by(line.args));
   std::set<std::pair<int, std::string>> done_before;
   for (const auto& r : runs) done_before.emplace(r.pile, r.policy);
-  bool whole = true;
   {
     Progress progress(f.piles, f.piles * static_cast<int>(b.names.size()) - static_cast<int>(runs.size()));
-    for (int i = 0; i < f.piles && whole && !stop_on_signals(); ++i)
-      whole = run_pile(b, i, done_before, runs, progress);
+    for (int i = 0; i < f.piles && !stop_on_signals(); ++i) run_pile(b, i, done_before, runs, progress);
   }
   return stop_on_signals() ? stopped(b, std::move(runs)) : finished(b, std::move(runs));
 }

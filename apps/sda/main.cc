@@ -64,7 +64,7 @@ const std::vector<Subcommand>& subcommands() {
        "farm keygen -o FILE",
        "a key for an authenticated farm (sda-coordinator, sda-worker --farm-key)"},
       {{"farm", "status"},
-       sda::cli::farm_status_command,
+       farm_status_command,
        "farm status",
        "the coordinators, workers and message rates of a running farm"},
   };

@@ -57,7 +57,6 @@ struct Prediction {
   CostKind cost = CostKind::weighted_swept_volume;
   double threshold = 0;
   bool accepted = false;
-  std::size_t objects = 0;  // in the settled configuration
 };
 
 // Settles the scene's perceived poses and simulates the removal the flags name.
@@ -83,7 +82,6 @@ Prediction predict(const Scene& scene, const PredictFlags& f) {
   job.engine = simulator->engine();
   const LocalSimulator local(scene, *simulator, simulator->settings());
   p.out = f.local ? local.simulate(job) : simulator->simulate(job);
-  p.objects = job.configuration.objects.size();
   p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
   return p;
 }
@@ -113,8 +111,8 @@ void print_prediction(const Scene& scene, const PredictFlags& f, const Predictio
                 out.release_time, out.stats.simulated_time - out.release_time);
   std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
   if (f.local)
-    std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated, p.objects,
-                out.stats.local_runs, out.stats.local_runs == 1 ? "" : "s");
+    std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated,
+                p.settled.child.objects.size(), out.stats.local_runs, out.stats.local_runs == 1 ? "" : "s");
 }
 
 int run_predict(const std::string& file, const PredictFlags& f) {

@@ -7,8 +7,6 @@ WorkerThread::WorkerThread(ZmqContext& context, FarmWorkerSettings settings, Sim
   thread_ = std::thread([this] {
     try {
       worker_.run(stop_);
-    } catch (const std::exception&) {
-      failed_ = true;
     } catch (...) {
       failed_ = true;
     }
