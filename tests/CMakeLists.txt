@@ -47,6 +47,8 @@ add_test(NAME farm_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/farm_faults_t
 set_tests_properties(farm_faults PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400)
 add_test(NAME farm_engines COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/farm_engines_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(farm_engines PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400)
+add_test(NAME farm_piles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/farm_piles_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(farm_piles PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME farm_status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/farm_status_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(farm_status PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400)
 add_test(NAME farm_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/farm_hardening_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

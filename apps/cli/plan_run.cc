@@ -7,15 +7,14 @@
 #include <cstdio>
 
 #include "apps/cli/exit_codes.h"
+#include "apps/cli/plan_piles.h"
 #include "apps/cli/simulator_farm.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
-#include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/plan_page.h"
-#include "coordinator/search/pile_merge.h"
-#include "worker/engines/engines.h"
+#include "worker/engines/both_engines.h"
 #include "worker/simulation/independent_piles.h"
 
 namespace sda::cli {
@@ -25,30 +24,12 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
     : file(scene_file),
       scene(load_scene(scene_file)),
       settings(planner_settings(scene, vm, flags)),
-      simulator(make_simulator(settings.engine, scene)),
-      both(cli::engine_choice(flags) == EngineChoice::both
-               ? std::make_unique<BothEnginesSimulator>(scene, simulator->settings(), settings.threshold)
-               : nullptr),
-      local(vm.count("local")
-                ? std::make_unique<LocalSimulator>(scene, both ? static_cast<const Simulator&>(*both) : *simulator,
-                                                   simulator->settings())
-                : nullptr),
+      stack(scene, cli::engine_choice(flags), settings.threshold),
       piles(flags.independent_piles),
       planner_flags(flags) {
   virtual_farm_settings(flags, 1);  // refuses bad values before any work
   if (piles && flags.virtual_workers > 0)
     throw UsageError("--piles and --virtual-workers do not go together yet: plan piles on real simulators");
-}
-
-const Simulator& PlanRun::engine() const {
-  if (local) return *local;
-  if (both) return *both;
-  return *simulator;
-}
-
-EngineChoice PlanRun::engine_choice() const {
-  if (both) return EngineChoice::both;
-  return simulator->engine() == EngineKind::mujoco ? EngineChoice::mujoco : EngineChoice::simbody;
 }
 
 std::string PlanRun::engine_name() const { return std::string(to_string(engine_choice())); }
@@ -60,7 +41,7 @@ ReportContext PlanRun::report_context(const std::string& command, int simulators
   context.engine = engine_choice();
   context.simulation_settings = settings_table();
   context.settle = settled;
-  if (both) {
+  if (const BothEnginesSimulator* both = stack.both()) {
     context.both_engine_simulations = both->simulations();
     context.engine_disagreements = both->disagreements();
     for (const auto& d : both->kept_disagreements()) context.disagreements.push_back({d.objects, d.active, d.verdicts});
@@ -69,12 +50,12 @@ ReportContext PlanRun::report_context(const std::string& command, int simulators
 }
 
 std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
-  auto table = sda::settings_table(simulator->settings(), simulator->engine());
-  if (both)  // Simbody's table has the shared settings; MuJoCo adds its own
-    for (const auto& entry : sda::settings_table(simulator->settings(), EngineKind::mujoco))
+  auto table = sda::settings_table(stack.settings(), jobs_engine(stack.engine()));
+  if (stack.both())  // Simbody's table has the shared settings; MuJoCo adds its own
+    for (const auto& entry : sda::settings_table(stack.settings(), EngineKind::mujoco))
       if (entry.first.rfind("mujoco_", 0) == 0) table.push_back(entry);
-  table.emplace_back("locality", local ? 1 : 0);
-  if (local) {
+  table.emplace_back("locality", settings.local ? 1 : 0);
+  if (settings.local) {
     const LocalitySettings l;
     table.emplace_back("locality_margin_m", l.margin);
     table.emplace_back("locality_rest_distance_m", l.rest_distance);
@@ -85,7 +66,7 @@ std::vector<std::pair<std::string, double>> PlanRun::settings_table() const {
 }
 
 std::string PlanRun::engines_summary(const ReportContext& context) const {
-  if (!both) return "";
+  if (!stack.both()) return "";
   std::string out = "engines: simbody and mujoco disagreed on " + std::to_string(context.engine_disagreements) +
                     " of " + std::to_string(context.both_engine_simulations) +
                     " removals simulated (each node's cost is the worse of the two)\n";
@@ -101,8 +82,8 @@ std::string PlanRun::engines_summary(const ReportContext& context) const {
 }
 
 std::string PlanRun::locality_summary() const {
-  if (!local) return "";
-  const LocalSimulator::Counters c = local->counters();
+  if (!settings.local) return "";
+  const LocalSimulator::Counters c = stack.locality();
   char line[256];
   std::snprintf(line, sizeof line,
                 "locality: %lld of %lld removals certified with fewer objects, %.1f objects simulated per removal "
@@ -118,8 +99,7 @@ namespace {
 
 Plan plan_with(const PlanRun& run, const Simulator& simulator, PlannerSettings settings, const Configuration& root,
                int workers, const std::function<void(const PlanProgress&)>& progress) {
-  const SamplingSimulator sampling(simulator);
-  const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(sampling, workers, run.planner_flags, settings);
+  const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(simulator, workers, run.planner_flags, settings);
   Planner planner(run.scene, *dispatcher, settings);
   if (progress) planner.on_progress(progress);
   Plan plan = planner.plan(root);
@@ -131,35 +111,15 @@ Plan plan_with(const PlanRun& run, const Simulator& simulator, PlannerSettings s
 
 Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
                const std::function<void(const PlanProgress&)>& progress, std::string& note) {
-  note.clear();
-  if (run.piles && run.settings.horizon > 0)
-    throw UsageError("--piles and --depth do not go together: a lookahead's sequences are not whole orders to merge");
-  const std::vector<std::vector<int>> piles =
-      run.piles ? independent_piles(run.scene, root, run.simulator->settings(), LocalitySettings{}.margin)
-                : std::vector<std::vector<int>>{};
-  if (piles.size() < 2) return plan_with(run, run.engine(), run.settings, root, workers, progress);
-
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<Plan> plans;
-  std::vector<Configuration> roots;
-  for (const auto& pile : piles) {
-    Configuration others;
-    for (const auto& other : piles)
-      if (&other != &pile) others = merged(others, restricted(root, other));
-    const PileSimulator pile_simulator(run.scene, run.engine(), others);
-    PlannerSettings settings = run.settings;
-    settings.time_limit -= std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    settings.time_limit = std::max(settings.time_limit, 0.0);
-    roots.push_back(restricted(root, pile));
-    plans.push_back(plan_with(run, pile_simulator, settings, roots.back(), workers, progress));
-    if (!pile_simulator.independent()) {
-      note = "piles: planned whole, since " + pile_simulator.breach() + "\n";
-      return plan_with(run, run.engine(), run.settings, root, workers, progress);
-    }
-  }
-  Plan plan = merge_pile_plans(plans, roots, run.settings.cost, run.settings.top_k);
-  plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return plan;
+  const auto search_pile = [&](const Configuration& pile_root, const Configuration& others,
+                               const PlannerSettings& settings, int, std::string& breach) {
+    const PileSimulator pile(run.scene, run.stack, others);
+    Plan plan = plan_with(run, pile, settings, pile_root, workers, progress);
+    breach = pile.breach();
+    return plan;
+  };
+  const auto search_whole = [&] { return plan_with(run, run.stack, run.settings, root, workers, progress); };
+  return plan_by_piles(run, root, search_pile, search_whole, note);
 }
 
 Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
@@ -169,7 +129,7 @@ Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
   return settled;
 }
 
-Outcome PlanRun::settle_root() const { return settle_perceived(*simulator, scene); }
+Outcome PlanRun::settle_root() const { return settle_perceived(stack, scene); }
 
 void write_plan_files(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
                       std::ostream& out) {

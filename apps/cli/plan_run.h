@@ -13,9 +13,7 @@
 #include "common/scene/scene.h"
 #include "coordinator/report/plan_report.h"
 #include "coordinator/search/planner.h"
-#include "worker/engines/both_engines.h"
-#include "worker/simulation/engine_simulator.h"
-#include "worker/simulation/local_simulator.h"
+#include "worker/engines/simulator_stack.h"
 
 namespace sda::cli {
 
@@ -23,8 +21,7 @@ namespace sda::cli {
 // simulator borrows the scene.
 class PlanRun {
  public:
-  // Throws SceneError for a bad scene file and UsageError for a bad flag. `--local` wraps the
-  // simulator in locality.
+  // Throws SceneError for a bad scene file and UsageError for a bad flag.
   PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm, const PlannerFlags& flags);
   PlanRun(const PlanRun&) = delete;
   PlanRun& operator=(const PlanRun&) = delete;
@@ -35,17 +32,14 @@ class PlanRun {
   const std::string file;
   const Scene scene;
   PlannerSettings settings;
-  const std::unique_ptr<EngineSimulator>
-      simulator;  // --engine's: settles the root; in-process runs also simulate with it
-  const std::unique_ptr<BothEnginesSimulator> both;  // with --engine both (simulator is then Simbody)
-  const std::unique_ptr<LocalSimulator> local;       // with --local, around both or the simulator
-  const bool piles;                                  // --piles
-  const PlannerFlags planner_flags;                  // as given, for what is built per plan (the virtual farm)
+  // --engine's, with locality for the jobs that ask (--local) and sampling (--samples): what
+  // every in-process job is simulated with. Settles the root.
+  const SimulatorStack stack;
+  const bool piles;                  // --piles
+  const PlannerFlags planner_flags;  // as given, for what is built per plan (the virtual farm)
 
-  // What in-process runs simulate with: the simulator, or locality around it.
-  const Simulator& engine() const;
-  EngineChoice engine_choice() const;  // --engine
-  std::string engine_name() const;     // "simbody", "mujoco" or "both"
+  EngineChoice engine_choice() const { return stack.engine(); }  // --engine
+  std::string engine_name() const;                               // "simbody", "mujoco" or "both"
   // The report's context for `simulators` threads: command, engine, settings, settling, and
   // with both engines what they disagreed on.
   ReportContext report_context(const std::string& command, int simulators, const Outcome& settled) const;

@@ -10,11 +10,13 @@
 #include "apps/cli/farm_key_flag.h"
 #include "apps/cli/lcm_url.h"
 #include "apps/cli/loopback.h"
+#include "apps/cli/plan_piles.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "common/farm/lcm_bus.h"
 #include "common/farm/scene_bundle.h"
 #include "coordinator/farm/farm_coordinator.h"
+#include "worker/simulation/pile_dispatcher.h"
 
 namespace po = boost::program_options;
 using namespace sda;
@@ -80,9 +82,23 @@ void print_farm_counts(const FarmCoordinator& coordinator, const LcmBus& bus, bo
   if (bus.dropped()) std::cout << "control plane: " << bus.dropped() << " LCM messages dropped (SDA_TEST_LCM_DROP)\n";
 }
 
+// The plan, by independent piles with --piles: each pile's jobs go to the workers with the
+// other piles as their context, certified on their way back.
+Plan plan_on_farm(FarmCoordinator& coordinator, const cli::PlanRun& run, const Configuration& root, std::string& note) {
+  const auto search_pile = [&](const Configuration& pile_root, const Configuration& others,
+                               const PlannerSettings& settings, int pile, std::string& breach) {
+    PileDispatcher through(coordinator.work_plane(), run.scene, others);
+    Plan plan = coordinator.plan_part(pile_root, through, settings, "pile-" + std::to_string(pile + 1));
+    breach = through.breach();
+    return plan;
+  };
+  Plan plan = cli::plan_by_piles(
+      run, root, search_pile, [&] { return coordinator.plan(root); }, note);
+  if (!plan.piles.empty()) coordinator.publish_plan(plan);  // the whole published its own
+  return plan;
+}
+
 int coordinate(CoordinatorFlags& f, const cli::CommandLine& line) {
-  if (f.planner.independent_piles)
-    throw cli::UsageError("--piles runs in sda plan only: jobs on the wire carry no context for the other piles yet");
   if (cli::engine_choice(f.planner) == EngineChoice::both)
     throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");
   cli::refuse_virtual_farm(f.planner, "sda-coordinator");
@@ -102,10 +118,12 @@ int coordinate(CoordinatorFlags& f, const cli::CommandLine& line) {
   }
   std::cerr << "sda-coordinator: plan " << f.farm.work.plan_id << " of farm " << f.farm.work.farm_id << ", work at "
             << coordinator.advertised_endpoint() << ", control plane " << bus->url() << "\n";
-  const Plan plan = coordinator.plan(settled.child);
+  std::string piles_note;
+  const Plan plan = plan_on_farm(coordinator, run, settled.child, piles_note);
   ReportContext context_info = run.report_context(cli::command_line(line.name, line.args), 0, settled);
   context_info.refused = coordinator.refusals();
   write_plan_outputs(run, plan, context_info, {f.report, ""}, std::cout);
+  std::cout << piles_note;
   print_farm_counts(coordinator, *bus, f.farm.work.key.has_value());
   return cli::plan_exit_code(plan);
 }

@@ -11,10 +11,8 @@
 #include "apps/cli/loopback.h"
 #include "apps/cli/usage_error.h"
 #include "apps/cli/workers_flag.h"
-#include "common/search/sampling_simulator.h"
-#include "worker/engines/engines.h"
+#include "worker/engines/simulator_stack.h"
 #include "worker/farm/worker_process.h"
-#include "worker/simulation/local_simulator.h"
 #include "worker/synthetic/synthetic_simulator.h"
 
 namespace po = boost::program_options;
@@ -53,9 +51,7 @@ SimulatorFactory simulator_factory(const WorkerFlags& f) {
   if (f.synthetic)
     return [ms = f.synthetic_ms](const Scene&) { return std::make_unique<SyntheticSimulator>(1, 0.1, ms / 1000); };
   return [engine = f.process.worker.engine](const Scene& scene) {
-    std::unique_ptr<EngineSimulator> physics = make_simulator(engine, scene);
-    const SimulationSettings settings = physics->settings();
-    return std::make_unique<SamplingSimulator>(std::make_unique<LocalWhenAsked>(scene, std::move(physics), settings));
+    return std::make_unique<SimulatorStack>(scene, engine_choice_of(engine));
   };
 }
 

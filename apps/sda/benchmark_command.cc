@@ -21,7 +21,6 @@
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/scene_writer.h"
-#include "common/search/sampling_simulator.h"
 #include "common/search/seeded_random.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
@@ -64,15 +63,14 @@ std::string minutes(double seconds) {
 // One policy's closed-loop run on one pile; empty when a signal stopped it before its end.
 std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settled, const std::string& policy,
                                        int workers, ExecutionSettings settings, std::uint64_t seed, bool reuse) {
-  const SamplingSimulator sampling(run.engine());
   settings.interrupt = &stop_on_signals();
   const PolicyChoice choice = policy_from_flag(policy);
   PlannerSettings planner_settings = with_policy_depth(run.settings, choice);
   planner_settings.interrupt = settings.interrupt;  // sda's searches stop at once too
   const std::unique_ptr<JobDispatcher> dispatcher =
-      simulator_farm(sampling, workers, run.planner_flags, planner_settings);
+      simulator_farm(run.stack, workers, run.planner_flags, planner_settings);
   const auto chosen = make_policy(choice.kind, {&run.scene, dispatcher.get(), planner_settings, seed, reuse});
-  const Execution e = execute(run.scene, settled.child, *run.simulator, *chosen, settings);
+  const Execution e = execute(run.scene, settled.child, run.stack.reference(), *chosen, settings);
   if (e.interrupted) return std::nullopt;
   BenchmarkRun r;
   r.policy = policy;

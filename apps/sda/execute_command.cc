@@ -12,7 +12,6 @@
 #include "apps/cli/workers_flag.h"
 #include "apps/sda/commands.h"
 #include "common/search/pose_sampling.h"
-#include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/execution_report.h"
@@ -70,16 +69,15 @@ int run_execute(const ExecuteFlags& f, const CommandLine& line) {
   const PolicyChoice choice = policy_from_flag(f.policy);
   const ExecutionSettings settings = execution_settings(run, f.noise, f.replan, f.planner.seed);
   const Outcome settled = run.settle_root();
-  const SamplingSimulator sampling(run.engine());
   PlannerSettings planner_settings = with_policy_depth(run.settings, choice);
-  const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(sampling, f.workers, f.planner, planner_settings);
+  const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(run.stack, f.workers, f.planner, planner_settings);
   PolicyContext context{&run.scene, dispatcher.get(), planner_settings, f.planner.seed, !f.no_reuse};
   const auto chosen = make_policy(choice.kind, context);
   std::cerr << "executing " << run.scene.name << ": " << run.scene.objects.size() << " objects, policy " << f.policy
             << ", perception noise " << f.noise << ", replan " << f.replan << ", " << run.engine_name() << "\n";
   int step = 0;
   const Execution done =
-      execute(run.scene, settled.child, *run.simulator, *chosen, settings, [&](const ExecutedStep& s) {
+      execute(run.scene, settled.child, run.stack.reference(), *chosen, settings, [&](const ExecutedStep& s) {
         std::fprintf(stderr, "  step %d: %s\n", ++step,
                      s.removed >= 0 ? run.scene.objects[s.removed].name.c_str() : "-");
       });

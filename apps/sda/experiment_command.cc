@@ -16,7 +16,6 @@
 #include "apps/sda/commands.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/pose_sampling.h"
-#include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
 #include "coordinator/report/experiment_results.h"
@@ -69,7 +68,7 @@ ExperimentRun run_once(const PlanRun& setup, JobDispatcher& dispatcher, std::uin
   r.first_cost = r.second_cost = r.first_per_node = r.second_per_node = NAN;
   SeededRandom random(seed);
   const Outcome settled =
-      setup.simulator->settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
+      setup.stack.settle(perturbed(perceived_configuration(scene), settings.sampling.noise, random));
   if (settled.status != OutcomeStatus::ok) {
     r.message = "the perturbed perception does not rest: " + settled.message;
     return r;
@@ -100,8 +99,7 @@ std::vector<ExperimentRun> run_all(const std::vector<std::unique_ptr<PlanRun>>& 
   const auto started = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < setups.size(); ++i) {
     const Scene& scene = setups[i]->scene;
-    const SamplingSimulator sampling(setups[i]->engine());
-    ThreadPoolDispatcher dispatcher(sampling, f.workers);
+    ThreadPoolDispatcher dispatcher(setups[i]->stack, f.workers);
     for (int run = 0; run < f.runs; ++run) {
       const std::uint64_t seed = mix_seed(text_seed(f.planner.seed, scene.name), static_cast<std::uint64_t>(run));
       results.push_back(run_once(*setups[i], dispatcher, seed, run));

@@ -13,7 +13,6 @@
 #include "apps/cli/policy_flag.h"
 #include "apps/cli/workers_flag.h"
 #include "apps/sda/commands.h"
-#include "common/search/sampling_simulator.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "coordinator/policy/rollout.h"
 
@@ -50,8 +49,7 @@ void show_progress(const PlanProgress& p) {
 // A baseline's removal order: the policy's choice at every configuration the simulation leaves.
 int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled, int workers,
                      const std::string& command, const PlanOutputs& outputs) {
-  const SamplingSimulator sampling(run.engine());
-  ThreadPoolDispatcher dispatcher(sampling, workers);
+  ThreadPoolDispatcher dispatcher(run.stack, workers);
   const auto policy = make_policy(kind, {&run.scene, &dispatcher, run.settings, run.settings.sampling.seed, true});
   const auto start = std::chrono::steady_clock::now();
   const Rollout rollout = roll_out(*policy, settled.child, dispatcher, run.settings);

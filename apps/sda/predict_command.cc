@@ -13,8 +13,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "coordinator/report/report_json.h"
-#include "worker/engines/engines.h"
-#include "worker/simulation/local_simulator.h"
+#include "worker/engines/simulator_stack.h"
 
 namespace po = boost::program_options;
 
@@ -71,17 +70,18 @@ Prediction predict(const Scene& scene, const PredictFlags& f) {
     p.cost = *parsed;
   }
   p.threshold = f.threshold_given ? f.threshold : scene.planner.threshold;
-  const auto simulator = make_simulator(engine_from_flag(f.engine), scene);
-  p.settled = settle_perceived(*simulator, scene);
+  const EngineKind engine = engine_from_flag(f.engine);
+  const SimulatorStack simulator(scene, engine_choice_of(engine));
+  p.settled = settle_perceived(simulator, scene);
   Job job;
   job.configuration = p.settled.child;
   job.active = index;
   job.cost = p.cost;
   job.weights = scene.planner.weights;
   job.record_trajectories = !f.trajectory.empty();
-  job.engine = simulator->engine();
-  const LocalSimulator local(scene, *simulator, simulator->settings());
-  p.out = f.local ? local.simulate(job) : simulator->simulate(job);
+  job.engine = engine;
+  job.local = f.local;
+  p.out = simulator.simulate(job);
   p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
   return p;
 }

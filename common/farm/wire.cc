@@ -8,21 +8,37 @@
 #include <limits>
 
 namespace sda {
-namespace {}  // namespace
+namespace {
+
+pose_t to_wire(const Pose& p) {
+  pose_t w;
+  for (int k = 0; k < 3; ++k) w.position[k] = p.position[k];
+  w.orientation[0] = p.orientation.w();
+  w.orientation[1] = p.orientation.x();
+  w.orientation[2] = p.orientation.y();
+  w.orientation[3] = p.orientation.z();
+  return w;
+}
+
+Pose from_wire(const pose_t& w, const std::string& what) {
+  Pose p;
+  p.position = {w.position[0], w.position[1], w.position[2]};
+  const Eigen::Quaterniond q(w.orientation[0], w.orientation[1], w.orientation[2], w.orientation[3]);
+  if (!p.position.allFinite() || !q.coeffs().allFinite() || q.norm() < 1e-9)
+    throw WireError(what + " is not finite or not a rotation");
+  // A unit quaternion is kept to the bit, so that a farm's plan is the embedded one's; only a
+  // sender's drift is normalized away.
+  p.orientation = std::abs(q.squaredNorm() - 1) <= 1e-12 ? q : q.normalized();
+  return p;
+}
+
+}  // namespace
 
 configuration_t to_wire(const Configuration& c) {
   configuration_t m;
   m.num_objects = static_cast<std::int32_t>(c.objects.size());
   m.objects = c.objects;
-  for (const Pose& p : c.poses) {
-    pose_t w;
-    for (int k = 0; k < 3; ++k) w.position[k] = p.position[k];
-    w.orientation[0] = p.orientation.w();
-    w.orientation[1] = p.orientation.x();
-    w.orientation[2] = p.orientation.y();
-    w.orientation[3] = p.orientation.z();
-    m.poses.push_back(w);
-  }
+  for (const Pose& p : c.poses) m.poses.push_back(to_wire(p));
   return m;
 }
 
@@ -34,13 +50,7 @@ Configuration from_wire(const configuration_t& m, const char* what) {
   for (std::size_t i = 0; i < m.objects.size(); ++i) {
     if (m.objects[i] < 0 || (i > 0 && m.objects[i] <= m.objects[i - 1]))
       throw WireError(std::string(what) + ": object indices must be ascending and non-negative");
-    const pose_t& w = m.poses[i];
-    Pose p;
-    p.position = {w.position[0], w.position[1], w.position[2]};
-    const Eigen::Quaterniond q(w.orientation[0], w.orientation[1], w.orientation[2], w.orientation[3]);
-    if (!p.position.allFinite() || !q.coeffs().allFinite() || q.norm() < 1e-9)
-      throw WireError(std::string(what) + ": pose " + std::to_string(i) + " is not finite or not a rotation");
-    p.orientation = q.normalized();
+    const Pose p = from_wire(m.poses[i], std::string(what) + ": pose " + std::to_string(i));
     c.objects.push_back(m.objects[i]);
     c.poses.push_back(p);
   }
@@ -84,6 +94,7 @@ job_t to_wire(const Job& job, const WireHeader& header, const std::string& scene
   m.statistic = job.sampling.statistic == SampleStatistic::mean ? job_t::STATISTIC_MEAN : job_t::STATISTIC_QUANTILE;
   m.quantile = job.sampling.quantile;
   m.drops = job.drops == DropPolicy::finite ? job_t::DROPS_FINITE : job_t::DROPS_INFINITE;
+  m.context = to_wire(job.context);
   return m;
 }
 
@@ -130,6 +141,10 @@ Job from_wire(const job_t& m) {
   if (m.drops != job_t::DROPS_INFINITE && m.drops != job_t::DROPS_FINITE)
     throw WireError(which + ": unknown drop policy " + std::to_string(m.drops));
   job.drops = m.drops == job_t::DROPS_FINITE ? DropPolicy::finite : DropPolicy::infinite;
+  job.context = from_wire(m.context, "job context");
+  for (int object : job.context.objects)
+    if (std::binary_search(job.configuration.objects.begin(), job.configuration.objects.end(), object))
+      throw WireError(which + ": object " + std::to_string(object) + " is in both the configuration and the context");
   return job;
 }
 
@@ -162,6 +177,7 @@ outcome_t to_wire(const Outcome& o, const WireHeader& header, const std::string&
     m.dropped_objects.push_back(d.object);
     m.dropped_fall_heights.push_back(d.fall_height);
     m.dropped_costs.push_back(d.cost);
+    m.dropped_left_at.push_back(to_wire(d.left_at));
   }
   m.num_dropped = static_cast<std::int32_t>(o.dropped.size());
   return m;
@@ -206,7 +222,9 @@ Outcome from_wire(const outcome_t& m) {
         !std::isfinite(m.dropped_fall_heights[i]))
       throw WireError("outcome of job " + std::to_string(m.job_id) + ": dropped object " + std::to_string(i) +
                       " has a cost below 1 or a fall height that is negative or not finite");
-    o.dropped.push_back({m.dropped_objects[i], m.dropped_fall_heights[i], m.dropped_costs[i]});
+    o.dropped.push_back({m.dropped_objects[i], m.dropped_fall_heights[i], m.dropped_costs[i],
+                         from_wire(m.dropped_left_at[i], "outcome of job " + std::to_string(m.job_id) +
+                                                             ": where dropped object " + std::to_string(i) + " left")});
   }
   return o;
 }

@@ -34,7 +34,7 @@ const Layout outcome{"outcome_t",
                       array(i8("attempt_statuses"), "num_attempts"), array(str("attempt_messages"), "num_attempts"),
                       array(f64("attempt_wall_times"), "num_attempts"), i32("num_dropped"),
                       array(i32("dropped_objects"), "num_dropped"), array(f64("dropped_fall_heights"), "num_dropped"),
-                      array(f64("dropped_costs"), "num_dropped")}};
+                      array(f64("dropped_costs"), "num_dropped"), array(sub("dropped_left_at", pose), "num_dropped")}};
 const Layout cache_entry{"cache_entry_t",
                          {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("scene_hash"),
                           sub("configuration", configuration), i32("active"), sub("outcome", outcome)}};
@@ -48,7 +48,7 @@ const Layout job{"job_t",
                   f64("budget_offset"),   flag("live_bounds"),    flag("record_trajectories"),
                   flag("local"),          i64("priority"),        i32("samples"),         f64("position_noise"),
                   f64("rotation_noise"),  i64("sample_seed"),     i8("statistic"),        f64("quantile"),
-                  i8("drops")}};
+                  i8("drops"),            sub("context", configuration)}};
 const Layout plan_summary{"plan_summary_t",
                           {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("scene_name"),
                            i32("num_steps"), array(str("object_names"), "num_steps"),

@@ -19,6 +19,10 @@ std::string_view to_string(EngineChoice choice) { return name_of(kChoiceNames, c
 
 std::optional<EngineChoice> parse_engine_choice(std::string_view name) { return parse_name(kChoiceNames, name); }
 
+EngineChoice engine_choice_of(EngineKind engine) {
+  return engine == EngineKind::mujoco ? EngineChoice::mujoco : EngineChoice::simbody;
+}
+
 EngineKind jobs_engine(EngineChoice choice) {
   return choice == EngineChoice::mujoco ? EngineKind::mujoco : EngineKind::simbody;
 }

@@ -22,5 +22,6 @@ enum class EngineChoice { simbody, mujoco, both };
 std::string_view to_string(EngineChoice choice);
 std::optional<EngineChoice> parse_engine_choice(std::string_view name);  // "simbody", "mujoco", "both"
 EngineKind jobs_engine(EngineChoice choice);                             // the engine the plan's jobs name
+EngineChoice engine_choice_of(EngineKind engine);                        // that engine alone
 
 }  // namespace sda

@@ -118,6 +118,7 @@ struct Drop {
   int object = -1;         // index into Scene::objects
   double fall_height = 0;  // [m] from where it started to the scene's drop floor
   double cost = 0;         // drop_cost(): at least 1
+  Pose left_at;            // where it was when it left the workspace
 };
 
 struct Outcome {

@@ -171,6 +171,7 @@ void FarmCoordinator::publish_progress(const PlanProgress& p) {
 void FarmCoordinator::publish_bound(double limit, double best) {
   Bound m;
   m.header = next_header();
+  m.header.plan_id = dispatcher_.plan_id();  // the jobs' plan, a part's: the workers' live budgets are per plan
   m.limit = if_finite(limit);
   m.best = if_finite(best);
   m.top_k = planner_.top_k;
@@ -200,11 +201,28 @@ void FarmCoordinator::publish_summary(const Plan& plan) {
 
 Plan FarmCoordinator::plan(const Configuration& root) {
   seq_ = 0;
+  if (dispatcher_.plan_id() != settings_.work.plan_id) dispatcher_.begin_plan(settings_.work.plan_id);
+  Plan plan = search(root, dispatcher_, planner_, true);
+  publish_summary(plan);
+  return plan;
+}
+
+Plan FarmCoordinator::plan_part(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings,
+                                const std::string& part) {
+  dispatcher_.begin_plan(settings_.work.plan_id + "/" + part);
+  return search(root, through, settings, false);
+}
+
+void FarmCoordinator::publish_plan(const Plan& plan) { publish_summary(plan); }
+
+Plan FarmCoordinator::search(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings,
+                             bool whole) {
   std::atomic<int> in_flight{0};  // as the planner last reported
   const PeriodicThread beat(settings_.heartbeat_interval, [&](std::int64_t beats) { heartbeat(beats, in_flight); });
 
-  Planner planner(scene_, dispatcher_, planner_);
-  for (const auto& e : preloaded_) planner.preload(e.configuration, e.active, e.outcome);
+  Planner planner(scene_, through, settings);
+  if (whole)
+    for (const auto& e : preloaded_) planner.preload(e.configuration, e.active, e.outcome);
   auto last_progress = std::chrono::steady_clock::now() - std::chrono::seconds(10);
   planner.on_progress([&](const PlanProgress& p) {
     in_flight = static_cast<int>(p.in_flight);
@@ -215,9 +233,10 @@ Plan FarmCoordinator::plan(const Configuration& root) {
     publish_progress(p);
   });
   planner.on_bound([&](double limit, double best) { publish_bound(limit, best); });
-  planner.on_outcome([&](const Configuration& configuration, int active, const Outcome& outcome) {
-    publish_cache_entry(configuration, active, outcome);
-  });
+  if (whole)  // a part's outcomes are of a pile with the others as context, not of a whole configuration
+    planner.on_outcome([&](const Configuration& configuration, int active, const Outcome& outcome) {
+      publish_cache_entry(configuration, active, outcome);
+    });
   Plan plan = planner.plan(root);
   // The last progress holds the final counts, so that a status read from it (farm status, a
   // log) agrees with the report; the progress above is sent at most once a second.
@@ -230,7 +249,6 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   last.lower_bound = plan.lower_bound;
   last.elapsed = plan.wall_time;
   publish_progress(last);
-  publish_summary(plan);
   return plan;
 }
 

@@ -42,13 +42,25 @@ class FarmCoordinator {
   // Preloads every SDA_CACHE entry of this scene from an lcm-logger log, so that nothing logged
   // is simulated again. Throws std::runtime_error when the log cannot be read.
   WarmStart warm_start(const std::string& log_file);
+  // Plans `root` and publishes the plan.
   Plan plan(const Configuration& root);
+  // A plan made of parts (independent piles, each planned alone): searches one part through
+  // `through`, a wrapper around work_plane() such as the pile's certificate, with `settings`.
+  // Its jobs and bounds are plan "<plan id>/<part>"'s, so that a worker's live budget is never
+  // another part's; no cache entry is published (a part's outcomes are of a pile with the others
+  // as context), nor the plan: publish_plan does that for the whole.
+  Plan plan_part(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings,
+                 const std::string& part);
+  void publish_plan(const Plan& plan);
+  JobDispatcher& work_plane() { return dispatcher_; }
   const std::string& advertised_endpoint() const { return advertise_; }
   WorkPlaneCounters counters() const { return dispatcher_.counters(); }
   // What the farm refused or dropped, by kind, work plane and control plane: for the report.
   std::vector<std::pair<std::string, std::int64_t>> refusals() const;
 
  private:
+  // One search through `through`; `whole`: of the plan itself (preloaded, cache entries published).
+  Plan search(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings, bool whole);
   void heartbeat(std::int64_t seq, int in_flight);
   // The header every control-plane message of a plan has: time, farm, plan, the next sequence number.
   WireHeader next_header();

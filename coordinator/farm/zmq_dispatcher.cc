@@ -143,6 +143,10 @@ struct ZmqDispatcher::Impl {
   }
 
   void on_outcome(const std::string& identity, const outcome_t& m) {
+    if (m.farm_id == settings.farm_id && earlier_plans.count(m.plan_id)) {  // a part's late outcome
+      ++counters.stale;
+      return;
+    }
     if (m.farm_id != settings.farm_id || m.plan_id != settings.plan_id) {
       ++counters.foreign;
       return;
@@ -273,6 +277,7 @@ struct ZmqDispatcher::Impl {
   std::deque<Job> queue;
   std::map<std::int64_t, Out> out;
   std::set<std::int64_t> finished;
+  std::set<std::string> earlier_plans;                    // begin_plan's: one per independent pile
   std::map<std::int64_t, std::set<std::string>> lost_at;  // job → workers it was lost at
   std::deque<Outcome> done;
   WorkPlaneCounters counters;
@@ -309,6 +314,16 @@ std::optional<Outcome> ZmqDispatcher::wait_any_for(double seconds) {
   }
 }
 
+void ZmqDispatcher::begin_plan(std::string plan_id) {
+  abandon();
+  impl_->done.clear();  // received for the plan before, never asked for
+  impl_->finished.clear();
+  impl_->lost_at.clear();
+  impl_->earlier_plans.insert(impl_->settings.plan_id);
+  impl_->earlier_plans.erase(plan_id);
+  impl_->settings.plan_id = std::move(plan_id);
+}
+
 int ZmqDispatcher::abandon() {
   int n = cancel_queued();
   for (auto& [identity, w] : impl_->workers) w.jobs.clear();
@@ -330,6 +345,7 @@ int ZmqDispatcher::capacity() const {
   return total;
 }
 
+const std::string& ZmqDispatcher::plan_id() const { return impl_->settings.plan_id; }
 std::string ZmqDispatcher::endpoint() const { return impl_->router.get(zmq::sockopt::last_endpoint); }
 WorkPlaneCounters ZmqDispatcher::counters() const {
   WorkPlaneCounters c = impl_->counters;

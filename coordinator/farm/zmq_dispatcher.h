@@ -65,6 +65,12 @@ class ZmqDispatcher final : public JobDispatcher {
   int abandon() override;
   int capacity() const override;  // slots of the workers heard from
 
+  // Jobs from now on are plan `plan_id`'s (the next part of a plan made of parts, such as one
+  // independent pile): nothing of the plan before is waited for, and its late outcomes are
+  // counted stale. Job ids may start again.
+  void begin_plan(std::string plan_id);
+  const std::string& plan_id() const;
+
   std::string endpoint() const;  // as bound, with a wildcard port resolved
   WorkPlaneCounters counters() const;
   int workers() const;  // workers heard from and not silent

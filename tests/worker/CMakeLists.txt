@@ -6,6 +6,7 @@ sda_add_test(worker_test
     engines/both_engines_test.cc
     engines/physics_test.cc
     engines/physics_validation_test.cc
+    engines/simulator_stack_test.cc
     simulation/grasp_planner_test.cc
     simulation/gripper_path_test.cc
   LIBS sda::worker_engines sda::worker_simbody sda::worker_farm sda::worker_synthetic
@@ -25,7 +26,7 @@ sda_add_test(paper_scenes_test
 
 # Locality over real Simbody: certified local removals against the whole configuration.
 sda_add_test(locality_test
-  SOURCES simulation/local_simulator_test.cc simulation/independent_piles_test.cc
+  SOURCES simulation/local_simulator_test.cc simulation/independent_piles_test.cc simulation/pile_dispatcher_test.cc
   LIBS sda::worker_simbody sda::coordinator_search
   LABELS worker simbody)
 

@@ -107,8 +107,9 @@ struct FarmWorker::Impl {
       return;
     }
     Job job = from_wire(m);
-    if (job.active >= static_cast<int>(scene->objects.size()) ||
-        job.configuration.objects.back() >= static_cast<int>(scene->objects.size()))
+    const int objects = static_cast<int>(scene->objects.size());
+    if (job.active >= objects || job.configuration.objects.back() >= objects ||
+        (!job.context.objects.empty() && job.context.objects.back() >= objects))
       throw WireError("job " + std::to_string(job.id) + " names objects the scene does not have");
     plans[job.id] = m.plan_id;
     if (settings.bounds && job.live_bounds) job.live_budget = settings.bounds->budget(m.plan_id, job.budget_offset);

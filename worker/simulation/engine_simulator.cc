@@ -201,6 +201,7 @@ class Removal {
     const auto at = std::find(slots_.passive.begin(), slots_.passive.end(), slot) - slots_.passive.begin();
     costs_.drop(static_cast<std::size_t>(at));
     out_.dropped.push_back(falls_[static_cast<std::size_t>(at)]);
+    out_.dropped.back().left_at = frozen_[slot];
     for (std::vector<Pose>& sample : window_) sample[static_cast<std::size_t>(at)] = frozen_[slot];
   }
 
@@ -328,7 +329,7 @@ Outcome EngineSimulator::simulate_unguarded(const Job& job) const {
       const int object = job.configuration.objects[slot];
       const double h = fall_height(*scene_, generators_->resting_height[static_cast<std::size_t>(object)],
                                    job.configuration.poses[slot].position.z());
-      falls.push_back({object, h, drop_cost(*scene_, object, h)});
+      falls.push_back({object, h, drop_cost(*scene_, object, h), {}});
     }
   // Each candidate in turn, each from the job's configuration: only the one that is not blocked
   // on its approach (or the last) has an effect on the scene (docs/simulation.md#fallback-when-an-approach-is-blocked).

@@ -46,52 +46,56 @@ Configuration restricted(const Configuration& configuration, const std::vector<i
   return out;
 }
 
-PileSimulator::PileSimulator(const Scene& scene, const Simulator& inner, Configuration others,
-                             LocalitySettings locality)
-    : scene_(scene),
-      inner_(inner),
-      others_(std::move(others)),
-      other_boxes_(object_boxes(scene, others_)),
-      locality_(locality) {}
+PileCertificate::PileCertificate(const Scene& scene, Configuration others, LocalitySettings locality)
+    : scene_(scene), others_(std::move(others)), other_boxes_(object_boxes(scene, others_)), locality_(locality) {}
 
-Outcome PileSimulator::simulate(const Job& job) const {
-  Job pile_job = job;
-  pile_job.context = merged(job.context, others_);
-  Outcome out = inner_.simulate(pile_job);
-  if (!out.dropped.empty()) {  // its path out of the workspace is not followed: assume the worst
-    if (independent_.exchange(false)) {
-      const std::lock_guard<std::mutex> lock(breach_mutex_);
-      breach_ = "removing '" + scene_.objects[job.active].name + "' made '" +
-                scene_.objects[out.dropped[0].object].name +
-                "' fall out of the workspace, past what the piles' independence can vouch for";
-    }
-    return out;
-  }
-  for (std::size_t k = 0; k < out.child.objects.size(); ++k) {
-    const int object = out.child.objects[k];
+Job PileCertificate::in_context(const Job& job) const {
+  Job in = job;
+  in.context = merged(job.context, others_);
+  return in;
+}
+
+void PileCertificate::check(const Job& job, const Outcome& out) const {
+  // Where an object went, as far as the other piles are concerned: from its start to its end, or
+  // to where it left the workspace (beyond it, it falls away from every pile).
+  const auto reached = [&](int object, const Pose& to, bool fell) {
     const int slot = slot_of(job.configuration, object);
-    if (slot < 0) continue;
+    if (slot < 0) return false;
     const Pose& from = job.configuration.poses[slot];
-    const Pose& to = out.child.poses[k];
-    if (stayed_at_rest(from, to, locality_)) continue;
+    if (stayed_at_rest(from, to, locality_)) return false;
     const Eigen::AlignedBox3d start = object_box(scene_, object, from);
     const Eigen::AlignedBox3d travelled = start.merged(object_box(scene_, object, to));
     for (std::size_t i = 0; i < other_boxes_.size(); ++i)
       if (within(start, other_boxes_[i], locality_.margin) || within(travelled, other_boxes_[i], locality_.margin)) {
-        if (independent_.exchange(false)) {
-          const std::lock_guard<std::mutex> lock(breach_mutex_);
-          breach_ = "removing '" + scene_.objects[job.active].name + "' moved '" + scene_.objects[object].name +
-                    "' within reach of '" + scene_.objects[others_.objects[i]].name + "' of another pile";
-        }
-        return out;
+        const std::string& name = scene_.objects[object].name;
+        fail("removing '" + scene_.objects[job.active].name + "' " +
+             (fell ? "made '" + name + "' fall out of the workspace" : "moved '" + name + "'") + " within reach of '" +
+             scene_.objects[others_.objects[i]].name + "' of another pile");
+        return true;
       }
-  }
-  return out;
+    return false;
+  };
+  for (const Drop& drop : out.dropped)
+    if (reached(drop.object, drop.left_at, true)) return;
+  for (std::size_t k = 0; k < out.child.objects.size(); ++k)
+    if (reached(out.child.objects[k], out.child.poses[k], false)) return;
 }
 
-std::string PileSimulator::breach() const {
+void PileCertificate::fail(const std::string& why) const {
+  if (!independent_.exchange(false)) return;  // the first failure is the one kept
+  const std::lock_guard<std::mutex> lock(breach_mutex_);
+  breach_ = why;
+}
+
+std::string PileCertificate::breach() const {
   const std::lock_guard<std::mutex> lock(breach_mutex_);
   return breach_;
+}
+
+Outcome PileSimulator::simulate(const Job& job) const {
+  Outcome out = inner_.simulate(certificate_.in_context(job));
+  certificate_.check(job, out);
+  return out;
 }
 
 }  // namespace sda

@@ -41,10 +41,10 @@
 namespace sda {
 
 struct LocalitySettings {
-  double margin = 0.02;         // [m] "within reach": bounding boxes closer than this
-  double rest_distance = 2e-3;  // [m] a boundary object that moved more was disturbed
-  double rest_angle = 0.02;     // [rad]
-  int max_widenings = 4;        // then the whole configuration is simulated
+  double margin = 0.02;                // [m] "within reach": bounding boxes closer than this
+  double rest_distance = 2e-3;         // [m] a boundary object that moved more was disturbed
+  double rest_angle = 0.02;            // [rad]
+  int max_widenings = 4;               // then the whole configuration is simulated
   std::size_t cache_entries = 200000;  // outcomes kept by the local cache; 0 turns it off
 };
 
@@ -92,23 +92,6 @@ class LocalSimulator final : public Simulator {
       configuration_objects_{0}, reused_{0};
   mutable std::mutex cache_mutex_;
   mutable std::map<std::vector<double>, Outcome> cache_;
-};
-
-// A worker's simulator: the engine, with locality around it for the jobs that ask (Job::local).
-class LocalWhenAsked final : public Simulator {
- public:
-  // `scene` is borrowed; `settings` must be the engine's.
-  LocalWhenAsked(const Scene& scene, std::unique_ptr<Simulator> engine, SimulationSettings settings)
-      : engine_(std::move(engine)), local_(scene, *engine_, settings) {}
-
-  Outcome simulate(const Job& job) const override {
-    return job.local ? local_.simulate(job) : engine_->simulate(job);
-  }
-  Outcome settle(const Configuration& configuration) const override { return engine_->settle(configuration); }
-
- private:
-  std::unique_ptr<Simulator> engine_;
-  LocalSimulator local_;
 };
 
 }  // namespace sda

@@ -74,7 +74,7 @@ Outcome SyntheticSimulator::simulate(const Job& job) const {
     const std::size_t falls = std::min<std::size_t>(out.child.objects.size(), 1 + rng() % 2);
     for (std::size_t f = 0; f < falls; ++f) {
       const std::size_t at = rng() % out.child.objects.size();
-      out.dropped.push_back({out.child.objects[at], 0.5, 1 + 2 * u(rng)});
+      out.dropped.push_back({out.child.objects[at], 0.5, 1 + 2 * u(rng), out.child.poses[at]});  // left where it was
       out.child.objects.erase(out.child.objects.begin() + static_cast<std::ptrdiff_t>(at));
       out.child.poses.erase(out.child.poses.begin() + static_cast<std::ptrdiff_t>(at));
     }

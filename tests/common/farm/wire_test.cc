@@ -54,6 +54,10 @@ TEST(Wire, JobRoundTripThroughBytes) {
   job.sampling.quantile = 0.75;
   job.engine = EngineKind::mujoco;  // the default is simbody
   job.drops = DropPolicy::finite;   // the default is infinite
+  job.context.objects = {0, 6};     // another pile's objects, around the configuration's 1 and 4
+  job.context.poses.resize(2);
+  job.context.poses[0].position = {0.5, -1, 0.25};
+  job.context.poses[1].orientation = quaternion_from_rpy({0, 0, 3});
   const WireHeader header{"farm", "plan", 7, 123};
   const auto bytes = encode(to_wire(job, header, "abc"));
   const job_t message = decode<job_t>(bytes.data(), bytes.size(), "job");
@@ -78,6 +82,39 @@ TEST(Wire, JobRoundTripThroughBytes) {
   EXPECT_EQ(back.engine, EngineKind::mujoco);
   EXPECT_EQ(back.drops, DropPolicy::finite);
   expect_same_configuration(back.configuration, job.configuration);
+  expect_same_configuration(back.context, job.context);
+}
+
+TEST(Wire, UnitQuaternionsCrossToTheBitAndDriftedOnesAreNormalized) {
+  // A farm's plan equals the embedded one's to the bit only if poses do: normalizing a unit
+  // quaternion again can move its last bits (it did for a tilted panel, costs off by 1e-7).
+  Configuration c;
+  for (int i = 0; i < 200; ++i) {
+    c.objects.push_back(i);
+    c.poses.push_back({{0, 0, 0}, quaternion_from_rpy({0.013 * i, -0.007 * i, 0.029 * i})});
+  }
+  expect_same_poses(from_wire(to_wire(c), "c").poses, c.poses);
+  configuration_t drifted = to_wire(c);
+  drifted.poses[0].orientation[0] *= 1.001;  // a sender's arithmetic, not a rotation's
+  const Eigen::Quaterniond back = from_wire(drifted, "c").poses[0].orientation;
+  EXPECT_NEAR(back.norm(), 1, 1e-15);
+}
+
+TEST(Wire, AJobWhoseContextRepeatsAnObjectOfItsConfigurationIsRefused) {
+  // The context is what is left out of the simulation: an object in both would be simulated and
+  // planned around at once.
+  Job job;
+  job.configuration = two_objects();
+  job.active = 1;
+  job.context = two_objects();
+  job.context.objects[1] = 5;  // 1 is in both
+  try {
+    from_wire(to_wire(job, {}, ""));
+    ADD_FAILURE() << "a context sharing an object with the configuration was accepted";
+  } catch (const WireError& e) {
+    EXPECT_NE(std::string(e.what()).find("object 1 is in both the configuration and the context"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Wire, AJobForAnUnknownEngineIsRefused) {
@@ -175,7 +212,7 @@ TEST(Wire, FallenObjectsCrossWithTheirCostsAndImpossibleOnesAreRefused) {
   Outcome o;
   o.job_id = 5;
   o.child = two_objects();
-  o.dropped = {{7, 0.85, 4.25}, {9, 0, 2}};
+  o.dropped = {{7, 0.85, 4.25, {{-0.61, 0.2, 0.3}, quaternion_from_rpy({0.4, 0, 0})}}, {9, 0, 2, {}}};
   const auto round_trip = [](const outcome_t& m) {
     const auto bytes = encode(m);
     return from_wire(decode<outcome_t>(bytes.data(), bytes.size(), "outcome"));
@@ -185,6 +222,9 @@ TEST(Wire, FallenObjectsCrossWithTheirCostsAndImpossibleOnesAreRefused) {
   EXPECT_EQ(back.dropped[0].object, 7);
   EXPECT_EQ(back.dropped[0].fall_height, 0.85);
   EXPECT_EQ(back.dropped[1].cost, 2);
+  expect_same_poses({back.dropped[0].left_at}, {o.dropped[0].left_at});  // the pile certificate reads it
+  outcome_t nowhere = to_wire(o, {}, "w");
+  nowhere.dropped_left_at[1].position[2] = std::nan("");
   EXPECT_EQ(back.cost(CostKind::weighted_swept_volume), o.costs.weighted_swept_volume + 6.25);
   // A fall costs at least 1 (the bound counts on it), from a height that is a height, and only
   // on a step that was carried out.
@@ -200,6 +240,7 @@ TEST(Wire, FallenObjectsCrossWithTheirCostsAndImpossibleOnesAreRefused) {
   outcome_t nan = to_wire(o, {}, "w");
   nan.dropped_costs[1] = std::nan("");
   refused(nan, "dropped object 1");
+  refused(nowhere, "where dropped object 1 left is not finite");
   o.status = OutcomeStatus::gripper_blocked;
   refused(to_wire(o, {}, "w"), "drops on a step that is not ok");
 }

@@ -34,7 +34,7 @@ class PoseCostSimulator final : public Simulator {
     o.costs.pose_shift = std::abs(x);
     if (x > fail_above) o.status = OutcomeStatus::out_of_workspace;
     if (job.drops == DropPolicy::finite && x < drop_below) {
-      o.dropped = {{o.child.objects.front(), 0.1, 2.5}};
+      o.dropped = {{o.child.objects.front(), 0.1, 2.5, {}}};
       o.child = {};
       o.costs = {};
     }

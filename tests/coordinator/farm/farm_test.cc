@@ -25,6 +25,7 @@
 #include "coordinator/search/planner.h"
 #include "sda/bound_t.hpp"
 #include "tests/doubles/settles_as_given.h"
+#include "worker/engines/simulator_stack.h"
 #include "worker/farm/farm_worker.h"
 #include "worker/farm/worker_process.h"
 #include "worker/simbody/simbody_simulator.h"
@@ -191,10 +192,8 @@ TEST(Farm, WorkersSimulateLocallyWhenTheJobsAskAndGiveTheEmbeddedLocalPlan) {
   settings.local = true;
   ZmqContext context;
   ZmqDispatcher dispatcher(context, "inproc://farm-local", bundle_scene(file, scene), {"sda", "plan-local"});
-  Workers workers(context, dispatcher.endpoint(), 2, [](const Scene& s) {
-    auto engine = std::make_unique<SimbodySimulator>(s);
-    const SimulationSettings engine_settings = engine->settings();
-    return std::make_unique<LocalWhenAsked>(s, std::move(engine), engine_settings);
+  Workers workers(context, dispatcher.endpoint(), 2, [](const Scene& s) {  // sda-worker's simulator
+    return std::make_unique<SimulatorStack>(s, EngineChoice::simbody);
   });
   const Plan farm = Planner(scene, dispatcher, settings).plan(root);
   ASSERT_FALSE(farm.ranked.empty());

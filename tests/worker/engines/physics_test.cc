@@ -120,6 +120,13 @@ TEST_P(Removal, WithFiniteDropsTheCartonsCarriedOutAreLostAtTheirFallsCostAndThe
     const double half = std::get<BoxShape>(scene.objects[d.object].shape).size.minCoeff() / 2;
     EXPECT_NEAR(d.cost, expected_drop_cost(scene, r.settled, d.object, half), 1e-9);
     EXPECT_GE(d.cost, 2.0);  // the scene's threshold: a fall is at least significant
+    // It is reported where it left the workspace (what the piles' certificate reads): outside the
+    // workspace's box, within one sample's travel of it (it rides out at the gripper's 0.25 m/s
+    // or falls at most a few m/s: well under 10 cm in a 10 ms sample).
+    const Eigen::Vector3d& at = d.left_at.position;
+    const Eigen::AlignedBox3d workspace(scene.workspace.min, scene.workspace.max);
+    EXPECT_FALSE(workspace.contains(at)) << at.transpose();
+    EXPECT_LT(workspace.exteriorDistance(at), 0.1) << at.transpose();
   }
   EXPECT_DOUBLE_EQ(out.cost(CostKind::weighted_swept_volume), out.costs.weighted_swept_volume + out.drop_cost());
 }

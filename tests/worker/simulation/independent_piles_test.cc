@@ -115,25 +115,27 @@ TEST(IndependentPiles, ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate)
 }
 
 // A test double, not physics: every removal makes the panel fall out of the workspace, as a
-// step with finite drops may (Job::drops). Where it went is not followed, so the pile
-// simulator cannot vouch for the other pile, and says so by that reason.
+// step with finite drops may (Job::drops), leaving it at `left_at`.
 class PanelFallsOut final : public SettlesAsGiven {
  public:
-  explicit PanelFallsOut(const Scene& scene) : panel_(scene.object_index("panel")) {}
+  PanelFallsOut(const Scene& scene, Eigen::Vector3d left_at) : panel_(scene.object_index("panel")), left_at_(left_at) {}
   Outcome simulate(const Job& job) const override {
     Outcome o = removed(job);
     o.child = without(o.child, panel_);
-    o.dropped.push_back({panel_, 0.3, 1.5});
+    o.dropped.push_back({panel_, 0.3, 1.5, {left_at_, Eigen::Quaterniond::Identity()}});
     return o;
   }
 
  private:
   int panel_;
+  Eigen::Vector3d left_at_;
 };
 
-TEST(IndependentPiles, AnObjectThatFallsOutBreaksTheCertificate) {
+TEST(IndependentPiles, AnObjectThatFallsOutPastAnotherPileBreaksTheCertificate) {
+  // The panel (y 0.10-0.25 as it leans) leaves the workspace past x = -0.6 at y 0.33, the cube's
+  // (y 0.28-0.38, x 0.05-0.15): on its way it crossed the cube's place.
   const Scene scene = panel_dragged_past_a_cube(0.33);
-  const PanelFallsOut falls(scene);
+  const PanelFallsOut falls(scene, {-0.61, 0.33, 0.25});
   const Configuration root = perceived_configuration(scene);
   const int cube = scene.object_index("cube");
   const PileSimulator pile(scene, falls, restricted(root, {cube}));
@@ -143,8 +145,23 @@ TEST(IndependentPiles, AnObjectThatFallsOutBreaksTheCertificate) {
   EXPECT_TRUE(pile.independent());
   pile.simulate(job);
   EXPECT_FALSE(pile.independent());
-  EXPECT_NE(pile.breach().find("removing 'box' made 'panel' fall out of the workspace"), std::string::npos)
+  EXPECT_NE(pile.breach().find("removing 'box' made 'panel' fall out of the workspace within reach of 'cube'"),
+            std::string::npos)
       << pile.breach();
+}
+
+TEST(IndependentPiles, AnObjectThatFallsOutAwayFromTheOtherPilesKeepsTheCertificate) {
+  // The same fall, out of the workspace at y = -0.2, away from the cube: from its start (y up to
+  // 0.25) to there the panel stays 3 cm from the cube (y from 0.28), beyond the 2 cm margin.
+  const Scene scene = panel_dragged_past_a_cube(0.33);
+  const PanelFallsOut falls(scene, {-0.61, -0.2, 0.25});
+  const Configuration root = perceived_configuration(scene);
+  const PileSimulator pile(scene, falls, restricted(root, {scene.object_index("cube")}));
+  Job job;
+  job.configuration = restricted(root, {scene.object_index("box"), scene.object_index("panel")});
+  job.active = scene.object_index("box");
+  pile.simulate(job);
+  EXPECT_TRUE(pile.independent()) << pile.breach();
 }
 
 }  // namespace
