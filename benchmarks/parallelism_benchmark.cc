@@ -192,8 +192,12 @@ Recording load(const std::string& file) {
     const std::vector<std::uint8_t> key_bytes = read_bytes(in);
     if (key_bytes.empty()) break;
     const std::vector<std::uint8_t> outcome_bytes = read_bytes(in), pose_bytes = read_bytes(in);
-    const auto message = sda::decode<sda::outcome_t>(outcome_bytes.data(), outcome_bytes.size(), "recorded outcome");
-    sda::Outcome outcome = sda::from_wire(message);
+    sda::Outcome outcome;
+    try {
+      outcome = sda::from_wire(sda::decode<sda::outcome_t>(outcome_bytes.data(), outcome_bytes.size(), "outcome"));
+    } catch (const sda::WireError& e) {  // outcomes are stored as outcome_t: its fields may have changed since
+      throw std::runtime_error(file + ": " + e.what() + " (recorded with other wire types? record it again)");
+    }
     restore_poses(outcome.child, doubles_of(pose_bytes, file), file);
     recording[doubles_of(key_bytes, file)] = std::move(outcome);
   }
@@ -224,7 +228,7 @@ std::string order_of(const sda::Scene& scene, const sda::Plan& plan) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   std::string scene_file = "scenes/benchmark/block12.yaml";
   double record_gap = 0.01, record_time = 300, replay_gap = 0, delay = 0.02, replay_time = 600;
   std::string speculation = "bound";  // the planner's default
@@ -338,4 +342,14 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   if (simulate_unrecorded && !save_file.empty()) save(recorded, save_file);  // with what the replays simulated
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // a bad flag or file: one line, not an abort
+    std::fprintf(stderr, "parallelism_benchmark: %s\n", e.what());
+    return 2;
+  }
 }

@@ -65,7 +65,7 @@ void write_execution_report(const PlanRun& run, const Execution& done, const Exe
 int run_execute(const ExecuteFlags& f, const CommandLine& line) {
   check_workers(f.workers);
   PlanRun run(line.vm["scene"].as<std::string>(), line.vm, f.planner);
-  if (f.planner.independent_piles) throw UsageError("--piles runs in sda plan only");
+  if (f.planner.independent_piles) throw UsageError("--piles runs in sda plan and sda-coordinator only");
   const PolicyChoice choice = policy_from_flag(f.policy);
   const ExecutionSettings settings = execution_settings(run, f.noise, f.replan, f.planner.seed);
   const Outcome settled = run.settle_root();

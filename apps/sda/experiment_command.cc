@@ -163,7 +163,7 @@ void write_experiment(const std::vector<std::unique_ptr<PlanRun>>& setups, const
 
 int run_experiment(const ExperimentFlags& f, const CommandLine& line) {
   if (f.runs < 1 || f.workers < 1) throw UsageError("--runs and --workers must be at least 1");
-  if (f.planner.independent_piles) throw UsageError("--piles runs in sda plan only");
+  if (f.planner.independent_piles) throw UsageError("--piles runs in sda plan and sda-coordinator only");
   refuse_virtual_farm(f.planner, "sda experiment");
   // Every scene loads, and the flags are valid for each, before any work starts.
   std::vector<std::unique_ptr<PlanRun>> setups;

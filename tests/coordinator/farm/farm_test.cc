@@ -513,6 +513,38 @@ TEST(Farm, DuplicateStaleAndOtherPlansOutcomesAreCountedAndTheFirstWins) {
   EXPECT_EQ(c.malformed, 0);
 }
 
+TEST(Farm, AnEarlierPartsLateOutcomeIsStaleAndNeverTakenForTheNextPartsJob) {
+  // A plan made of parts (independent piles): each part's planner numbers its jobs from 1 again.
+  // Job 1 of the first part is still out when the second part's job 1 goes to the same peer; the
+  // first one's late outcome must not answer the second.
+  const SceneBundle bundle = bundle_scene(kScene, load_scene(kScene));
+  ZmqContext context;
+  ZmqDispatcher dispatcher(context, "inproc://farm-parts", bundle, {"sda", "plan-p"});
+  const Job job = first_of_three();
+  const Configuration child = without(job.configuration, job.active);
+  std::thread peer_thread([&] {
+    RawPeer peer(context, dispatcher.endpoint());
+    const Job first = peer.next_job(bundle.hash);
+    const Job second = peer.next_job(bundle.hash);
+    peer.outcome(first.id, child, 9.0, "plan-p");           // late: the first part's
+    peer.outcome(second.id, child, 1.25, "plan-p/pile-2");  // the answer
+  });
+  dispatcher.submit(job);
+  for (int i = 0; i < 400 && dispatcher.counters().jobs_sent < 1; ++i) dispatcher.wait_any_for(0.05);
+  ASSERT_EQ(dispatcher.counters().jobs_sent, 1);
+  dispatcher.begin_plan("plan-p/pile-2");
+  EXPECT_EQ(dispatcher.plan_id(), "plan-p/pile-2");
+  dispatcher.submit(job);  // job 1 again, of the second part
+  const Outcome out = dispatcher.wait_any();
+  peer_thread.join();
+  EXPECT_EQ(out.job_id, 1);
+  EXPECT_EQ(out.costs.weighted_swept_volume, 1.25);
+  const WorkPlaneCounters c = dispatcher.counters();
+  EXPECT_EQ(c.stale, 1);
+  EXPECT_EQ(c.foreign, 0);  // an earlier part of this plan is not another plan
+  EXPECT_EQ(c.abandoned, 1);
+}
+
 TEST(Farm, OutcomesFromAPeerNotLeasedTheJobOrThatCannotBeItsAreRefused) {
   // A stranger learns a job id (heartbeats and the cache channel carry the plan) and answers it
   // first; the worker leased the job answers with a child that is not the job's, then with a
