@@ -27,6 +27,7 @@ sda_add_test(paper_scenes_test
 # Locality over real Simbody: certified local removals against the whole configuration.
 sda_add_test(locality_test
   SOURCES simulation/local_simulator_test.cc simulation/independent_piles_test.cc simulation/pile_dispatcher_test.cc
+    simulation/object_boxes_test.cc
   LIBS sda::worker_simbody sda::coordinator_search
   LABELS worker simbody)
 
