@@ -154,8 +154,9 @@ std::vector<double> doubles_of(const std::vector<std::uint8_t>& bytes, const std
   return values;
 }
 
-// The child's poses to the bit: the wire normalizes quaternions, and MuJoCo's are unit only to
-// a rounding, so a child read back from outcome_t alone would match no recorded removal.
+// The child's poses to the bit, beside outcome_t: the wire keeps a unit quaternion as it is but
+// normalizes one off by more than 1e-12, and a child changed in its last bits would match no
+// recorded removal.
 std::vector<double> exact_poses(const sda::Configuration& c) {
   std::vector<double> v;
   for (const sda::Pose& p : c.poses) {

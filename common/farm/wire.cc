@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace sda {
 namespace {
@@ -20,12 +21,13 @@ pose_t to_wire(const Pose& p) {
   return w;
 }
 
-Pose from_wire(const pose_t& w, const std::string& what) {
+// The pose, or nullopt when it is not finite or not a rotation (the caller names it: no message
+// is built for the many poses that decode).
+std::optional<Pose> from_wire(const pose_t& w) {
   Pose p;
   p.position = {w.position[0], w.position[1], w.position[2]};
   const Eigen::Quaterniond q(w.orientation[0], w.orientation[1], w.orientation[2], w.orientation[3]);
-  if (!p.position.allFinite() || !q.coeffs().allFinite() || q.norm() < 1e-9)
-    throw WireError(what + " is not finite or not a rotation");
+  if (!p.position.allFinite() || !q.coeffs().allFinite() || q.norm() < 1e-9) return std::nullopt;
   // A unit quaternion is kept to the bit, so that a farm's plan is the embedded one's; only a
   // sender's drift is normalized away.
   p.orientation = std::abs(q.squaredNorm() - 1) <= 1e-12 ? q : q.normalized();
@@ -50,9 +52,10 @@ Configuration from_wire(const configuration_t& m, const char* what) {
   for (std::size_t i = 0; i < m.objects.size(); ++i) {
     if (m.objects[i] < 0 || (i > 0 && m.objects[i] <= m.objects[i - 1]))
       throw WireError(std::string(what) + ": object indices must be ascending and non-negative");
-    const Pose p = from_wire(m.poses[i], std::string(what) + ": pose " + std::to_string(i));
+    const std::optional<Pose> p = from_wire(m.poses[i]);
+    if (!p) throw WireError(std::string(what) + ": pose " + std::to_string(i) + " is not finite or not a rotation");
     c.objects.push_back(m.objects[i]);
-    c.poses.push_back(p);
+    c.poses.push_back(*p);
   }
   return c;
 }
@@ -222,9 +225,11 @@ Outcome from_wire(const outcome_t& m) {
         !std::isfinite(m.dropped_fall_heights[i]))
       throw WireError("outcome of job " + std::to_string(m.job_id) + ": dropped object " + std::to_string(i) +
                       " has a cost below 1 or a fall height that is negative or not finite");
-    o.dropped.push_back({m.dropped_objects[i], m.dropped_fall_heights[i], m.dropped_costs[i],
-                         from_wire(m.dropped_left_at[i], "outcome of job " + std::to_string(m.job_id) +
-                                                             ": where dropped object " + std::to_string(i) + " left")});
+    const std::optional<Pose> left_at = from_wire(m.dropped_left_at[i]);
+    if (!left_at)
+      throw WireError("outcome of job " + std::to_string(m.job_id) + ": where dropped object " + std::to_string(i) +
+                      " left is not finite or not a rotation");
+    o.dropped.push_back({m.dropped_objects[i], m.dropped_fall_heights[i], m.dropped_costs[i], *left_at});
   }
   return o;
 }

@@ -182,7 +182,7 @@ void FarmCoordinator::publish_cache_entry(const Configuration& configuration, in
   publish(bus_, CacheEntry{next_header(), scene_hash_, configuration, active, outcome});
 }
 
-void FarmCoordinator::publish_summary(const Plan& plan) {
+void FarmCoordinator::publish_plan(const Plan& plan) {
   PlanSummary summary;
   summary.header = next_header();
   summary.scene_name = scene_.name;
@@ -203,7 +203,7 @@ Plan FarmCoordinator::plan(const Configuration& root) {
   seq_ = 0;
   if (dispatcher_.plan_id() != settings_.work.plan_id) dispatcher_.begin_plan(settings_.work.plan_id);
   Plan plan = search(root, dispatcher_, planner_, true);
-  publish_summary(plan);
+  publish_plan(plan);
   return plan;
 }
 
@@ -212,8 +212,6 @@ Plan FarmCoordinator::plan_part(const Configuration& root, JobDispatcher& throug
   dispatcher_.begin_plan(settings_.work.plan_id + "/" + part);
   return search(root, through, settings, false);
 }
-
-void FarmCoordinator::publish_plan(const Plan& plan) { publish_summary(plan); }
 
 Plan FarmCoordinator::search(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings,
                              bool whole) {

@@ -51,7 +51,7 @@ class FarmCoordinator {
   // as context), nor the plan: publish_plan does that for the whole.
   Plan plan_part(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings,
                  const std::string& part);
-  void publish_plan(const Plan& plan);
+  void publish_plan(const Plan& plan);  // the final plan (SDA_PLAN)
   JobDispatcher& work_plane() { return dispatcher_; }
   const std::string& advertised_endpoint() const { return advertise_; }
   WorkPlaneCounters counters() const { return dispatcher_.counters(); }
@@ -67,7 +67,6 @@ class FarmCoordinator {
   void publish_progress(const PlanProgress& p);
   void publish_bound(double limit, double best);
   void publish_cache_entry(const Configuration& configuration, int active, const Outcome& outcome);
-  void publish_summary(const Plan& plan);
 
   LcmBus& bus_;
   const Scene& scene_;
