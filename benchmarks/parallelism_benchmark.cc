@@ -237,6 +237,7 @@ static int run(int argc, char** argv) {
   sda::DropPolicy drops = sda::DropPolicy::finite;  // sda plan's default
   std::vector<int> counts = {1, 2, 8, 64, 256, 1024};
   bool simulate_unrecorded = false;
+  bool predict_children = false;  // the planner's default
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--scene")
@@ -265,6 +266,8 @@ static int run(int argc, char** argv) {
       counts = parse_counts(value);
     else if (flag == "--speculation" && (value == "bound" || value == "visit"))
       speculation = value;
+    else if (flag == "--predict-children" && (value == "on" || value == "off"))
+      predict_children = value == "on";
     else {
       std::fprintf(stderr, "parallelism_benchmark: unknown flag or value: %s %s\n", flag.c_str(), value.c_str());
       return 2;
@@ -289,6 +292,7 @@ static int run(int argc, char** argv) {
     settings.drops = drops;
     settings.engine = engine;
     settings.time_limit = record_time;
+    settings.predict_children = predict_children;
     sda::ThreadPoolDispatcher dispatcher(recording, 2);
     sda::Planner planner(scene, dispatcher, settings);
     const auto start = Clock::now();
@@ -302,9 +306,9 @@ static int run(int argc, char** argv) {
     if (!save_file.empty()) save(recorded, save_file);
   }
   std::printf(
-      "replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s, unrecorded "
+      "replay on a virtual farm: %.0f ms per job, gap %g, time limit %g virtual s, speculation by %s%s, unrecorded "
       "removals %s\n",
-      delay * 1000, replay_gap, replay_time, speculation.c_str(),
+      delay * 1000, replay_gap, replay_time, speculation.c_str(), predict_children ? " with predicted children" : "",
       simulate_unrecorded ? "simulated (and recorded)" : "made up by the synthetic simulator");
   std::printf("%6s %10s %9s %7s %10s %9s %9s %11s %8s %9s %8s %10s  %s\n", "N", "virtual s", "job times", "first",
               "jobs run", simulate_unrecorded ? "simulated" : "synthetic", "used", "efficiency", "useful", "limit",
@@ -324,6 +328,7 @@ static int run(int argc, char** argv) {
     settings.time_limit = replay_time;
     settings.clock = [&farm] { return farm.now(); };
     settings.speculation = speculation == "bound" ? sda::SpeculationOrder::bound : sda::SpeculationOrder::visit;
+    settings.predict_children = predict_children;
     sda::Planner planner(scene, farm, settings);
     const sda::Plan plan = planner.plan(root);
     const double wall = farm.now();

@@ -53,6 +53,9 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
       "speculation", po::value(&flags.speculation)->default_value(flags.speculation),
       "what idle simulators ask for ahead of the search: bound (the least cost so far plus bound first) or visit "
       "(the order the search will visit); the plan is the same (docs/scaling.md#speculation-order)")(
+      "predict-children", po::bool_switch(&flags.predict_children),
+      "a removal that moves nothing beyond the similarity tolerance leaves its parent's poses, so that idle "
+      "simulators can ask for a child's children before its outcome is back (docs/scaling.md#predicted-children)")(
       "virtual-workers", po::value(&flags.virtual_workers)->default_value(0),
       "plan on a virtual farm of N workers: every job simulated for real, scheduled on a virtual clock "
       "(docs/scaling.md#the-virtual-farm); 0: none")(
@@ -141,6 +144,7 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   if (flags.speculation != "bound" && flags.speculation != "visit")
     throw UsageError("--speculation must be bound or visit, not '" + flags.speculation + "'");
   s.speculation = flags.speculation == "bound" ? SpeculationOrder::bound : SpeculationOrder::visit;
+  s.predict_children = flags.predict_children;
   set_termination(flags, s);
   return s;
 }

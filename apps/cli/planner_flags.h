@@ -34,6 +34,7 @@ struct PlannerFlags {
   double time_limit = 0;              // [s]; 0: none
   int depth = 0;                      // lookahead depth (PlannerSettings::horizon); 0: whole orders
   std::string speculation = "bound";  // what idle simulators ask for first (PlannerSettings::speculation)
+  bool predict_children = false;      // PlannerSettings::predict_children
   // A virtual farm (docs/scaling.md#the-virtual-farm): 0 runs on the real simulator threads.
   int virtual_workers = 0;
   double virtual_latency = 0.0004;  // [s] per job: the farm's measured round trip

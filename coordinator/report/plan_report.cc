@@ -357,6 +357,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"threshold", settings.threshold},
         {"drops", std::string(to_string(settings.drops))},
         {"cache", settings.use_cache},
+        {"predict_children", settings.predict_children},
         {"similarity_tolerance",
          {{"position_m", settings.tolerance.position}, {"angle_rad", settings.tolerance.angle}}},
         {"sampling",

@@ -344,7 +344,9 @@ class Search {
     job.priority = priority;
     job.drops = settings_.drops;
     c.job = jobs_.submit(std::move(job));
-    if (settings_.mode == SearchMode::best) speculation_.place(c.job, place_of(node), c.active);
+    if (settings_.mode != SearchMode::best) return;
+    speculation_.place(c.job, place_of(node), c.active);
+    propose_predicted(node, c.active);
   }
 
   // Speculation. While a simulator would idle, ask for the children of the node known but not
@@ -368,7 +370,9 @@ class Search {
         }
         std::vector<double> job_key = exact_key(next->configuration, object);
         if (speculation_.asked_for(job_key)) continue;
-        if (speculation_.similar_asked_before(next->configuration, object, next->visit_key)) continue;
+        // A predicted node's place in the visiting order is a guess: it neither skips nor is skipped.
+        if (next->guesses.empty() && speculation_.similar_asked_before(next->configuration, object, next->visit_key))
+          continue;
         SearchChild g;
         g.active = object;
         submit(*next, g, kSpeculationPriority);  // among equals first asked, first run: visiting order
@@ -389,6 +393,7 @@ class Search {
     place.cost = node.cost;
     place.removed = node.removed;
     place.visit_key = node.visit_key;
+    place.guesses = node.guesses;
     return place;
   }
 
@@ -398,8 +403,9 @@ class Search {
     if (outcome.child.objects.size() < 2) return;  // one object left or none: nothing to simulate below it
     if (settings_.horizon > 0 && static_cast<int>(parent.removed.size()) + 1 >= settings_.horizon) return;
     SearchNode node;
-    node.configuration = outcome.child;
+    node.configuration = child_of(parent.configuration, active, outcome);
     node.cost = on_grid(parent.cost + step_cost(outcome));
+    node.guesses = parent.guesses;
     node.removed = parent.removed;
     node.removed.push_back(active);
     node.visit_key = parent.visit_key;
@@ -408,6 +414,44 @@ class Search {
     speculation_.propose(
         std::move(node), value, [this](double v) { return cut(v); },
         [this](const std::vector<int>& path) { return open(path); });
+  }
+
+  // A node speculation may expand before the outcome that gives it is back: the child that
+  // removing `active` from `parent` gives if the removal disturbs nothing (child_of), at the
+  // least a step can cost. Refuted when the outcome arrives and says otherwise (on_arrival).
+  void propose_predicted(const SearchNode& parent, int active) {
+    const std::size_t k = parent.configuration.objects.size();
+    if (!settings_.predict_children || settings_.mode != SearchMode::best || k < 3) return;
+    if (settings_.horizon > 0 && static_cast<int>(parent.removed.size()) + 1 >= settings_.horizon) return;
+    const double least = lower_bound(k) - lower_bound(k - 1);
+    SearchNode node;
+    node.configuration = without(parent.configuration, active);
+    node.cost = on_grid(parent.cost + least);
+    node.removed = parent.removed;
+    node.removed.push_back(active);
+    node.visit_key = parent.visit_key;
+    node.visit_key.emplace_back(least, rank_[active]);
+    node.guesses = parent.guesses;
+    node.guesses.push_back(exact_key(parent.configuration, active));
+    // Ranked as if the step cost what the path's steps did on average, not the least a step can:
+    // else every predicted node outranks every known one, and the guesses crowd out the nodes a
+    // proof needs. Its jobs' budgets count from the least (node.cost), so none stops too early.
+    const double guessed = parent.removed.empty() ? least : std::max(least, parent.cost / parent.removed.size());
+    const double value = parent.cost + guessed + lower_bound(k - 1);
+    speculation_.propose(
+        std::move(node), value, [this](double v) { return cut(v); },
+        [this](const std::vector<int>& path) { return open(path); });
+  }
+
+  // The configuration removing `active` from `parent` leaves (PlannerSettings::predict_children):
+  // the parent's without the removed object, to the bit, when the outcome moved nothing beyond
+  // the similarity tolerance; else the poses the simulation ended with.
+  Configuration child_of(const Configuration& parent, int active, const Outcome& outcome) const {
+    if (settings_.predict_children && disturbed_nothing(parent, active, outcome)) return without(parent, active);
+    return outcome.child;
+  }
+  bool disturbed_nothing(const Configuration& parent, int active, const Outcome& outcome) const {
+    return outcome.status == OutcomeStatus::ok && similar(without(parent, active), outcome.child, settings_.tolerance);
   }
 
   // Whether the search has still to visit the node at `path`: below an expansion under way, at
@@ -502,7 +546,12 @@ class Search {
       // (a farm's heartbeat says so), not the fewer left just after an arrival.
       report_progress();
       const auto on_arrival = [this](const Outcome& o) {
-        if (auto placed = speculation_.arrived(o.job_id)) propose(placed->first, placed->second, o);
+        auto placed = speculation_.arrived(o.job_id);
+        if (!placed) return;
+        const auto& [parent, active] = *placed;
+        if (settings_.predict_children && !disturbed_nothing(parent.configuration, active, o))
+          speculation_.refute(exact_key(parent.configuration, active));
+        propose(parent, active, o);
       };
       if (!jobs_.receive(kTerminationCheck, on_arrival)) continue;  // nothing yet: check termination again
       // Take in everything already there before speculating on any of it: each lane freed while
@@ -545,7 +594,7 @@ class Search {
     reached(node, c.active, reused ? "cached" : "simulated", step);
     SearchNode child = node;
     child.under_reused = reused;
-    child.configuration = c.outcome.child;
+    child.configuration = child_of(node.configuration, c.active, c.outcome);
     child.cost = on_grid(node.cost + step);
     child.removed.push_back(c.active);
     child.visit_key.emplace_back(step, rank_[c.active]);

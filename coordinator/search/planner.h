@@ -61,6 +61,13 @@ struct PlannerSettings {
   // the order there; finite prices the fall and leaves the object out of the pile below.
   DropPolicy drops = DropPolicy::infinite;
   SpeculationOrder speculation = SpeculationOrder::bound;
+  // A removal that moved every other object less than the similarity tolerance leaves its
+  // parent's configuration without the removed object, to the bit, rather than the poses the
+  // simulation ended with: what a robot's world model would assume. Speculation can then ask for
+  // a child's children before its outcome is back (docs/scaling.md#predicted-children), and any
+  // number of simulators still simulates the same configurations. The outcome's own poses are
+  // kept in the plan's steps.
+  bool predict_children = false;
   // Lookahead depth: a node this many removals below the root is a leaf, the rest of its
   // removals priced at the admissible bound, so that the "sequences" ranked are the best first
   // `horizon` removals (what a depth-limited lookahead decides). 0: whole orders.

@@ -25,6 +25,10 @@ struct SearchNode {
   // siblings. Cheapest child first, equal costs in object order, so a node is visited before
   // every node whose key is lexicographically greater (when neither is cut).
   VisitKey visit_key;
+  // Speculation on a predicted child (PlannerSettings::predict_children): the removals, by
+  // exact_key, whose outcomes this node assumes disturbed nothing. Empty for a node the search
+  // reached and for any node speculated on from outcomes alone.
+  std::vector<std::vector<double>> guesses;
 };
 
 // A child of the node being expanded: removing `active`, with its outcome once known.

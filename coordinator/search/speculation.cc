@@ -1,5 +1,7 @@
 #include "coordinator/search/speculation.h"
 
+#include <algorithm>
+
 namespace sda {
 
 void Speculation::propose(SearchNode node, double value, const Cut& cut, const Open& open) {
@@ -11,7 +13,9 @@ void Speculation::propose(SearchNode node, double value, const Cut& cut, const O
 void Speculation::keep_useful_candidates(const Cut& cut, const Open& open) {
   std::priority_queue<Candidate> kept;
   for (; !candidates_.empty(); candidates_.pop())
-    if (!cut(candidates_.top().value) && open(candidates_.top().node.removed)) kept.push(candidates_.top());
+    if (!cut(candidates_.top().value) && open(candidates_.top().node.removed) &&
+        !refuted(candidates_.top().node.guesses))
+      kept.push(candidates_.top());
   candidates_ = std::move(kept);
 }
 
@@ -20,7 +24,7 @@ std::optional<SearchNode> Speculation::next(const Cut& cut, const Open& open,
   while (!candidates_.empty()) {
     Candidate top = candidates_.top();
     candidates_.pop();
-    if (cut(top.value)) continue;
+    if (cut(top.value) || refuted(top.node.guesses)) continue;
     std::vector<double> key = exact_key(top.node.configuration, -1);
     if (speculated_nodes_.count(key) || !open(top.node.removed)) continue;
     if (speculated_nodes_.size() >= max_nodes_ || ++since_forgetting_ >= kForgetEvery) {
@@ -58,6 +62,15 @@ bool Speculation::similar_asked_before(const Configuration& configuration, int a
 
 void Speculation::asked(std::vector<double> key, std::int64_t job, std::vector<int> path) {
   prefetched_[std::move(key)] = {job, std::move(path)};
+}
+
+void Speculation::refute(std::vector<double> key) {
+  if (refuted_.size() >= kMaxRefuted) refuted_.clear();  // refuted nodes may then be speculated on: waste, not error
+  refuted_.insert(std::move(key));
+}
+
+bool Speculation::refuted(const std::vector<std::vector<double>>& guesses) const {
+  return std::any_of(guesses.begin(), guesses.end(), [&](const auto& g) { return refuted_.count(g) > 0; });
 }
 
 std::int64_t Speculation::take(const std::vector<double>& key) {

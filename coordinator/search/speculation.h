@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <queue>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -53,6 +54,10 @@ class Speculation {
   bool similar_asked_before(const Configuration& configuration, int active, const VisitKey& visit_key);
   // Speculation asked for `job`: the removal `key` (exact_key), whose outcome gives the node at `path`.
   void asked(std::vector<double> key, std::int64_t job, std::vector<int> path);
+  // The removal `key` disturbed something (or failed): no node that assumed it did not
+  // (SearchNode::guesses) is handed out. Jobs already asked below such a node are kept: the same
+  // configuration, to the bit, is another order's real one (a then b, b then a).
+  void refute(std::vector<double> key);
   bool asked_for(const std::vector<double>& key) const { return prefetched_.count(key) > 0; }
   // Hands the search the job asked for this removal, if any (−1).
   std::int64_t take(const std::vector<double>& key);
@@ -69,7 +74,10 @@ class Speculation {
     bool by_bound = false;
     // priority_queue's top is the greatest: the node the search would visit first, or with
     // SpeculationOrder::bound the one whose completions may cost least (ties: visiting order).
+    // A predicted node (SearchNode::guesses) only after every known one: it takes lanes that
+    // would idle, not the ones a proof needs.
     bool operator<(const Candidate& o) const {
+      if (node.guesses.empty() != o.node.guesses.empty()) return !node.guesses.empty();
       if (by_bound && value != o.value) return o.value < value;
       return o.node.visit_key < node.visit_key;
     }
@@ -78,11 +86,13 @@ class Speculation {
     std::int64_t job;
     std::vector<int> path;  // the node its outcome gives
   };
+  bool refuted(const std::vector<std::vector<double>>& guesses) const;
   void keep_useful_candidates(const Cut& cut, const Open& open);
   void forget_closed(const Open& open, const std::function<void(std::int64_t)>& forgotten);
 
   static constexpr std::size_t kMaxCandidates = 20000;  // each holds a configuration
   static constexpr std::size_t kMaxAsked = 200000;      // removals remembered for similarity, then forgotten
+  static constexpr std::size_t kMaxRefuted = 200000;    // refuted guesses remembered, then forgotten
   static constexpr int kForgetEvery = 64;               // speculated nodes between two clean-ups
   SpeculationOrder order_;
   std::size_t max_nodes_;
@@ -91,8 +101,9 @@ class Speculation {
   std::map<std::vector<double>, Prefetched> prefetched_;              // by exact removal
   std::map<std::vector<double>, std::vector<int>> speculated_nodes_;  // exact configuration → path
   std::map<std::int64_t, std::pair<SearchNode, int>> placed_;
-  bool similar_;                   // the search has a similarity cache
-  SimilarityMap<VisitKey> asked_;  // each removal asked for: the earliest node it was asked below
+  bool similar_;                           // the search has a similarity cache
+  SimilarityMap<VisitKey> asked_;          // each removal asked for: the earliest node it was asked below
+  std::set<std::vector<double>> refuted_;  // removals a predicted child was wrongly assumed of
 };
 
 }  // namespace sda

@@ -994,5 +994,98 @@ TEST(Planner, WithNoFiniteOrderThePlanTakesOutTheMostItCanAndSaysWhatStopsTheRes
   EXPECT_GE(taken_some, 5) << "too few partial plans of two steps or more to tell orders apart";
 }
 
+// Synthetic: every removal moves each passive object `nudge` metres along x and costs
+// 1 + active / 10; the configurations it was asked to remove from are kept.
+class NudgingSimulator final : public SettlesAsGiven {
+ public:
+  explicit NudgingSimulator(double nudge) : nudge_(nudge) {}
+  Outcome simulate(const Job& job) const override {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      asked_.push_back(job.configuration);
+    }
+    Outcome o = removed(job);
+    for (Pose& p : o.child.poses) p.position.x() += nudge_;
+    o.costs.weighted_swept_volume = 1 + job.active / 10.0;
+    return o;
+  }
+  std::vector<Configuration> asked() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return asked_;
+  }
+
+ private:
+  double nudge_;
+  mutable std::mutex mutex_;
+  mutable std::vector<Configuration> asked_;
+};
+
+// Whether every pose of `c` is, to the bit, the root's pose of that object.
+bool at_root_poses(const Configuration& c, const Configuration& root) {
+  for (std::size_t i = 0; i < c.objects.size(); ++i) {
+    const Pose& r = root.poses[static_cast<std::size_t>(c.objects[i])];  // synthetic: object i at poses[i]
+    if (c.poses[i].position != r.position || !c.poses[i].orientation.coeffs().isApprox(r.orientation.coeffs(), 0))
+      return false;
+  }
+  return true;
+}
+
+TEST(Planner, APredictedChildIsItsParentWithoutTheRemovedObjectWhenNothingMovedBeyondTheTolerance) {
+  const Configuration root = synthetic_configuration(4);
+  PlannerSettings settings;
+  settings.predict_children = true;
+  // 1 mm a removal, within the 5 mm tolerance: every removal is asked of the root's poses, to the bit.
+  const NudgingSimulator within(0.001);
+  plan_with(within, root, settings, 1);
+  for (const Configuration& c : within.asked()) EXPECT_TRUE(at_root_poses(c, root));
+  // 2 cm, beyond it: below the root's children, the poses the simulation ended with.
+  const NudgingSimulator beyond(0.02);
+  plan_with(beyond, root, settings, 1);
+  const auto asked = beyond.asked();
+  EXPECT_TRUE(std::any_of(asked.begin(), asked.end(), [&](const Configuration& c) { return !at_root_poses(c, root); }));
+  // Without predicted children, 1 mm moves are kept as simulated.
+  const NudgingSimulator kept(0.001);
+  plan_with(kept, root, PlannerSettings{}, 1);
+  const auto kept_asked = kept.asked();
+  EXPECT_TRUE(std::any_of(kept_asked.begin(), kept_asked.end(),
+                          [&](const Configuration& c) { return !at_root_poses(c, root); }));
+}
+
+// A child's configuration is its parent's outcome, so without prediction a proof of a pile of
+// n objects takes at least n − 1 job times on any farm. Where nothing moves, the predicted
+// children are the real ones, and a large farm can simulate every level at once.
+TEST(Planner, PredictedChildrenLetALargeFarmProveAPileInFewerJobTimesThanItsDepth) {
+  const NudgingSimulator still(0);
+  const Configuration root = synthetic_configuration(6);
+  const double job_time = 0.1, depth = 5;
+  PlannerSettings settings;
+  const Plan reference = plan_with(still, root, settings, 1);
+  double without_prediction = 0, with_prediction = 0;
+  const Plan plain = plan_on_virtual_farm(still, root, {256, 2, 0, job_time}, settings, &without_prediction);
+  settings.predict_children = true;
+  const Plan predicted = plan_on_virtual_farm(still, root, {256, 2, 0, job_time}, settings, &with_prediction);
+  expect_same_ranking(plain, reference);
+  expect_same_ranking(predicted, reference);
+  EXPECT_GE(without_prediction, depth * job_time - 1e-9);
+  EXPECT_LT(with_prediction, depth * job_time / 2);
+}
+
+// Where removals do move things (the synthetic simulator's 10 cm jumps in 60 % of steps),
+// predicted children that were wrong are refuted and the plan is the enumeration's, on any
+// number of workers.
+TEST(Planner, WithPredictedChildrenThePlanIsTheExhaustiveOneOnAnyFarm) {
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    const SyntheticSimulator sim(seed, 0.1);
+    const Configuration root = synthetic_configuration(6);
+    const auto expected = exhaustive_top(sim, CostKind::weighted_swept_volume, root, 2);
+    PlannerSettings settings;
+    settings.predict_children = true;
+    for (int lanes : {1, 8, 256}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(lanes) + " virtual workers");
+      expect_exhaustive_ranking(plan_on_virtual_farm(sim, root, {lanes, 2, 0, 0.1}, settings), expected);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sda

@@ -102,6 +102,27 @@ TEST(Speculation, JobsBelowNodesTheSearchLeftAreForgottenAndHandedBack) {
   EXPECT_EQ(s.take(exact_key(synthetic_configuration(2), 5)), -1);
 }
 
+TEST(Speculation, NodesThatAssumedARefutedRemovalAreNotHandedOutAndPredictedOnesComeLast) {
+  Speculation s(SpeculationOrder::visit, 10, std::nullopt);
+  const std::vector<double> guess = exact_key(synthetic_configuration(3), 1);
+  SearchNode assumed = node_at({1}, {{1.0, 1}});
+  assumed.guesses = {guess};
+  SearchNode also_assumed = node_at({1, 2}, {{1.0, 1}, {1.0, 2}});
+  also_assumed.guesses = {exact_key(synthetic_configuration(3), 0), guess};
+  SearchNode confirmed = node_at({0}, {{1.0, 0}});
+  confirmed.guesses = {exact_key(synthetic_configuration(3), 0)};
+  s.propose(assumed, 1.0, kNothingCut, kAllOpen);
+  s.propose(also_assumed, 1.0, kNothingCut, kAllOpen);
+  s.propose(confirmed, 1.0, kNothingCut, kAllOpen);
+  s.propose(node_at({2}, {{1.1, 2}}), 1.0, kNothingCut, kAllOpen);
+  s.refute(guess);
+  std::vector<std::vector<int>> got;
+  while (auto n = s.next(kNothingCut, kAllOpen, kForgetNothing)) got.push_back(n->removed);
+  // The known node first, though it comes later in the visiting order: a predicted node only
+  // takes a lane no known one wants.
+  EXPECT_EQ(got, (std::vector<std::vector<int>>{{2}, {0}}));
+}
+
 TEST(Speculation, AJobsPlaceInTheTreeIsKeptUntilItsOutcomeArrives) {
   Speculation s(SpeculationOrder::visit, 10, std::nullopt);
   s.place(7, node_at({4}, {{1.0, 4}}), 2);
