@@ -67,3 +67,6 @@ set_tests_properties(readme_commands PROPERTIES LABELS "cluster;apps" SKIP_RETUR
 # Every repository path that README.md and docs/ name exists.
 add_test(NAME docs_paths COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs)
 set_tests_properties(docs_paths PROPERTIES LABELS docs)
+# Every source file's tests can be found: a file of its name, or a line of tests/tested-elsewhere.txt.
+add_test(NAME test_files COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-test-files)
+set_tests_properties(test_files PROPERTIES LABELS "docs;fast")

@@ -4,6 +4,12 @@ sda_add_test(cli_test
   LIBS sda::cli
   LABELS apps simbody)
 
+# Which endpoints and LCM URLs no other host reaches. No network.
+sda_add_test(loopback_test
+  SOURCES cli/loopback_test.cc
+  LIBS sda::cli_loopback
+  LABELS apps fast)
+
 # The one command shape: parsing, --help, usage errors and exit codes. No physics.
 sda_add_test(command_test
   SOURCES cli/command_test.cc
