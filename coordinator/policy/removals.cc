@@ -7,15 +7,8 @@ std::map<int, Outcome> simulate_removals(JobDispatcher& dispatcher, const Planne
                                          bool record_trajectories) {
   std::map<std::int64_t, int> object_of_job;
   for (int object : objects) {
-    Job job;
+    Job job = removal_job(settings, configuration, object);
     job.id = static_cast<std::int64_t>(object_of_job.size()) + 1;
-    job.configuration = configuration;
-    job.active = object;
-    job.cost = settings.cost;
-    job.weights = settings.weights;
-    job.engine = settings.engine;
-    job.local = settings.local;
-    job.drops = settings.drops;
     job.record_trajectories = record_trajectories;
     object_of_job[job.id] = object;
     dispatcher.submit(job);

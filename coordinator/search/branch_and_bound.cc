@@ -329,20 +329,13 @@ class Search {
 
   // budget < 0: the current limit's; otherwise that budget, and no later bound may stop it.
   void submit(const SearchNode& node, SearchChild& c, std::int64_t priority, double budget = -1) {
-    Job job;
-    job.configuration = node.configuration;
-    job.active = c.active;
-    job.cost = settings_.cost;
-    job.weights = settings_.weights;
+    Job job = removal_job(settings_, node.configuration, c.active);
     job.budget_offset = budget_offset(node);  // the farm's live budgets too
     job.budget = budget >= 0 ? budget : limit() - job.budget_offset;
     job.live_bounds = budget < 0;
     job.record_trajectories = settings_.record_trajectories;
-    job.local = settings_.local;
-    job.engine = settings_.engine;
     job.sampling = settings_.sampling;
     job.priority = priority;
-    job.drops = settings_.drops;
     c.job = jobs_.submit(std::move(job));
     if (settings_.mode != SearchMode::best) return;
     speculation_.place(c.job, place_of(node), c.active);

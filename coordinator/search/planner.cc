@@ -25,6 +25,18 @@ double Plan::gap() const {
   return best > 0 ? (best - lower_bound) / best : std::numeric_limits<double>::infinity();
 }
 
+Job removal_job(const PlannerSettings& settings, const Configuration& configuration, int active) {
+  Job job;
+  job.configuration = configuration;
+  job.active = active;
+  job.cost = settings.cost;
+  job.weights = settings.weights;
+  job.engine = settings.engine;
+  job.local = settings.local;
+  job.drops = settings.drops;
+  return job;
+}
+
 Planner::Planner(const Scene& scene, JobDispatcher& dispatcher, PlannerSettings settings)
     : scene_(&scene), dispatcher_(&dispatcher), settings_(std::move(settings)) {
   if (settings_.top_k < 1) throw std::invalid_argument("top-k must be at least 1");

@@ -163,6 +163,11 @@ struct Plan {
   double gap() const;
 };
 
+// The job that removes `active` from `configuration` as these settings ask: the cost and its
+// weights, the engine, locality and drops. Its budget, sampling, priority and trajectories are
+// the caller's (the search's and a policy's one-step removals differ there).
+Job removal_job(const PlannerSettings& settings, const Configuration& configuration, int active);
+
 // An outcome known from before the search (a warm start), used as if the search had simulated it.
 struct KnownOutcome {
   Configuration configuration;
