@@ -24,9 +24,10 @@ PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::va
     : file(scene_file),
       scene(load_scene(scene_file)),
       settings(planner_settings(scene, vm, flags)),
-      stack(scene, cli::engine_choice(flags), settings.threshold),
+      stack(scene, cli::engine_choice(flags, scene), settings.threshold),
       piles(flags.independent_piles),
       planner_flags(flags) {
+  say_the_scenes_engine(flags.engine, scene);
   virtual_farm_settings(flags, 1);  // refuses bad values before any work
   if (piles && flags.virtual_workers > 0)
     throw UsageError("--piles and --virtual-workers do not go together yet: plan piles on real simulators");
@@ -122,14 +123,24 @@ Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
   return plan_by_piles(run, root, search_pile, search_whole, note);
 }
 
-Outcome settle_perceived(const Simulator& simulator, const Scene& scene) {
-  Outcome settled = simulator.settle(perceived_configuration(scene));
-  if (settled.status != OutcomeStatus::ok)
-    throw UsageError(scene.source + " does not come to rest: " + settled.message);
-  return settled;
+void say_the_scenes_engine(const std::string& engine_flag, const Scene& scene) {
+  if (engine_flag.empty() && !scene.settled_with.empty())
+    std::fprintf(stderr, "engine: %s, the one %s was settled with (--engine to choose another)\n",
+                 scene.settled_with.c_str(), scene.source.c_str());
 }
 
-Outcome PlanRun::settle_root() const { return settle_perceived(stack, scene); }
+Outcome settle_perceived(const Simulator& simulator, const Scene& scene, std::string_view engine) {
+  Outcome settled = simulator.settle(perceived_configuration(scene));
+  if (settled.status == OutcomeStatus::ok) return settled;
+  if (scene.settled_with.empty() || scene.settled_with == engine)
+    throw UsageError(scene.source + " does not come to rest: " + settled.message);
+  const std::string other(engine);
+  throw UsageError(scene.source + " was settled with " + scene.settled_with + " and does not come to rest in " + other +
+                   ": " + settled.message + " (run it with --engine " + scene.settled_with + ", or settle it in " +
+                   other + " first: sda scene settle " + scene.source + " -o OUT --engine " + other + ")");
+}
+
+Outcome PlanRun::settle_root() const { return settle_perceived(stack, scene, to_string(jobs_engine(engine_choice()))); }
 
 void write_plan_files(const PlanRun& run, const Plan& plan, const ReportContext& context, const PlanOutputs& outputs,
                       std::ostream& out) {

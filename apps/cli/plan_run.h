@@ -58,9 +58,13 @@ class PlanRun {
 Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
                const std::function<void(const PlanProgress&)>& progress, std::string& note);
 
-// The scene's perceived configuration, settled by `simulator`. Throws UsageError, naming the
-// scene file, when it does not come to rest.
-Outcome settle_perceived(const Simulator& simulator, const Scene& scene);
+// Without --engine (`engine_flag` empty), says on stderr that the scene's own engine is used.
+void say_the_scenes_engine(const std::string& engine_flag, const Scene& scene);
+
+// The scene's perceived configuration, settled by `simulator` of `engine`. Throws UsageError,
+// naming the scene file, when it does not come to rest, and both engines when the scene was
+// settled with the other.
+Outcome settle_perceived(const Simulator& simulator, const Scene& scene, std::string_view engine);
 
 // Where a plan's results go.
 struct PlanOutputs {

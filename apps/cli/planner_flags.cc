@@ -10,9 +10,10 @@ namespace po = boost::program_options;
 namespace sda::cli {
 
 void add_planner_flags(po::options_description& options, PlannerFlags& flags, bool independent_piles) {
-  options.add_options()("engine", po::value(&flags.engine)->default_value(flags.engine),
+  options.add_options()("engine", po::value(&flags.engine),
                         "physics engine: simbody (the reference), mujoco, or both (sda plan: each node costs the worse "
-                        "of the two, and the report flags where they disagree)")(
+                        "of the two, and the report flags where they disagree); default: the engine the scene was "
+                        "settled with (its settled_with), else simbody")(
       "search", po::value(&flags.search)->default_value("best"),
       "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(
       "cost", po::value(&flags.cost),
@@ -139,7 +140,7 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   s.record_trajectories = vm.count("record-trajectories") > 0;
   s.local = vm.count("local") > 0;
   // "both" (sda plan only) plans on Simbody's jobs, each also simulated on MuJoCo (PlanRun).
-  s.engine = jobs_engine(engine_choice(flags));
+  s.engine = jobs_engine(engine_choice(flags, scene));
   s.sampling = sampling_settings(flags);
   if (flags.speculation != "bound" && flags.speculation != "visit")
     throw UsageError("--speculation must be bound or visit, not '" + flags.speculation + "'");
@@ -149,9 +150,10 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   return s;
 }
 
-EngineChoice engine_choice(const PlannerFlags& flags) {
-  if (const auto choice = parse_engine_choice(flags.engine)) return *choice;
-  throw UsageError("--engine must be simbody, mujoco or both, not '" + flags.engine + "'");
+EngineChoice engine_choice(const PlannerFlags& flags, const Scene& scene) {
+  const std::string name = engine_or_scenes(flags.engine, scene.settled_with);
+  if (const auto choice = parse_engine_choice(name)) return *choice;
+  throw UsageError("--engine must be simbody, mujoco or both, not '" + name + "'");
 }
 
 std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& flags, int threads) {

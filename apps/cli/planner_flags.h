@@ -15,7 +15,7 @@
 namespace sda::cli {
 
 struct PlannerFlags {
-  std::string engine = "simbody";
+  std::string engine;  // --engine; empty: the scene's settled_with, else simbody (engine_choice)
   std::string search = "best";
   std::string cost;
   int top_k = 2;
@@ -54,8 +54,9 @@ void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command);
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,
                        bool independent_piles = true);
 
-// --engine as an engine choice. Throws UsageError.
-EngineChoice engine_choice(const PlannerFlags& flags);
+// --engine as an engine choice, or without it the engine the scene was settled with, else
+// simbody. Throws UsageError.
+EngineChoice engine_choice(const PlannerFlags& flags, const Scene& scene);
 
 // The settings the flags ask for, the scene's planner defaults filling in. Throws UsageError.
 PlannerSettings planner_settings(const Scene& scene, const boost::program_options::variables_map& vm,

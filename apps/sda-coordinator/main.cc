@@ -99,10 +99,10 @@ Plan plan_on_farm(FarmCoordinator& coordinator, const cli::PlanRun& run, const C
 }
 
 int coordinate(CoordinatorFlags& f, const cli::CommandLine& line) {
-  if (cli::engine_choice(f.planner) == EngineChoice::both)
-    throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");
   cli::refuse_virtual_farm(f.planner, "sda-coordinator");
   cli::PlanRun run(line.vm["scene"].as<std::string>(), line.vm, f.planner);
+  if (run.engine_choice() == EngineChoice::both)
+    throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");
   run.settings.interrupt = &cli::stop_on_signals();
   f.farm.work.engine = run.settings.engine;
   if (f.farm.work.plan_id.empty()) f.farm.work.plan_id = run.scene.name + "-" + std::to_string(std::time(nullptr));

@@ -32,7 +32,7 @@ SceneAgreement compare_scene(const std::string& file, std::ostream& out) {
   const double threshold = scene.planner.threshold;
   const BothEnginesSimulator both(scene, SimulationSettings{}, threshold);
   // One input for both: the perceived poses settled by the reference engine.
-  const Outcome settled = settle_perceived(both, scene);
+  const Outcome settled = settle_perceived(both, scene, "simbody");  // the reference settles
   char line[512];
   out << file << ": " << scene.objects.size() << " objects, " << to_string(cost) << ", threshold " << threshold
       << ", settled by simbody\n";

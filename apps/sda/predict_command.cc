@@ -46,7 +46,7 @@ std::string six_digits(double v) {  // for the text verdict
 }
 
 struct PredictFlags {
-  std::string active, cost_name, trajectory, engine = "simbody";
+  std::string active, cost_name, trajectory, engine;  // engine: empty for the scene's
   double threshold = 0;
   bool threshold_given = false, local = false, json = false;
 };
@@ -70,9 +70,10 @@ Prediction predict(const Scene& scene, const PredictFlags& f) {
     p.cost = *parsed;
   }
   p.threshold = f.threshold_given ? f.threshold : scene.planner.threshold;
-  const EngineKind engine = engine_from_flag(f.engine);
+  const EngineKind engine = engine_from_flag(engine_or_scenes(f.engine, scene.settled_with));
+  say_the_scenes_engine(f.engine, scene);
   const SimulatorStack simulator(scene, engine_choice_of(engine));
-  p.settled = settle_perceived(simulator, scene);
+  p.settled = settle_perceived(simulator, scene, to_string(engine));
   Job job;
   job.configuration = p.settled.child;
   job.active = index;
@@ -138,7 +139,7 @@ int predict_command(const std::vector<std::string>& args) {
   command.options = [f](po::options_description& o) {
     o.add_options()("active", po::value(&f->active), "the object to remove (required)")(
         "cost", po::value(&f->cost_name), "cost to judge by (default: the scene's planner.cost)")(
-        "engine", po::value(&f->engine)->default_value(f->engine), kEngineHelp)(
+        "engine", po::value(&f->engine), kEngineHelp)(
         "threshold", po::value(&f->threshold)->notifier([f](double) { f->threshold_given = true; }),
         "accept at or below this cost (default: the scene's planner.threshold)")(
         "trajectory", po::value(&f->trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(

@@ -103,6 +103,7 @@ int settle(const std::string& file, const std::string& output, const std::string
     most = std::max(most, (settled.child.poses[i].position - scene.objects[i].pose.position).norm());
     scene.objects[i].pose = settled.child.poses[i];
   }
+  scene.settled_with = std::string(to_string(kind));
   const std::string yaml = scene_yaml(scene);
   parse_scene(yaml, output, std::filesystem::path(scene.source).parent_path());
   write_text_file(output, yaml);

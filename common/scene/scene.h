@@ -74,6 +74,10 @@ struct Scene {
   std::string name;
   std::string description;
   std::string source;  // the file it came from, for messages and reports
+  // The engine its poses were settled in ("simbody" or "mujoco"; empty: not said): what every
+  // command simulates it with unless told otherwise, since a pile at rest in one engine need
+  // not be at rest in the other.
+  std::string settled_with;
   std::vector<EnvironmentPart> environment;
   Workspace workspace;
   Access access;

@@ -23,13 +23,17 @@ class SceneParser {
 
   Scene parse(const YAML::Node& root) {
     Scene scene;
-    if (!in_.expect_map(
-            root, "",
-            {"name", "description", "environment", "workspace", "access", "gripper", "objects", "planner", "drops"}))
+    if (!in_.expect_map(root, "",
+                        {"name", "description", "settled_with", "environment", "workspace", "access", "gripper",
+                         "objects", "planner", "drops"}))
       return scene;
     scene.name = in_.text(root, "name", "", true).value_or("");
     scene.description = in_.text(root, "description", "", false).value_or("");
     scene.description.erase(scene.description.find_last_not_of(" \n") + 1);  // folded YAML ends in a newline
+    scene.settled_with = in_.text(root, "settled_with", "", false).value_or("");
+    if (!scene.settled_with.empty() && scene.settled_with != "simbody" && scene.settled_with != "mujoco")
+      in_.problem(root["settled_with"], "settled_with",
+                  "'" + scene.settled_with + "' is not an engine (simbody, mujoco)");
     if (root["environment"] && in_.expect_sequence(root["environment"], "environment"))
       for (std::size_t i = 0; i < root["environment"].size(); ++i)
         environment_part(root["environment"][i], item("environment", i), scene);

@@ -57,6 +57,7 @@ std::string scene_yaml(const Scene& scene) {
   std::ostringstream out;
   out << "name: " << quoted(scene.name) << "\n";
   if (!scene.description.empty()) out << "description: " << quoted(scene.description) << "\n";
+  if (!scene.settled_with.empty()) out << "settled_with: " << scene.settled_with << "\n";
   out << "environment:\n";
   for (const auto& part : scene.environment) {
     out << "  - {name: " << quoted(part.name) << ", ";

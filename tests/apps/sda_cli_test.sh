@@ -112,6 +112,13 @@ expect generate 0 "container-4-seed3, 4 objects, [0-9]+ leaning, [0-9]+ tipped, 
 "$sda" scene generate --objects 4 --seed 3 -o "$gen/b.yaml" >/dev/null 2>&1
 expect generate-repeats 0 "" -- cmp "$gen/a.yaml" "$gen/b.yaml"
 expect generate-loads 0 "^OK$" -- "$sda" scene check "$gen/a.yaml"
+# A scene remembers the engine it was settled with, and every command defaults to it and says
+# so: a newcomer's sequence, as typed. Seed 11's pile, at rest in MuJoCo, was measured still
+# moving after 3 s in Simbody: asked for Simbody, the message names both engines.
+expect generate-says-engine 0 "^settled_with: mujoco$" -- cat "$gen/a.yaml"
+"$sda" scene generate --kind container --objects 6 --seed 11 -o "$gen/g.yaml" >/dev/null 2>&1
+expect newcomer-execute 0 "^engine: mujoco, the one .*g.yaml was settled with" -- "$sda" execute "$gen/g.yaml" --policy top-first
+expect newcomer-plan-other-engine 2 "g.yaml was settled with mujoco and does not come to rest in simbody: .*--engine mujoco" -- "$sda" plan "$gen/g.yaml" --engine simbody
 # A pile that no order empties when a fall is infinite (measured: cartons 3–5 blocked past 250 N,
 # or one falls out, whatever comes first): the plan says how much can be taken out, and why each
 # object left cannot be.

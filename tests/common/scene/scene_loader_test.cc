@@ -96,6 +96,14 @@ TEST(SceneLoader, DropsAndFragilityLoadAndAreChecked) {
   EXPECT_THAT(error_of(with_objects(kOneBox) + "drops: {height: 2}\n"), HasSubstr("drops.height: unknown key"));
 }
 
+TEST(SceneLoader, TheEngineASceneWasSettledWithIsKeptAndChecked) {
+  EXPECT_EQ(parse(with_objects(kOneBox)).settled_with, "");  // not said
+  EXPECT_EQ(parse("settled_with: mujoco\n" + with_objects(kOneBox)).settled_with, "mujoco");
+  EXPECT_EQ(parse("settled_with: simbody\n" + with_objects(kOneBox)).settled_with, "simbody");
+  EXPECT_THAT(error_of("settled_with: bullet\n" + with_objects(kOneBox)),
+              HasSubstr("inline.yaml:1: settled_with: 'bullet' is not an engine (simbody, mujoco)"));
+}
+
 TEST(SceneLoader, QuaternionPosesAreNormalised) {
   const Scene s =
       parse(with_objects("  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1], "

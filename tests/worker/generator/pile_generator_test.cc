@@ -25,6 +25,7 @@ TEST_P(Generated, LoadsAndRestsWhereItWasWritten) {
   const GeneratedPile pile = generate_pile(request(GetParam(), 6, 11));
   const Scene scene = parse_scene(scene_yaml(pile.scene), "generated.yaml", ".");  // throws on any problem
   ASSERT_EQ(scene.objects.size(), 6u);
+  EXPECT_EQ(scene.settled_with, "mujoco");  // the request's engine, which every command then defaults to
   // At rest: settling the file's poses again moves nothing by more than the creep of a resting
   // pile (the poses are written to the micrometre; contact settles by well under 2 mm).
   const auto simulator = make_simulator(EngineKind::mujoco, scene);
