@@ -139,6 +139,10 @@ expect drops-setting 0 '"drops": "finite"' -- cat "$gen/dropped.json"
 # The virtual farm: the same plan as on real threads, its time virtual (docs/scaling.md).
 expect virtual-farm 0 "^virtual farm: 64 workers, [0-9.]+ virtual s in [0-9.]+ real s, lanes [0-9.]+ busy" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 64 --virtual-job-time 1
 expect virtual-farm-order 0 "^best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --virtual-workers 2
+# Predicted children (docs/scaling.md#predicted-children): on a farm of 64 the three cartons are
+# still planned top first, and the report records the setting.
+expect predict-children 0 "^best sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine mujoco --predict-children --virtual-workers 64 --report "$gen/predicted.json"
+expect predict-children-report 0 '"predict_children": true' -- cat "$gen/predicted.json"
 expect virtual-farm-bad 2 "--virtual-workers must be in 1..1000000" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --virtual-workers -3
 expect virtual-farm-not-in-experiment 2 "--virtual-workers runs in sda plan, execute and benchmark, not yet in sda experiment" -- "$sda" experiment "$root/scenes/examples/three_cartons.yaml" --virtual-workers 4
 # In the closed loop each decision's time limit is in virtual seconds, and the report says so.
