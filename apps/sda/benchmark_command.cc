@@ -226,12 +226,18 @@ class Progress {
   void ran(const BenchmarkRun& r) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     const int done = ++done_;
+    char result[128];
+    // A run that could not empty its pile says so: its excess counts only what it took out. One
+    // that did not run (a pile that could not be made) has no excess to show.
+    const std::string stuck = r.emptied ? "" : ", stuck: " + std::to_string(r.left) + " left";
+    if (r.error.empty())
+      std::snprintf(result, sizeof result, "excess %7.3f, %d events%s", r.excess, r.events, stuck.c_str());
+    else
+      std::snprintf(result, sizeof result, "not run");
     char line[256];
-    // A run that could not empty its pile says so: its excess counts only what it took out.
-    const std::string stuck = r.emptied || !r.error.empty() ? "" : ", stuck: " + std::to_string(r.left) + " left";
-    std::snprintf(line, sizeof line, "pile %d/%d (%d objects) %-11s excess %7.3f, %d events%s  elapsed %s, ≈ %s left",
-                  r.pile, piles_, r.objects, r.policy.c_str(), r.excess, r.events, stuck.c_str(),
-                  minutes(elapsed).c_str(), minutes(elapsed / done * (total_ - done)).c_str());
+    std::snprintf(line, sizeof line, "pile %d/%d (%d objects) %-11s %s  elapsed %s, ≈ %s left", r.pile, piles_,
+                  r.objects, r.policy.c_str(), result, minutes(elapsed).c_str(),
+                  minutes(elapsed / done * (total_ - done)).c_str());
     if (live_)
       std::fprintf(stderr, "\r%-110s", line);
     else
