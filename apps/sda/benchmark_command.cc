@@ -91,18 +91,20 @@ std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settle
 }
 
 // table.md, summary.csv, runs.csv, damage.svg and benchmark.json; the table also to stdout.
+// `with_runs`: runs.csv too (not when the runs are a subset of it, as --summarise's).
 void write_outputs(const std::filesystem::path& dir, const std::string& command,
                    const std::vector<std::pair<std::string, std::string>>& recorded,
-                   const std::vector<std::string>& names, const std::vector<BenchmarkRun>& runs) {
+                   const std::vector<std::string>& names, const std::vector<BenchmarkRun>& runs,
+                   bool with_runs = true) {
   const std::string table = benchmark_markdown(names, runs);
   write_text_file(dir / "table.md",
                   "# Policies on generated piles\n\n`" + command + "`\n\n" + versions_line() + "\n\n" + table);
   write_text_file(dir / "summary.csv", benchmark_summary_csv(names, runs));
-  write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));
+  if (with_runs) write_text_file(dir / "runs.csv", benchmark_runs_csv(runs));
   write_text_file(dir / "damage.svg", damage_svg(names, runs));
   write_text_file(dir / "benchmark.json", benchmark_json(command, recorded, names, runs));
-  std::cout << table << "\nwrote " << (dir / "table.md").string() << ", summary.csv, runs.csv, damage.svg, "
-            << "benchmark.json\n";
+  std::cout << table << "\nwrote " << (dir / "table.md").string() << ", summary.csv, "
+            << (with_runs ? "runs.csv, " : "") << "damage.svg, benchmark.json\n";
 }
 
 // What a benchmark was started with, written next to its runs: its arguments less --resume.
@@ -130,7 +132,8 @@ std::vector<BenchmarkRun> resumed_runs(const std::filesystem::path& dir, const s
   return runs;
 }
 
-// --summarise: the outputs again from runs.csv alone, over the piles every policy finished.
+// --summarise: the outputs again from runs.csv alone, over the piles every policy finished;
+// runs.csv keeps every run, so that --resume still continues the rest.
 int summarise_runs(const std::filesystem::path& dir, const std::vector<std::string>& names,
                    const std::string& command) {
   const std::vector<BenchmarkRun> all = benchmark_runs_from_csv(read_text_file(dir / "runs.csv"));
@@ -140,7 +143,7 @@ int summarise_runs(const std::filesystem::path& dir, const std::vector<std::stri
   std::cerr << "summarising " << runs.size() << " of " << all.size() << " runs in " << (dir / "runs.csv").string()
             << ": the piles every policy finished\n";
   write_outputs(dir, command, {{"summarised_from", (dir / "runs.csv").string()}, {"runs", std::to_string(runs.size())}},
-                names, runs);
+                names, runs, false);
   return kExitOk;
 }
 

@@ -174,6 +174,9 @@ expect benchmark-virtual-farm 0 "\| sda-depth2 \| 1 \|" -- "$sda" benchmark --pi
 expect benchmark-files 0 "" -- test -s "$gen/bench/damage.svg" -a -s "$gen/bench/summary.csv" -a -s "$gen/bench/runs.csv" -a -s "$gen/bench/piles/pile_002.yaml"
 # A benchmark stopped after its third run continues with the fourth, keeping the three.
 head -n 4 "$gen/bench/runs.csv" > "$gen/bench/runs.kept" && mv "$gen/bench/runs.kept" "$gen/bench/runs.csv"
+# --summarise writes the table of the piles every policy finished, and keeps every run for --resume.
+expect benchmark-summarise 0 "summarising 2 of 3 runs" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench" --summarise
+expect benchmark-summarise-keeps-runs 0 "^4$" -- bash -c "wc -l < '$gen/bench/runs.csv'"
 expect benchmark-resume 0 "resuming: 3 runs kept from" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench" --resume
 expect benchmark-resumed-runs 0 "^5$" -- bash -c "wc -l < '$gen/bench/runs.csv'"
 expect benchmark-resumed-table 0 "\| greedy \| 2 \|" -- cat "$gen/bench/table.md"
