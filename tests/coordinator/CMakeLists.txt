@@ -11,7 +11,7 @@ sda_add_test(coordinator_simbody_test
   LABELS coordinator simbody)
 
 sda_add_test(farm_test
-  SOURCES farm/farm_test.cc farm/farm_process_test.cc farm/farm_watch_test.cc farm/hostile_input_test.cc farm/log_replay_test.cc
+  SOURCES farm/zmq_dispatcher_test.cc farm/farm_process_test.cc farm/farm_watch_test.cc farm/hostile_input_test.cc farm/log_replay_test.cc
   LIBS sda::coordinator_farm sda::worker_farm sda::worker_engines sda::worker_simbody sda::worker_synthetic
   LABELS coordinator farm fast)
 
