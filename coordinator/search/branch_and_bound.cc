@@ -404,6 +404,11 @@ class Search {
     node.visit_key = parent.visit_key;
     node.visit_key.emplace_back(step_cost(outcome), rank_[active]);
     const double value = node.cost + lower_bound_below(outcome);
+    offer(std::move(node), value);
+  }
+
+  // Hands speculation a node worth `value`, with the search's cut and what it has left open.
+  void offer(SearchNode node, double value) {
     speculation_.propose(
         std::move(node), value, [this](double v) { return cut(v); },
         [this](const std::vector<int>& path) { return open(path); });
@@ -430,10 +435,7 @@ class Search {
     // else every predicted node outranks every known one, and the guesses crowd out the nodes a
     // proof needs. Its jobs' budgets count from the least (node.cost), so none stops too early.
     const double guessed = parent.removed.empty() ? least : std::max(least, parent.cost / parent.removed.size());
-    const double value = parent.cost + guessed + lower_bound(k - 1);
-    speculation_.propose(
-        std::move(node), value, [this](double v) { return cut(v); },
-        [this](const std::vector<int>& path) { return open(path); });
+    offer(std::move(node), parent.cost + guessed + lower_bound(k - 1));
   }
 
   // The configuration removing `active` from `parent` leaves (PlannerSettings::predict_children):
