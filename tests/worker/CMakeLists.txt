@@ -9,6 +9,7 @@ sda_add_test(worker_test
     engines/simulator_stack_test.cc
     simulation/grasp_planner_test.cc
     simulation/gripper_path_test.cc
+    simulation/simulation_settings_test.cc
   LIBS sda::worker_engines sda::worker_simbody sda::worker_farm sda::worker_synthetic
   LABELS worker)
 
@@ -16,6 +17,12 @@ sda_add_test(worker_test
 sda_add_test(contact_meshes_test
   SOURCES simbody/contact_meshes_test.cc
   LIBS sda::worker_simbody SimTKsimbody SimTKmath SimTKcommon
+  LABELS worker)
+
+# Point contact (Simbody with a contact force of our own): its points, and the textbook cases.
+sda_add_test(point_contact_test
+  SOURCES simbody/point_contact_test.cc
+  LIBS sda::worker_simbody sda::worker_engines SimTKsimbody SimTKmath SimTKcommon
   LABELS worker)
 
 # The paper's scenes, planned: needs the planner as well as Simbody.

@@ -14,8 +14,7 @@ PolygonalMesh brick_mesh(const Vec3& half, double face) {
   return PolygonalMesh::createBrickMesh(half, resolution);
 }
 
-PolygonalMesh can_mesh(double radius, double half_length, int sides, int segments) {
-  constexpr double kInnerRing = 0.8;  // of the radius
+PolygonalMesh can_mesh(double radius, double half_length, int sides, int segments, double rim_ring) {
   PolygonalMesh mesh;
   auto ring = [&](double r, double z) {
     const int first = mesh.getNumVertices();
@@ -42,7 +41,7 @@ PolygonalMesh can_mesh(double radius, double half_length, int sides, int segment
   for (const double z : {-half_length, half_length}) {
     const bool top = z > 0;
     const int rim = top ? rims.back() : rims.front();
-    const int inner = ring(kInnerRing * radius, z);
+    const int inner = ring(rim_ring * radius, z);
     const int centre = mesh.addVertex(Vec3(0, 0, z));
     for (int a = 0; a < sides; ++a) {
       if (top) {

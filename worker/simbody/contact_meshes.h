@@ -11,9 +11,9 @@ namespace sda {
 SimTK::PolygonalMesh brick_mesh(const SimTK::Vec3& half, double face);
 
 // A closed can along z: a `sides`-gon prism of `segments` rings of side quads; each cap is a fan
-// to a ring at 0.8 r and a ring of quads out to the rim. The rim ring keeps the centroids that
-// carry a standing can at 0.87–0.93 r, so it tips close to where a real can does; the tube
-// needs no finer rings than `segments`.
-SimTK::PolygonalMesh can_mesh(double radius, double half_length, int sides, int segments);
+// to a ring at `rim_ring` · r and a ring of quads out to the rim. The rim ring puts centroids
+// that carry a tilted can near its rim (at 0.8: 0.87–0.93 r); the tube needs no finer rings
+// than `segments`.
+SimTK::PolygonalMesh can_mesh(double radius, double half_length, int sides, int segments, double rim_ring);
 
 }  // namespace sda

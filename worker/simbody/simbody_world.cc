@@ -50,6 +50,7 @@ SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuratio
   contact_.setTransitionVelocity(settings.transition_velocity);
   Force::UniformGravity(forces_, matter_, Vec3(0, 0, -9.81));
   static_clique_ = ContactSurface::createNewContactClique();
+  point_clique_ = ContactSurface::createNewContactClique();
   int active_slot = -1;
   for (std::size_t i = 0; i < configuration.objects.size(); ++i) {
     const SceneObject& object = scene.objects[configuration.objects[i]];
@@ -58,6 +59,7 @@ SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuratio
     if (configuration.objects[i] == active) active_slot = static_cast<int>(i);
   }
   add_environment(scene, settings);  // after the objects: half-spaces join the box cliques
+  if (settings.point_contact) add_point_contact(settings);
   if (grasp) add_gripper(scene, *grasp, active_slot, settings);
   start_integrator(settings);
 }
@@ -96,26 +98,52 @@ void SimbodyWorld::add_object(const SceneObject& object, const SimulationSetting
   Body::Rigid body(MassProperties(object.mass, Vec3(0), unit));
   const ContactCliqueId clique = ContactSurface::createNewContactClique();
   object_cliques_.push_back(clique);
+  // With point contact a box or a can meets the others through points; its Simbody surfaces
+  // stay for the gripper alone.
+  const bool by_points = settings.point_contact && !std::holds_alternative<MeshShape>(object.shape);
+  PointContactBody points;
+  points.friction = object.friction;
+  points.mass = object.mass;
   const ContactMaterial foundation = material(settings.foundation_stiffness, object.friction, settings);
   if (const auto* box = std::get_if<BoxShape>(&object.shape)) {
     // Two surfaces (docs/simulation.md): a Brick for exact corner support on half-spaces, and a
     // mesh for every other pair (Simbody tracks no Brick–Brick or Brick–Mesh contact).
     const Vec3 half = to_simtk(box->size / 2);
-    body.addContactSurface(Transform(), ContactSurface(ContactGeometry::Brick(half),
-                                                       material(settings.brick_stiffness, object.friction, settings)));
+    // With point contact, no Brick: it would still meet half-spaces.
+    if (!by_points)
+      body.addContactSurface(
+          Transform(),
+          ContactSurface(ContactGeometry::Brick(half), material(settings.brick_stiffness, object.friction, settings)));
     const auto mesh = PolygonalMesh::createBrickMesh(half, settings.box_mesh_resolution);
-    body.addContactSurface(
-        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
-                         .joinClique(clique));
+    ContactSurface& box_mesh = body.updContactSurface(body.addContactSurface(
+        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)));
+    box_mesh.joinClique(clique);
+    if (by_points) {
+      points.shape = {PointContactShape::Kind::box, half, Transform()};
+      points.points = box_edge_points(half, settings.point_spacing);
+      // It rests on its largest face: the points around that face (across its smallest axis).
+      const int thin = half[0] <= half[1] && half[0] <= half[2] ? 0 : half[1] <= half[2] ? 1 : 2;
+      points.support_points = static_cast<int>(std::count_if(points.points.begin(), points.points.end(),
+                                                             [&](const Vec3& p) { return p[thin] == half[thin]; }));
+      points.radius = half.norm();
+      box_mesh.joinClique(point_clique_);
+    }
     box_cliques_.push_back(clique);
   } else if (const auto* can = std::get_if<CylinderShape>(&object.shape)) {
     // An 18-gon rolls like a can (a 12-gon rolls like a polygon). Simbody's own cylinder mesh of
     // that outline has 360 faces for a 12 cm can; can_mesh has 216 (contact_meshes.h).
     const int segments = std::max(1, static_cast<int>(std::lround(can->length / settings.can_segment_length)));
-    const auto mesh = can_mesh(can->radius, can->length / 2, settings.can_sides, segments);
-    body.addContactSurface(
-        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)
-                         .joinClique(clique));
+    const auto mesh = can_mesh(can->radius, can->length / 2, settings.can_sides, segments, settings.can_rim_ring);
+    ContactSurface& can_surface = body.updContactSurface(body.addContactSurface(
+        Transform(), ContactSurface(ContactGeometry::TriangleMesh(mesh), foundation, settings.foundation_thickness)));
+    can_surface.joinClique(clique);
+    if (by_points) {
+      points.shape = {PointContactShape::Kind::cylinder, Vec3(can->radius, can->radius, can->length / 2), Transform()};
+      points.points = can_points(can->radius, can->length / 2, settings.can_rim_points, settings.point_spacing);
+      points.support_points = settings.can_rim_points;
+      points.radius = std::hypot(can->radius, can->length / 2);
+      can_surface.joinClique(point_clique_);
+    }
   } else {
     const auto& mesh = std::get<MeshShape>(object.shape).mesh;
     body.addContactSurface(Transform(), ContactSurface(ContactGeometry::TriangleMesh(to_simtk(mesh)), foundation,
@@ -123,6 +151,12 @@ void SimbodyWorld::add_object(const SceneObject& object, const SimulationSetting
                                             .joinClique(clique));
   }
   bodies_.emplace_back(matter_.Ground(), Transform(), body, Transform());
+  if (by_points) {
+    points.body = bodies_.back().getMobilizedBodyIndex();
+    // Each point's spring carries its share of the object's weight at the rest depth.
+    points.stiffness = object.mass * 9.81 / (settings.point_rest_depth * points.support_points);
+    point_bodies_.push_back(std::move(points));
+  }
 }
 
 void SimbodyWorld::add_environment(const Scene& scene, const SimulationSettings& settings) {
@@ -134,19 +168,50 @@ void SimbodyWorld::add_environment(const Scene& scene, const SimulationSettings&
       ContactSurface surface(ContactGeometry::HalfSpace(), material(settings.brick_stiffness, part.friction, settings));
       surface.joinClique(static_clique_);
       for (auto c : box_cliques_) surface.joinClique(c);  // boxes meet planes through their Brick only
+      if (settings.point_contact) {
+        surface.joinClique(point_clique_);
+        PointContactBody plane_points;
+        plane_points.body = GroundIndex;
+        // The points' half-space fills z < 0 of its frame: turn +z onto the normal.
+        plane_points.shape = {
+            PointContactShape::Kind::half_space, Vec3(0),
+            Transform(Rotation(UnitVec3(to_simtk(plane->normal)), ZAxis), to_simtk(plane->normal * plane->offset))};
+        plane_points.friction = part.friction;
+        point_bodies_.push_back(plane_points);
+      }
       ground.addContactSurface(at, surface);
     } else {
       const PolygonalMesh mesh =
           std::holds_alternative<BoxShape>(part.geometry)
               ? brick_mesh(to_simtk(std::get<BoxShape>(part.geometry).size / 2), settings.environment_face_size)
               : to_simtk(std::get<MeshShape>(part.geometry).mesh);
-      ground.addContactSurface(to_simtk(part.pose),
-                               ContactSurface(ContactGeometry::TriangleMesh(mesh),
+      ContactSurface& surface = ground.updContactSurface(ground.addContactSurface(
+          to_simtk(part.pose), ContactSurface(ContactGeometry::TriangleMesh(mesh),
                                               material(settings.foundation_stiffness, part.friction, settings),
-                                              settings.foundation_thickness)
-                                   .joinClique(static_clique_));
+                                              settings.foundation_thickness)));
+      surface.joinClique(static_clique_);
+      if (settings.point_contact && std::holds_alternative<BoxShape>(part.geometry)) {
+        surface.joinClique(point_clique_);
+        const Vec3 half = to_simtk(std::get<BoxShape>(part.geometry).size / 2);
+        PointContactBody box_points;
+        box_points.body = GroundIndex;
+        box_points.shape = {PointContactShape::Kind::box, half, to_simtk(part.pose)};
+        // On Ground: the points in Ground's frame.
+        for (const Vec3& p : box_edge_points(half, settings.point_spacing))
+          box_points.points.push_back(to_simtk(part.pose) * p);
+        box_points.friction = part.friction;
+        box_points.radius = half.norm();
+        point_bodies_.push_back(std::move(box_points));
+      }
     }
   }
+}
+
+void SimbodyWorld::add_point_contact(const SimulationSettings& settings) {
+  auto* force = new PointContact(forces_, matter_, std::move(point_bodies_), settings.point_rest_depth,
+                                 settings.point_damping_ratio, settings.point_tangential_ratio);
+  Force::Custom(forces_, force);  // takes ownership
+  point_contact_ = force;
 }
 
 namespace {
@@ -270,6 +335,9 @@ double SimbodyWorld::gripper_contact_force(bool grasped) const {
     else
       net -= on_surface2;
   }
+  if (point_contact_)
+    net += point_contact_->net_force_on(
+        state, [&](MobilizedBodyIndex b) { return b == paddle || (grasped && b == active_body_); });
   return net.norm();
 }
 

@@ -8,6 +8,7 @@
 #include "Simbody.h"
 #include "common/scene/scene.h"
 #include "common/search/job.h"
+#include "worker/simbody/point_contact.h"
 #include "worker/simulation/grasp_planner.h"
 #include "worker/simulation/physics_world.h"
 #include "worker/simulation/simulation_settings.h"
@@ -33,6 +34,7 @@ class SimbodyWorld final : public PhysicsWorld {
   void add_environment(const Scene& scene, const SimulationSettings& settings);
   void add_object(const SceneObject& object, const SimulationSettings& settings);
   void add_gripper(const Scene& scene, const GraspPlan& grasp, int active_slot, const SimulationSettings& settings);
+  void add_point_contact(const SimulationSettings& settings);
 
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
@@ -42,6 +44,11 @@ class SimbodyWorld final : public PhysicsWorld {
   SimTK::ContactCliqueId static_clique_;             // ground surfaces and the gripper: never touch
   std::vector<SimTK::ContactCliqueId> box_cliques_;  // box meshes: half-spaces join these
   std::vector<SimTK::ContactCliqueId> object_cliques_;
+  // With point contact: every surface that meets through points instead (objects' and
+  // environment's); the gripper is not in it and still meets the objects' meshes.
+  SimTK::ContactCliqueId point_clique_;
+  std::vector<PointContactBody> point_bodies_;   // filled while the bodies are added
+  const PointContact* point_contact_ = nullptr;  // owned by the force subsystem
   std::vector<SimTK::MobilizedBody::Free> bodies_;
   std::vector<Pose> start_poses_;
   std::unique_ptr<SimTK::MobilizedBody::Translation> gripper_;

@@ -28,7 +28,16 @@ struct SimulationSettings {
   int box_mesh_resolution = 2;                // createBrickMesh resolution for objects
   int can_sides = 18;                         // cans: an 18-gon prism (contact_meshes.h)...
   double can_segment_length = 0.04;           // [m] ...in rings of side faces this long
+  double can_rim_ring = 0.8;                  // caps: a fan to this fraction of r, then rim quads
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
+  // Simbody: points of our own instead of Simbody's contact between boxes, cans, planes and
+  // environment boxes (worker/simbody/point_contact.h); meshes and the gripper keep Simbody's.
+  bool point_contact = false;
+  double point_spacing = 0.025;         // [m] along box edges and can sides
+  int can_rim_points = 24;              // on each rim, and as many lines along the side
+  double point_rest_depth = 1e-5;       // [m] springs reach this far out: an object rests there
+  double point_damping_ratio = 1.0;     // of the critical damping of an object's bounce
+  double point_tangential_ratio = 1.0;  // a point's friction spring, as a fraction of its normal one
   // MuJoCo (worker/mujoco): a fixed step and the constraint solver (docs/simulation.md#the-two-engines).
   // Chosen on 24 resting piles (8 scenes, 3 starting poses each, 3 s without a gripper): these
   // never jumped; at a 2 ms step elliptic cones jumped in 1 of 24, with 6 ms contacts in 5 of 24.
@@ -81,5 +90,10 @@ struct SimulationSettings {
 
 // Every setting `engine` uses, by name with its unit, for reports.
 std::vector<std::pair<std::string, double>> settings_table(const SimulationSettings& settings, EngineKind engine);
+
+// Sets the setting of that report name (e.g. "transition_velocity_m_per_s") to `value`, for
+// benchmarks that measure other settings; throws std::invalid_argument naming an unknown name
+// or a value its type cannot hold.
+void set_setting(SimulationSettings& settings, const std::string& name, double value);
 
 }  // namespace sda

@@ -15,7 +15,7 @@ constexpr double kRadius = 0.04, kHalfLength = 0.06;
 
 TEST(CanMesh, IsAClosedCylinderFacingOutwards) {
   // ContactGeometry::TriangleMesh rejects a mesh that is not closed (every edge on two faces).
-  const ContactGeometry::TriangleMesh mesh(can_mesh(kRadius, kHalfLength, 18, 3));
+  const ContactGeometry::TriangleMesh mesh(can_mesh(kRadius, kHalfLength, 18, 3, 0.8));
   // 18 × 3 side quads and, per cap, an 18-triangle fan and 18 rim quads; a quad is two triangles.
   EXPECT_EQ(mesh.getNumFaces(), 18 * 3 * 2 + 2 * (18 + 18 * 2));
   // Divergence theorem: Σ v0 · (v1 × v2) / 6 over outward faces is the enclosed volume, that of
@@ -34,7 +34,7 @@ TEST(CanMesh, CapCentroidsReachNearTheRim) {
   // The elastic foundation pushes at face centroids, so a standing can is carried by the hull of
   // its bottom centroids: it tips when its weight passes that hull's edge, not the rim. In every
   // direction the hull reaches at least 0.85 r (a plain fan of triangles reaches only 2/3 r).
-  const ContactGeometry::TriangleMesh mesh(can_mesh(kRadius, kHalfLength, 18, 3));
+  const ContactGeometry::TriangleMesh mesh(can_mesh(kRadius, kHalfLength, 18, 3, 0.8));
   for (int k = 0; k < 36; ++k) {
     const Vec3 direction(std::cos(k * Pi / 18), std::sin(k * Pi / 18), 0);
     double reach = 0;

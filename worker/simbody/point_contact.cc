@@ -1,0 +1,222 @@
+#include "worker/simbody/point_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+namespace sda {
+
+using namespace SimTK;
+
+namespace {
+
+// Where each sticking contact's tangential spring is tied: the point's position in the frame of
+// the body it presses into, by (owner, point, shape).
+using Anchors = std::unordered_map<std::uint64_t, Vec3>;
+
+std::uint64_t anchor_key(int owner, int point, int shape) {
+  return (static_cast<std::uint64_t>(owner) << 48) | (static_cast<std::uint64_t>(shape) << 32) |
+         static_cast<std::uint32_t>(point);
+}
+
+// Depth [m] of point q (in the shape's frame) inside the shape and the shape's outward normal
+// there (in the shape's frame); depth ≤ 0 outside.
+struct Penetration {
+  double depth = 0;
+  Vec3 normal{0, 0, 1};
+};
+
+// Faces whose planes a point is within this of the nearest one's are ties: a box's edge point
+// resting exactly on another box's edge is as deep in its top face as in its side.
+constexpr double kTie = 2e-3;  // [m]
+
+// Among the faces that tie for nearest, the one facing `toward` (the owner's centre, in the
+// shape's frame): the top face for a box resting on this one, the side for one beside it.
+Penetration penetration(const PointContactShape& s, const Vec3& q, const Vec3& toward) {
+  Penetration p;
+  switch (s.kind) {
+    case PointContactShape::Kind::half_space:
+      p.depth = -q[2];
+      return p;
+    case PointContactShape::Kind::box: {
+      Vec3 depth, normal_sign;
+      for (int axis = 0; axis < 3; ++axis) {
+        depth[axis] = s.half[axis] - std::abs(q[axis]);
+        normal_sign[axis] = q[axis] < 0 ? -1 : 1;
+      }
+      const double nearest = std::min({depth[0], depth[1], depth[2]});
+      int best = -1;
+      for (int axis = 0; axis < 3; ++axis)
+        if (depth[axis] <= nearest + kTie &&
+            (best < 0 || normal_sign[axis] * toward[axis] > normal_sign[best] * toward[best]))
+          best = axis;
+      p.depth = depth[best];
+      p.normal = Vec3(0);
+      p.normal[best] = normal_sign[best];
+      return p;
+    }
+    case PointContactShape::Kind::cylinder: {
+      const double rho = std::hypot(q[0], q[1]);
+      const double side = s.half[0] - rho, cap = s.half[2] - std::abs(q[2]);
+      const Vec3 cap_normal(0, 0, q[2] < 0 ? -1 : 1);
+      const Vec3 side_normal = rho > 0 ? Vec3(q[0] / rho, q[1] / rho, 0) : cap_normal;
+      const bool use_side =
+          std::abs(side - cap) <= kTie ? dot(side_normal, toward) > dot(cap_normal, toward) : side < cap;
+      p.depth = use_side ? side : cap;
+      p.normal = use_side ? side_normal : cap_normal;
+      return p;
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<Vec3> box_edge_points(const Vec3& half, double spacing) {
+  std::vector<Vec3> points;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const int n = std::max(1, static_cast<int>(std::ceil(2 * half[axis] / spacing)));
+    for (const double sa : {-1.0, 1.0})
+      for (const double sb : {-1.0, 1.0})
+        // Corners once: on the x edges only.
+        for (int k = axis == 0 ? 0 : 1; k <= (axis == 0 ? n : n - 1); ++k) {
+          Vec3 p;
+          p[axis] = -half[axis] + 2 * half[axis] * k / n;
+          p[a] = sa * half[a];
+          p[b] = sb * half[b];
+          points.push_back(p);
+        }
+  }
+  return points;
+}
+
+std::vector<Vec3> can_points(double radius, double half_length, int around, double spacing) {
+  std::vector<Vec3> points;
+  const int along = std::max(1, static_cast<int>(std::ceil(2 * half_length / spacing)));
+  for (int i = 0; i < around; ++i) {
+    const double angle = 2 * Pi * i / around;
+    const double x = radius * std::cos(angle), y = radius * std::sin(angle);
+    for (int k = 0; k <= along; ++k) points.emplace_back(x, y, -half_length + 2 * half_length * k / along);
+  }
+  return points;
+}
+
+PointContact::PointContact(const GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
+                           std::vector<PointContactBody> bodies, double rest_depth, double damping_ratio,
+                           double tangential_ratio)
+    : forces_(forces),
+      matter_(matter),
+      bodies_(std::move(bodies)),
+      rest_depth_(rest_depth),
+      damping_ratio_(damping_ratio),
+      tangential_ratio_(tangential_ratio) {}
+
+void PointContact::realizeTopology(State& state) const {
+  anchors_ = forces_.allocateAutoUpdateDiscreteVariable(state, Stage::Dynamics, new Value<Anchors>(), Stage::Velocity);
+}
+
+void PointContact::for_each_contact(const State& state,
+                                    const std::function<void(int, int, const Vec3&, const Vec3&)>& apply) const {
+  const Anchors& before = Value<Anchors>::downcast(forces_.getDiscreteVariable(state, anchors_));
+  Anchors& after = Value<Anchors>::updDowncast(forces_.updDiscreteVarUpdateValue(state, anchors_));
+  after.clear();
+  const int n = static_cast<int>(bodies_.size());
+  // Each body's frame and velocity once per call: looking them up per point cost a third of the time.
+  std::vector<Transform> frame(n), shape_frame(n);
+  std::vector<SpatialVec> velocity(n);
+  for (int i = 0; i < n; ++i) {
+    const MobilizedBody& body = matter_.getMobilizedBody(bodies_[i].body);
+    frame[i] = body.getBodyTransform(state);
+    velocity[i] = body.getBodyVelocity(state);
+    shape_frame[i] = frame[i] * bodies_[i].shape.at;
+  }
+  // The velocity in Ground of the point of body i that is at `world`.
+  const auto point_velocity = [&](int i, const Vec3& world) {
+    return velocity[i][1] + velocity[i][0] % (world - frame[i].p());
+  };
+  for (int owner = 0; owner < n; ++owner) {
+    const PointContactBody& o = bodies_[owner];
+    if (o.points.empty()) continue;
+    for (int shape = 0; shape < n; ++shape) {
+      const PointContactBody& s = bodies_[shape];
+      if (shape == owner || (o.mass == 0 && s.mass == 0)) continue;
+      // Far apart: no point of the owner can reach the shape.
+      if (s.radius > 0 && o.radius > 0 &&
+          (shape_frame[owner].p() - shape_frame[shape].p()).norm() > o.radius + s.radius + rest_depth_)
+        continue;
+      if (s.radius == 0 &&
+          dot(shape_frame[shape].R().z(), shape_frame[owner].p() - shape_frame[shape].p()) > o.radius + rest_depth_)
+        continue;  // a half-space below all of the owner's points
+      const bool one_immovable = o.mass == 0 || s.mass == 0;
+      const double k = one_immovable ? std::max(o.stiffness, s.stiffness)
+                                     : 2 * o.stiffness * s.stiffness / (o.stiffness + s.stiffness);
+      const double m = one_immovable ? std::max(o.mass, s.mass) : o.mass * s.mass / (o.mass + s.mass);
+      const int support = o.mass > 0 ? o.support_points : s.support_points;
+      // A dashpot per point that, over the points a body rests on, damps its bounce critically.
+      const double c = 2 * damping_ratio_ * std::sqrt(k * m / support);
+      const double kt = tangential_ratio_ * k;
+      const double mu = 2 * o.friction * s.friction / (o.friction + s.friction);
+      const Vec3 toward = ~shape_frame[shape].R() * (shape_frame[owner].p() - shape_frame[shape].p());
+      const Transform owner_in_shape = ~shape_frame[shape] * frame[owner];  // one transform per point
+      for (int p = 0; p < static_cast<int>(o.points.size()); ++p) {
+        const Penetration pen = penetration(s.shape, owner_in_shape * o.points[p], toward);
+        const double squeeze = pen.depth + rest_depth_;  // the spring starts a rest depth out
+        if (squeeze <= 0) continue;
+        const Vec3 world = frame[owner] * o.points[p];
+        const Vec3 normal = shape_frame[shape].R() * pen.normal;
+        const Vec3 on_shape = ~frame[shape] * world;  // the station of the shape's body under the point
+        const Vec3 v = point_velocity(owner, world) - point_velocity(shape, world);
+        const double vn = dot(v, normal);
+        const double fn = k * squeeze - c * vn;
+        if (fn <= 0) continue;  // separating faster than the spring pushes: no pull
+        const Vec3 vt = v - vn * normal;
+        const std::uint64_t key = anchor_key(owner, p, shape);
+        const auto was = before.find(key);
+        const Vec3 anchor = was == before.end() ? on_shape : was->second;
+        Vec3 stretch = frame[shape].R() * (on_shape - anchor);
+        stretch -= dot(stretch, normal) * normal;
+        Vec3 ft = -kt * stretch - c * vt;
+        const double limit = mu * fn, magnitude = ft.norm();
+        Vec3 tie = anchor;
+        if (magnitude > limit) {
+          // Sliding: friction at the cone, and the anchor moved so that the spring holds just that.
+          ft *= limit / magnitude;
+          const Vec3 held_stretch = -(ft + c * vt) / kt;
+          tie = on_shape - ~frame[shape].R() * held_stretch;
+        }
+        after[key] = tie;
+        apply(owner, shape, world, fn * normal + ft);
+      }
+    }
+  }
+  forces_.markDiscreteVarUpdateValueRealized(state, anchors_);
+}
+
+void PointContact::calcForce(const State& state, Vector_<SpatialVec>& body_forces, Vector_<Vec3>&, Vector&) const {
+  // Summed per body about its origin, then added once: a force added per point cost a sixth.
+  std::vector<SpatialVec> on_body(bodies_.size(), SpatialVec(Vec3(0), Vec3(0)));
+  std::vector<Vec3> origin(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    origin[i] = matter_.getMobilizedBody(bodies_[i].body).getBodyOriginLocation(state);
+  for_each_contact(state, [&](int owner, int shape, const Vec3& world, const Vec3& force) {
+    on_body[owner] += SpatialVec((world - origin[owner]) % force, force);
+    on_body[shape] -= SpatialVec((world - origin[shape]) % force, force);
+  });
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i].mass > 0) body_forces[bodies_[i].body] += on_body[i];
+}
+
+Vec3 PointContact::net_force_on(const State& state, const std::function<bool(MobilizedBodyIndex)>& held) const {
+  Vec3 net(0);
+  for_each_contact(state, [&](int owner, int shape, const Vec3&, const Vec3& force) {
+    const bool a = held(bodies_[owner].body), b = held(bodies_[shape].body);
+    if (a && !b) net += force;
+    if (b && !a) net -= force;
+  });
+  return net;
+}
+
+}  // namespace sda
