@@ -11,6 +11,7 @@ add_executable(sda
   predict_command.cc
   replay_command.cc
   scene_command.cc
+  scene_export_command.cc
   scene_generate_command.cc
   tree_command.cc
   view_command.cc

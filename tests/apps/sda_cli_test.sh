@@ -156,6 +156,12 @@ expect generate-bad-count 2 "--objects must be in 1..40" -- "$sda" scene generat
 expect generate-needs-output 2 "expected -o FILE" -- "$sda" scene generate --objects 3
 expect generate-wrote-nothing 1 "" -- test -e "$gen/x.yaml"
 expect settle 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/settled.yaml"
+# The scene as MuJoCo reads it (MuJoCo's own loader is in tests/worker/mujoco/mjcf_model_test.cc).
+expect export-mjcf 0 "three-cartons, 3 objects, 2 environment parts, as MJCF" -- "$sda" scene export "$root/scenes/examples/three_cartons.yaml" --mjcf -o "$gen/three.xml"
+expect export-mjcf-names 0 "<body name=\"object1\".*<!-- middle -->" -- cat "$gen/three.xml"
+expect export-needs-format 2 "name the format: --mjcf" -- "$sda" scene export "$root/scenes/examples/three_cartons.yaml" -o "$gen/none.xml"
+expect export-needs-output 2 "expected -o OUT" -- "$sda" scene export "$root/scenes/examples/three_cartons.yaml" --mjcf
+expect export-wrote-nothing 1 "" -- test -e "$gen/none.xml"
 expect plan-policy-greedy 0 "greedy sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy greedy --engine mujoco
 expect plan-policy-top-first 0 "top-first sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco
 expect plan-bad-policy 2 "--policy must be sda, sda-depthN \(N from 1 to 999\), greedy, top-first, front-first or random, not 'lucky'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy lucky

@@ -43,3 +43,9 @@ sda_add_test(pile_generator_test
   SOURCES generator/pile_generator_test.cc
   LIBS sda::worker_generator sda::worker_engines
   LABELS worker)
+
+# MuJoCo's own loader on the document `sda scene export --mjcf` writes.
+sda_add_test(mjcf_model_test
+  SOURCES mujoco/mjcf_model_test.cc
+  LIBS sda::worker_engines sda::worker_mujoco MuJoCo::mujoco
+  LABELS worker)

@@ -1,5 +1,7 @@
 #include "worker/engines/engines.h"
 
+#include "common/search/perceived_configuration.h"
+#include "worker/mujoco/mjcf_model.h"
 #include "worker/mujoco/mujoco_simulator.h"
 #include "worker/simbody/simbody_simulator.h"
 
@@ -11,6 +13,10 @@ std::unique_ptr<PhysicsEngine> make_engine(EngineKind engine) {
 
 std::unique_ptr<EngineSimulator> make_simulator(EngineKind engine, const Scene& scene, SimulationSettings settings) {
   return std::make_unique<EngineSimulator>(scene, settings, make_engine(engine));
+}
+
+std::string mujoco_document(const Scene& scene) {
+  return mjcf_model(scene, perceived_configuration(scene), SimulationSettings{}, nullptr, -1);
 }
 
 }  // namespace sda

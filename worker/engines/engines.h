@@ -16,4 +16,9 @@ std::unique_ptr<PhysicsEngine> make_engine(EngineKind engine);
 std::unique_ptr<EngineSimulator> make_simulator(EngineKind engine, const Scene& scene,
                                                 SimulationSettings settings = {});
 
+// The scene, its objects where the file puts them, as the MJCF document MuJoCo simulates (for
+// `sda scene export --mjcf`, to open in MuJoCo's own viewer). Throws std::invalid_argument
+// naming a non-convex mesh, which MuJoCo would collide as its hull.
+std::string mujoco_document(const Scene& scene);
+
 }  // namespace sda

@@ -43,6 +43,14 @@ void require_convex(const TriangleMesh& mesh, const std::string& what) {
                                 "or split it into convex parts");
 }
 
+// The scene's name for a body, for a reader of the document (MuJoCo ignores comments). "--" may
+// not appear in an XML comment.
+std::string comment(std::string name) {
+  for (std::size_t at = name.find("--"); at != std::string::npos; at = name.find("--", at)) name.replace(at, 2, "- -");
+  if (!name.empty() && name.back() == '-') name += ' ';
+  return "  <!-- " + name + " -->";
+}
+
 std::string mesh_asset(const std::string& name, const TriangleMesh& mesh) {
   std::string out = "    <mesh name=\"" + name + "\" vertex=\"";
   for (const auto& v : mesh.vertices) out += vec(v) + " ";
@@ -112,7 +120,8 @@ std::string mjcf_model(const Scene& scene, const Configuration& configuration, c
     }
     if (configuration.objects[i] == active) active_slot = static_cast<int>(i);
     bodies_xml += "    <body name=\"" + body + "\"" + placed(configuration.poses[i]) + "><freejoint/>" +
-                  inertial(object) + object_geom(object.shape, body, object.friction) + "</body>\n";
+                  inertial(object) + object_geom(object.shape, body, object.friction) + "</body>" +
+                  comment(object.name) + "\n";
   }
   std::string gripper, contact;
   if (grasp) {
