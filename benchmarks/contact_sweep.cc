@@ -55,17 +55,23 @@ struct Timed {
 Timed time_removal(sda::EngineKind engine, const sda::SimulationSettings& settings, const std::string& spec,
                    int repeat) {
   const auto colon = spec.rfind(':');
-  const bool built_in = spec.rfind("container", 0) == 0 && colon == std::string::npos;
+  const std::string size = spec.rfind("container", 0) == 0 ? spec.substr(9) : "";
+  const bool built_in = colon == std::string::npos && !size.empty() && size.size() <= 2 &&
+                        size.find_first_not_of("0123456789") == std::string::npos && std::stoi(size) >= 2;
   if (!built_in && colon == std::string::npos)
-    throw std::invalid_argument("--removal " + spec + ": expected SCENE:OBJECT or containerN");
-  const sda::Scene scene = built_in ? sda::parse_scene(sda::container_scene(std::stoi(spec.substr(9))), spec, ".")
+    throw std::invalid_argument("--removal " + spec + ": expected SCENE:OBJECT, or containerN with N from 2 to 99");
+  const sda::Scene scene = built_in ? sda::parse_scene(sda::container_scene(std::stoi(size)), spec, ".")
                                     : sda::load_scene(spec.substr(0, colon));
   const std::string object = built_in ? "carton1" : spec.substr(colon + 1);
+  const int active = scene.object_index(object);
+  if (active < 0) throw std::invalid_argument("--removal " + spec + ": the scene has no object '" + object + "'");
   const auto simulator = sda::make_simulator(engine, scene, settings);
   const sda::Outcome settled = simulator->settle(sda::perceived_configuration(scene));
+  if (settled.status != sda::OutcomeStatus::ok)
+    throw std::runtime_error("--removal " + spec + ": the scene does not come to rest: " + settled.message);
   sda::Job job;
   job.configuration = settled.child;
-  job.active = scene.object_index(object);
+  job.active = active;
   job.engine = engine;
   std::vector<double> walls;
   Timed t;
