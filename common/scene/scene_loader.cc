@@ -138,6 +138,7 @@ class SceneParser {
     if (v < 0) flip_winding(shape.mesh);  // inside-out files are common; the surface is still valid
     centroid = volume_centroid(shape.mesh);
     translate(shape.mesh, -centroid);
+    shape.file_origin = -centroid;
     return shape;
   }
 

@@ -39,6 +39,13 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
+// Where a scene file places a shape: a mesh's pose is its file's origin, not its centroid.
+Pose file_pose(const Shape& s, const Pose& centred) {
+  Pose p = centred;
+  if (const auto* m = std::get_if<MeshShape>(&s)) p.position += centred.orientation * m->file_origin;
+  return p;
+}
+
 std::string shape(const Shape& s) {
   return std::visit(
       Overloaded{
@@ -66,7 +73,7 @@ std::string scene_yaml(const Scene& scene) {
                      out << "plane: {normal: " << vector3(p.normal, 9) << ", offset: " << number(p.offset, 6) << "}";
                    },
                    [&](const BoxShape& b) { out << shape(b) << ", pose: " << pose(part.pose); },
-                   [&](const MeshShape& m) { out << shape(m) << ", pose: " << pose(part.pose); },
+                   [&](const MeshShape& m) { out << shape(m) << ", pose: " << pose(file_pose(m, part.pose)); },
                },
                part.geometry);
     out << ", friction: " << number(part.friction, 6) << "}\n";
@@ -79,7 +86,7 @@ std::string scene_yaml(const Scene& scene) {
   for (const auto& o : scene.objects)
     out << "  - {name: " << quoted(o.name) << ", " << shape(o.shape) << ", mass: " << number(o.mass, 6)
         << ", friction: " << number(o.friction, 6) << (o.fragility != 1 ? ", fragility: " + number(o.fragility, 9) : "")
-        << ",\n     pose: " << pose(o.pose) << "}\n";
+        << ",\n     pose: " << pose(file_pose(o.shape, o.pose)) << "}\n";
   const PoseWeights& w = scene.planner.weights;
   out << "planner: {cost: " << to_string(scene.planner.cost) << ", weights: [";
   for (std::size_t i = 0; i < w.size(); ++i) out << (i ? ", " : "") << number(w[i], 9);

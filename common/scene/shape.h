@@ -23,6 +23,9 @@ struct MeshShape {
   std::string file;   // as written in the scene file, for reports
   double scale = 1;   // applied to the file's coordinates
   TriangleMesh mesh;  // scaled, closed, outward, moved so that its volume centroid is the origin
+  // The file's origin in this centred frame (minus the scaled file's centroid): where a scene
+  // file's pose, which places the file, puts the shape.
+  Eigen::Vector3d file_origin = Eigen::Vector3d::Zero();
 };
 
 using Shape = std::variant<BoxShape, CylinderShape, MeshShape>;

@@ -6,6 +6,7 @@ sda_add_test(common_test
     geometry/pose_test.cc
     scene/drop_cost_test.cc
     scene/mass_properties_test.cc
+    scene/scene_writer_test.cc
     scene/scene_limits_test.cc
     scene/scene_loader_test.cc
   LIBS sda::common_scene
@@ -13,7 +14,8 @@ sda_add_test(common_test
 
 # Robust planning's sampling, over a synthetic simulator: no physics engine.
 sda_add_test(common_search_test
-  SOURCES search/sampling_simulator_test.cc search/virtual_farm_dispatcher_test.cc util/enum_names_test.cc
+  SOURCES search/events_test.cc search/sampling_simulator_test.cc search/virtual_farm_dispatcher_test.cc
+    util/enum_names_test.cc
   LIBS sda::common_search
   LABELS common fast)
 
