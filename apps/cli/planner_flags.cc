@@ -30,7 +30,10 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
                       : "infinite (default here, the paper's): an order that makes an object fall out of the "
                         "workspace fails there; finite: the fall is priced and the object leaves the pile "
                         "(docs/costs.md#drops)")
-          .c_str())("no-cache", "simulate every node, even when a similar configuration was simulated before")(
+          .c_str())("event-cost", po::value(&flags.event_cost)->default_value(0),
+                     "add this to a step's planning cost for each object it drops, lets fall more than 5 cm or "
+                     "turns more than 30°, so that orders are chosen for fewer such events (docs/costs.md#events); "
+                     "0: displacement alone")("no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "record-trajectories", "keep every step's pose trajectories in the outcomes")(
       "local", "simulate each removal with only the objects it can reach, certified (docs/simulation.md)")(
       "samples", po::value(&flags.samples)->default_value(1),
@@ -134,6 +137,9 @@ PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm
   } else {
     throw UsageError("--drops must be finite or infinite, not '" + flags.drops + "'");
   }
+  if (!(flags.event_cost >= 0 && flags.event_cost <= 1000))
+    throw UsageError("--event-cost must be a cost per event in [0, 1000] (0: none)");
+  s.event_cost = flags.event_cost;
   s.top_k = flags.top_k;
   s.threshold = vm.count("threshold") ? flags.threshold : scene.planner.threshold;
   s.use_cache = !vm.count("no-cache");

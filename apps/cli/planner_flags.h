@@ -23,6 +23,7 @@ struct PlannerFlags {
   // --drops; empty: `default_drops`, or infinite with --search paper.
   std::string drops;
   DropPolicy default_drops = DropPolicy::finite;
+  double event_cost = 0;  // PlannerSettings::event_cost
   // Robust planning.
   int samples = 1;
   std::string pose_noise = "0,0";

@@ -315,6 +315,7 @@ int finished(const Benchmark& b, std::vector<BenchmarkRun> runs) {
       {"search", f.planner.search},
       {"workers", std::to_string(f.workers)},
       {"reuse", f.no_reuse ? "no" : "yes"},
+      {"event_cost", std::to_string(f.planner.event_cost)},
       {"drops", !f.planner.drops.empty()      ? f.planner.drops
                 : f.planner.search == "paper" ? "infinite"
                                               : "finite"}};

@@ -55,7 +55,8 @@ void write_execution_report(const PlanRun& run, const Execution& done, const Exe
       {"engine", run.engine_name()},
       {"reuse", f.no_reuse ? "no" : "yes"},
       {"time_limit_s", std::to_string(f.planner.time_limit)},
-      {"virtual_workers", std::to_string(f.planner.virtual_workers)}};
+      {"virtual_workers", std::to_string(f.planner.virtual_workers)},
+      {"event_cost", std::to_string(f.planner.event_cost)}};
   for (const auto& [name, value] : run.settings_table())
     recorded.emplace_back("simulation." + name, std::to_string(value));
   write_text_file(f.report, execution_json(run.scene, done, recorded) + "\n");

@@ -2,6 +2,7 @@
 # interfaces, the embedded thread pool, and robust (sampled) simulation over any Simulator.
 add_library(sda_common_search
   engine_kind.cc
+  events.cc
   job.cc
   perceived_configuration.cc
   plan_status.cc

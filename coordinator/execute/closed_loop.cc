@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/costs/cost_kind.h"
+#include "common/search/events.h"
 #include "common/search/pose_sampling.h"
 #include "common/search/seeded_random.h"
 
@@ -110,9 +111,8 @@ void count_events(const Configuration& before, const Configuration& after, int r
     if (it == after.objects.end()) continue;  // lost: counted from the removal's list
     const Pose& a = before.poses[i];
     const Pose& b = after.poses[static_cast<std::size_t>(it - after.objects.begin())];
-    if (a.position.z() - b.position.z() > kFallHeight && !contains(step.fell, object)) step.fell.push_back(object);
-    if (rotation_angle_between(a.orientation, b.orientation) > kTipAngle && !contains(step.tipped, object))
-      step.tipped.push_back(object);
+    if (fell(a, b) && !contains(step.fell, object)) step.fell.push_back(object);
+    if (tipped(a, b) && !contains(step.tipped, object)) step.tipped.push_back(object);
   }
 }
 

@@ -19,10 +19,6 @@
 
 namespace sda {
 
-// What counts as an event: an object lost, fallen or turned over by a removal.
-inline constexpr double kFallHeight = 0.05;  // [m] its centre dropped more than this: it fell
-inline constexpr double kTipAngle = 0.5236;  // [rad] (30°) turned more than this: it tipped
-
 struct ExecutionSettings {
   PoseNoise perception_noise;  // added to the true poses at every perception
   std::uint64_t seed = 0;      // of the perception noise
@@ -50,7 +46,7 @@ struct ExecutedStep {
   double cost = 0;                // Σ over the attempts' realised costs
   double excess = 0;              // Σ (cost − 1) over attempts that disturbed others (volume costs)
   std::vector<int> dropped;       // left the workspace: lost
-  std::vector<int> fell;          // centre more than kFallHeight lower
+  std::vector<int> fell;          // centre more than kFallHeight lower (common/search/events.h)
   std::vector<int> tipped;        // turned more than kTipAngle
   int events = 0;                 // objects dropped, fallen or tipped (each once)
   double planning_time = 0;       // [s]

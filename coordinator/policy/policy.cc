@@ -65,7 +65,10 @@ class Greedy final : public Policy {
     d.simulations = static_cast<std::int64_t>(d.simulated.size());
     d.preference = perceived.objects;
     const auto cost = [&](int object) { return d.simulated.at(object).cost(context_.settings.cost); };
-    std::stable_sort(d.preference.begin(), d.preference.end(), [&](int a, int b) { return cost(a) < cost(b); });
+    const auto ranked = [&](int object) {  // with the event cost's price, which predicts no damage
+      return cost(object) + event_price(context_.settings, perceived, d.simulated.at(object));
+    };
+    std::stable_sort(d.preference.begin(), d.preference.end(), [&](int a, int b) { return ranked(a) < ranked(b); });
     for (int object : d.preference) d.predicted[object] = cost(object);
     if (whole_order) {
       Greedy again(context_);
@@ -117,24 +120,28 @@ class Search final : public Policy {
     d.reused = plan.statistics.warm_start_reused;
     // The root's children by cost. A search stopped early (--time-limit) may not have them all:
     // the missing ones are simulated here, so that its choices never know less than greedy's.
-    std::map<int, double> first_costs;
+    std::map<int, double> first_costs, first_prices;  // prices: the event cost's, for the ranking
+    const auto note_first = [&](int object, const Outcome& o) {
+      first_costs.emplace(object, o.cost(context_.settings.cost));
+      first_prices.emplace(object, event_price(context_.settings, perceived, o));
+    };
     for (const auto* list : {&used, &known_})
       for (const auto& k : *list)
         if ((list == &used || context_.reuse_outcomes) && is_root(k.configuration, perceived))
-          first_costs.emplace(k.active, k.outcome.cost(context_.settings.cost));
+          note_first(k.active, k.outcome);
     std::vector<int> missing;
     for (int object : perceived.objects)
       if (!first_costs.count(object)) missing.push_back(object);
     if (!missing.empty()) {
       for (const auto& [object, outcome] :
            simulate_removals(*context_.dispatcher, context_.settings, perceived, missing)) {
-        first_costs[object] = outcome.cost(context_.settings.cost);
+        note_first(object, outcome);
         used.push_back({perceived, object, outcome});
       }
       d.simulations += static_cast<std::int64_t>(missing.size());
     }
     std::vector<std::pair<double, int>> firsts;
-    for (const auto& [object, cost] : first_costs) firsts.emplace_back(cost, object);
+    for (const auto& [object, cost] : first_costs) firsts.emplace_back(cost + first_prices[object], object);
     std::stable_sort(firsts.begin(), firsts.end());
     d.predicted = first_costs;
     if (!plan.ranked.empty()) {

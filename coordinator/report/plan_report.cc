@@ -356,6 +356,7 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
         {"top_k", settings.top_k},
         {"threshold", settings.threshold},
         {"drops", std::string(to_string(settings.drops))},
+        {"event_cost", settings.event_cost},
         {"cache", settings.use_cache},
         {"predict_children", settings.predict_children},
         {"similarity_tolerance",

@@ -154,7 +154,7 @@ class Search {
       if (cut(node.cost + lower_bound(k))) {
         // Everything left of this node is cut: each remaining child and its subtree.
         for (std::size_t j = i; j < order.size(); ++j) {
-          reached(node, order[j]->active, "bound", order[j]->have ? step_cost(order[j]->outcome) : kInfinity);
+          reached(node, order[j]->active, "bound", order[j]->have ? step_cost(node.configuration, order[j]->outcome) : kInfinity);
           if (order[j]->have && !order[j]->from_cache)
             ++stats_.simulated, record_.pruned(node.under_reused, full_tree_size(k - 1) - 1, "bound");
           else
@@ -187,8 +187,9 @@ class Search {
     std::size_t cheapest = i;
     for (std::size_t j = i; j < order.size(); ++j) {
       if (!obtain(node, *order[j])) return false;
-      if (step_cost(order[j]->outcome) < step_cost(order[cheapest]->outcome)) cheapest = j;
-      if (step_cost(order[cheapest]->outcome) <= enough) break;
+      if (step_cost(node.configuration, order[j]->outcome) < step_cost(node.configuration, order[cheapest]->outcome))
+        cheapest = j;
+      if (step_cost(node.configuration, order[cheapest]->outcome) <= enough) break;
     }
     std::rotate(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(cheapest),
                 order.begin() + static_cast<std::ptrdiff_t>(cheapest) + 1);
@@ -231,8 +232,10 @@ class Search {
   // A step's cost, on the grid. A volume cost of a step with passive objects stays at least 1,
   // and one that drops d objects at least d more, which the lower bound counts on, whatever the
   // resolution and whatever statistic over samples made it.
-  double step_cost(const Outcome& o) const {
-    const double c = o.cost(settings_.cost);
+  // With an event cost, each event of an ok step (counted against `before`, the configuration it
+  // was simulated from) adds its price.
+  double step_cost(const Configuration& before, const Outcome& o) const {
+    const double c = o.cost(settings_.cost) + event_price(settings_, before, o);
     const double q = on_grid(c);
     if (!is_volume_cost(settings_.cost) || has_infinite_cost(o.status)) return q;
     const double least = (o.child.objects.empty() ? 0.0 : 1.0) + static_cast<double>(o.dropped.size());
@@ -273,7 +276,7 @@ class Search {
       for (std::size_t j = deepest ? frame.current : frame.current + 1; j < frame.order->size(); ++j) {
         const SearchChild& c = *(*frame.order)[j];
         if (c.have && has_infinite_cost(c.outcome.status)) continue;
-        const double value = c.have ? frame.node->cost + step_cost(c.outcome) + lower_bound_below(c.outcome)
+        const double value = c.have ? frame.node->cost + step_cost(frame.node->configuration, c.outcome) + lower_bound_below(c.outcome)
                                     : frame.node->cost + lower_bound(frame.k);
         bound = std::min(bound, value);
       }
@@ -397,12 +400,12 @@ class Search {
     if (settings_.horizon > 0 && static_cast<int>(parent.removed.size()) + 1 >= settings_.horizon) return;
     SearchNode node;
     node.configuration = child_of(parent.configuration, active, outcome);
-    node.cost = on_grid(parent.cost + step_cost(outcome));
+    node.cost = on_grid(parent.cost + step_cost(parent.configuration, outcome));
     node.guesses = parent.guesses;
     node.removed = parent.removed;
     node.removed.push_back(active);
     node.visit_key = parent.visit_key;
-    node.visit_key.emplace_back(step_cost(outcome), rank_[active]);
+    node.visit_key.emplace_back(step_cost(parent.configuration, outcome), rank_[active]);
     const double value = node.cost + lower_bound_below(outcome);
     offer(std::move(node), value);
   }
@@ -469,7 +472,7 @@ class Search {
     const Outcome* hit = cache_.find(node.configuration, c.active);
     if (!hit) return false;
     // A simulation stopped early only proves a lower bound: good enough only if it still cuts.
-    if (hit->status == OutcomeStatus::exceeds_budget && !cut(node.cost + step_cost(*hit) + lower_bound_below(*hit)))
+    if (hit->status == OutcomeStatus::exceeds_budget && !cut(node.cost + step_cost(node.configuration, *hit) + lower_bound_below(*hit)))
       return false;
     c.outcome = *hit;
     c.have = c.from_cache = true;
@@ -499,10 +502,10 @@ class Search {
       // now would be asked again without a budget (below) and give this very outcome: keep it.
       Outcome stopped = c.outcome;
       stopped.status = OutcomeStatus::exceeds_budget;
-      if (cut(node.cost + step_cost(stopped) + lower_bound_below(stopped))) c.outcome = std::move(stopped);
+      if (cut(node.cost + step_cost(node.configuration, stopped) + lower_bound_below(stopped))) c.outcome = std::move(stopped);
     }
     if (c.outcome.status == OutcomeStatus::exceeds_budget &&
-        !cut(node.cost + step_cost(c.outcome) + lower_bound_below(c.outcome))) {
+        !cut(node.cost + step_cost(node.configuration, c.outcome) + lower_bound_below(c.outcome))) {
       // The budget was passed by less than the rounding of the sums that test the cut (ties:
       // every step costing 1.0000). Never act on a bound that does not cut: simulate it to the
       // end, without a budget and deaf to the farm's live bounds, so that asking again cannot
@@ -566,7 +569,7 @@ class Search {
     else
       ++stats_.simulated;
     const std::int64_t below = full_tree_size(k - 1) - 1;
-    const double step = step_cost(c.outcome);
+    const double step = step_cost(node.configuration, c.outcome);
     if (has_infinite_cost(c.outcome.status)) {
       reached(node, c.active, reused ? "cached" : std::string(to_string(c.outcome.status)), step);
       record_.pruned(reused, below, to_string(c.outcome.status));

@@ -3,6 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/search/events.h"
 #include "common/util/enum_names.h"
 #include "coordinator/search/branch_and_bound.h"
 
@@ -23,6 +24,11 @@ double Plan::gap() const {
   const double best = ranked.front().cost;
   if (lower_bound >= best) return 0;
   return best > 0 ? (best - lower_bound) / best : std::numeric_limits<double>::infinity();
+}
+
+double event_price(const PlannerSettings& settings, const Configuration& before, const Outcome& outcome) {
+  if (settings.event_cost == 0 || outcome.status != OutcomeStatus::ok) return 0;
+  return settings.event_cost * count_events(before, outcome);
 }
 
 Job removal_job(const PlannerSettings& settings, const Configuration& configuration, int active) {

@@ -60,6 +60,12 @@ struct PlannerSettings {
   // What a step that makes an object fall out costs (Job::drops): infinite, the paper's, ends
   // the order there; finite prices the fall and leaves the object out of the pile below.
   DropPolicy drops = DropPolicy::infinite;
+  // The planner's price on events (common/search/events.h): each passive object a step drops,
+  // lets fall more than kFallHeight or turns more than kTipAngle adds this to the step's cost in
+  // the search and in greedy's ranking, so that orders are chosen for fewer events as well as
+  // less displacement. The costs a simulation reports and a closed loop realises are unchanged.
+  // Only ok steps carry it, so the bound stays admissible. 0: the paper's costs alone.
+  double event_cost = 0;
   SpeculationOrder speculation = SpeculationOrder::bound;
   // A removal that moved every other object less than the similarity tolerance leaves its
   // parent's configuration without the removed object, to the bit, rather than the poses the
@@ -167,6 +173,10 @@ struct Plan {
 // weights, the engine, locality and drops. Its budget, sampling, priority and trajectories are
 // the caller's (the search's and a policy's one-step removals differ there).
 Job removal_job(const PlannerSettings& settings, const Configuration& configuration, int active);
+
+// What the settings' event cost adds to a step from `before` that gave `outcome`: event_cost per
+// event (common/search/events.h) of an ok step, else 0.
+double event_price(const PlannerSettings& settings, const Configuration& before, const Outcome& outcome);
 
 // An outcome known from before the search (a warm start), used as if the search had simulated it.
 struct KnownOutcome {

@@ -169,6 +169,8 @@ expect plan-bad-policy-depth 2 "not 'sda-depth0'" -- "$sda" plan "$root/scenes/e
 expect plan-bad-depth 2 "--depth must be in 0..999" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --depth -1
 expect plan-depth-with-piles 2 "--piles and --depth do not go together" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --piles --depth 2
 expect plan-bad-resolution 2 "--resolution must be a cost step" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --resolution -1
+expect plan-bad-event-cost 2 "--event-cost must be a cost per event in \[0, 1000\]" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --event-cost -1
+expect plan-event-cost-recorded 0 '"event_cost": 2' -- bash -c "\"$sda\" plan \"$root/scenes/examples/three_cartons.yaml\" --engine mujoco --event-cost 2 --report \"$gen/events.json\" >/dev/null && cat \"$gen/events.json\""
 expect execute-top-first 0 "emptied: excess damage 0.0[0-9]*, 0 events" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco --seed 2 --report "$gen/run.json"
 expect execute-report 0 '"tipped": \[\]' -- cat "$gen/run.json"
 expect execute-sda-open-loop 0 "^emptied" -- "$sda" execute "$root/scenes/examples/three_cartons.yaml" --policy sda --replan never --engine mujoco

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "common/scene/scene_loader.h"
+#include "common/search/events.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "coordinator/policy/rollout.h"
@@ -73,6 +74,30 @@ TEST_F(Synthetic, GreedyTakesTheCheapestRemovalFirst) {
   EXPECT_EQ(d.simulations, 5);
   for (std::size_t i = 1; i < d.preference.size(); ++i)
     EXPECT_LE(cost(root, d.preference[i - 1]), cost(root, d.preference[i]));
+}
+
+// With an event cost greedy ranks by cost plus the price of the step's events (the synthetic
+// simulator moves objects 10 cm, and one moved down fell), and still predicts the cost alone.
+TEST_F(Synthetic, WithAnEventCostGreedyRanksByCostPlusTheEventsPrice) {
+  int reordered = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const SyntheticSimulator sim(seed, 0.1);
+    ThreadPoolDispatcher one(sim, 1);
+    PlannerSettings priced = settings;
+    priced.event_cost = 3;
+    const Decision d = make_policy(PolicyKind::greedy, {&scene, &one, priced, 0, true})->decide(root, false);
+    const Decision plain = make_policy(PolicyKind::greedy, {&scene, &one, settings, 0, true})->decide(root, false);
+    const auto ranked = [&](int object) {
+      const Outcome& o = d.simulated.at(object);
+      return o.cost(settings.cost) + (o.status == OutcomeStatus::ok ? 3.0 * count_events(root, o) : 0.0);
+    };
+    for (std::size_t i = 1; i < d.preference.size(); ++i)
+      EXPECT_LE(ranked(d.preference[i - 1]), ranked(d.preference[i])) << "seed " << seed;
+    for (const auto& [object, predicted] : d.predicted)
+      EXPECT_EQ(predicted, d.simulated.at(object).cost(settings.cost));
+    reordered += d.preference.front() != plain.preference.front();
+  }
+  EXPECT_GT(reordered, 0);  // the price changes some first choices
 }
 
 TEST_F(Synthetic, AGreedyRolloutIsCheapestAtEveryStep) {

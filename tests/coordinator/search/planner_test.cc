@@ -35,6 +35,17 @@ Outcome removal(const Simulator& sim, const Configuration& c, int active) {
   return sim.simulate(job);
 }
 
+// The synthetic simulator's events: it turns nothing, but moves objects 10 cm along an axis, and
+// one moved 10 cm down fell (more than events.h's 5 cm); each object dropped out is one more.
+int falls(const Configuration& before, const Outcome& o) {
+  int n = static_cast<int>(o.dropped.size());
+  for (std::size_t i = 0; i < o.child.objects.size(); ++i)
+    for (std::size_t j = 0; j < before.objects.size(); ++j)
+      if (before.objects[j] == o.child.objects[i] && before.poses[j].position.z() - o.child.poses[i].position.z() > 0.05)
+        ++n;
+  return n;
+}
+
 // Every removal order, simulated step by step with no cache and no pruning; finite ones only.
 // With finite drops an order ends when nothing is left: its last step may take the rest out.
 // Given a `depth`, every prefix of that many steps instead (or fewer, where the pile is empty
@@ -42,7 +53,8 @@ Outcome removal(const Simulator& sim, const Configuration& c, int active) {
 // `rest_bound(k)` for the k objects it leaves: what a lookahead ranks.
 void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, double cost, std::vector<int> order,
                std::vector<Ranked>& out, const SamplingSettings& sampling = {}, DropPolicy drops = DropPolicy::infinite,
-               int depth = std::numeric_limits<int>::max(), const std::function<double(std::size_t)>& rest_bound = {}) {
+               int depth = std::numeric_limits<int>::max(), const std::function<double(std::size_t)>& rest_bound = {},
+               double event_cost = 0) {
   if (c.objects.size() <= 1) {
     if (!c.objects.empty()) order.push_back(c.objects[0]);
     out.push_back({cost, order});
@@ -63,7 +75,9 @@ void enumerate(const Simulator& sim, CostKind kind, const Configuration& c, doub
     if (has_infinite_cost(o.status)) continue;
     std::vector<int> next = order;
     next.push_back(active);
-    enumerate(sim, kind, o.child, cost + o.cost(kind), next, out, sampling, drops, depth, rest_bound);
+    const double events = o.status == OutcomeStatus::ok ? falls(c, o) : 0;
+    enumerate(sim, kind, o.child, cost + (o.cost(kind) + event_cost * events), next, out, sampling, drops, depth,
+              rest_bound, event_cost);
   }
 }
 
@@ -222,6 +236,48 @@ TEST(Planner, WithFiniteDropsBothModesFindTheExhaustiveTopThree) {
   // The instances exercise what they test: orders with falls rank, some ending in one.
   EXPECT_GT(plans_with_drops, 200);
   EXPECT_GT(emptied_by_a_drop, 20);
+}
+
+// An event cost prices each object a step drops or lets fall (PlannerSettings::event_cost) on top
+// of its displacement cost; it only adds, so the bound still never cuts an order of the top K,
+// whether drops are finite or infinite, with or without the cache, on one or two simulators.
+TEST(Planner, WithAnEventCostBothModesFindTheExhaustiveTopThree) {
+  int reordered = 0, priced = 0;
+  for (int instance = 0; instance < 120; ++instance) {
+    const int n = 3 + instance % 4;
+    const CostKind kind = instance % 3 == 2 ? CostKind::path_length : CostKind::weighted_swept_volume;
+    const DropPolicy drops = instance % 2 ? DropPolicy::finite : DropPolicy::infinite;
+    const double event_cost = 0.5 + instance % 3;
+    const SyntheticSimulator sim(12000 + instance, 0.3);
+    const Configuration root = synthetic_configuration(n);
+    std::vector<Ranked> expected;
+    enumerate(sim, kind, root, 0, {}, expected, {}, drops, std::numeric_limits<int>::max(), {}, event_cost);
+    std::sort(expected.begin(), expected.end());
+    if (expected.size() > 3) expected.resize(3);
+    const std::vector<Ranked> without = exhaustive_top(sim, kind, root, 1, {}, drops);
+    reordered += !expected.empty() && !without.empty() && expected.front().order != without.front().order;
+    for (SearchMode mode : {SearchMode::paper, SearchMode::best})
+      for (bool use_cache : {false, true}) {
+        PlannerSettings settings;
+        settings.mode = mode;
+        settings.cost = kind;
+        settings.top_k = 3;
+        settings.use_cache = use_cache;
+        settings.drops = drops;
+        settings.event_cost = event_cost;
+        const Plan plan = plan_with(sim, root, settings, 1 + instance % 2);
+        SCOPED_TRACE("instance " + std::to_string(instance) + " mode " + std::string(to_string(mode)) +
+                     (use_cache ? " cache on" : " cache off"));
+        expect_exhaustive_ranking(plan, expected);
+        expect_adds_up(plan.statistics, n);
+        for (const auto& sequence : plan.ranked)
+          for (const auto& step : sequence.steps)
+            priced += step.simulated && step.cost > step.outcome.cost(kind);
+      }
+  }
+  // The instances exercise what they test: steps carry the price, and it changes the best order.
+  EXPECT_GT(priced, 100);
+  EXPECT_GT(reordered, 10);
 }
 
 // --depth d: the search ranks the first d removals, the rest at the admissible bound (k − 1 for
