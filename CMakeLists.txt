@@ -24,6 +24,8 @@ find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(MuJoCo 2.2 REQUIRED)      # cmake/FindMuJoCo.cmake: Debian's config is broken
 find_package(cppzmq REQUIRED)
 find_package(LCM REQUIRED)        # cmake/FindLCM.cmake: Debian ships no config file
+find_package(sdformat12 REQUIRED)  # sda scene import: SDFormat worlds
+find_package(urdfdom REQUIRED)     # sda scene import: URDF
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)  # the farm key

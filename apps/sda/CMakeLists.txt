@@ -12,8 +12,9 @@ add_executable(sda
   replay_command.cc
   scene_command.cc
   scene_export_command.cc
+  scene_import_command.cc
   scene_generate_command.cc
   tree_command.cc
   view_command.cc
 )
-target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::coordinator_policy sda::coordinator_execute sda::worker_engines sda::worker_generator Boost::program_options)
+target_link_libraries(sda PRIVATE sda::options sda::cli sda::coordinator_farm sda::coordinator_report sda::coordinator_policy sda::coordinator_execute sda::worker_engines sda::worker_generator sda::common_scene_import Boost::program_options)

@@ -20,6 +20,8 @@ int scene_generate_command(const std::vector<std::string>& args);
 int scene_settle_command(const std::vector<std::string>& args);
 // sda scene export SCENE --mjcf -o OUT: 0 written, 2 error.
 int scene_export_command(const std::vector<std::string>& args);
+// sda scene import FILE -o OUT: 0 written, 1 the file cannot be mapped, 2 error.
+int scene_import_command(const std::vector<std::string>& args);
 // The request the generate flags (shared with sda benchmark) ask for. Throws UsageError.
 PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
                          const std::string& engine);

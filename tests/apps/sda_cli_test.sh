@@ -162,6 +162,14 @@ expect export-mjcf-names 0 "<body name=\"object1\".*<!-- middle -->" -- cat "$ge
 expect export-needs-format 2 "name the format: --mjcf" -- "$sda" scene export "$root/scenes/examples/three_cartons.yaml" -o "$gen/none.xml"
 expect export-needs-output 2 "expected -o OUT" -- "$sda" scene export "$root/scenes/examples/three_cartons.yaml" --mjcf
 expect export-wrote-nothing 1 "" -- test -e "$gen/none.xml"
+expect import-urdf 0 "container, 3 objects, 2 environment parts, from .*container.urdf" -- "$sda" scene import "$root/tests/data/import/container.urdf" -o "$gen/container.yaml"
+expect import-urdf-checks 0 "^OK$" -- "$sda" scene check "$gen/container.yaml"
+expect import-sdf 0 "shelf_world, 3 objects, 2 environment parts" -- "$sda" scene import "$root/tests/data/import/shelf_world.sdf" -o "$gen/shelf.yaml" --access +y
+expect import-sdf-access 0 "access: \{direction: \[0, 1, 0\]\}" -- cat "$gen/shelf.yaml"
+expect import-unmappable 1 "unmappable.sdf:6: .*gravity 0 0 -1.62" -- "$sda" scene import "$root/tests/data/import/unmappable.sdf" -o "$gen/unmappable.yaml"
+expect import-unmappable-count 1 "^6 problem\\(s\\); nothing written$" -- "$sda" scene import "$root/tests/data/import/unmappable.sdf" -o "$gen/unmappable.yaml"
+expect import-wrote-nothing 1 "" -- test -e "$gen/unmappable.yaml"
+expect import-bad-access 2 "--access must be an axis" -- "$sda" scene import "$root/tests/data/import/container.urdf" -o "$gen/c2.yaml" --access up
 expect plan-policy-greedy 0 "greedy sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy greedy --engine mujoco
 expect plan-policy-top-first 0 "top-first sequence top → middle → bottom" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy top-first --engine mujoco
 expect plan-bad-policy 2 "--policy must be sda, sda-depthN \(N from 1 to 999\), greedy, top-first, front-first or random, not 'lucky'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --policy lucky

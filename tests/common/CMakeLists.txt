@@ -23,3 +23,9 @@ sda_add_test(wire_test
   SOURCES farm/control_plane_test.cc farm/farm_key_test.cc farm/scene_bundle_test.cc farm/wire_test.cc farm/wire_schema_test.cc
   LIBS sda::common_farm
   LABELS common farm fast)
+
+# Scenes from SDFormat worlds and URDF files: libsdformat and urdfdom on tests/data/import.
+sda_add_test(scene_import_test
+  SOURCES scene_import/scene_import_test.cc
+  LIBS sda::common_scene_import
+  LABELS common fast)
