@@ -334,6 +334,8 @@ std::string plan_report_json(const Scene& scene, const PlannerSettings& settings
   const SearchStatistics& s = plan.statistics;
   const json statistics = statistics_json(s);
   json report = {
+      // Which format this is and its version: docs/schemas/plan-report.schema.json holds it.
+      {"report", {{"format", "sdafarm-plan-report"}, {"version", kPlanReportVersion}}},
       {"sdafarm", versions_json()},
       {"command", context.command},
       {"scene",

@@ -39,6 +39,10 @@ struct ReportContext {
 void print_sequence(const Scene& scene, const PlannerSettings& settings, const RankedSequence& seq, const char* title,
                     std::ostream& out);
 void print_plan_summary(const Scene& scene, const PlannerSettings& settings, const Plan& plan, std::ostream& out);
+// The JSON report's format version (its "report" key). Raised when a key is renamed or removed
+// or its meaning changes; docs/schemas/plan-report.schema.json describes this version.
+inline constexpr int kPlanReportVersion = 1;
+
 // The JSON report as text (scene, settings, versions, sequences with every step's four costs
 // and status, statistics, timings).
 std::string plan_report_json(const Scene& scene, const PlannerSettings& settings, const Plan& plan,

@@ -77,17 +77,20 @@ expect plan-both-counts-agree 0 "engines: simbody and mujoco ${both_counts:-no r
 rm -f "$both_out"
 expect plan-both-report-engines 0 '"disagreed": [0-9]+' -- cat "$both"
 expect plan-both-mujoco-settings 0 '"mujoco_timestep_s": 0.001' -- cat "$both"
+expect report-schema-both 0 "valid plan report, version 1" -- "$root/scripts/check-report" "$both"
 rm -f "$both"
 expect plan-bad-engine 2 "--engine must be simbody, mujoco or both, not 'bullet'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --engine bullet
 expect plan-bad-search 2 "--search must be best or paper" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --search greedy
 expect plan-bad-speculation 2 "--speculation must be bound or visit, not 'deep'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --speculation deep
 expect plan-bad-workers 2 "workers must be at least 1" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --workers 0
 expect plan-report-optimal 0 '"status": "optimal"' -- cat "$report"
+expect report-schema-optimal 0 "valid plan report, version 1" -- "$root/scripts/check-report" "$report"
 expect plan-bad-gap 2 "--gap must be in \[0, 1\)" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --gap 2
 expect plan-bad-time-limit 2 "--time-limit must be a number of seconds" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --time-limit -1
 # Stopped searches still write their report, say why, and exit 3.
 expect plan-time-limit 3 "search stopped \(time_limit\)" -- "$sda" plan "$root/scenes/benchmark/container4.yaml" --workers 2 --time-limit 0.001 --report "$report"
 expect plan-time-limit-report 0 '"status": "time_limit"' -- cat "$report"
+expect report-schema-stopped 0 "valid plan report, version 1" -- "$root/scripts/check-report" "$report"
 rm -f "$report"
 "$sda" plan "$root/scenes/benchmark/container6.yaml" --workers 2 --report "$report" > "$report.out" 2>&1 &
 plan=$!
@@ -220,5 +223,14 @@ expect benchmark-interrupted-resumes 0 "\| greedy \| 6 \|" -- "$sda" benchmark -
 expect benchmark-shelf 0 "\| greedy \| 1 \|" -- "$sda" benchmark --kind shelf --piles 1 --objects 3 --policies greedy --out "$gen/shelf-bench"
 expect benchmark-bad-objects 2 "--objects must be N or A-B" -- "$sda" benchmark --objects 6to10 --out "$gen/bench2"
 expect benchmark-bad-policy 2 "--policy must be sda, sda-depthN" -- "$sda" benchmark --policies sda,psychic --out "$gen/bench2"
+# Every plan report written above holds to the schema a client relies on (docs/schemas/): with
+# the optimal, both-engine and stopped ones checked above, a partial plan, finite drops,
+# predicted children on a virtual farm, an event cost.
+for r in "$gen/stuck.json" "$gen/dropped.json" "$gen/predicted.json" "$gen/events.json"; do
+  expect "report-schema-$(basename "$r")" 0 "valid plan report, version 1" -- "$root/scripts/check-report" "$r"
+done
+python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); del r["termination"]; r["ranked"][0]["steps"][0]["status"] = "fine"; json.dump(r, open(sys.argv[2], "w"))' "$gen/events.json" "$gen/broken.json"
+expect report-schema-catches 1 "ranked/0/steps/0/status: 'fine' is not one of" -- "$root/scripts/check-report" "$gen/broken.json"
+expect report-schema-missing-key 1 "'termination' is a required property" -- "$root/scripts/check-report" "$gen/broken.json"
 rm -rf "$gen"
 [ "$failures" -eq 0 ] || exit 1
