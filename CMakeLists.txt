@@ -15,6 +15,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SdaOptions)   # sda_options: warnings, -Werror, sanitizers (linked PRIVATE)
 include(CTest)
 
+# Every library is linked into the Python module as well as the programs.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(assimp REQUIRED)

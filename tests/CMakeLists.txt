@@ -70,3 +70,9 @@ set_tests_properties(docs_paths PROPERTIES LABELS docs)
 # Every source file's tests can be found: a file of its name, or a line of tests/tested-elsewhere.txt.
 add_test(NAME test_files COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-test-files)
 set_tests_properties(test_files PROPERTIES LABELS "docs;fast")
+
+# The Python package, through Debian's pytest, on the package the build laid out in build/python.
+add_test(NAME python COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python PROPERTIES LABELS "apps;python" ENVIRONMENT
+  "LCM_DEFAULT_URL=memq://;PYTHONPATH=${CMAKE_BINARY_DIR}/python;SDA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+

@@ -1,0 +1,147 @@
+"""sdafarm from Python: check a scene, plan the gentlest removal order, predict one removal,
+generate a messy pile.
+
+Each call takes a scene file and the options of the matching command (``sda plan``,
+``sda predict``, ``sda scene generate``) as keyword arguments, named as on the command line
+with ``_`` for ``-``: ``plan("pile.yaml", engine="mujoco", time_limit=4)`` is
+``sda plan pile.yaml --engine mujoco --time-limit 4``. They validate alike and mean the same
+(docs/commands.md). Errors are exceptions: :class:`SceneError` for a scene file that cannot be
+used (each problem with its file and line), ``ValueError`` for a bad option.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Tuple
+
+__all__ = ["SceneError", "Step", "Sequence", "Plan", "Prediction", "check_scene", "plan", "predict", "generate"]
+
+
+class SceneError(Exception):
+    """A scene file that cannot be used. ``problems`` lists (file, line, key, message), line 0
+    where no line applies; ``str()`` is every problem, one per line."""
+
+    def __init__(self, message: str, problems: List[Tuple[str, int, str, str]]):
+        super().__init__(message)
+        self.problems = problems
+
+
+def _raise_scene_error(message: str, problems: list) -> None:  # called by _sdafarm
+    raise SceneError(message, [tuple(p) for p in problems])
+
+
+from . import _sdafarm  # noqa: E402  (after SceneError, which it raises)
+
+
+def _flags(options: Dict[str, Any]) -> List[str]:
+    """Keyword arguments as command-line flags: True is a switch, False and None leave it out."""
+    flags = []
+    for name, value in options.items():
+        flag = "--" + name.replace("_", "-")
+        if value is True:
+            flags.append(flag)
+        elif value is False or value is None:
+            continue
+        else:
+            flags += [flag, str(value)]
+    return flags
+
+
+@dataclass
+class Step:
+    """One removal of a sequence: the object, the planner's cost of the step, how it ended."""
+
+    object: str
+    cost: Optional[float]  # None: infinite
+    simulated: bool
+    status: str = ""  # "" for the last object, taken with nothing left to disturb
+    grasp: str = ""
+    dropped: List[str] = field(default_factory=list)  # objects it made fall out of the workspace
+
+
+@dataclass
+class Sequence:
+    order: List[str]
+    cost: Optional[float]
+    steps: List[Step]
+
+
+@dataclass
+class Plan:
+    """A plan: the ranked sequences (best first), or, when no order avoids an infinite step,
+    ``partial`` (the most that can be taken out) and ``left`` (each remaining object's status
+    and message). ``report`` is the whole JSON report (docs/schemas/plan-report.schema.json)."""
+
+    status: str  # optimal, gap_reached, time_limit, interrupted
+    ranked: List[Sequence]
+    partial: Optional[Sequence]
+    left: List[Tuple[str, str, str]]  # (object, status, message)
+    lower_bound: Optional[float]
+    gap: Optional[float]
+    exit_code: int  # as `sda plan`'s: 0 a plan, 1 none without an infinite step, 3 stopped early
+    report: Dict[str, Any]
+
+    @property
+    def next_removal(self) -> Optional[str]:
+        """The object to take out first, or None when nothing can be."""
+        if self.ranked:
+            return self.ranked[0].order[0]
+        if self.partial and self.partial.order:
+            return self.partial.order[0]
+        return None
+
+
+def _sequence(s: Dict[str, Any]) -> Sequence:
+    steps = [Step(t["object"], t["cost"], t["simulated"], t.get("status", ""), t.get("grasp", ""),
+                  [d["object"] for d in t.get("dropped", [])]) for t in s["steps"]]
+    return Sequence(list(s["order"]), s["cost"], steps)
+
+
+def check_scene(file: str) -> str:
+    """Loads and checks a scene file as ``sda scene check`` does; returns its summary."""
+    return _sdafarm.check_scene(str(file))
+
+
+def plan(scene_file: str, policy: str = "sda", workers: int = 2, **options: Any) -> Plan:
+    """Plans the scene as ``sda plan`` does, with ``workers`` simulator threads. ``options`` are
+    sda plan's planner flags (engine, time_limit, gap, drops, event_cost, depth, samples,
+    pose_noise, virtual_workers, …)."""
+    text, exit_code = _sdafarm.plan(str(scene_file), policy, workers, _flags(options))
+    report = json.loads(text)
+    partial = report["partial"]
+    termination = report["termination"]
+    return Plan(
+        status=termination["status"],
+        ranked=[_sequence(s) for s in report["ranked"]],
+        partial=_sequence(partial) if partial else None,
+        left=[(x["object"], x["status"], x["message"]) for x in partial["left"]] if partial else [],
+        lower_bound=termination["lower_bound"],
+        gap=termination["gap"],
+        exit_code=exit_code,
+        report=report,
+    )
+
+
+@dataclass
+class Prediction:
+    """One removal simulated and judged, as ``sda predict --json`` says it."""
+
+    status: str
+    accepted: bool
+    cost: Optional[float]  # under the scene's cost kind; None: infinite
+    costs: Dict[str, float]
+    message: str
+    document: Dict[str, Any]
+
+
+def predict(scene_file: str, active: str, engine: str = "") -> Prediction:
+    """Simulates removing ``active`` from the settled scene (``sda predict --active``); the
+    engine is the scene's own unless given."""
+    doc = json.loads(_sdafarm.predict(str(scene_file), active, engine))
+    return Prediction(doc["status"], doc["accepted"], doc["value"], doc.get("costs", {}), doc.get("message", ""), doc)
+
+
+def generate(output: str, kind: str = "container", objects: int = 6, seed: int = 0, engine: str = "mujoco") -> str:
+    """Generates a messy pile (``sda scene generate``) and writes it to ``output``; returns its name."""
+    return _sdafarm.generate(str(output), kind, objects, seed, engine)
