@@ -32,6 +32,13 @@ std::string named_from(const std::filesystem::path& file, const std::filesystem:
 
 }  // namespace
 
+Pose placed(const Pose& outer, const Pose& inner) {
+  Pose p;
+  p.position = outer * inner.position;
+  p.orientation = (outer.orientation * inner.orientation).normalized();
+  return p;
+}
+
 std::string short_number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
@@ -155,6 +162,12 @@ ImportedScene SceneAssembly::assemble(const std::string& name, const std::vector
   if (!problems_.empty()) throw SceneError(problems_);
   scene.workspace.min = low - Eigen::Vector3d::Constant(settings_.workspace_margin);
   scene.workspace.max = high + Eigen::Vector3d::Constant(settings_.workspace_margin);
+  // A ground plane is where a fall ends: drop costs count the fall to it (docs/costs.md#drops).
+  for (const EnvironmentPart& part : scene.environment)
+    if (const auto* plane = std::get_if<PlaneShape>(&part.geometry); plane && plane->normal.z() > 0.999)
+      scene.drops.floor = std::max(scene.drops.floor.value_or(plane->offset), plane->offset);
+  if (scene.drops.floor)
+    notes_.push_back("drops fall to the ground plane at z = " + short_number(*scene.drops.floor) + " m");
   if (without_friction_ > 0)
     notes_.push_back(std::to_string(without_friction_) + " collision(s) give no friction coefficient: " +
                      short_number(kDefaultFriction) + " used");

@@ -43,6 +43,9 @@ struct ImportedBody {
   int refused = 0;  // collisions already reported as problems
 };
 
+// `inner`, given in the frame `outer` places, in the world: how both formats' poses compose.
+Pose placed(const Pose& outer, const Pose& inner);
+
 // "0.6", "-1.62": numbers in messages as a reader writes them.
 std::string short_number(double value);
 

@@ -12,6 +12,8 @@
 namespace sda {
 namespace {
 
+// Poses are composed with placed(), not ignition's Pose3d product, which is in Gazebo's reversed
+// order: an easy mistake to read past.
 Pose pose_of(const ignition::math::Pose3d& p) {
   Pose out;
   out.position = {p.Pos().X(), p.Pos().Y(), p.Pos().Z()};
@@ -19,14 +21,6 @@ Pose pose_of(const ignition::math::Pose3d& p) {
   return out;
 }
 
-// `inner` given in the frame `outer` places, in the world. Composed here: ignition's Pose3d
-// product is in Gazebo's reversed order, an easy mistake to read past.
-Pose placed(const Pose& outer, const Pose& inner) {
-  Pose p;
-  p.position = outer * inner.position;
-  p.orientation = (outer.orientation * inner.orientation).normalized();
-  return p;
-}
 
 // A console line without its ANSI colour codes.
 std::string without_colours(const std::string& line) {

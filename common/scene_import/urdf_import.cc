@@ -18,13 +18,6 @@ Pose pose_of(const urdf::Pose& p) {
   return out;
 }
 
-Pose placed(const Pose& outer, const Pose& inner) {
-  Pose p;
-  p.position = outer * inner.position;
-  p.orientation = (outer.orientation * inner.orientation).normalized();
-  return p;
-}
-
 // urdfdom reports what is wrong with a file through console_bridge's log: collect it, so that
 // the error names the problem and nothing is printed behind the user's back.
 class CollectedLog : public console_bridge::OutputHandler {

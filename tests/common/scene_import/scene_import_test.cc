@@ -59,6 +59,8 @@ TEST(SceneImport, AnSdfWorldMapsStaticModelsToTheEnvironmentAndFreeModelsToObjec
   const auto& ground = std::get<PlaneShape>(part(scene, "ground").geometry);
   EXPECT_LT((ground.normal - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
   EXPECT_NEAR(ground.offset, 0, 1e-12);
+  ASSERT_TRUE(scene.drops.floor);  // a fall off the board ends on the ground
+  EXPECT_NEAR(*scene.drops.floor, 0, 1e-12);
   // The board: the static rack at x = 1 plus its nested model 0.49 up; its own μ.
   const EnvironmentPart& board = part(scene, "rack::board");
   EXPECT_LT((board.pose.position - Eigen::Vector3d(1, 0, 0.49)).norm(), 1e-12);
@@ -74,7 +76,7 @@ TEST(SceneImport, AnSdfWorldMapsStaticModelsToTheEnvironmentAndFreeModelsToObjec
   EXPECT_DOUBLE_EQ(cylinder.length, 0.12);
   // No <mu>: libsdformat's default of 1 is not the file's word; the scene's default, noted.
   EXPECT_DOUBLE_EQ(object(scene, "carton").friction, kDefaultFriction);
-  EXPECT_THAT(imported.notes.front(), HasSubstr("3 collision(s) give no friction coefficient: 0.6 used"));
+  EXPECT_THAT(imported.notes, ::testing::Contains(HasSubstr("3 collision(s) give no friction coefficient: 0.6 used")));
   // The product's mesh by relative URI; its centroid 0.075 m from the file's corner origin.
   const SceneObject& product = object(scene, "product");
   EXPECT_LT((product.pose.position - Eigen::Vector3d(0.9, -0.425, 0.575)).norm(), 1e-6);
