@@ -12,6 +12,8 @@
 #include "apps/cli/engine_flag.h"
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
+#include "common/scene/scene_checks.h"
+#include "common/scene/scene_error.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/scene_writer.h"
 #include "common/search/perceived_configuration.h"
@@ -73,12 +75,25 @@ int generate(const GenerateFlags& f) {
       request, [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); });
   std::fprintf(stderr, "\n");
   const std::string yaml = scene_yaml(pile.scene);
-  parse_scene(yaml, f.output, ".");  // what is written must load: a SceneError names the problem
+  // How far the settled contacts sank: a scene may start 2 mm deep at most (scene_checks.h).
+  const DeepestOverlap deepest = deepest_overlap(pile.scene);
+  const std::string deepest_text =
+      deepest.depth > 0 ? "deepest overlap " + std::to_string(1000 * deepest.depth).substr(0, 5) + " mm: '" +
+                              deepest.object + "' into " + deepest.other
+                        : "no two shapes overlap";
+  try {
+    parse_scene(yaml, f.output, ".");  // what is written must load: a SceneError names the problem
+  } catch (const SceneError&) {
+    std::cerr << "the pile settled in " << to_string(request.engine) << " does not load, nothing written ("
+              << deepest_text << "):\n";
+    throw;
+  }
   write_text_file(f.output, yaml);
   std::printf("%s: %s, %zu objects, %d leaning, %d tipped, %d stacked, %d drops redrawn, %.1f s\n", f.output.c_str(),
               pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped,
               pile.shape.stacked, pile.shape.redrawn,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::printf("  %s\n", deepest_text.c_str());
   return kExitOk;
 }
 

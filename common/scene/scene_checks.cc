@@ -43,6 +43,7 @@ class Checker {
     }
     return std::move(problems_);
   }
+  const DeepestOverlap& deepest() const { return deepest_; }
 
  private:
   void report(std::size_t i, const std::string& message) {
@@ -60,6 +61,7 @@ class Checker {
   }
 
   void overlap(std::size_t i, double depth, const std::string& other) {
+    if (depth > deepest_.depth) deepest_ = {depth, scene_.objects[i].name, other};
     if (depth > kStartOverlapTolerance)
       report(i,
              "overlaps " + other + " by " + mm(depth) + " at the start (tolerance " + mm(kStartOverlapTolerance) + ")");
@@ -85,6 +87,7 @@ class Checker {
   EnvironmentOverlap environment_;
   std::vector<ConvexPolytope> hulls_;
   std::vector<SceneProblem> problems_;
+  DeepestOverlap deepest_;
 };
 
 }  // namespace
@@ -95,6 +98,13 @@ std::vector<Eigen::Vector3d> world_hull_points(const SceneObject& object) {
 
 std::vector<SceneProblem> geometric_problems(const Scene& scene, const std::vector<int>& object_lines) {
   return Checker(scene, object_lines).run();
+}
+
+DeepestOverlap deepest_overlap(const Scene& scene) {
+  const std::vector<int> no_lines;  // the checker keeps a reference
+  Checker checker(scene, no_lines);
+  checker.run();
+  return checker.deepest();
 }
 
 }  // namespace sda

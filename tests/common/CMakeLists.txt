@@ -6,6 +6,7 @@ sda_add_test(common_test
     geometry/pose_test.cc
     scene/drop_cost_test.cc
     scene/mass_properties_test.cc
+    scene/scene_checks_test.cc
     scene/scene_writer_test.cc
     scene/scene_limits_test.cc
     scene/scene_loader_test.cc
