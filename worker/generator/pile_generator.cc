@@ -165,7 +165,7 @@ GeneratedPile generate_pile(const PileRequest& request, const std::function<void
   SeededRandom random(mix_seed(r.seed, static_cast<std::uint64_t>(r.kind) * 1000 + r.objects));
 
   // A drop may bounce far and take long to calm down; only the final pile must rest as usual.
-  SimulationSettings drop;
+  SimulationSettings drop = r.settings;
   drop.unstable_distance = 100;
   drop.max_settle_time = 6;
   for (int i = 0; i < r.objects; ++i) {
@@ -197,7 +197,7 @@ GeneratedPile generate_pile(const PileRequest& request, const std::function<void
     if (placed) placed(i + 1);
   }
   // The pile as written must rest under the usual settings, as every scene a plan starts from.
-  const auto simulator = make_simulator(r.engine, scene);
+  const auto simulator = make_simulator(r.engine, scene, r.settings);
   const Outcome final_settle = simulator->settle(perceived_configuration(scene));
   if (final_settle.status != OutcomeStatus::ok)
     throw std::runtime_error("the generated pile does not rest: " + final_settle.message);

@@ -11,6 +11,7 @@
 
 #include "common/scene/scene.h"
 #include "common/search/engine_kind.h"
+#include "worker/simulation/simulation_settings.h"
 #include "worker/generator/products.h"
 
 namespace sda {
@@ -25,6 +26,8 @@ struct PileRequest {
   std::vector<Product> mix;  // each object's kind is drawn uniformly from it; empty: the kind's own
   std::uint64_t seed = 0;
   EngineKind engine = EngineKind::mujoco;  // the simulator that settles every drop
+  // Its settings (Simbody's point contact, say); each drop loosens only its settling limits.
+  SimulationSettings settings;
 };
 
 // How messy a pile came out.
