@@ -28,22 +28,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-// "NAME=VALUE" applied to `settings`; throws std::invalid_argument naming what is wrong.
-void apply(sda::SimulationSettings& settings, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos) throw std::invalid_argument("--set " + assignment + ": expected NAME=VALUE");
-  std::size_t used = 0;
-  const std::string value = assignment.substr(eq + 1);
-  double number = 0;
-  try {
-    number = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size())
-    throw std::invalid_argument("--set " + assignment + ": '" + value + "' is not a number");
-  sda::set_setting(settings, assignment.substr(0, eq), number);
-}
 
 // Wall time [s] of one removal, the median of `repeat`, with its status and steps.
 struct Timed {
@@ -119,7 +103,7 @@ int main(int argc, char** argv) {
     if (!engine) throw std::invalid_argument("--engine " + engine_name + ": expected simbody or mujoco");
     if (repeat < 1 || repeat > 100) throw std::invalid_argument("--repeat must be 1 to 100");
     sda::SimulationSettings settings;
-    for (const auto& s : sets) apply(settings, s);
+    for (const auto& s : sets) sda::apply_setting(settings, s);
 
     std::string line = "| " + engine_name + " | " + (sets.empty() ? std::string("defaults") : "");
     for (std::size_t i = 0; i < sets.size(); ++i) line += (i ? ", " : "") + sets[i];

@@ -65,11 +65,17 @@ struct GenerateFlags {
   std::string kind = "container", mix, output, engine = "mujoco";
   int objects = 8;
   std::uint64_t seed = 0;
+  std::vector<std::string> set;  // --set NAME=VALUE: simulation settings
 };
 
 int generate(const GenerateFlags& f) {
   if (f.output.empty()) throw UsageError("expected -o FILE");
-  const PileRequest request = pile_request(f.kind, f.objects, f.mix, f.seed, f.engine);
+  PileRequest request = pile_request(f.kind, f.objects, f.mix, f.seed, f.engine);
+  for (const std::string& assignment : f.set) try {
+      apply_setting(request.settings, assignment);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
   const auto start = std::chrono::steady_clock::now();
   const GeneratedPile pile = generate_pile(
       request, [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); });
@@ -140,8 +146,11 @@ int scene_generate_command(const std::vector<std::string>& args) {
         "objects", po::value(&f->objects)->default_value(f->objects), "how many objects, 1..40")(
         "mix", po::value(&f->mix), "kinds drawn from, e.g. cartons,cans,boxes (default: cartons; shelf: cans,boxes)")(
         "seed", po::value(&f->seed)->default_value(0), "the same seed gives the same file")(
-        "engine", po::value(&f->engine)->default_value(f->engine), kEngineHelp)("output,o", po::value(&f->output),
-                                                                                "the scene file to write");
+        "engine", po::value(&f->engine)->default_value(f->engine), kEngineHelp)(
+        "set", po::value(&f->set)->composing(),
+        "NAME=VALUE, repeatable: a simulation setting by its report name, e.g. point_contact=1 for Simbody's "
+        "point contact (docs/physics-validation.md#mending-simbodys-contact)")(
+        "output,o", po::value(&f->output), "the scene file to write");
   };
   command.run = [f](const CommandLine&) { return generate(*f); };
   return run_command(command, args);

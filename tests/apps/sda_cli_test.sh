@@ -119,6 +119,10 @@ expect generate-loads 0 "^OK$" -- "$sda" scene check "$gen/a.yaml"
 # so: a newcomer's sequence, as typed. Seed 11's pile, at rest in MuJoCo, was measured still
 # moving after 3 s in Simbody: asked for Simbody, the message names both engines.
 expect generate-says-engine 0 "^settled_with: mujoco$" -- cat "$gen/a.yaml"
+expect generate-deepest-overlap 0 "^  deepest overlap 0\.[0-9]+ mm: '" -- "$sda" scene generate --objects 4 --seed 3 -o "$gen/a2.yaml"
+# Simbody's point contact settles a pile without edges sinking into each other (docs/benchmark.md).
+expect generate-simbody-points 0 "^  deepest overlap [01]\.[0-9]+ mm" -- "$sda" scene generate --objects 4 --seed 3 --engine simbody --set point_contact=1 -o "$gen/p.yaml"
+expect generate-bad-set 2 "--set point_contct=1: no simulation setting is named 'point_contct'" -- "$sda" scene generate --objects 4 --set point_contct=1 -o "$gen/x.yaml"
 "$sda" scene generate --kind container --objects 6 --seed 11 -o "$gen/g.yaml" >/dev/null 2>&1
 expect newcomer-execute 0 "^engine: mujoco, the one .*g.yaml was settled with" -- "$sda" execute "$gen/g.yaml" --policy top-first
 expect newcomer-plan-other-engine 2 "g.yaml was settled with mujoco and does not come to rest in simbody: .*--engine mujoco" -- "$sda" plan "$gen/g.yaml" --engine simbody

@@ -102,4 +102,24 @@ void set_setting(SimulationSettings& s, const std::string& name, double value) {
   throw std::invalid_argument("no simulation setting is named '" + name + "'");
 }
 
+void apply_setting(SimulationSettings& settings, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument("--set " + assignment + ": expected NAME=VALUE");
+  std::size_t used = 0;
+  const std::string value = assignment.substr(eq + 1);
+  double number = 0;
+  try {
+    number = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size())
+    throw std::invalid_argument("--set " + assignment + ": '" + value + "' is not a number");
+  try {
+    set_setting(settings, assignment.substr(0, eq), number);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("--set " + assignment + ": " + e.what());
+  }
+}
+
 }  // namespace sda

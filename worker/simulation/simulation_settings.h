@@ -95,5 +95,8 @@ std::vector<std::pair<std::string, double>> settings_table(const SimulationSetti
 // benchmarks that measure other settings; throws std::invalid_argument naming an unknown name
 // or a value its type cannot hold.
 void set_setting(SimulationSettings& settings, const std::string& name, double value);
+// "NAME=VALUE" (a command line's --set) through set_setting(); throws std::invalid_argument
+// naming what is wrong, "--set …" first.
+void apply_setting(SimulationSettings& settings, const std::string& assignment);
 
 }  // namespace sda
