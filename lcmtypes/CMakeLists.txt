@@ -8,6 +8,8 @@ sda_add_lcmtypes(sda_lcmtypes PACKAGE sda TYPES
   heartbeat_t
   job_t
   outcome_t
+  plan_reply_t
+  plan_request_t
   plan_summary_t
   pose_t
   progress_t
@@ -25,7 +27,7 @@ if(Java_FOUND AND SDA_LCM_JAR)
   set(java_dir ${CMAKE_CURRENT_BINARY_DIR}/java)
   set(lcm_sources)
   set(java_sources)
-  foreach(type bound_t cache_entry_t configuration_t costs_t heartbeat_t job_t outcome_t plan_summary_t pose_t
+  foreach(type bound_t cache_entry_t configuration_t costs_t heartbeat_t job_t outcome_t plan_reply_t plan_request_t plan_summary_t pose_t
                progress_t scene_blob_t scene_file_t work_request_t)
     list(APPEND lcm_sources ${CMAKE_CURRENT_SOURCE_DIR}/${type}.lcm)
     list(APPEND java_sources ${java_dir}/src/sda/${type}.java)

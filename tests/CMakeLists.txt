@@ -55,6 +55,8 @@ add_test(NAME farm_hardening COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/farm_harde
 set_tests_properties(farm_hardening PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400)
 add_test(NAME spy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/spy_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(spy PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME service COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/service_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(service PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME netns_hosts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/netns_hosts_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns_hosts PROPERTIES LABELS "cluster;apps" SKIP_RETURN_CODE 77 TIMEOUT 400
                      ENVIRONMENT "SDA_BUILD_DIR=${PROJECT_BINARY_DIR}")

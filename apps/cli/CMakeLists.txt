@@ -16,3 +16,8 @@ add_library(sda_cli plan_piles.cc plan_run.cc planner_flags.cc simulator_farm.cc
 add_library(sda::cli ALIAS sda_cli)
 target_link_libraries(sda_cli PUBLIC sda::cli_command sda::cli_loopback sda::coordinator_report sda::worker_engines Boost::program_options
                       PRIVATE sda::options)
+
+# The planning service (sda serve) and its client (sda request, sda execute --service, Python).
+add_library(sda_cli_service plan_service.cc service_client.cc)
+add_library(sda::cli_service ALIAS sda_cli_service)
+target_link_libraries(sda_cli_service PUBLIC sda::cli sda::common_farm sda::coordinator_policy PRIVATE sda::options nlohmann_json::nlohmann_json)

@@ -21,8 +21,11 @@ namespace sda::cli {
 
 PlanRun::PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm,
                  const PlannerFlags& flags)
-    : file(scene_file),
-      scene(load_scene(scene_file)),
+    : PlanRun(load_scene(scene_file), vm, flags) {}
+
+PlanRun::PlanRun(Scene loaded, const boost::program_options::variables_map& vm, const PlannerFlags& flags)
+    : file(loaded.source),
+      scene(std::move(loaded)),
       settings(planner_settings(scene, vm, flags)),
       stack(scene, cli::engine_choice(flags, scene), settings.threshold),
       piles(flags.independent_piles),

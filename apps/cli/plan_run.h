@@ -23,6 +23,8 @@ class PlanRun {
  public:
   // Throws SceneError for a bad scene file and UsageError for a bad flag.
   PlanRun(const std::string& scene_file, const boost::program_options::variables_map& vm, const PlannerFlags& flags);
+  // A scene already loaded (sda serve's, from a bundle); `file` is its source.
+  PlanRun(Scene loaded, const boost::program_options::variables_map& vm, const PlannerFlags& flags);
   PlanRun(const PlanRun&) = delete;
   PlanRun& operator=(const PlanRun&) = delete;
 

@@ -117,6 +117,19 @@ void set_termination(const PlannerFlags& flags, PlannerSettings& s) {
 
 }  // namespace
 
+po::variables_map parse_planner_flags(const std::vector<std::string>& flags, PlannerFlags& planner) {
+  po::options_description options;
+  add_planner_flags(options, planner);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(flags).options(options).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  return vm;
+}
+
 PlannerSettings planner_settings(const Scene& scene, const po::variables_map& vm, const PlannerFlags& flags) {
   const std::optional<SearchMode> mode = parse_search_mode(flags.search);
   if (!mode) throw UsageError("--search must be best or paper, not '" + flags.search + "'");

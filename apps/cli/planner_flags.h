@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "apps/cli/engine_flag.h"
 #include "apps/cli/usage_error.h"
@@ -54,6 +55,10 @@ void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command);
 // `independent_piles`: offer --piles (sda benchmark has a --piles of its own).
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,
                        bool independent_piles = true);
+
+// `flags` (as a command line would hold them: {"--time-limit", "4"}) parsed as `sda plan` parses
+// its planner flags, into `planner`. Throws UsageError.
+boost::program_options::variables_map parse_planner_flags(const std::vector<std::string>& flags, PlannerFlags& planner);
 
 // --engine as an engine choice, or without it the engine the scene was settled with, else
 // simbody. Throws UsageError.

@@ -7,7 +7,7 @@ endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 REQUIRED CONFIG)
 pybind11_add_module(_sdafarm bindings.cc)
-target_link_libraries(_sdafarm PRIVATE sda::cli sda::coordinator_policy sda::worker_generator sda::options)
+target_link_libraries(_sdafarm PRIVATE sda::cli sda::cli_service sda::coordinator_policy sda::worker_generator sda::options)
 # GCC 12 sees "potential null dereferences" inside libstdc++ as pybind11 instantiates it.
 # (On the source, so that it comes after sda::options' -Wnull-dereference.)
 set_source_files_properties(bindings.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

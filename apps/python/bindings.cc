@@ -6,14 +6,20 @@
 #include <pybind11/stl.h>
 
 #include <boost/program_options.hpp>
+#include <array>
 #include <chrono>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "apps/cli/engine_flag.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/policy_flag.h"
+#include "apps/cli/service_client.h"
 #include "apps/cli/usage_error.h"
+#include "common/farm/farm_key.h"
+#include "common/farm/scene_bundle.h"
 #include "common/scene/scene_error.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/scene_summary.h"
@@ -31,26 +37,12 @@ namespace po = boost::program_options;
 namespace sda {
 namespace {
 
-// The planner's flags, parsed as `sda plan` parses them.
-po::variables_map parse_planner_flags(const std::vector<std::string>& flags, cli::PlannerFlags& planner) {
-  po::options_description options;
-  cli::add_planner_flags(options, planner);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(flags).options(options).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw cli::UsageError(e.what());
-  }
-  return vm;
-}
-
 // (report JSON, exit code as `sda plan`'s). `policy` as `sda plan --policy`.
 std::pair<std::string, int> plan(const std::string& scene_file, const std::string& policy, int workers,
                                  const std::vector<std::string>& flags) {
   if (workers < 1 || workers > 1024) throw cli::UsageError("workers must be in 1..1024");
   cli::PlannerFlags planner;
-  const po::variables_map vm = parse_planner_flags(flags, planner);
+  const po::variables_map vm = cli::parse_planner_flags(flags, planner);
   const py::gil_scoped_release unlocked;  // a plan takes seconds to hours: let Python threads run
   cli::PlanRun run(scene_file, vm, planner);
   const Outcome settled = run.settle_root();
@@ -118,6 +110,41 @@ std::string generate(const std::string& output, const std::string& kind, int obj
   return pile.scene.name;
 }
 
+// A client of a running `sda serve` (apps/cli/service_client.h): each ask() a reply as JSON.
+class ServiceConnection {
+ public:
+  ServiceConnection(const std::string& lcm_url, const std::string& farm_id, const std::string& farm_key)
+      : client_(lcm_url, farm_key.empty() ? std::nullopt : std::optional<FarmKey>(read_farm_key_file(farm_key)),
+                farm_id) {}
+  // `perceived`: (name, position, quaternion w x y z) of each object there; empty: the file's poses.
+  std::string ask(const std::string& scene_file,
+                  const std::vector<std::tuple<std::string, std::array<double, 3>, std::array<double, 4>>>& perceived,
+                  bool settle, const std::string& policy, double time_limit, double gap, const std::string& engine,
+                  double timeout) {
+    if (!(timeout > 0)) throw cli::UsageError("timeout must be > 0 seconds");
+    if (!(time_limit >= 0)) throw cli::UsageError("time_limit must be ≥ 0 seconds");
+    const Scene scene = load_scene(scene_file);
+    const SceneBundle bundle = bundle_scene(scene_file, scene);
+    PlanRequest request;
+    for (const auto& [name, p, q] : perceived) {
+      Pose pose;
+      pose.position = {p[0], p[1], p[2]};
+      pose.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      request.perceived.emplace_back(name, pose);
+    }
+    request.settle = settle;
+    request.policy = policy;
+    request.time_limit = time_limit;
+    request.gap = gap;
+    request.engine = engine;
+    const py::gil_scoped_release unlocked;
+    return cli::reply_json(client_.ask(request, bundle, time_limit + timeout));
+  }
+
+ private:
+  cli::ServiceClient client_;
+};
+
 }  // namespace
 }  // namespace sda
 
@@ -132,6 +159,8 @@ PYBIND11_MODULE(_sdafarm, m) {
       py::module_::import("sdafarm").attr("_raise_scene_error")(e.what(), problems);
     } catch (const sda::cli::UsageError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const std::runtime_error& e) {  // no reply in time, a bus that cannot be opened
+      PyErr_SetString(PyExc_RuntimeError, e.what());
     }
   });
   m.def(
@@ -142,6 +171,11 @@ PYBIND11_MODULE(_sdafarm, m) {
         return summary.str();
       },
       py::arg("file"));
+  py::class_<sda::ServiceConnection>(m, "ServiceConnection")
+      .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("lcm_url"),
+           py::arg("farm_id"), py::arg("farm_key"))
+      .def("ask", &sda::ServiceConnection::ask, py::arg("scene_file"), py::arg("perceived"), py::arg("settle"),
+           py::arg("policy"), py::arg("time_limit"), py::arg("gap"), py::arg("engine"), py::arg("timeout"));
   m.def("plan", &sda::plan, py::arg("scene_file"), py::arg("policy"), py::arg("workers"), py::arg("flags"));
   m.def("predict", &sda::predict, py::arg("scene_file"), py::arg("active"), py::arg("engine"));
   m.def("generate", &sda::generate, py::arg("output"), py::arg("kind"), py::arg("objects"), py::arg("seed"),

@@ -49,6 +49,10 @@ int benchmark_command(const std::vector<std::string>& args);
 // The closed-loop settings the execute flags (shared with sda benchmark) ask for. Throws UsageError.
 ExecutionSettings execution_settings(const PlanRun& run, const std::string& noise, const std::string& replan,
                                      std::uint64_t seed);
+// sda serve: 0 stopped, 2 error.
+int serve_command(const std::vector<std::string>& args);
+// sda request SCENE: 0 planned, 1 nothing removable, 2 error.
+int request_command(const std::vector<std::string>& args);
 // sda experiment SCENE...: 0 done, 2 error.
 int experiment_command(const std::vector<std::string>& args);
 

@@ -5,12 +5,16 @@
 #include <memory>
 
 #include "apps/cli/command.h"
+#include "apps/cli/farm_key_flag.h"
+#include "apps/cli/lcm_url.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/policy_flag.h"
+#include "apps/cli/service_client.h"
 #include "apps/cli/simulator_farm.h"
 #include "apps/cli/workers_flag.h"
 #include "apps/sda/commands.h"
+#include "common/farm/scene_bundle.h"
 #include "common/search/pose_sampling.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
@@ -43,7 +47,28 @@ struct ExecuteFlags {
   std::string policy = "sda", noise = "0.003,1", replan = "always", report;
   bool no_reuse = false;
   PlannerFlags planner;
+  // --service: the policy is a running sda serve's, asked over the bus.
+  bool service = false;
+  std::string url, farm_id = "sda";
+  std::optional<std::string> key_file;
+  double service_timeout = 60;
 };
+
+// The policy: the embedded one, or with --service the service's (`client` then made here).
+std::unique_ptr<Policy> chosen_policy(const ExecuteFlags& f, const PlanRun& run, const PolicyChoice& choice,
+                                      const PolicyContext& context, const CommandLine& line,
+                                      std::unique_ptr<ServiceClient>& client) {
+  if (!f.service) return make_policy(choice.kind, context);
+  if (!(f.service_timeout > 0)) throw UsageError("--service-timeout must be > 0 seconds");
+  client = std::make_unique<ServiceClient>(lcm_url(f.url), farm_key_from(f.key_file), f.farm_id);
+  ServiceAsk ask;
+  ask.policy = f.policy;
+  ask.time_limit = f.planner.time_limit;
+  ask.gap = line.vm["gap"].defaulted() ? -1 : f.planner.gap;
+  ask.engine = run.engine_name();
+  ask.timeout = f.service_timeout;
+  return service_policy(*client, run.scene, bundle_scene(run.file, run.scene), ask, choice.kind);
+}
 
 void write_execution_report(const PlanRun& run, const Execution& done, const ExecuteFlags& f, const CommandLine& line) {
   std::vector<std::pair<std::string, std::string>> recorded = {
@@ -56,7 +81,8 @@ void write_execution_report(const PlanRun& run, const Execution& done, const Exe
       {"reuse", f.no_reuse ? "no" : "yes"},
       {"time_limit_s", std::to_string(f.planner.time_limit)},
       {"virtual_workers", std::to_string(f.planner.virtual_workers)},
-      {"event_cost", std::to_string(f.planner.event_cost)}};
+      {"event_cost", std::to_string(f.planner.event_cost)},
+      {"service", f.service ? "yes" : "no"}};
   for (const auto& [name, value] : run.settings_table())
     recorded.emplace_back("simulation." + name, std::to_string(value));
   write_text_file(f.report, execution_json(run.scene, done, recorded) + "\n");
@@ -73,9 +99,11 @@ int run_execute(const ExecuteFlags& f, const CommandLine& line) {
   PlannerSettings planner_settings = with_policy_depth(run.settings, choice);
   const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(run.stack, f.workers, f.planner, planner_settings);
   PolicyContext context{&run.scene, dispatcher.get(), planner_settings, f.planner.seed, !f.no_reuse};
-  const auto chosen = make_policy(choice.kind, context);
+  std::unique_ptr<ServiceClient> client;
+  const auto chosen = chosen_policy(f, run, choice, context, line, client);
   std::cerr << "executing " << run.scene.name << ": " << run.scene.objects.size() << " objects, policy " << f.policy
-            << ", perception noise " << f.noise << ", replan " << f.replan << ", " << run.engine_name() << "\n";
+            << (f.service ? " of the service on " + lcm_url(f.url) : std::string()) << ", perception noise "
+            << f.noise << ", replan " << f.replan << ", " << run.engine_name() << "\n";
   int step = 0;
   const Execution done =
       execute(run.scene, settled.child, run.stack.reference(), *chosen, settings, [&](const ExecutedStep& s) {
@@ -105,7 +133,15 @@ int execute_command(const std::vector<std::string>& args) {
         "no-reuse", po::bool_switch(&f->no_reuse),
         "sda: do not preload earlier decisions' outcomes into each new search");
     add_workers_flag(o, f->workers, "simulator threads for the policy (default: the cores)");
-    o.add_options()("report", po::value(&f->report), "write the run as JSON to this file");
+    o.add_options()("report", po::value(&f->report), "write the run as JSON to this file")(
+        "service", po::bool_switch(&f->service),
+        "decide by asking a running sda serve (--policy, --time-limit, --gap and the engine go with each "
+        "perception; its own planner flags hold the rest)")(
+        "lcm-url", po::value(&f->url), "with --service: the bus (default: $LCM_DEFAULT_URL, else udpm multicast)")(
+        "farm-id", po::value(&f->farm_id)->default_value(f->farm_id), "with --service: the service's farm")(
+        "farm-key", farm_key_value(f->key_file), "with --service: seal requests with this key")(
+        "service-timeout", po::value(&f->service_timeout)->default_value(f->service_timeout),
+        "[s] with --service: wait this long for each reply, beyond the time limit");
     add_planner_flags(o, f->planner);
   };
   command.run = [f](const CommandLine& line) { return run_execute(*f, line); };

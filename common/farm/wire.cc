@@ -9,7 +9,6 @@
 #include <optional>
 
 namespace sda {
-namespace {
 
 pose_t to_wire(const Pose& p) {
   pose_t w;
@@ -21,8 +20,6 @@ pose_t to_wire(const Pose& p) {
   return w;
 }
 
-// The pose, or nullopt when it is not finite or not a rotation (the caller names it: no message
-// is built for the many poses that decode).
 std::optional<Pose> from_wire(const pose_t& w) {
   Pose p;
   p.position = {w.position[0], w.position[1], w.position[2]};
@@ -33,8 +30,6 @@ std::optional<Pose> from_wire(const pose_t& w) {
   p.orientation = std::abs(q.squaredNorm() - 1) <= 1e-12 ? q : q.normalized();
   return p;
 }
-
-}  // namespace
 
 configuration_t to_wire(const Configuration& c) {
   configuration_t m;

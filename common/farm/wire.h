@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ class WireError : public std::runtime_error {
 
 std::int64_t now_utime();
 
+pose_t to_wire(const Pose& pose);
+// The pose, or nullopt when it is not finite or not a rotation (the caller names it: no message
+// is built for the many poses that decode).
+std::optional<Pose> from_wire(const pose_t& pose);
 configuration_t to_wire(const Configuration& configuration);
 // `what` names the message in errors.
 Configuration from_wire(const configuration_t& message, const char* what);

@@ -65,6 +65,21 @@ const Layout scene_blob{"scene_blob_t",
 const Layout work_request{"work_request_t",
                           {i64("utime"), str("farm_id"), str("worker_id"), i64("seq"), i32("threads"),
                            i32("free_slots"), str("scene_hash"), str("engine"), i32("num_jobs"), array(i64("jobs"), "num_jobs")}};
+const Layout plan_request{"plan_request_t",
+                          {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("client_id"),
+                           str("scene_hash"), str("scene_name"), str("scene_yaml"), i32("num_files"),
+                           array(sub("files", scene_file), "num_files"), i32("num_poses"),
+                           array(str("object_names"), "num_poses"), array(sub("poses", pose), "num_poses"),
+                           i8("settle"), str("policy"), f64("time_limit"), f64("gap"), str("engine")}};
+const Layout plan_reply{"plan_reply_t",
+                        {i64("utime"), str("farm_id"), str("plan_id"), i64("seq"), str("client_id"), str("status"),
+                         str("error"), str("scene_hash"), str("engine"), str("policy"), i32("num_choices"),
+                         array(str("choices"), "num_choices"), array(f64("choice_costs"), "num_choices"),
+                         array(str("choice_grasps"), "num_choices"), i32("num_steps"), array(str("order"), "num_steps"),
+                         array(f64("step_costs"), "num_steps"), str("plan_status"), f64("lower_bound"), f64("gap"),
+                         i32("num_left"), array(str("left_objects"), "num_left"),
+                         array(str("left_statuses"), "num_left"), array(str("left_messages"), "num_left"),
+                         i64("simulations"), i64("reused"), f64("planning_time")}};
 // clang-format on
 
 // The fewest bytes one element of a kind can take: what a count is checked against.
@@ -177,6 +192,8 @@ const Layout* layout(const std::string& type) {
                                                         {heartbeat.name, &heartbeat},
                                                         {job.name, &job},
                                                         {outcome.name, &outcome},
+                                                        {plan_reply.name, &plan_reply},
+                                                        {plan_request.name, &plan_request},
                                                         {plan_summary.name, &plan_summary},
                                                         {pose.name, &pose},
                                                         {progress.name, &progress},

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "common/farm/control_plane.h"
+#include "common/util/periodic_thread.h"
 #include "common/farm/lcm_bus.h"
 #include "common/farm/wire.h"
 #include "coordinator/farm/log_events.h"
@@ -114,40 +115,6 @@ void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   publish(bus_, m);
 }
 
-namespace {
-
-// Calls `beat` every `interval` from a thread of its own until destroyed: heartbeats go on
-// while the planner waits for workers, and the thread is joined on every path out of a plan.
-class PeriodicThread {
- public:
-  PeriodicThread(double interval, std::function<void(std::int64_t)> beat)
-      : thread_([this, interval, beat = std::move(beat)] {
-          std::int64_t beats = 0;
-          std::unique_lock<std::mutex> lock(mutex_);
-          while (!done_) {
-            beat(beats++);
-            wake_.wait_for(lock, std::chrono::duration<double>(interval), [&] { return done_; });
-          }
-        }) {}
-  ~PeriodicThread() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  PeriodicThread(const PeriodicThread&) = delete;
-  PeriodicThread& operator=(const PeriodicThread&) = delete;
-
- private:
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool done_ = false;
-  std::thread thread_;  // last: starts once the members it uses exist
-};
-
-}  // namespace
 
 WireHeader FarmCoordinator::next_header() {
   return {settings_.work.farm_id, settings_.work.plan_id, seq_++, now_utime()};

@@ -52,6 +52,10 @@ class FarmCoordinator {
   Plan plan_part(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings,
                  const std::string& part);
   void publish_plan(const Plan& plan);  // the final plan (SDA_PLAN)
+  // One heartbeat (plan() sends them itself, about once a second): for a caller that searches
+  // through work_plane() alone, such as sda serve, which keeps its workers between requests.
+  void heartbeat(std::int64_t seq, int in_flight);
+  double heartbeat_interval() const { return settings_.heartbeat_interval; }
   JobDispatcher& work_plane() { return dispatcher_; }
   const std::string& advertised_endpoint() const { return advertise_; }
   WorkPlaneCounters counters() const { return dispatcher_.counters(); }
@@ -61,7 +65,6 @@ class FarmCoordinator {
  private:
   // One search through `through`; `whole`: of the plan itself (preloaded, cache entries published).
   Plan search(const Configuration& root, JobDispatcher& through, const PlannerSettings& settings, bool whole);
-  void heartbeat(std::int64_t seq, int in_flight);
   // The header every control-plane message of a plan has: time, farm, plan, the next sequence number.
   WireHeader next_header();
   void publish_progress(const PlanProgress& p);

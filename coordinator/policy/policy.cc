@@ -69,7 +69,10 @@ class Greedy final : public Policy {
       return cost(object) + event_price(context_.settings, perceived, d.simulated.at(object));
     };
     std::stable_sort(d.preference.begin(), d.preference.end(), [&](int a, int b) { return ranked(a) < ranked(b); });
-    for (int object : d.preference) d.predicted[object] = cost(object);
+    for (int object : d.preference) {
+      d.predicted[object] = cost(object);
+      d.grasps[object] = d.simulated.at(object).grasp;
+    }
     if (whole_order) {
       Greedy again(context_);
       const Rollout r = roll_out(again, perceived, *context_.dispatcher, context_.settings);
@@ -108,6 +111,7 @@ class Search final : public Policy {
   Decision decide(const Configuration& perceived, bool) override {
     const double start = now(context_.settings);
     Planner planner(*context_.scene, *context_.dispatcher, context_.settings);
+    if (progress_) planner.on_progress(progress_);
     if (context_.reuse_outcomes)
       for (const auto& k : known_) planner.preload(k.configuration, k.active, k.outcome);
     std::vector<Known> used;
@@ -118,12 +122,17 @@ class Search final : public Policy {
     Decision d;
     d.simulations = plan.statistics.simulations_run;
     d.reused = plan.statistics.warm_start_reused;
+    d.status = plan.status;
+    d.lower_bound = plan.lower_bound;
+    d.gap = plan.gap();
+    if (plan.partial) d.left = plan.partial->left;
     // The root's children by cost. A search stopped early (--time-limit) may not have them all:
     // the missing ones are simulated here, so that its choices never know less than greedy's.
     std::map<int, double> first_costs, first_prices;  // prices: the event cost's, for the ranking
     const auto note_first = [&](int object, const Outcome& o) {
       first_costs.emplace(object, o.cost(context_.settings.cost));
       first_prices.emplace(object, event_price(context_.settings, perceived, o));
+      d.grasps.emplace(object, o.grasp);
     };
     for (const auto* list : {&used, &known_})
       for (const auto& k : *list)
@@ -150,7 +159,9 @@ class Search final : public Policy {
       d.preference.push_back(d.order.front());
     } else if (plan.partial && !plan.partial->taken.order.empty()) {
       // No order avoids an infinite step: the one that takes out the most, least damaged, first.
-      d.preference.push_back(plan.partial->taken.order.front());
+      d.order = plan.partial->taken.order;
+      d.order_predicted = step_costs(plan.partial->taken, d.order.size());
+      d.preference.push_back(d.order.front());
     }
     for (const auto& [cost, object] : firsts)
       if (std::find(d.preference.begin(), d.preference.end(), object) == d.preference.end())
@@ -169,8 +180,10 @@ class Search final : public Policy {
     return d;
   }
   PolicyKind kind() const override { return PolicyKind::sda; }
+  void on_progress(std::function<void(const PlanProgress&)> callback) override { progress_ = std::move(callback); }
 
  private:
+  std::function<void(const PlanProgress&)> progress_;
   // Outcomes kept for warm starts: a few MB, far more than one pile's replans use.
   static constexpr std::size_t kKeptOutcomes = 20000;
   struct Known {

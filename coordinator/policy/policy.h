@@ -2,10 +2,13 @@
 // use without it (docs/benchmark.md#policies). Policies see only the perceived configuration.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -42,6 +45,13 @@ struct Decision {
   // these against what the world then did (docs/benchmark.md#how-far-the-predictions-hold).
   std::map<int, double> predicted;
   std::vector<double> order_predicted;
+  // The grasp candidate each simulated first removal used ("access", "top", …), by object.
+  std::map<int, std::string> grasps;
+  // sda: how its search ended and what it proved of every order (Plan::status, lower_bound,
+  // gap()); and when no order takes everything out, what stops the rest after the most it can.
+  std::optional<PlanStatus> status;
+  double lower_bound = NAN, gap = NAN;
+  std::vector<PartialPlan::Left> left;
   double planning_time = 0;      // [s]
   std::int64_t simulations = 0;  // simulations run to decide
   std::int64_t reused = 0;       // outcomes of earlier decisions reused (sda's warm start)
@@ -53,6 +63,8 @@ class Policy {
   // `whole_order`: also fill Decision::order.
   virtual Decision decide(const Configuration& perceived, bool whole_order) = 0;
   virtual PolicyKind kind() const = 0;
+  // sda: `callback` hears each search's progress, about once a second (sda serve streams it).
+  virtual void on_progress(std::function<void(const PlanProgress&)> callback) { (void)callback; }
 };
 
 // What policies that simulate need: the scene, where jobs go, and the planner's settings (cost,

@@ -15,3 +15,9 @@ sda_add_test(command_test
   SOURCES cli/command_test.cc
   LIBS sda::cli_command
   LABELS apps fast)
+
+# sda serve's core on real MuJoCo: answers, warm reuse, error replies, the scene cap. No network.
+sda_add_test(plan_service_test
+  SOURCES cli/plan_service_test.cc
+  LIBS sda::cli_service
+  LABELS apps service)

@@ -21,7 +21,8 @@ sda_add_test(common_search_test
   LABELS common fast)
 
 sda_add_test(wire_test
-  SOURCES farm/control_plane_test.cc farm/farm_key_test.cc farm/scene_bundle_test.cc farm/wire_test.cc farm/wire_schema_test.cc
+  SOURCES farm/control_plane_test.cc farm/farm_key_test.cc farm/scene_bundle_test.cc farm/service_plane_test.cc
+          farm/wire_test.cc farm/wire_schema_test.cc
   LIBS sda::common_farm
   LABELS common farm fast)
 

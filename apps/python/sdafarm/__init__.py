@@ -1,5 +1,5 @@
 """sdafarm from Python: check a scene, plan the gentlest removal order, predict one removal,
-generate a messy pile.
+generate a messy pile, and ask a running ``sda serve`` what to remove next (:class:`Client`).
 
 Each call takes a scene file and the options of the matching command (``sda plan``,
 ``sda predict``, ``sda scene generate``) as keyword arguments, named as on the command line
@@ -15,7 +15,8 @@ import json
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
-__all__ = ["SceneError", "Step", "Sequence", "Plan", "Prediction", "check_scene", "plan", "predict", "generate"]
+__all__ = ["SceneError", "ServiceError", "Step", "Sequence", "Plan", "Prediction", "Choice", "Reply", "Client",
+           "check_scene", "plan", "predict", "generate"]
 
 
 class SceneError(Exception):
@@ -145,3 +146,85 @@ def predict(scene_file: str, active: str, engine: str = "") -> Prediction:
 def generate(output: str, kind: str = "container", objects: int = 6, seed: int = 0, engine: str = "mujoco") -> str:
     """Generates a messy pile (``sda scene generate``) and writes it to ``output``; returns its name."""
     return _sdafarm.generate(str(output), kind, objects, seed, engine)
+
+
+class ServiceError(Exception):
+    """The service refused a request: ``str()`` is its error, naming the field; ``reply`` is the
+    whole reply (docs/schemas/service-reply.schema.json)."""
+
+    def __init__(self, message: str, reply: Dict[str, Any]):
+        super().__init__(message)
+        self.reply = reply
+
+
+@dataclass
+class Choice:
+    """A removal the service would make, in its order of preference."""
+
+    object: str
+    predicted: Optional[float]  # the predicted cost of removing it next; None: not simulated, or infinite
+    grasp: Optional[str]  # the grasp candidate its simulation used
+
+
+@dataclass
+class Reply:
+    """The service's answer: ``next_removal`` (None when nothing can be removed), the other
+    ``choices`` should it fail, the whole ``order`` with each planned step's cost, and what
+    the search proved. ``document`` is the reply as JSON (docs/schemas/service-reply.schema.json)."""
+
+    status: str  # planned, nothing_removable
+    next_removal: Optional[str]
+    grasp: Optional[str]
+    choices: List[Choice]
+    order: List[Tuple[str, Optional[float]]]
+    plan_status: Optional[str]  # sda's: optimal, gap_reached, time_limit, interrupted
+    lower_bound: Optional[float]
+    gap: Optional[float]
+    left: List[Tuple[str, str, str]]  # (object, status, message) when no order takes everything out
+    simulations: int
+    reused: int  # outcomes of earlier requests of the same scene reused
+    planning_time: float  # [s]
+    document: Dict[str, Any]
+
+
+Pose = Tuple[Tuple[float, float, float], Tuple[float, float, float, float]]  # position [m], quaternion w x y z
+
+
+class Client:
+    """A client of a running ``sda serve`` on the LCM bus at ``lcm_url`` (docs/service.md). The
+    scene's files go with its first request, its hash after that. ``farm_key``: a key file
+    (``sda farm keygen``) when the service has one."""
+
+    def __init__(self, lcm_url: str, farm_id: str = "sda", farm_key: str = ""):
+        self._connection = _sdafarm.ServiceConnection(lcm_url, farm_id, str(farm_key))
+
+    def plan(self, scene_file: str, perceived: Optional[Dict[str, Pose]] = None, settle: bool = True,
+             policy: str = "sda", time_limit: float = 0.0, gap: float = -1.0, engine: str = "",
+             timeout: float = 60.0) -> Reply:
+        """What to remove next from the scene as perceived: ``perceived`` maps each object still
+        there to its pose (None: the scene file's poses). ``settle``: let the poses come to rest
+        first. ``time_limit`` 0 and ``gap`` < 0 are the service's own; ``engine`` "" the scene's.
+        Raises :class:`ServiceError` for a refused request, ``RuntimeError`` when no reply comes
+        within ``timeout`` seconds beyond the time limit."""
+        poses = [(name, tuple(p), tuple(q)) for name, (p, q) in (perceived or {}).items()]
+        doc = json.loads(self._connection.ask(str(scene_file), poses, settle, policy, time_limit, gap, engine,
+                                              timeout))
+        if doc["status"] == "error":
+            raise ServiceError(doc["error"], doc)
+        choices = [Choice(c["object"], c["predicted"], c["grasp"]) for c in doc["choices"]]
+        next_removal = doc["next_removal"]
+        return Reply(
+            status=doc["status"],
+            next_removal=next_removal["object"] if next_removal else None,
+            grasp=next_removal["grasp"] if next_removal else None,
+            choices=choices,
+            order=[(s["object"], s["cost"]) for s in doc["order"]],
+            plan_status=doc["plan_status"],
+            lower_bound=doc["lower_bound"],
+            gap=doc["gap"],
+            left=[(x["object"], x["status"], x["message"]) for x in doc["left"]],
+            simulations=doc["simulations"],
+            reused=doc["reused"],
+            planning_time=doc["planning_time_s"],
+            document=doc,
+        )

@@ -46,3 +46,37 @@ def check_scene(file: str) -> str: ...
 def plan(scene_file: str, policy: str = ..., workers: int = ..., **options: Any) -> Plan: ...
 def predict(scene_file: str, active: str, engine: str = ...) -> Prediction: ...
 def generate(output: str, kind: str = ..., objects: int = ..., seed: int = ..., engine: str = ...) -> str: ...
+
+class ServiceError(Exception):
+    reply: Dict[str, Any]
+    def __init__(self, message: str, reply: Dict[str, Any]) -> None: ...
+
+@dataclass
+class Choice:
+    object: str
+    predicted: Optional[float]
+    grasp: Optional[str]
+
+@dataclass
+class Reply:
+    status: str
+    next_removal: Optional[str]
+    grasp: Optional[str]
+    choices: List[Choice]
+    order: List[Tuple[str, Optional[float]]]
+    plan_status: Optional[str]
+    lower_bound: Optional[float]
+    gap: Optional[float]
+    left: List[Tuple[str, str, str]]
+    simulations: int
+    reused: int
+    planning_time: float
+    document: Dict[str, Any]
+
+Pose = Tuple[Tuple[float, float, float], Tuple[float, float, float, float]]
+
+class Client:
+    def __init__(self, lcm_url: str, farm_id: str = ..., farm_key: str = ...) -> None: ...
+    def plan(self, scene_file: str, perceived: Optional[Dict[str, Pose]] = ..., settle: bool = ...,
+             policy: str = ..., time_limit: float = ..., gap: float = ..., engine: str = ...,
+             timeout: float = ...) -> Reply: ...

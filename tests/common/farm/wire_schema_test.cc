@@ -13,6 +13,8 @@
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
 #include "sda/heartbeat_t.hpp"
+#include "sda/plan_reply_t.hpp"
+#include "sda/plan_request_t.hpp"
 #include "sda/plan_summary_t.hpp"
 #include "sda/progress_t.hpp"
 
@@ -81,6 +83,8 @@ TEST(WireSchema, EveryLayoutHasItsLcmTypesFingerprint) {
   expect_layout_is_the_generated_type<heartbeat_t>();
   expect_layout_is_the_generated_type<job_t>();
   expect_layout_is_the_generated_type<outcome_t>();
+  expect_layout_is_the_generated_type<plan_reply_t>();
+  expect_layout_is_the_generated_type<plan_request_t>();
   expect_layout_is_the_generated_type<plan_summary_t>();
   expect_layout_is_the_generated_type<pose_t>();
   expect_layout_is_the_generated_type<progress_t>();
@@ -173,6 +177,36 @@ TEST(WireSchema, EveryEncodedMessageWalksToItsExactEnd) {
     expect_walks_to_its_end(beat);
     expect_walks_to_its_end(bound_t{});
     expect_walks_to_its_end(progress_t{});
+
+    plan_request_t ask{};
+    ask.client_id = random_text(random);
+    ask.scene_yaml = random_text(random);
+    ask.num_files = blob.num_files;
+    ask.files = blob.files;
+    ask.num_poses = static_cast<std::int32_t>(random.uniform() * 4);
+    for (int i = 0; i < ask.num_poses; ++i) {
+      ask.object_names.push_back(random_text(random));
+      ask.poses.push_back(pose_t{});
+    }
+    ask.policy = random_text(random);
+    expect_walks_to_its_end(ask);
+
+    plan_reply_t reply{};
+    reply.error = random_text(random);
+    reply.num_choices = static_cast<std::int32_t>(random.uniform() * 4);
+    for (int i = 0; i < reply.num_choices; ++i) {
+      reply.choices.push_back(random_text(random));
+      reply.choice_costs.push_back(0.5);
+      reply.choice_grasps.push_back(random_text(random));
+    }
+    reply.num_steps = reply.num_choices;
+    reply.order = reply.choices;
+    reply.step_costs = reply.choice_costs;
+    reply.num_left = static_cast<std::int32_t>(random.uniform() * 3);
+    for (int i = 0; i < reply.num_left; ++i)
+      for (auto* list : {&reply.left_objects, &reply.left_statuses, &reply.left_messages})
+        list->push_back(random_text(random));
+    expect_walks_to_its_end(reply);
   }
 }
 
