@@ -12,9 +12,11 @@ add_library(sda::cli_command ALIAS sda_cli_command)
 target_include_directories(sda_cli_command PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sda_cli_command PUBLIC sda::common_scene Boost::program_options PRIVATE sda::options)
 
-add_library(sda_cli plan_piles.cc plan_run.cc planner_flags.cc simulator_farm.cc)
+add_library(sda_cli generated_pile_file.cc plan_piles.cc plan_run.cc planner_flags.cc policy_plan.cc removal_prediction.cc
+                    simulator_farm.cc)
 add_library(sda::cli ALIAS sda_cli)
-target_link_libraries(sda_cli PUBLIC sda::cli_command sda::cli_loopback sda::coordinator_report sda::worker_engines Boost::program_options
+target_link_libraries(sda_cli PUBLIC sda::cli_command sda::cli_loopback sda::coordinator_report sda::coordinator_policy
+                      sda::worker_engines sda::worker_generator Boost::program_options
                       PRIVATE sda::options)
 
 # The planning service (sda serve) and its client (sda request, sda execute --service, Python).

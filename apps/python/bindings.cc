@@ -7,7 +7,6 @@
 
 #include <boost/program_options.hpp>
 #include <array>
-#include <chrono>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -15,7 +14,10 @@
 #include "apps/cli/engine_flag.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
+#include "apps/cli/generated_pile_file.h"
 #include "apps/cli/policy_flag.h"
+#include "apps/cli/policy_plan.h"
+#include "apps/cli/removal_prediction.h"
 #include "apps/cli/service_client.h"
 #include "apps/cli/usage_error.h"
 #include "common/farm/farm_key.h"
@@ -23,13 +25,7 @@
 #include "common/scene/scene_error.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/scene_summary.h"
-#include "common/scene/scene_writer.h"
-#include "common/search/thread_pool_dispatcher.h"
-#include "common/util/text_file.h"
-#include "coordinator/policy/rollout.h"
 #include "coordinator/report/report_json.h"
-#include "worker/engines/simulator_stack.h"
-#include "worker/generator/pile_generator.h"
 
 namespace py = pybind11;
 namespace po = boost::program_options;
@@ -55,14 +51,7 @@ std::pair<std::string, int> plan(const std::string& scene_file, const std::strin
     std::string note;
     plan = cli::plan_root(run, settled.child, workers, nullptr, note);
   } else {
-    ThreadPoolDispatcher dispatcher(run.stack, workers);
-    const auto chosen = make_policy(choice.kind, {&run.scene, &dispatcher, run.settings, run.settings.sampling.seed, true});
-    const auto start = std::chrono::steady_clock::now();
-    const Rollout rollout = roll_out(*chosen, settled.child, dispatcher, run.settings);
-    plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    plan.statistics.simulations_run = rollout.simulations;
-    plan.statistics.full_tree = full_tree_size(static_cast<int>(settled.child.objects.size()));
-    if (rollout.complete) plan.ranked.push_back(rollout.sequence);
+    plan = cli::plan_with_policy(run, choice.kind, settled, workers).plan;
     context.policy = std::string(to_string(choice.kind));
   }
   return {plan_report_json(run.scene, run.settings, plan, context), cli::plan_exit_code(plan)};
@@ -71,43 +60,23 @@ std::pair<std::string, int> plan(const std::string& scene_file, const std::strin
 // `sda predict --json`'s document for removing `active`.
 std::string predict(const std::string& scene_file, const std::string& active, const std::string& engine) {
   const Scene scene = load_scene(scene_file);
-  const int index = scene.object_index(active);
-  if (index < 0) throw cli::UsageError("the scene has no object '" + active + "'");
+  cli::PredictionRequest request;
+  request.active = active;
+  request.engine = engine;
   const py::gil_scoped_release unlocked;
-  const EngineKind kind = cli::engine_from_flag(cli::engine_or_scenes(engine, scene.settled_with));
-  const SimulatorStack simulator(scene, engine_choice_of(kind));
-  const Outcome settled = cli::settle_perceived(simulator, scene, to_string(kind));
-  Job job;
-  job.configuration = settled.child;
-  job.active = index;
-  job.cost = scene.planner.cost;
-  job.weights = scene.planner.weights;
-  job.engine = kind;
-  const Outcome out = simulator.simulate(job);
-  const bool accepted = out.status == OutcomeStatus::ok && out.cost(job.cost) <= scene.planner.threshold;
-  return judged_removal_json({scene.name, active, out, job.cost, scene.planner.threshold, accepted,
-                              settled.stats.wall_time})
+  const cli::Prediction p = cli::predict_removal(scene, request);
+  return judged_removal_json({scene.name, active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time})
       .dump();
 }
 
-// `sda scene generate`'s pile, written to `output`; its summary line.
-std::string generate(const std::string& output, const std::string& kind, int objects, std::uint64_t seed,
-                     const std::string& engine) {
-  PileRequest request;
-  if (kind == "container")
-    request.kind = PileKind::container;
-  else if (kind == "shelf")
-    request.kind = PileKind::shelf;
-  else
-    throw cli::UsageError("kind must be container or shelf, not '" + kind + "'");
-  if (objects < 1 || objects > 40) throw cli::UsageError("objects must be in 1..40");
-  request.objects = objects;
-  request.seed = seed;
-  request.engine = cli::engine_from_flag(engine);
+// `sda scene generate`'s pile, written to `output` only when it loads: (its name, the deepest
+// overlap its drops left).
+std::pair<std::string, std::string> generate(const std::string& output, const std::string& kind, int objects,
+                                             std::uint64_t seed, const std::string& engine) {
+  const PileRequest request = cli::pile_request(kind, objects, "", seed, engine);
   const py::gil_scoped_release unlocked;
-  GeneratedPile pile = generate_pile(request);
-  write_text_file(output, scene_yaml(pile.scene));
-  return pile.scene.name;
+  const cli::WrittenPile written = cli::write_generated_pile(request, output, {}, {});
+  return {written.pile.scene.name, written.deepest};
 }
 
 // A client of a running `sda serve` (apps/cli/service_client.h): each ask() a reply as JSON.

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "apps/cli/command.h"
+#include "apps/cli/generated_pile_file.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/policy_flag.h"

@@ -22,9 +22,6 @@ int scene_settle_command(const std::vector<std::string>& args);
 int scene_export_command(const std::vector<std::string>& args);
 // sda scene import FILE -o OUT: 0 written, 1 the file cannot be mapped, 2 error.
 int scene_import_command(const std::vector<std::string>& args);
-// The request the generate flags (shared with sda benchmark) ask for. Throws UsageError.
-PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
-                         const std::string& engine);
 // sda predict SCENE --active NAME: 0 accepted, 1 rejected, 2 error.
 int predict_command(const std::vector<std::string>& args);
 // sda compare-engines SCENE...: 0 the engines agree on every removal, 1 not, 2 error.

@@ -1,7 +1,6 @@
 // sda plan SCENE: the gentlest removal order, on an embedded farm of simulator threads.
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,10 +10,9 @@
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
 #include "apps/cli/policy_flag.h"
+#include "apps/cli/policy_plan.h"
 #include "apps/cli/workers_flag.h"
 #include "apps/sda/commands.h"
-#include "common/search/thread_pool_dispatcher.h"
-#include "coordinator/policy/rollout.h"
 
 namespace po = boost::program_options;
 
@@ -47,17 +45,10 @@ void show_progress(const PlanProgress& p) {
 }
 
 // A baseline's removal order: the policy's choice at every configuration the simulation leaves.
-int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled, int workers,
-                     const std::string& command, const PlanOutputs& outputs) {
-  ThreadPoolDispatcher dispatcher(run.stack, workers);
-  const auto policy = make_policy(kind, {&run.scene, &dispatcher, run.settings, run.settings.sampling.seed, true});
-  const auto start = std::chrono::steady_clock::now();
-  const Rollout rollout = roll_out(*policy, settled.child, dispatcher, run.settings);
-  Plan plan;
-  plan.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  plan.statistics.simulations_run = rollout.simulations;
-  plan.statistics.full_tree = full_tree_size(static_cast<int>(settled.child.objects.size()));
-  if (rollout.complete) plan.ranked.push_back(rollout.sequence);
+int print_policy_plan(const PlanRun& run, PolicyKind kind, const Outcome& settled, int workers,
+                      const std::string& command, const PlanOutputs& outputs) {
+  const PolicyPlan p = plan_with_policy(run, kind, settled, workers);
+  const Rollout& rollout = p.rollout;
   const std::string title = std::string(to_string(kind)) + " sequence";
   if (rollout.complete)
     print_sequence(run.scene, run.settings, rollout.sequence, title.c_str(), std::cout);
@@ -65,10 +56,10 @@ int plan_with_policy(const PlanRun& run, PolicyKind kind, const Outcome& settled
     std::cout << to_string(kind) << ": no complete order, after " << rollout.sequence.steps.size()
               << " removals: " << rollout.stopped << "\n";
   std::printf("policy %s: %lld simulations, deciding %.1f s, wall time %.1f s\n", std::string(to_string(kind)).c_str(),
-              static_cast<long long>(rollout.simulations), rollout.planning_time, plan.wall_time);
+              static_cast<long long>(rollout.simulations), rollout.planning_time, p.plan.wall_time);
   ReportContext context = run.report_context(command, workers, settled);
   context.policy = std::string(to_string(kind));
-  write_plan_files(run, plan, context, outputs, std::cout);
+  write_plan_files(run, p.plan, context, outputs, std::cout);
   return rollout.complete ? kExitOk : kExitNo;
 }
 
@@ -97,7 +88,7 @@ int run_plan(const PlanFlags& f, const CommandLine& line) {
   const std::string command = command_line(line.name, line.args);
   const PolicyChoice choice = policy_from_flag(f.policy);
   if (choice.kind != PolicyKind::sda)
-    return plan_with_policy(run, choice.kind, settled, f.workers, command, {f.report, f.html});
+    return print_policy_plan(run, choice.kind, settled, f.workers, command, {f.report, f.html});
   run.settings = with_policy_depth(run.settings, choice);
   const bool live = !f.quiet && isatty(STDERR_FILENO);
   if (!f.quiet) say_what_is_planned(run, f);

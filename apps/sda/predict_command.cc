@@ -6,14 +6,12 @@
 
 #include "apps/cli/command.h"
 #include "apps/cli/engine_flag.h"
-#include "apps/cli/plan_run.h"
+#include "apps/cli/removal_prediction.h"
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_error.h"
 #include "common/scene/scene_loader.h"
-#include "common/search/perceived_configuration.h"
 #include "coordinator/report/report_json.h"
-#include "worker/engines/simulator_stack.h"
 
 namespace po = boost::program_options;
 
@@ -51,40 +49,16 @@ struct PredictFlags {
   bool threshold_given = false, local = false, json = false;
 };
 
-struct Prediction {
-  Outcome settled, out;
-  CostKind cost = CostKind::weighted_swept_volume;
-  double threshold = 0;
-  bool accepted = false;
-};
-
-// Settles the scene's perceived poses and simulates the removal the flags name.
+// The removal the flags name, simulated and judged.
 Prediction predict(const Scene& scene, const PredictFlags& f) {
-  const int index = scene.object_index(f.active);
-  if (index < 0) throw UsageError("the scene has no object '" + f.active + "'");
-  Prediction p;
-  p.cost = scene.planner.cost;
-  if (!f.cost_name.empty()) {
-    const auto parsed = parse_cost_kind(f.cost_name);
-    if (!parsed) throw UsageError("--cost: unknown cost '" + f.cost_name + "'");
-    p.cost = *parsed;
-  }
-  p.threshold = f.threshold_given ? f.threshold : scene.planner.threshold;
-  const EngineKind engine = engine_from_flag(engine_or_scenes(f.engine, scene.settled_with));
-  say_the_scenes_engine(f.engine, scene);
-  const SimulatorStack simulator(scene, engine_choice_of(engine));
-  p.settled = settle_perceived(simulator, scene, to_string(engine));
-  Job job;
-  job.configuration = p.settled.child;
-  job.active = index;
-  job.cost = p.cost;
-  job.weights = scene.planner.weights;
-  job.record_trajectories = !f.trajectory.empty();
-  job.engine = engine;
-  job.local = f.local;
-  p.out = simulator.simulate(job);
-  p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
-  return p;
+  PredictionRequest request;
+  request.active = f.active;
+  request.cost_name = f.cost_name;
+  if (f.threshold_given) request.threshold = f.threshold;
+  request.engine = f.engine;
+  request.local = f.local;
+  request.record_trajectories = !f.trajectory.empty();
+  return predict_removal(scene, request);
 }
 
 void print_prediction(const Scene& scene, const PredictFlags& f, const Prediction& p) {

@@ -10,6 +10,7 @@
 
 #include "apps/cli/command.h"
 #include "apps/cli/engine_flag.h"
+#include "apps/cli/generated_pile_file.h"
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
 #include "common/scene/scene_checks.h"
@@ -24,39 +25,6 @@
 namespace po = boost::program_options;
 
 namespace sda::cli {
-namespace {
-
-std::vector<Product> parse_mix(const std::string& text) {
-  std::vector<Product> mix;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    const auto product = parse_product(item);
-    if (!product) throw UsageError("--mix: unknown kind '" + item + "' (cartons, cans, boxes)");
-    mix.push_back(*product);
-  }
-  if (mix.empty()) throw UsageError("--mix needs at least one of cartons, cans, boxes");
-  return mix;
-}
-
-}  // namespace
-
-PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
-                         const std::string& engine) {
-  PileRequest r;
-  if (kind == "container")
-    r.kind = PileKind::container;
-  else if (kind == "shelf")
-    r.kind = PileKind::shelf;
-  else
-    throw UsageError("--kind must be container or shelf, not '" + kind + "'");
-  if (objects < 1 || objects > 40) throw UsageError("--objects must be in 1..40");
-  r.objects = objects;
-  if (!mix.empty()) r.mix = parse_mix(mix);
-  r.seed = seed;
-  r.engine = engine_from_flag(engine);
-  return r;
-}
-
 namespace {
 
 struct GenerateFlags {
@@ -77,29 +45,20 @@ int generate(const GenerateFlags& f) {
       throw UsageError(e.what());
     }
   const auto start = std::chrono::steady_clock::now();
-  const GeneratedPile pile = generate_pile(
-      request, [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); });
+  const WrittenPile written = write_generated_pile(
+      request, f.output,
+      [&](int placed) { std::fprintf(stderr, "\r  %d of %d objects at rest", placed, request.objects); },
+      [&](const std::string& deepest) {
+        std::cerr << "\nthe pile settled in " << to_string(request.engine) << " does not load, nothing written ("
+                  << deepest << "):\n";
+      });
   std::fprintf(stderr, "\n");
-  const std::string yaml = scene_yaml(pile.scene);
-  // How far the settled contacts sank: a scene may start 2 mm deep at most (scene_checks.h).
-  const DeepestOverlap deepest = deepest_overlap(pile.scene);
-  const std::string deepest_text =
-      deepest.depth > 0 ? "deepest overlap " + std::to_string(1000 * deepest.depth).substr(0, 5) + " mm: '" +
-                              deepest.object + "' into " + deepest.other
-                        : "no two shapes overlap";
-  try {
-    parse_scene(yaml, f.output, ".");  // what is written must load: a SceneError names the problem
-  } catch (const SceneError&) {
-    std::cerr << "the pile settled in " << to_string(request.engine) << " does not load, nothing written ("
-              << deepest_text << "):\n";
-    throw;
-  }
-  write_text_file(f.output, yaml);
+  const GeneratedPile& pile = written.pile;
   std::printf("%s: %s, %zu objects, %d leaning, %d tipped, %d stacked, %d drops redrawn, %.1f s\n", f.output.c_str(),
               pile.scene.name.c_str(), pile.scene.objects.size(), pile.shape.leaning, pile.shape.tipped,
               pile.shape.stacked, pile.shape.redrawn,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  std::printf("  %s\n", deepest_text.c_str());
+  std::printf("  %s\n", written.deepest.c_str());
   return kExitOk;
 }
 

@@ -144,8 +144,10 @@ def predict(scene_file: str, active: str, engine: str = "") -> Prediction:
 
 
 def generate(output: str, kind: str = "container", objects: int = 6, seed: int = 0, engine: str = "mujoco") -> str:
-    """Generates a messy pile (``sda scene generate``) and writes it to ``output``; returns its name."""
-    return _sdafarm.generate(str(output), kind, objects, seed, engine)
+    """Generates a messy pile (``sda scene generate``) and writes it to ``output``, only if what
+    would be written loads (else :class:`SceneError`); returns its name."""
+    name, _deepest = _sdafarm.generate(str(output), kind, objects, seed, engine)
+    return name
 
 
 class ServiceError(Exception):

@@ -1,0 +1,38 @@
+#include "apps/cli/removal_prediction.h"
+
+#include "apps/cli/engine_flag.h"
+#include "apps/cli/plan_run.h"
+#include "apps/cli/usage_error.h"
+#include "worker/engines/simulator_stack.h"
+
+namespace sda::cli {
+
+Prediction predict_removal(const Scene& scene, const PredictionRequest& request) {
+  const int index = scene.object_index(request.active);
+  if (index < 0) throw UsageError("the scene has no object '" + request.active + "'");
+  Prediction p;
+  p.cost = scene.planner.cost;
+  if (!request.cost_name.empty()) {
+    const auto parsed = parse_cost_kind(request.cost_name);
+    if (!parsed) throw UsageError("--cost: unknown cost '" + request.cost_name + "'");
+    p.cost = *parsed;
+  }
+  p.threshold = request.threshold.value_or(scene.planner.threshold);
+  const EngineKind engine = engine_from_flag(engine_or_scenes(request.engine, scene.settled_with));
+  say_the_scenes_engine(request.engine, scene);
+  const SimulatorStack simulator(scene, engine_choice_of(engine));
+  p.settled = settle_perceived(simulator, scene, to_string(engine));
+  Job job;
+  job.configuration = p.settled.child;
+  job.active = index;
+  job.cost = p.cost;
+  job.weights = scene.planner.weights;
+  job.record_trajectories = request.record_trajectories;
+  job.engine = engine;
+  job.local = request.local;
+  p.out = simulator.simulate(job);
+  p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
+  return p;
+}
+
+}  // namespace sda::cli
