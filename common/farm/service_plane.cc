@@ -194,17 +194,27 @@ std::string_view to_string(PlanReply::Status status) {
 void publish(LcmBus& bus, const PlanRequest& request) { bus.publish(kRequestChannel, to_wire(request)); }
 void publish(LcmBus& bus, const PlanReply& reply) { bus.publish(kReplyChannel, to_wire(reply)); }
 
+namespace {
+
+ArrivedRequest arrived_from(const plan_request_t& m) {
+  ArrivedRequest arrived;
+  arrived.header = header_of(m);
+  arrived.header.farm_id = arrived.header.farm_id.substr(0, kMaxRequestName);
+  arrived.header.plan_id = arrived.header.plan_id.substr(0, kMaxRequestName);
+  arrived.client_id = m.client_id.substr(0, kMaxRequestName);
+  try {
+    arrived.request = from_wire(m);
+  } catch (const WireError& e) {
+    arrived.error = e.what();
+  }
+  return arrived;
+}
+
+}  // namespace
+
 void on_request(LcmBus& bus, std::function<void(const ArrivedRequest&)> handler) {
   bus.subscribe<plan_request_t>(kRequestChannel, [handler = std::move(handler)](const plan_request_t& m) {
-    ArrivedRequest arrived;
-    arrived.header = header_of(m);
-    arrived.client_id = m.client_id.substr(0, kMaxRequestName);
-    try {
-      arrived.request = from_wire(m);
-    } catch (const WireError& e) {
-      arrived.error = e.what();
-    }
-    handler(arrived);
+    handler(arrived_from(m));
   });
 }
 
@@ -213,5 +223,16 @@ void on_reply(LcmBus& bus, std::function<void(const PlanReply&)> handler) {
     handler(from_wire(m));  // a WireError is counted by the bus as malformed
   });
 }
+
+ArrivedRequest decode_request(const std::uint8_t* bytes, std::size_t size) {
+  return arrived_from(decode<plan_request_t>(bytes, size, kRequestChannel));
+}
+
+PlanReply decode_reply(const std::uint8_t* bytes, std::size_t size) {
+  return from_wire(decode<plan_reply_t>(bytes, size, kReplyChannel));
+}
+
+std::vector<std::uint8_t> encode_request(const PlanRequest& request) { return encode(to_wire(request)); }
+std::vector<std::uint8_t> encode_reply(const PlanReply& reply) { return encode(to_wire(reply)); }
 
 }  // namespace sda

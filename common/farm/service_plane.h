@@ -92,4 +92,13 @@ void on_request(LcmBus& bus, std::function<void(const ArrivedRequest&)> handler)
 // Replies that do not validate are counted by the bus and never reach `handler`.
 void on_reply(LcmBus& bus, std::function<void(const PlanReply&)> handler);
 
+// Bytes as a message's own (already opened, if sealed), decoded and checked as the handlers
+// above get them: for a log or a fuzzer. Throw WireError when they are not one such message
+// (decode_request: not a request at all; one that does not validate is an ArrivedRequest).
+ArrivedRequest decode_request(const std::uint8_t* bytes, std::size_t size);
+PlanReply decode_reply(const std::uint8_t* bytes, std::size_t size);
+// The bytes publish() sends before any seal.
+std::vector<std::uint8_t> encode_request(const PlanRequest& request);
+std::vector<std::uint8_t> encode_reply(const PlanReply& reply);
+
 }  // namespace sda

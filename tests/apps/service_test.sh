@@ -43,6 +43,7 @@ check "request: another client's request reuses the outcomes and simulates nothi
 # 2.
 "${netns[@]}" "$sda" request "$three" --lcm-url "$url" --json --policy cleverest > "$out/bad.json" 2> "$out/bad.err.txt"
 check "bad request: exit 2" "[ $? -eq 2 ]"
+check "bad request: the error reply passes the schema too" "'$root/scripts/check-report' '$out/bad.json' > /dev/null"
 check "bad request: an error reply naming the policy" \
   "json_check '$out/bad.json' 'r.status === \"error\" && r.error.includes(\"cleverest\")'"
 "${netns[@]}" "$sda" request "$three" --lcm-url "$url" --farm-id other --timeout 1 > "$out/other.txt" 2>&1

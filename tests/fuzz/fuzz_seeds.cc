@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "common/farm/service_plane.h"
 #include "common/farm/wire.h"
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
@@ -77,6 +78,22 @@ int main(int argc, char** argv) {
   summary.step_costs = {1.5, 0};
   write(dir / "wire/plan_summary.bin", encode(summary), 7);
   write(dir / "wire/progress.bin", encode(progress_t{}), 8);
+  PlanRequest ask;
+  ask.header = header;
+  ask.client_id = "c";
+  ask.scene_hash = bundle.hash;
+  ask.scene = bundle;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    ask.perceived.emplace_back(scene.objects[i].name, scene.objects[i].pose);
+  ask.policy = "sda";
+  write(dir / "wire/plan_request.bin", encode_request(ask), 9);
+  PlanReply reply;
+  reply.header = header;
+  reply.status = PlanReply::Status::planned;
+  reply.choices = {{"top", 1.0, "access"}, {"middle", INFINITY, "top"}};
+  reply.order = {{"top", 1.0}, {"middle", NAN}};
+  reply.left = {{"middle", "gripper_blocked", "250 N"}};
+  write(dir / "wire/plan_reply.bin", encode_reply(reply), 10);
 
   write(dir / "bundle/three_cartons.bin", encode(to_wire(bundle, header)));
   SceneBundle mesh;

@@ -1,5 +1,6 @@
 // Every wire decoder on any bytes: the first byte picks the type, the rest is the message. Only
 // WireError may come out; anything else (a crash, another exception) is a finding.
+#include "common/farm/service_plane.h"
 #include "common/farm/wire.h"
 #include "sda/bound_t.hpp"
 #include "sda/cache_entry_t.hpp"
@@ -22,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t* body = data + 1;
   const std::size_t n = size - 1;
   try {
-    switch (data[0] % 9) {
+    switch (data[0] % 11) {
       case 0:
         sda::from_wire(sda::decode<sda::job_t>(body, n, "job"));
         break;
@@ -52,6 +53,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       case 8:
         decode_only<sda::progress_t>(body, n);
+        break;
+      case 9:
+        sda::decode_request(body, n);
+        break;
+      case 10:
+        sda::decode_reply(body, n);
         break;
     }
   } catch (const sda::WireError&) {
