@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <sstream>
 
 #include "apps/cli/exit_codes.h"
 #include "apps/cli/plan_piles.h"
@@ -27,7 +28,7 @@ PlanRun::PlanRun(Scene loaded, const boost::program_options::variables_map& vm, 
     : file(loaded.source),
       scene(std::move(loaded)),
       settings(planner_settings(scene, vm, flags)),
-      stack(scene, cli::engine_choice(flags, scene), settings.threshold),
+      stack(scene, cli::engine_choice(flags, scene), settings.threshold, simulation_settings(scene, flags.set)),
       piles(flags.independent_piles),
       planner_flags(flags) {
   say_the_scenes_engine(flags.engine, scene);
@@ -130,6 +131,25 @@ void say_the_scenes_engine(const std::string& engine_flag, const Scene& scene) {
   if (engine_flag.empty() && !scene.settled_with.empty())
     std::fprintf(stderr, "engine: %s, the one %s was settled with (--engine to choose another)\n",
                  scene.settled_with.c_str(), scene.source.c_str());
+}
+
+SimulationSettings simulation_settings(const Scene& scene, const std::vector<std::string>& set) {
+  try {
+    SimulationSettings settings = settings_for(scene, set);
+    if (!scene.settled_settings.empty()) {
+      std::string named;
+      for (const auto& [name, value] : scene.settled_settings) {
+        std::ostringstream v;
+        v << value;
+        named += (named.empty() ? "" : ", ") + name + "=" + v.str();
+      }
+      std::fprintf(stderr, "simulation: %s, the settings %s was settled with%s\n", named.c_str(),
+                   scene.source.c_str(), set.empty() ? "" : " (then --set)");
+    }
+    return settings;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
 }
 
 Outcome settle_perceived(const Simulator& simulator, const Scene& scene, std::string_view engine) {

@@ -63,6 +63,10 @@ Plan plan_root(const PlanRun& run, const Configuration& root, int workers,
 // Without --engine (`engine_flag` empty), says on stderr that the scene's own engine is used.
 void say_the_scenes_engine(const std::string& engine_flag, const Scene& scene);
 
+// The simulation settings for `scene`: its settled_settings, then each --set. Says on stderr
+// which of the scene's it uses. Throws UsageError naming the scene or the flag.
+SimulationSettings simulation_settings(const Scene& scene, const std::vector<std::string>& set);
+
 // The scene's perceived configuration, settled by `simulator` of `engine`. Throws UsageError,
 // naming the scene file, when it does not come to rest, and both engines when the scene was
 // settled with the other.

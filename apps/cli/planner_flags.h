@@ -25,6 +25,8 @@ struct PlannerFlags {
   std::string drops;
   DropPolicy default_drops = DropPolicy::finite;
   double event_cost = 0;  // PlannerSettings::event_cost
+  // --set NAME=VALUE: simulation settings over the scene's settled_settings (in-process only).
+  std::vector<std::string> set;
   // Robust planning.
   int samples = 1;
   std::string pose_noise = "0,0";

@@ -20,7 +20,7 @@ Prediction predict_removal(const Scene& scene, const PredictionRequest& request)
   p.threshold = request.threshold.value_or(scene.planner.threshold);
   const EngineKind engine = engine_from_flag(engine_or_scenes(request.engine, scene.settled_with));
   say_the_scenes_engine(request.engine, scene);
-  const SimulatorStack simulator(scene, engine_choice_of(engine));
+  const SimulatorStack simulator(scene, engine_choice_of(engine), 0, simulation_settings(scene, request.set));
   p.settled = settle_perceived(simulator, scene, to_string(engine));
   Job job;
   job.configuration = p.settled.child;

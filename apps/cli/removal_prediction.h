@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/scene/scene.h"
 #include "common/search/job.h"
@@ -17,6 +18,7 @@ struct PredictionRequest {
   std::string engine;                // "": the scene's own (settled_with), else simbody
   bool local = false;                // simulate only what the removal can reach
   bool record_trajectories = false;  // for --trajectory
+  std::vector<std::string> set;      // --set NAME=VALUE, over the scene's settled_settings
 };
 
 struct Prediction {

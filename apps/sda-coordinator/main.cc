@@ -100,6 +100,10 @@ Plan plan_on_farm(FarmCoordinator& coordinator, const cli::PlanRun& run, const C
 
 int coordinate(CoordinatorFlags& f, const cli::CommandLine& line) {
   cli::refuse_virtual_farm(f.planner, "sda-coordinator");
+  if (!f.planner.set.empty())
+    throw cli::UsageError(
+        "--set runs in one process only: a farm's workers simulate with the scene's own settings. Write them "
+        "into the scene as settled_settings (docs/scene-format.md), which the workers receive with it");
   cli::PlanRun run(line.vm["scene"].as<std::string>(), line.vm, f.planner);
   if (run.engine_choice() == EngineChoice::both)
     throw cli::UsageError("--engine both runs in sda plan only: a farm's plan has one engine (docs/farm.md)");

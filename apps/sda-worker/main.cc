@@ -51,7 +51,8 @@ SimulatorFactory simulator_factory(const WorkerFlags& f) {
   if (f.synthetic)
     return [ms = f.synthetic_ms](const Scene&) { return std::make_unique<SyntheticSimulator>(1, 0.1, ms / 1000); };
   return [engine = f.process.worker.engine](const Scene& scene) {
-    return std::make_unique<SimulatorStack>(scene, engine_choice_of(engine));
+    // The settings the scene's poses rest under (its settled_settings) go with its bundle.
+    return std::make_unique<SimulatorStack>(scene, engine_choice_of(engine), 0, settings_for(scene));
   };
 }
 

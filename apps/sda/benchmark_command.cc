@@ -174,6 +174,11 @@ Benchmark checked(const BenchmarkFlags& f, const CommandLine& line) {
   if (b.names.empty()) throw UsageError("--policies names none");
   for (const auto& p : b.names) policy_from_flag(p);
   pile_request(f.kind, b.fewest, f.mix, f.planner.seed, f.planner.engine);  // checks --kind, --mix and --engine first
+  try {
+    settings_for(Scene{}, f.planner.set);  // and --set
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   return b;
 }
 
@@ -201,8 +206,9 @@ MadePile make_pile(const Benchmark& b, int i) {
   for (int draw = 0; draw < kPileDraws; ++draw) {
     try {
       const std::uint64_t pile_seed = draw == 0 ? m.seed : mix_seed(m.seed, static_cast<std::uint64_t>(draw));
-      const GeneratedPile pile =
-          generate_pile(pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine));
+      PileRequest request = pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine);
+      request.settings = settings_for(Scene{}, b.f.planner.set);  // --set: the piles settle under it too
+      const GeneratedPile pile = generate_pile(request);
       const std::string yaml = scene_yaml(pile.scene);
       // A carton that slid out of the container's mouth can end reaching out of the
       // workspace: the loader refuses such a pile, and it is drawn again.

@@ -1,6 +1,7 @@
 // sda compare-engines SCENE...: every first-level removal in Simbody and in MuJoCo, from the
 // same settled configuration, side by side, with whether they agree (engine_agreement.h).
 #include <cstdio>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -10,6 +11,8 @@
 #include "apps/sda/commands.h"
 #include "common/scene/scene_loader.h"
 #include "worker/engines/both_engines.h"
+
+namespace po = boost::program_options;
 
 namespace sda::cli {
 namespace {
@@ -26,11 +29,11 @@ struct SceneAgreement {
   int removals = 0, agreed = 0;
 };
 
-SceneAgreement compare_scene(const std::string& file, std::ostream& out) {
+SceneAgreement compare_scene(const std::string& file, const std::vector<std::string>& set, std::ostream& out) {
   const Scene scene = load_scene(file);
   const CostKind cost = scene.planner.cost;
   const double threshold = scene.planner.threshold;
-  const BothEnginesSimulator both(scene, SimulationSettings{}, threshold);
+  const BothEnginesSimulator both(scene, simulation_settings(scene, set), threshold);
   // One input for both: the perceived poses settled by the reference engine.
   const Outcome settled = settle_perceived(both, scene, "simbody");  // the reference settles
   char line[512];
@@ -74,10 +77,15 @@ int compare_engines_command(const std::vector<std::string>& args) {
   command.notes =
       "\nTwo engines agree on a removal when both fail or both succeed, and both costs lie on the same "
       "side of the scene's threshold.\nexit codes: 0 they agree on every removal, 1 not, 2 error\n";
-  command.run = [](const CommandLine& line) {
+  auto set = std::make_shared<std::vector<std::string>>();
+  command.options = [set](po::options_description& o) {
+    o.add_options()("set", po::value(set.get())->composing(),
+                    "NAME=VALUE: a simulation setting for both engines (default: each scene's settled_settings)");
+  };
+  command.run = [set](const CommandLine& line) {
     SceneAgreement all;
     for (const auto& file : line.vm["scene"].as<std::vector<std::string>>()) {
-      const SceneAgreement a = compare_scene(file, std::cout);
+      const SceneAgreement a = compare_scene(file, *set, std::cout);
       all.removals += a.removals;
       all.agreed += a.agreed;
     }

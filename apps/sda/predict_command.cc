@@ -47,6 +47,7 @@ struct PredictFlags {
   std::string active, cost_name, trajectory, engine;  // engine: empty for the scene's
   double threshold = 0;
   bool threshold_given = false, local = false, json = false;
+  std::vector<std::string> set;  // --set NAME=VALUE
 };
 
 // The removal the flags name, simulated and judged.
@@ -58,6 +59,7 @@ Prediction predict(const Scene& scene, const PredictFlags& f) {
   request.engine = f.engine;
   request.local = f.local;
   request.record_trajectories = !f.trajectory.empty();
+  request.set = f.set;
   return predict_removal(scene, request);
 }
 
@@ -119,7 +121,8 @@ int predict_command(const std::vector<std::string>& args) {
         "trajectory", po::value(&f->trajectory), "write every object's and the gripper's poses at 100 Hz to this CSV")(
         "local", po::bool_switch(&f->local),
         "simulate with only the objects the removal can reach, certified (docs/simulation.md)")(
-        "json", po::bool_switch(&f->json), "print the result as JSON");
+        "json", po::bool_switch(&f->json), "print the result as JSON")(
+        "set", po::value(&f->set)->composing(), "NAME=VALUE: a simulation setting (default: the scene's settled_settings)");
   };
   command.run = [f](const CommandLine& line) {
     if (f->active.empty()) throw UsageError("expected `sda predict SCENE --active NAME`");

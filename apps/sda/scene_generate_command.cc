@@ -62,18 +62,25 @@ int generate(const GenerateFlags& f) {
   return kExitOk;
 }
 
-int settle(const std::string& file, const std::string& output, const std::string& engine) {
+int settle(const std::string& file, const std::string& output, const std::string& engine,
+           const std::vector<std::string>& set) {
   if (output.empty()) throw UsageError("expected `sda scene settle FILE -o OUT`");
   Scene scene = load_scene(file);
+  SimulationSettings usual;  // the scene's settled_settings, then --set
+  try {
+    usual = settings_for(scene, set);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   // Roughly placed objects may slide or tip far before they rest: only the result must rest
   // under the usual settings, as every scene a plan starts from.
-  SimulationSettings far;
+  SimulationSettings far = usual;
   far.unstable_distance = 100;
   far.max_settle_time = 6;
   const EngineKind kind = engine_from_flag(engine);
   const Outcome settled = make_simulator(kind, scene, far)->settle(perceived_configuration(scene));
   Outcome again = settled;
-  if (settled.status == OutcomeStatus::ok) again = make_simulator(kind, scene)->settle(settled.child);
+  if (settled.status == OutcomeStatus::ok) again = make_simulator(kind, scene, usual)->settle(settled.child);
   if (again.status != OutcomeStatus::ok) {
     std::cerr << scene.source << " does not come to rest: " << again.message << "\n";
     return kExitNo;
@@ -84,6 +91,7 @@ int settle(const std::string& file, const std::string& output, const std::string
     scene.objects[i].pose = settled.child.poses[i];
   }
   scene.settled_with = std::string(to_string(kind));
+  scene.settled_settings = changed_settings(usual);
   const std::string yaml = scene_yaml(scene);
   parse_scene(yaml, output, std::filesystem::path(scene.source).parent_path());
   write_text_file(output, yaml);
@@ -118,17 +126,20 @@ int scene_generate_command(const std::vector<std::string>& args) {
 int scene_settle_command(const std::vector<std::string>& args) {
   auto output = std::make_shared<std::string>();
   auto engine = std::make_shared<std::string>("mujoco");
+  auto set = std::make_shared<std::vector<std::string>>();
   Command command{"sda scene settle", "sda scene settle FILE -o OUT",
                   "the scene with every object where it comes to rest", "scene"};
   command.notes =
       "\nFor hand-made scenes: objects placed roughly come to rest leaning on each other.\n"
       "exit codes: 0 written, 1 it does not come to rest, 2 error\n";
-  command.options = [output, engine](po::options_description& o) {
+  command.options = [output, engine, set](po::options_description& o) {
     o.add_options()("engine", po::value(engine.get())->default_value(*engine), kEngineHelp)(
-        "output,o", po::value(output.get()), "the scene file to write");
+        "output,o", po::value(output.get()), "the scene file to write")(
+        "set", po::value(set.get())->composing(),
+        "NAME=VALUE: a simulation setting to settle under, recorded as the scene's settled_settings");
   };
-  command.run = [output, engine](const CommandLine& line) {
-    return settle(line.vm["scene"].as<std::string>(), *output, *engine);
+  command.run = [output, engine, set](const CommandLine& line) {
+    return settle(line.vm["scene"].as<std::string>(), *output, *engine, *set);
   };
   return run_command(command, args);
 }

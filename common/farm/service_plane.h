@@ -43,7 +43,7 @@ struct PlanRequest {
   std::string policy;       // as --policy; "": sda
   double time_limit = 0;    // [s]; 0: the service's
   double gap = -1;          // < 0: the service's
-  std::string engine;       // "": the scene's, else the service's
+  std::string engine;       // "": the service's --engine, else the scene's settled_with
 };
 
 struct PlanReply {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <utility>
 #include <vector>
 
 #include "common/costs/cost_kind.h"
@@ -78,6 +79,10 @@ struct Scene {
   // command simulates it with unless told otherwise, since a pile at rest in one engine need
   // not be at rest in the other.
   std::string settled_with;
+  // The simulation settings (by the names reports give them, e.g. point_contact) its poses are
+  // at rest under, where they are not the defaults: what every command simulates it with
+  // unless its --set says otherwise. Names are checked where settings are made (worker/).
+  std::vector<std::pair<std::string, double>> settled_settings;
   std::vector<EnvironmentPart> environment;
   Workspace workspace;
   Access access;

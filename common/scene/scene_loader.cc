@@ -1,5 +1,7 @@
 #include "common/scene/scene_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -24,8 +26,8 @@ class SceneParser {
   Scene parse(const YAML::Node& root) {
     Scene scene;
     if (!in_.expect_map(root, "",
-                        {"name", "description", "settled_with", "environment", "workspace", "access", "gripper",
-                         "objects", "planner", "drops"}))
+                        {"name", "description", "settled_with", "settled_settings", "environment", "workspace",
+                         "access", "gripper", "objects", "planner", "drops"}))
       return scene;
     scene.name = in_.text(root, "name", "", true).value_or("");
     scene.description = in_.text(root, "description", "", false).value_or("");
@@ -34,6 +36,7 @@ class SceneParser {
     if (!scene.settled_with.empty() && scene.settled_with != "simbody" && scene.settled_with != "mujoco")
       in_.problem(root["settled_with"], "settled_with",
                   "'" + scene.settled_with + "' is not an engine (simbody, mujoco)");
+    if (root["settled_settings"]) settled_settings(root["settled_settings"], scene);
     if (root["environment"] && in_.expect_sequence(root["environment"], "environment"))
       for (std::size_t i = 0; i < root["environment"].size(); ++i)
         environment_part(root["environment"][i], item("environment", i), scene);
@@ -294,6 +297,33 @@ class SceneParser {
       }
     }
     if (auto t = in_.in_range(node, "threshold", "planner", kThresholdRange, false)) p.threshold = *t;
+  }
+
+  // A map of setting names to numbers; which names exist is the simulators' to say.
+  void settled_settings(const YAML::Node& node, Scene& scene) {
+    if (!node.IsMap()) {
+      in_.problem(node, "settled_settings", "must be a map of simulation settings to numbers");
+      return;
+    }
+    if (node.size() > 64) {
+      in_.problem(node, "settled_settings", "has " + std::to_string(node.size()) + " entries (at most 64)");
+      return;
+    }
+    for (const auto& entry : node) {
+      const std::string name = entry.first.Scalar();
+      const bool word = !name.empty() && name.size() <= 64 &&
+                        std::all_of(name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+      if (!word) {
+        in_.problem(entry.first, "settled_settings", "'" + name + "' is not a setting name (a_word_like_this)");
+        continue;
+      }
+      if (const auto value = in_.number(node, name.c_str(), "settled_settings", true)) {
+        if (!std::isfinite(*value))
+          in_.problem(entry.second, "settled_settings." + name, "must be a finite number");
+        else
+          scene.settled_settings.emplace_back(name, *value);
+      }
+    }
   }
 
   void drops(const YAML::Node& node, DropSettings& d) {

@@ -65,6 +65,12 @@ std::string scene_yaml(const Scene& scene) {
   out << "name: " << quoted(scene.name) << "\n";
   if (!scene.description.empty()) out << "description: " << quoted(scene.description) << "\n";
   if (!scene.settled_with.empty()) out << "settled_with: " << scene.settled_with << "\n";
+  if (!scene.settled_settings.empty()) {
+    out << "settled_settings: {";
+    for (std::size_t i = 0; i < scene.settled_settings.size(); ++i)
+      out << (i ? ", " : "") << scene.settled_settings[i].first << ": " << number(scene.settled_settings[i].second, 9);
+    out << "}\n";
+  }
   out << "environment:\n";
   for (const auto& part : scene.environment) {
     out << "  - {name: " << quoted(part.name) << ", ";

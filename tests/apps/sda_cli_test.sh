@@ -123,6 +123,15 @@ expect generate-deepest-overlap 0 "^  deepest overlap 0\.[0-9]+ mm: '" -- "$sda"
 # Simbody's point contact settles a pile without edges sinking into each other (docs/benchmark.md).
 expect generate-simbody-points 0 "^  deepest overlap [01]\.[0-9]+ mm" -- "$sda" scene generate --objects 4 --seed 3 --engine simbody --set point_contact=1 -o "$gen/p.yaml"
 expect generate-bad-set 2 "--set point_contct=1: no simulation setting is named 'point_contct'" -- "$sda" scene generate --objects 4 --set point_contct=1 -o "$gen/x.yaml"
+# A scene settled under a setting says so, and every command then simulates it under that setting.
+expect settle-set 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/tc.yaml" --engine simbody --set point_contact=1
+expect settle-set-recorded 0 "^settled_settings: \{point_contact: 1\}" -- cat "$gen/tc.yaml"
+expect plan-scene-settings 0 "^simulation: point_contact=1, the settings .*tc.yaml was settled with" -- "$sda" plan "$gen/tc.yaml" --policy top-first --report "$gen/tc.json"
+expect plan-scene-settings-reported 0 '"point_contact": 1' -- cat "$gen/tc.json"
+expect plan-set-unknown 2 "--set point_contct=1: no simulation setting is named 'point_contct'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --set point_contct=1
+sed 's/point_contact: 1/point_contct: 1/' "$gen/tc.yaml" > "$gen/tc-typo.yaml"
+expect scene-setting-unknown 2 "tc-typo.yaml: settled_settings.point_contct: no simulation setting is named" -- "$sda" plan "$gen/tc-typo.yaml"
+expect coordinator-set-refused 2 "--set runs in one process only" -- "$(dirname "$sda")/../sda-coordinator/sda-coordinator" "$root/scenes/examples/three_cartons.yaml" --set point_contact=1 --lcm-url memq://
 "$sda" scene generate --kind container --objects 6 --seed 11 -o "$gen/g.yaml" >/dev/null 2>&1
 expect newcomer-execute 0 "^engine: mujoco, the one .*g.yaml was settled with" -- "$sda" execute "$gen/g.yaml" --policy top-first
 expect newcomer-plan-other-engine 2 "g.yaml was settled with mujoco and does not come to rest in simbody: .*--engine mujoco" -- "$sda" plan "$gen/g.yaml" --engine simbody

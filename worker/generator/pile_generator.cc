@@ -161,6 +161,7 @@ GeneratedPile generate_pile(const PileRequest& request, const std::function<void
   scene.name = std::string(to_string(r.kind)) + "-" + std::to_string(r.objects) + "-seed" + std::to_string(r.seed);
   scene.description = describe_request(r);
   scene.settled_with = std::string(to_string(r.engine));
+  scene.settled_settings = changed_settings(r.settings);
   const std::vector<DropLevel> levels = drop_levels(r.kind);
   SeededRandom random(mix_seed(r.seed, static_cast<std::uint64_t>(r.kind) * 1000 + r.objects));
 

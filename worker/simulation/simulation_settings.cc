@@ -1,5 +1,6 @@
 #include "worker/simulation/simulation_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -120,6 +121,30 @@ void apply_setting(SimulationSettings& settings, const std::string& assignment) 
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("--set " + assignment + ": " + e.what());
   }
+}
+
+SimulationSettings settings_for(const Scene& scene, const std::vector<std::string>& assignments) {
+  SimulationSettings settings;
+  for (const auto& [name, value] : scene.settled_settings) try {
+      set_setting(settings, name, value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(scene.source + ": settled_settings." + name + ": " + e.what());
+    }
+  for (const std::string& assignment : assignments) apply_setting(settings, assignment);
+  return settings;
+}
+
+std::vector<std::pair<std::string, double>> changed_settings(const SimulationSettings& settings) {
+  // Both engines' tables: a setting either engine reads.
+  std::vector<std::pair<std::string, double>> changed;
+  for (EngineKind engine : {EngineKind::simbody, EngineKind::mujoco}) {
+    const auto now = settings_table(settings, engine), defaults = settings_table(SimulationSettings{}, engine);
+    for (std::size_t i = 0; i < now.size() && i < defaults.size(); ++i)
+      if (now[i].second != defaults[i].second &&
+          std::none_of(changed.begin(), changed.end(), [&](const auto& c) { return c.first == now[i].first; }))
+        changed.push_back(now[i]);
+  }
+  return changed;
 }
 
 }  // namespace sda

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/scene/scene.h"
 #include "common/search/engine_kind.h"
 
 namespace sda {
@@ -98,5 +99,14 @@ void set_setting(SimulationSettings& settings, const std::string& name, double v
 // "NAME=VALUE" (a command line's --set) through set_setting(); throws std::invalid_argument
 // naming what is wrong, "--set …" first.
 void apply_setting(SimulationSettings& settings, const std::string& assignment);
+
+// The defaults with the scene's settled_settings (the settings its poses rest under) set, then
+// each of `assignments` ("NAME=VALUE", a command line's --set). Throws std::invalid_argument
+// naming the scene file or the flag and the setting.
+SimulationSettings settings_for(const Scene& scene, const std::vector<std::string>& assignments = {});
+
+// The settings of `settings` that are not the defaults, by name: what a scene settled under
+// them records as its settled_settings.
+std::vector<std::pair<std::string, double>> changed_settings(const SimulationSettings& settings);
 
 }  // namespace sda

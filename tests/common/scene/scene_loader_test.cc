@@ -96,6 +96,20 @@ TEST(SceneLoader, DropsAndFragilityLoadAndAreChecked) {
   EXPECT_THAT(error_of(with_objects(kOneBox) + "drops: {height: 2}\n"), HasSubstr("drops.height: unknown key"));
 }
 
+TEST(SceneLoader, TheSettingsASceneWasSettledUnderAreKeptAndEachBadOneNamed) {
+  EXPECT_TRUE(parse(with_objects(kOneBox)).settled_settings.empty());
+  const Scene s = parse("settled_settings: {point_contact: 1, point_spacing_m: 0.0125}\n" + with_objects(kOneBox));
+  ASSERT_EQ(s.settled_settings.size(), 2u);
+  EXPECT_EQ(s.settled_settings[0], (std::pair<std::string, double>("point_contact", 1)));
+  EXPECT_EQ(s.settled_settings[1].second, 0.0125);
+  EXPECT_THAT(error_of("settled_settings: [point_contact]\n" + with_objects(kOneBox)),
+              HasSubstr("inline.yaml:1: settled_settings: must be a map of simulation settings to numbers"));
+  EXPECT_THAT(error_of("settled_settings: {Point-Contact: 1}\n" + with_objects(kOneBox)),
+              HasSubstr("settled_settings: 'Point-Contact' is not a setting name"));
+  EXPECT_THAT(error_of("settled_settings: {point_contact: yes}\n" + with_objects(kOneBox)),
+              HasSubstr("settled_settings.point_contact"));
+}
+
 TEST(SceneLoader, TheEngineASceneWasSettledWithIsKeptAndChecked) {
   EXPECT_EQ(parse(with_objects(kOneBox)).settled_with, "");  // not said
   EXPECT_EQ(parse("settled_with: mujoco\n" + with_objects(kOneBox)).settled_with, "mujoco");

@@ -33,5 +33,21 @@ objects:
   EXPECT_LT((again.environment[1].pose.position - read.environment[1].pose.position).norm(), 1e-6);
 }
 
+TEST(SceneWriter, TheEngineAndSettingsASceneWasSettledUnderAreWrittenAndReadBack) {
+  Scene scene = parse(R"(name: two
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 2]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1]}}
+)");
+  scene.settled_with = "simbody";
+  scene.settled_settings = {{"point_contact", 1}, {"point_rest_depth_m", 3e-5}};
+  const Scene again = parse(scene_yaml(scene));
+  EXPECT_EQ(again.settled_with, "simbody");
+  EXPECT_EQ(again.settled_settings, scene.settled_settings);
+}
+
 }  // namespace
 }  // namespace sda

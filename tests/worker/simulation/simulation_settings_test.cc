@@ -49,5 +49,28 @@ TEST(SimulationSettings, AnUnknownNameOrAValueItsTypeCannotHoldIsRefusedAndChang
   EXPECT_EQ(s.mujoco_elliptic_cone, defaults.mujoco_elliptic_cone);
 }
 
+TEST(SimulationSettings, AScenesSettledSettingsComeFirstThenEachSetAndOnlyChangesAreRecorded) {
+  Scene scene;
+  scene.source = "pile.yaml";
+  scene.settled_settings = {{"point_contact", 1}, {"point_spacing_m", 0.0125}};
+  const SimulationSettings s = settings_for(scene, {"point_spacing_m=0.02"});
+  EXPECT_TRUE(s.point_contact);
+  EXPECT_EQ(s.point_spacing, 0.02);  // --set over the scene's
+  // What a scene settled under them records: the two changed, nothing else.
+  const auto changed = changed_settings(s);
+  ASSERT_EQ(changed.size(), 2u);
+  EXPECT_EQ(value_of(changed, "point_contact"), 1);
+  EXPECT_EQ(value_of(changed, "point_spacing_m"), 0.02);
+  EXPECT_TRUE(changed_settings(SimulationSettings{}).empty());
+
+  scene.settled_settings = {{"point_contct", 1}};
+  try {
+    settings_for(scene);
+    FAIL() << "an unknown setting in a scene was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pile.yaml: settled_settings.point_contct"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sda
