@@ -66,7 +66,7 @@ class Greedy final : public Policy {
     d.preference = perceived.objects;
     const auto cost = [&](int object) { return d.simulated.at(object).cost(context_.settings.cost); };
     const auto ranked = [&](int object) {  // with the event cost's price, which predicts no damage
-      return cost(object) + event_price(context_.settings, perceived, d.simulated.at(object));
+      return ranking_cost(context_.settings, perceived, d.simulated.at(object));
     };
     std::stable_sort(d.preference.begin(), d.preference.end(), [&](int a, int b) { return ranked(a) < ranked(b); });
     for (int object : d.preference) {
@@ -128,10 +128,10 @@ class Search final : public Policy {
     if (plan.partial) d.left = plan.partial->left;
     // The root's children by cost. A search stopped early (--time-limit) may not have them all:
     // the missing ones are simulated here, so that its choices never know less than greedy's.
-    std::map<int, double> first_costs, first_prices;  // prices: the event cost's, for the ranking
+    std::map<int, double> first_costs, first_ranks;  // ranks: with the event cost's price
     const auto note_first = [&](int object, const Outcome& o) {
       first_costs.emplace(object, o.cost(context_.settings.cost));
-      first_prices.emplace(object, event_price(context_.settings, perceived, o));
+      first_ranks.emplace(object, ranking_cost(context_.settings, perceived, o));
       d.grasps.emplace(object, o.grasp);
     };
     for (const auto* list : {&used, &known_})
@@ -150,7 +150,7 @@ class Search final : public Policy {
       d.simulations += static_cast<std::int64_t>(missing.size());
     }
     std::vector<std::pair<double, int>> firsts;
-    for (const auto& [object, cost] : first_costs) firsts.emplace_back(cost + first_prices[object], object);
+    for (const auto& [object, rank] : first_ranks) firsts.emplace_back(rank, object);
     std::stable_sort(firsts.begin(), firsts.end());
     d.predicted = first_costs;
     if (!plan.ranked.empty()) {

@@ -235,7 +235,7 @@ class Search {
   // With an event cost, each event of an ok step (counted against `before`, the configuration it
   // was simulated from) adds its price.
   double step_cost(const Configuration& before, const Outcome& o) const {
-    const double c = o.cost(settings_.cost) + event_price(settings_, before, o);
+    const double c = ranking_cost(settings_, before, o);
     const double q = on_grid(c);
     if (!is_volume_cost(settings_.cost) || has_infinite_cost(o.status)) return q;
     const double least = (o.child.objects.empty() ? 0.0 : 1.0) + static_cast<double>(o.dropped.size());

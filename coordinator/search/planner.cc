@@ -31,6 +31,10 @@ double event_price(const PlannerSettings& settings, const Configuration& before,
   return settings.event_cost * count_events(before, outcome);
 }
 
+double ranking_cost(const PlannerSettings& settings, const Configuration& before, const Outcome& outcome) {
+  return outcome.cost(settings.cost) + event_price(settings, before, outcome);
+}
+
 Job removal_job(const PlannerSettings& settings, const Configuration& configuration, int active) {
   Job job;
   job.configuration = configuration;

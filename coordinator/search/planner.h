@@ -177,6 +177,9 @@ Job removal_job(const PlannerSettings& settings, const Configuration& configurat
 // What the settings' event cost adds to a step from `before` that gave `outcome`: event_cost per
 // event (common/search/events.h) of an ok step, else 0.
 double event_price(const PlannerSettings& settings, const Configuration& before, const Outcome& outcome);
+// What a step is ranked by, in the search and in the policies' choices: its cost under the
+// settings, plus its event price. Predictions and realised costs stay the cost alone.
+double ranking_cost(const PlannerSettings& settings, const Configuration& before, const Outcome& outcome);
 
 // An outcome known from before the search (a warm start), used as if the search had simulated it.
 struct KnownOutcome {
