@@ -92,8 +92,10 @@ int settle(const std::string& file, const std::string& output, const std::string
   }
   scene.settled_with = std::string(to_string(kind));
   scene.settled_settings = changed_settings(usual);
+  const std::filesystem::path written_to = std::filesystem::path(output).parent_path();
+  rebase_mesh_files(scene, std::filesystem::path(scene.source).parent_path(), written_to);
   const std::string yaml = scene_yaml(scene);
-  parse_scene(yaml, output, std::filesystem::path(scene.source).parent_path());
+  parse_scene(yaml, output, written_to);  // what is written must load, its meshes from where it goes
   write_text_file(output, yaml);
   std::printf("%s: %zu objects at rest, the furthest moved %.1f mm\n", output.c_str(), scene.objects.size(),
               1000 * most);

@@ -1,6 +1,7 @@
 #include "common/scene/scene_writer.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "common/util/overloaded.h"
@@ -104,6 +105,20 @@ std::string scene_yaml(const Scene& scene) {
     out << "reference_energy: " << number(d.reference_energy, 9) << "}\n";
   }
   return out.str();
+}
+
+void rebase_mesh_files(Scene& scene, const std::filesystem::path& from_dir, const std::filesystem::path& to_dir) {
+  namespace fs = std::filesystem;
+  const auto folder = [](const fs::path& p) { return fs::weakly_canonical(fs::absolute(p.empty() ? "." : p)); };
+  const fs::path from = folder(from_dir), to = folder(to_dir);
+  const auto rebase = [&](MeshShape& m) {
+    if (fs::path(m.file).is_absolute()) return;
+    m.file = fs::weakly_canonical(from / m.file).lexically_relative(to).generic_string();
+  };
+  for (auto& part : scene.environment)
+    if (auto* m = std::get_if<MeshShape>(&part.geometry)) rebase(*m);
+  for (auto& object : scene.objects)
+    if (auto* m = std::get_if<MeshShape>(&object.shape)) rebase(*m);
 }
 
 }  // namespace sda

@@ -123,6 +123,20 @@ expect generate-deepest-overlap 0 "^  deepest overlap 0\.[0-9]+ mm: '" -- "$sda"
 # Simbody's point contact settles a pile without edges sinking into each other (docs/benchmark.md).
 expect generate-simbody-points 0 "^  deepest overlap [01]\.[0-9]+ mm" -- "$sda" scene generate --objects 4 --seed 3 --engine simbody --set point_contact=1 -o "$gen/p.yaml"
 expect generate-bad-set 2 "--set point_contct=1: no simulation setting is named 'point_contct'" -- "$sda" scene generate --objects 4 --set point_contct=1 -o "$gen/x.yaml"
+# A mesh scene settled into another folder names its mesh from there.
+mkdir -p "$gen/meshed" "$gen/settled"
+cp "$root/tests/data/corner_cube.obj" "$gen/meshed/"
+cat > "$gen/meshed/cube.yaml" <<'YAML'
+name: one-cube
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 2]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: cube, mesh: {file: corner_cube.obj, scale: 2}, mass: 1, pose: {xyz: [0, 0, 0.001]}}
+YAML
+expect settle-mesh-elsewhere 0 "1 objects at rest" -- "$sda" scene settle "$gen/meshed/cube.yaml" -o "$gen/settled/cube.yaml"
+expect settle-mesh-elsewhere-loads 0 "^objects: 1$" -- "$sda" scene check "$gen/settled/cube.yaml"
 # A scene settled under a setting says so, and every command then simulates it under that setting.
 expect settle-set 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/tc.yaml" --engine simbody --set point_contact=1
 expect settle-set-recorded 0 "^settled_settings: \{point_contact: 1\}" -- cat "$gen/tc.yaml"

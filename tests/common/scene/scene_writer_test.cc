@@ -33,6 +33,24 @@ objects:
   EXPECT_LT((again.environment[1].pose.position - read.environment[1].pose.position).norm(), 1e-6);
 }
 
+TEST(SceneWriter, AMeshNamedAgainstOneFolderIsNamedAgainstTheFolderTheSceneIsWrittenTo) {
+  // `sda scene settle in/scene.yaml -o elsewhere/out.yaml`: the mesh beside the input must still
+  // be found from where the output goes.
+  Scene scene = parse(R"(name: corner
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 2]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: a, mesh: {file: corner_cube.obj, scale: 2}, mass: 1, pose: {xyz: [0, 0, 0]}}
+)");
+  const std::string data = SDA_TEST_DATA_DIR;
+  rebase_mesh_files(scene, data, data + "/import");
+  EXPECT_EQ(std::get<MeshShape>(scene.objects[0].shape).file, "../corner_cube.obj");
+  const Scene there = parse_scene(scene_yaml(scene), "out.yaml", data + "/import");
+  EXPECT_LT((there.objects[0].pose.position - scene.objects[0].pose.position).norm(), 1e-6);
+}
+
 TEST(SceneWriter, TheEngineAndSettingsASceneWasSettledUnderAreWrittenAndReadBack) {
   Scene scene = parse(R"(name: two
 environment:
