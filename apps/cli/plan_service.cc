@@ -61,6 +61,34 @@ PlanReply reply_to(const PlanRequest& r) {
   return reply;
 }
 
+// The decision in the reply's terms: objects by name, what was not simulated NaN.
+void fill_reply(const Decision& d, const Scene& scene, PlanReply& reply) {
+  const auto name = [&](int object) { return scene.objects[static_cast<std::size_t>(object)].name; };
+  bool any_finite = false;
+  for (int object : d.preference) {
+    PlanReply::Choice c;
+    c.object = name(object);
+    if (const auto p = d.predicted.find(object); p != d.predicted.end()) {
+      c.predicted = p->second;
+      any_finite = any_finite || std::isfinite(p->second);
+    }
+    if (const auto g = d.grasps.find(object); g != d.grasps.end()) c.grasp = g->second;
+    reply.choices.push_back(c);
+  }
+  for (std::size_t i = 0; i < d.order.size(); ++i)
+    reply.order.push_back({name(d.order[i]), i < d.order_predicted.size() ? d.order_predicted[i] : NAN});
+  reply.plan_status = d.status;
+  reply.lower_bound = d.lower_bound;
+  reply.gap = d.gap;
+  for (const auto& l : d.left) reply.left.push_back({name(l.object), std::string(to_string(l.status)), l.message});
+  // A policy that simulates knows when no removal can be carried out; the rules of thumb do not.
+  const bool simulates = !d.predicted.empty();
+  reply.status = simulates && !any_finite ? PlanReply::Status::nothing_removable : PlanReply::Status::planned;
+  reply.simulations = d.simulations;
+  reply.reused = d.reused;
+  reply.planning_time = d.planning_time;
+}
+
 }  // namespace
 
 PlanService::PlanService(ServiceOptions options) : options_(std::move(options)) {
@@ -161,32 +189,11 @@ PlanReply PlanService::plan(const PlanRequest& request, const std::function<void
   }
   if (perceived.objects.empty()) throw std::runtime_error("object_names: the perception holds no object to remove");
   s.progress = progress;
-  const Decision d = s.policy->decide(perceived, true);
-  s.progress = nullptr;
-  const auto name = [&](int object) { return scene.objects[static_cast<std::size_t>(object)].name; };
-  bool any_finite = false;
-  for (int object : d.preference) {
-    PlanReply::Choice c;
-    c.object = name(object);
-    if (const auto p = d.predicted.find(object); p != d.predicted.end()) {
-      c.predicted = p->second;
-      any_finite = any_finite || std::isfinite(p->second);
-    }
-    if (const auto g = d.grasps.find(object); g != d.grasps.end()) c.grasp = g->second;
-    reply.choices.push_back(c);
-  }
-  for (std::size_t i = 0; i < d.order.size(); ++i)
-    reply.order.push_back({name(d.order[i]), i < d.order_predicted.size() ? d.order_predicted[i] : NAN});
-  reply.plan_status = d.status;
-  reply.lower_bound = d.lower_bound;
-  reply.gap = d.gap;
-  for (const auto& l : d.left) reply.left.push_back({name(l.object), std::string(to_string(l.status)), l.message});
-  // A policy that simulates knows when no removal can be carried out; the rules of thumb do not.
-  const bool simulates = !d.predicted.empty();
-  reply.status = simulates && !any_finite ? PlanReply::Status::nothing_removable : PlanReply::Status::planned;
-  reply.simulations = d.simulations;
-  reply.reused = d.reused;
-  reply.planning_time = d.planning_time;
+  struct Unhook {  // however decide() ends: the progress callback is this request's only
+    std::function<void(const PlanProgress&)>& progress;
+    ~Unhook() { progress = nullptr; }
+  } unhook{s.progress};
+  fill_reply(s.policy->decide(perceived, true), scene, reply);
   return reply;
 }
 

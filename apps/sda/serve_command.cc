@@ -102,6 +102,88 @@ void log_reply(const PlanRequest* request, const PlanReply& reply) {
                  request && request->scene ? " (scene sent with it)" : "");
 }
 
+// Without a key, a warning where others can reach the bus or the work endpoint.
+void warn_without_key(const ServeFlags& f, const LcmBus& bus) {
+  if (!lcm_heard_only_here(bus.url()) || (!f.bind.empty() && !is_loopback(f.bind)))
+    std::cerr << "sda serve: warning: no farm key. Anyone on " << bus.url()
+              << (f.bind.empty() ? "" : " or who reaches " + f.bind)
+              << " can send requests, read the scenes and plans, or return invented costs (docs/security.md)\n";
+}
+
+// With --bind: each served scene's jobs go to the farm's workers through its own coordinator.
+void plan_on_the_farm(const ServeFlags& f, ZmqContext& context, LcmBus& bus, const std::optional<FarmKey>& key,
+                      ServiceOptions& options) {
+  options.max_served = 1;  // one scene's coordinator at a time holds the work endpoint
+  options.dispatcher = [&f, &context, &bus, &key](const PlanRun& run,
+                                                  PlannerSettings& settings) -> std::unique_ptr<JobDispatcher> {
+    if (run.engine_choice() == EngineChoice::both) throw UsageError("engine: a farm plans with one engine");
+    FarmCoordinatorSettings farm;
+    farm.bind = f.bind;
+    farm.advertise = f.advertise;
+    farm.work.farm_id = f.farm_id;
+    farm.work.plan_id = "serve-" + run.scene.name;
+    farm.work.engine = settings.engine;
+    farm.work.key = key;
+    auto plane = std::make_unique<FarmWorkPlane>(context, bus, run, settings, farm);
+    std::cerr << "sda serve: " << run.scene.name << "'s jobs go to the farm's workers at " << plane->endpoint()
+              << "\n";
+    return plane;
+  };
+}
+
+// The service on the bus: each request of this farm answered in turn, its progress streamed.
+class Server {
+ public:
+  Server(const ServeFlags& f, LcmBus& bus, PlanService& service) : f_(f), bus_(bus), service_(service) {
+    on_request(bus_, [this](const ArrivedRequest& arrived) { answer(arrived); });
+  }
+  std::int64_t answered() const { return answered_; }
+  std::int64_t ignored() const { return ignored_; }
+
+ private:
+  void answer(const ArrivedRequest& arrived) {
+    if (arrived.header.farm_id != f_.farm_id) {
+      ++ignored_;
+      return;
+    }
+    PlanReply reply;
+    if (arrived.request) {
+      const PlanRequest& request = *arrived.request;
+      reply = service_.answer(request, [&](const PlanProgress& p) { publish_progress(request, p); });
+    } else {
+      reply.header = arrived.header;
+      reply.client_id = arrived.client_id;
+      reply.status = PlanReply::Status::error;
+      reply.error = arrived.error;
+    }
+    reply.header.farm_id = f_.farm_id;
+    reply.header.seq = seq_++;
+    reply.header.utime = now_utime();
+    publish(bus_, reply);
+    log_reply(arrived.request ? &*arrived.request : nullptr, reply);
+    ++answered_;
+  }
+  void publish_progress(const PlanRequest& request, const PlanProgress& p) {
+    Progress m;
+    m.header = {f_.farm_id, request.header.plan_id, seq_++, now_utime()};
+    m.full_tree = p.full_tree;
+    m.simulated = p.simulated;
+    m.pruned = p.pruned;
+    m.in_flight = p.in_flight;
+    m.workers = f_.workers;
+    if (std::isfinite(p.best_cost)) m.best_cost = p.best_cost;
+    m.lower_bound = p.lower_bound;
+    m.elapsed = p.elapsed;
+    m.scene_name = request.scene ? request.scene->name : request.scene_hash;
+    publish(bus_, m);
+  }
+
+  const ServeFlags& f_;
+  LcmBus& bus_;
+  PlanService& service_;
+  std::int64_t seq_ = 0, answered_ = 0, ignored_ = 0;
+};
+
 int serve(const ServeFlags& f, const CommandLine& line) {
   check_workers(f.workers);
   if (f.requests < 0) throw UsageError("--requests must be ≥ 0 (0: until stopped)");
@@ -109,84 +191,30 @@ int serve(const ServeFlags& f, const CommandLine& line) {
   if (f.planner.independent_piles) throw UsageError("--piles runs in sda plan and sda-coordinator only");
   virtual_farm_settings(f.planner, f.workers);  // refuses bad values before anything listens
   const SceneFolder scenes(f.scene_dir);
+  const std::atomic<bool>& stop = stop_on_signals();
   ServiceOptions options;
   options.workers = f.workers;
   options.planner = f.planner;
   options.planner_vm = line.vm;
   options.scene_dir = scenes.path();
   options.max_served = static_cast<std::size_t>(f.max_served);
-  const std::atomic<bool>& stop = stop_on_signals();
   options.interrupt = &stop;
   LcmBus bus(lcm_url(f.url));
   const std::optional<FarmKey> key = farm_key_from(f.key_file);
   if (key)
     bus.authenticate_with(*key);
-  else if (!lcm_heard_only_here(bus.url()) || (!f.bind.empty() && !is_loopback(f.bind)))
-    std::cerr << "sda serve: warning: no farm key. Anyone on " << bus.url()
-              << (f.bind.empty() ? "" : " or who reaches " + f.bind)
-              << " can send requests, read the scenes and plans, or return invented costs (docs/security.md)\n";
+  else
+    warn_without_key(f, bus);
   ZmqContext context;
-  if (!f.bind.empty()) {
-    // One scene's coordinator at a time holds the work endpoint: one context kept warm.
-    options.max_served = 1;
-    options.dispatcher = [&](const PlanRun& run, PlannerSettings& settings) -> std::unique_ptr<JobDispatcher> {
-      if (run.engine_choice() == EngineChoice::both) throw UsageError("engine: a farm plans with one engine");
-      FarmCoordinatorSettings farm;
-      farm.bind = f.bind;
-      farm.advertise = f.advertise;
-      farm.work.farm_id = f.farm_id;
-      farm.work.plan_id = "serve-" + run.scene.name;
-      farm.work.engine = settings.engine;
-      farm.work.key = key;
-      auto plane = std::make_unique<FarmWorkPlane>(context, bus, run, settings, farm);
-      std::cerr << "sda serve: " << run.scene.name << "'s jobs go to the farm's workers at " << plane->endpoint()
-                << "\n";
-      return plane;
-    };
-  }
+  if (!f.bind.empty()) plan_on_the_farm(f, context, bus, key, options);
   PlanService service(options);
-  std::int64_t seq = 0, answered = 0, ignored = 0;
-  on_request(bus, [&](const ArrivedRequest& arrived) {
-    if (arrived.header.farm_id != f.farm_id) {
-      ++ignored;
-      return;
-    }
-    PlanReply reply;
-    if (!arrived.request) {
-      reply.header = arrived.header;
-      reply.client_id = arrived.client_id;
-      reply.status = PlanReply::Status::error;
-      reply.error = arrived.error;
-    } else {
-      const PlanRequest& request = *arrived.request;
-      reply = service.answer(request, [&](const PlanProgress& p) {
-        Progress message;
-        message.header = {f.farm_id, request.header.plan_id, seq++, now_utime()};
-        message.full_tree = p.full_tree;
-        message.simulated = p.simulated;
-        message.pruned = p.pruned;
-        message.in_flight = p.in_flight;
-        message.workers = f.workers;
-        if (std::isfinite(p.best_cost)) message.best_cost = p.best_cost;
-        message.lower_bound = p.lower_bound;
-        message.elapsed = p.elapsed;
-        message.scene_name = request.scene ? request.scene->name : request.scene_hash;
-        publish(bus, message);
-      });
-    }
-    reply.header.farm_id = f.farm_id;
-    reply.header.seq = seq++;
-    reply.header.utime = now_utime();
-    publish(bus, reply);
-    log_reply(arrived.request ? &*arrived.request : nullptr, reply);
-    ++answered;
-  });
+  Server server(f, bus, service);
   std::cerr << "sda serve: farm " << f.farm_id << ", requests on " << kRequestChannel << ", replies on "
             << kReplyChannel << ", " << bus.url() << ", " << f.workers << " simulator thread"
             << (f.workers == 1 ? "" : "s") << (key ? ", farm key" : "") << "\n";
-  while (!stop && (f.requests == 0 || answered < f.requests)) bus.handle(100);
-  std::cout << "sda serve: answered " << answered << " requests; ignored " << ignored << " of other farms, "
-            << bus.malformed() << " malformed";
+  while (!stop && (f.requests == 0 || server.answered() < f.requests)) bus.handle(100);
+  std::cout << "sda serve: answered " << server.answered() << " requests; ignored " << server.ignored()
+            << " of other farms, " << bus.malformed() << " malformed";
   if (key) std::cout << ", " << bus.unauthenticated() << " without the farm key's tag";
   if (bus.overflowed()) std::cout << ", " << bus.overflowed() << " dropped with the inbox full";
   std::cout << "\n";
