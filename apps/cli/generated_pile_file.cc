@@ -1,5 +1,6 @@
 #include "apps/cli/generated_pile_file.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include "apps/cli/engine_flag.h"
@@ -28,7 +29,7 @@ std::vector<Product> parse_mix(const std::string& text) {
 }  // namespace
 
 PileRequest pile_request(const std::string& kind, int objects, const std::string& mix, std::uint64_t seed,
-                         const std::string& engine) {
+                         const std::string& engine, const std::vector<std::string>& set) {
   PileRequest r;
   if (kind == "container")
     r.kind = PileKind::container;
@@ -41,6 +42,11 @@ PileRequest pile_request(const std::string& kind, int objects, const std::string
   if (!mix.empty()) r.mix = parse_mix(mix);
   r.seed = seed;
   r.engine = engine_from_flag(engine);
+  for (const std::string& assignment : set) try {
+      apply_setting(r.settings, assignment);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
   return r;
 }
 
@@ -55,7 +61,8 @@ WrittenPile write_generated_pile(const PileRequest& request, const std::string& 
                                       deepest.object + "' into " + deepest.other
                                 : "no two shapes overlap";
   try {
-    parse_scene(yaml, output, ".");  // what is written must load: a SceneError names the problem
+    // What is written must load, from where it goes: a SceneError names the problem.
+    parse_scene(yaml, output, std::filesystem::path(output).parent_path());
   } catch (const SceneError&) {
     if (refused) refused(w.deepest);
     throw;

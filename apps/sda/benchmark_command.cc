@@ -173,12 +173,8 @@ Benchmark checked(const BenchmarkFlags& f, const CommandLine& line) {
   std::tie(b.fewest, b.most) = object_range(f.objects);
   if (b.names.empty()) throw UsageError("--policies names none");
   for (const auto& p : b.names) policy_from_flag(p);
-  pile_request(f.kind, b.fewest, f.mix, f.planner.seed, f.planner.engine);  // checks --kind, --mix and --engine first
-  try {
-    settings_for(Scene{}, f.planner.set);  // and --set
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  // Checks --kind, --mix, --engine and --set first.
+  pile_request(f.kind, b.fewest, f.mix, f.planner.seed, f.planner.engine, f.planner.set);
   return b;
 }
 
@@ -206,14 +202,12 @@ MadePile make_pile(const Benchmark& b, int i) {
   for (int draw = 0; draw < kPileDraws; ++draw) {
     try {
       const std::uint64_t pile_seed = draw == 0 ? m.seed : mix_seed(m.seed, static_cast<std::uint64_t>(draw));
-      PileRequest request = pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine);
-      request.settings = settings_for(Scene{}, b.f.planner.set);  // --set: the piles settle under it too
-      const GeneratedPile pile = generate_pile(request);
-      const std::string yaml = scene_yaml(pile.scene);
-      // A carton that slid out of the container's mouth can end reaching out of the
-      // workspace: the loader refuses such a pile, and it is drawn again.
-      parse_scene(yaml, file.string(), b.dir / "piles");
-      write_text_file(file, yaml);
+      // --set: the piles settle under it too. A carton that slid out of the container's mouth
+      // can end reaching out of the workspace: the loader refuses such a pile, unwritten, and
+      // it is drawn again.
+      write_generated_pile(
+          pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine, b.f.planner.set), file.string(),
+          {}, {});
       m.run = std::make_unique<PlanRun>(file.string(), b.line.vm, b.f.planner);
       m.settled = m.run->settle_root();  // a shelf product balanced on an edge may not rest
       m.error.clear();

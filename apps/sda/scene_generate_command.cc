@@ -38,12 +38,7 @@ struct GenerateFlags {
 
 int generate(const GenerateFlags& f) {
   if (f.output.empty()) throw UsageError("expected -o FILE");
-  PileRequest request = pile_request(f.kind, f.objects, f.mix, f.seed, f.engine);
-  for (const std::string& assignment : f.set) try {
-      apply_setting(request.settings, assignment);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
+  const PileRequest request = pile_request(f.kind, f.objects, f.mix, f.seed, f.engine, f.set);
   const auto start = std::chrono::steady_clock::now();
   const WrittenPile written = write_generated_pile(
       request, f.output,
