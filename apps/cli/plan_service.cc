@@ -9,7 +9,6 @@
 #include "apps/cli/policy_flag.h"
 #include "apps/cli/simulator_farm.h"
 #include "common/farm/scene_bundle.h"
-#include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "coordinator/policy/policy.h"
 
@@ -108,8 +107,8 @@ PlanReply PlanService::answer(const PlanRequest& request, const std::function<vo
   }
 }
 
-std::filesystem::path PlanService::scene_file(const PlanRequest& request) {
-  if (const auto known = scene_files_.find(request.scene_hash); known != scene_files_.end()) {
+const Scene& PlanService::scene_of(const PlanRequest& request) {
+  if (const auto known = scenes_.find(request.scene_hash); known != scenes_.end()) {
     scene_order_.remove(request.scene_hash);
     scene_order_.push_back(request.scene_hash);
     return known->second;
@@ -119,22 +118,20 @@ std::filesystem::path PlanService::scene_file(const PlanRequest& request) {
                              ": send it with scene_yaml (and its files) first");
   if (request.scene->hash != request.scene_hash)
     throw std::runtime_error("scene_hash " + request.scene_hash + " is not the hash of the scene sent with it");
-  unpack_scene(*request.scene, options_.scene_dir);  // checks caps, hash, paths and the scene
-  while (scene_files_.size() >= options_.max_scenes && !scene_order_.empty()) {
+  Scene scene = unpack_scene(*request.scene, options_.scene_dir);  // checks caps, hash, paths and the scene
+  while (scenes_.size() >= options_.max_scenes && !scene_order_.empty()) {
     const std::string oldest = scene_order_.front();
     scene_order_.pop_front();
     std::error_code ignored;
     std::filesystem::remove_all(options_.scene_dir / oldest, ignored);
-    scene_files_.erase(oldest);
+    scenes_.erase(oldest);
     served_.remove_if([&](const auto& s) { return s->key.rfind(oldest + "|", 0) == 0; });
   }
-  const auto file = options_.scene_dir / request.scene_hash / request.scene->name;
-  scene_files_[request.scene_hash] = file;
   scene_order_.push_back(request.scene_hash);
-  return file;
+  return scenes_.insert_or_assign(request.scene_hash, std::move(scene)).first->second;
 }
 
-PlanService::Served& PlanService::served(const PlanRequest& request, const std::filesystem::path& file) {
+PlanService::Served& PlanService::served(const PlanRequest& request, const Scene& scene) {
   const std::string key = key_of(request);
   const auto found = std::find_if(served_.begin(), served_.end(), [&](const auto& s) { return s->key == key; });
   if (found != served_.end()) {
@@ -156,7 +153,7 @@ PlanService::Served& PlanService::served(const PlanRequest& request, const std::
   while (!served_.empty() && served_.size() >= options_.max_served) served_.pop_back();
   auto s = std::make_unique<Served>();
   s->key = key;
-  s->run = std::make_unique<PlanRun>(load_scene(file, MeshFiles::inside_base_dir), options_.planner_vm, flags);
+  s->run = std::make_unique<PlanRun>(scene, options_.planner_vm, flags);
   if (s->run->engine_choice() == EngineChoice::both)
     throw UsageError("engine: a service plans with one engine, simbody or mujoco");
   s->settings = with_policy_depth(s->run->settings, choice);
@@ -173,7 +170,7 @@ PlanService::Served& PlanService::served(const PlanRequest& request, const std::
 }
 
 PlanReply PlanService::plan(const PlanRequest& request, const std::function<void(const PlanProgress&)>& progress) {
-  Served& s = served(request, scene_file(request));
+  Served& s = served(request, scene_of(request));
   const Scene& scene = s.run->scene;
   PlanReply reply = reply_to(request);
   reply.engine = s.run->engine_name();

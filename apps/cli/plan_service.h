@@ -50,17 +50,18 @@ class PlanService {
   // `progress` hears sda's search about once a second (may be empty).
   PlanReply answer(const PlanRequest& request, const std::function<void(const PlanProgress&)>& progress = {});
 
-  std::size_t scenes() const { return scene_files_.size(); }
+  std::size_t scenes() const { return scenes_.size(); }
 
  private:
   struct Served;
   PlanReply plan(const PlanRequest& request, const std::function<void(const PlanProgress&)>& progress);
-  // The scene's file, unpacked; throws std::runtime_error for a scene not sent.
-  std::filesystem::path scene_file(const PlanRequest& request);
-  Served& served(const PlanRequest& request, const std::filesystem::path& file);
+  // The scene, unpacked and loaded once when it is sent; throws std::runtime_error for a scene
+  // not sent.
+  const Scene& scene_of(const PlanRequest& request);
+  Served& served(const PlanRequest& request, const Scene& scene);
 
   ServiceOptions options_;
-  std::map<std::string, std::filesystem::path> scene_files_;  // by hash
+  std::map<std::string, Scene> scenes_;                       // by hash
   std::list<std::string> scene_order_;                        // hashes, least recently sent first
   std::list<std::unique_ptr<Served>> served_;                 // most recently asked first
 };
