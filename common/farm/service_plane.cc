@@ -34,16 +34,11 @@ plan_request_t to_wire(const PlanRequest& r) {
   stamp(m, r.header);
   m.client_id = r.client_id;
   m.scene_hash = r.scene_hash;
-  if (r.scene) {
-    m.scene_name = r.scene->name;
-    m.scene_yaml = r.scene->yaml;
-    for (const auto& [path, bytes] : r.scene->files) {
-      scene_file_t f;
-      f.path = path;
-      f.size = static_cast<std::int32_t>(bytes.size());
-      f.data.assign(bytes.begin(), bytes.end());
-      m.files.push_back(std::move(f));
-    }
+  if (r.scene) {  // the scene's fields as a worker's scene blob has them
+    scene_blob_t blob = sda::to_wire(*r.scene, r.header);
+    m.scene_name = std::move(blob.name);
+    m.scene_yaml = std::move(blob.yaml);
+    m.files = std::move(blob.files);
   }
   m.num_files = static_cast<std::int32_t>(m.files.size());
   for (const auto& [name, pose] : r.perceived) {
