@@ -7,6 +7,7 @@
 
 #include <boost/program_options.hpp>
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -92,8 +93,7 @@ class ServiceConnection {
                   double timeout) {
     if (!(timeout > 0)) throw cli::UsageError("timeout must be > 0 seconds");
     if (!(time_limit >= 0)) throw cli::UsageError("time_limit must be ≥ 0 seconds");
-    const Scene scene = load_scene(scene_file);
-    const SceneBundle bundle = bundle_scene(scene_file, scene);
+    const SceneBundle& bundle = bundle_of(scene_file);
     PlanRequest request;
     for (const auto& [name, p, q] : perceived) {
       Pose pose;
@@ -111,7 +111,33 @@ class ServiceConnection {
   }
 
  private:
+  // A robot asks many times a minute about one scene: its file and meshes are loaded again
+  // only when one of them was written since (or cannot be read: then the loader says why).
+  const SceneBundle& bundle_of(const std::string& scene_file) {
+    if (!bundle_ || bundle_file_ != scene_file || written_ != write_times(scene_file, *bundle_)) {
+      bundle_ = bundle_scene(scene_file, load_scene(scene_file));
+      bundle_file_ = scene_file;
+      written_ = write_times(scene_file, *bundle_);
+    }
+    return *bundle_;
+  }
+  static std::vector<std::filesystem::file_time_type> write_times(const std::string& scene_file,
+                                                                  const SceneBundle& bundle) {
+    const auto written = [](const std::filesystem::path& p) {
+      std::error_code error;
+      const auto t = std::filesystem::last_write_time(p, error);
+      return error ? std::filesystem::file_time_type::min() : t;
+    };
+    std::vector<std::filesystem::file_time_type> times{written(scene_file)};
+    for (const auto& [path, bytes] : bundle.files)
+      times.push_back(written(std::filesystem::path(scene_file).parent_path() / path));
+    return times;
+  }
+
   cli::ServiceClient client_;
+  std::optional<SceneBundle> bundle_;
+  std::string bundle_file_;
+  std::vector<std::filesystem::file_time_type> written_;
 };
 
 }  // namespace
