@@ -28,7 +28,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-
 // Wall time [s] of one removal, the median of `repeat`, with its status and steps.
 struct Timed {
   double wall = 0;

@@ -143,8 +143,8 @@ SimulationSettings simulation_settings(const Scene& scene, const std::vector<std
         v << value;
         named += (named.empty() ? "" : ", ") + name + "=" + v.str();
       }
-      std::fprintf(stderr, "simulation: %s, the settings %s was settled with%s\n", named.c_str(),
-                   scene.source.c_str(), set.empty() ? "" : " (then --set)");
+      std::fprintf(stderr, "simulation: %s, the settings %s was settled with%s\n", named.c_str(), scene.source.c_str(),
+                   set.empty() ? "" : " (then --set)");
     }
     return settings;
   } catch (const std::invalid_argument& e) {

@@ -15,8 +15,8 @@
 #include <string>
 
 #include "apps/cli/planner_flags.h"
-#include "common/search/job_dispatcher.h"
 #include "common/farm/service_plane.h"
+#include "common/search/job_dispatcher.h"
 #include "coordinator/search/planner.h"
 
 namespace sda::cli {
@@ -29,9 +29,9 @@ struct ServiceOptions {
   // limit, gap and engine a request may name.
   PlannerFlags planner;
   boost::program_options::variables_map planner_vm;
-  std::filesystem::path scene_dir;  // where sent scenes are unpacked, one folder per hash
-  std::size_t max_served = 8;       // (scene, engine, policy, limits) kept warm
-  std::size_t max_scenes = 64;      // scenes kept unpacked
+  std::filesystem::path scene_dir;               // where sent scenes are unpacked, one folder per hash
+  std::size_t max_served = 8;                    // (scene, engine, policy, limits) kept warm
+  std::size_t max_scenes = 64;                   // scenes kept unpacked
   const std::atomic<bool>* interrupt = nullptr;  // stops a search under way (PlannerSettings::interrupt)
   // Where a served context's jobs go, made once per context: empty, its own `workers` simulator
   // threads (or a virtual farm over them); sda serve --bind gives a farm's work plane. May
@@ -61,9 +61,9 @@ class PlanService {
   Served& served(const PlanRequest& request, const Scene& scene);
 
   ServiceOptions options_;
-  std::map<std::string, Scene> scenes_;                       // by hash
-  std::list<std::string> scene_order_;                        // hashes, least recently sent first
-  std::list<std::unique_ptr<Served>> served_;                 // most recently asked first
+  std::map<std::string, Scene> scenes_;        // by hash
+  std::list<std::string> scene_order_;         // hashes, least recently sent first
+  std::list<std::unique_ptr<Served>> served_;  // most recently asked first
 };
 
 }  // namespace sda::cli

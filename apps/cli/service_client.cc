@@ -114,7 +114,8 @@ PlanReply ServiceClient::ask(PlanRequest request, const SceneBundle& scene, doub
     if (!reply)
       throw std::runtime_error("no reply on " + std::string(kReplyChannel) + " within " +
                                std::to_string(static_cast<int>(timeout)) + " s from a service of farm '" + farm_id_ +
-                               "' on " + bus_->url() + " (is sda serve running there, with the same --farm-id and key?)");
+                               "' on " + bus_->url() +
+                               " (is sda serve running there, with the same --farm-id and key?)");
     const bool unknown = reply->status == PlanReply::Status::error && reply->error.rfind(kUnknownScene, 0) == 0;
     if (unknown && sent && attempt == 0) {  // the service let it go, or restarted: send it again
       sent_.erase(std::remove(sent_.begin(), sent_.end(), scene.hash), sent_.end());

@@ -5,17 +5,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <boost/program_options.hpp>
 #include <array>
+#include <boost/program_options.hpp>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 #include <tuple>
 
 #include "apps/cli/engine_flag.h"
+#include "apps/cli/generated_pile_file.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/planner_flags.h"
-#include "apps/cli/generated_pile_file.h"
 #include "apps/cli/policy_flag.h"
 #include "apps/cli/policy_plan.h"
 #include "apps/cli/removal_prediction.h"

@@ -1,8 +1,8 @@
 // sda compare-engines SCENE...: every first-level removal in Simbody and in MuJoCo, from the
 // same settled configuration, side by side, with whether they agree (engine_agreement.h).
 #include <cstdio>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 

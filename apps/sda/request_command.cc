@@ -77,9 +77,9 @@ int request(const RequestFlags& f, const CommandLine& line) {
       std::cout << reply_json(reply) << "\n";
     else
       print_reply(reply, std::cout);
-    code = reply.status == PlanReply::Status::planned   ? kExitOk
+    code = reply.status == PlanReply::Status::planned ? kExitOk
            : reply.status == PlanReply::Status::error ? kExitError
-                                                       : kExitNo;
+                                                      : kExitNo;
   }
   return code;
 }
@@ -97,16 +97,15 @@ int request_command(const std::vector<std::string>& args) {
                     "a scene file of the same objects whose poses are the perception (default: SCENE's own)")(
         "no-settle", po::bool_switch(&f->no_settle), "the perceived poses are at rest: do not settle them")(
         "policy", po::value(&f->policy)->default_value(f->policy), "sda, sda-depthN, greedy, top-first, …")(
-        "time-limit", po::value(&f->time_limit)->default_value(f->time_limit),
-        "[s] of planning (0: the service's)")("gap", po::value(&f->gap)->default_value(f->gap),
-                                               "stop within this relative gap (< 0: the service's)")(
+        "time-limit", po::value(&f->time_limit)->default_value(f->time_limit), "[s] of planning (0: the service's)")(
+        "gap", po::value(&f->gap)->default_value(f->gap), "stop within this relative gap (< 0: the service's)")(
         "engine", po::value(&f->engine), "simbody or mujoco (default: the scene's, else the service's)")(
         "lcm-url", po::value(&f->url), "the bus (default: $LCM_DEFAULT_URL, else udpm multicast)")(
         "farm-id", po::value(&f->farm_id)->default_value(f->farm_id), "the service's farm")(
         "farm-key", farm_key_value(f->key_file), "seal the request with this key (default: $SDA_FARM_KEY)")(
         "timeout", po::value(&f->timeout)->default_value(f->timeout),
-        "[s] to wait for the reply, beyond the time limit")(
-        "repeat", po::value(&f->repeat)->default_value(f->repeat), "ask this many times (the cache warms)")(
+        "[s] to wait for the reply, beyond the time limit")("repeat", po::value(&f->repeat)->default_value(f->repeat),
+                                                            "ask this many times (the cache warms)")(
         "json", po::bool_switch(&f->json), "print the reply as JSON (docs/schemas/service-reply.schema.json)");
   };
   command.run = [f](const CommandLine& line) { return request(*f, line); };

@@ -77,7 +77,9 @@ class FarmWorkPlane final : public JobDispatcher {
         coordinator_(context, bus, run.scene, bundle_, settings_, std::move(farm)),
         beat_(coordinator_.heartbeat_interval(), [this](std::int64_t seq) { coordinator_.heartbeat(seq, 0); }) {}
   void submit(const Job& job) override { coordinator_.work_plane().submit(job); }
-  std::optional<Outcome> wait_any_for(double seconds) override { return coordinator_.work_plane().wait_any_for(seconds); }
+  std::optional<Outcome> wait_any_for(double seconds) override {
+    return coordinator_.work_plane().wait_any_for(seconds);
+  }
   int cancel_queued() override { return coordinator_.work_plane().cancel_queued(); }
   int abandon() override { return coordinator_.work_plane().abandon(); }
   int capacity() const override { return coordinator_.work_plane().capacity(); }
@@ -125,8 +127,7 @@ void plan_on_the_farm(const ServeFlags& f, ZmqContext& context, LcmBus& bus, con
     farm.work.engine = settings.engine;
     farm.work.key = key;
     auto plane = std::make_unique<FarmWorkPlane>(context, bus, run, settings, farm);
-    std::cerr << "sda serve: " << run.scene.name << "'s jobs go to the farm's workers at " << plane->endpoint()
-              << "\n";
+    std::cerr << "sda serve: " << run.scene.name << "'s jobs go to the farm's workers at " << plane->endpoint() << "\n";
     return plane;
   };
 }
@@ -244,7 +245,8 @@ int serve_command(const std::vector<std::string>& args) {
         "answer this many requests, then exit (0: until stopped)");
     o.add_options()("bind", po::value(&f->bind),
                     "plan on sda-worker processes: the work endpoint to bind (ZeroMQ), as sda-coordinator's")(
-        "advertise", po::value(&f->advertise), "with --bind: the endpoint workers are told (default: --bind's, with this host's address)");
+        "advertise", po::value(&f->advertise),
+        "with --bind: the endpoint workers are told (default: --bind's, with this host's address)");
     add_workers_flag(o, f->workers, "simulator threads per request without --bind (default: the cores)");
     add_planner_flags(o, f->planner, false);
   };

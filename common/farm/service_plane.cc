@@ -148,8 +148,8 @@ PlanReply from_wire(const plan_reply_t& m) {
   PlanReply r;
   r.header = header_of(m);
   r.client_id = m.client_id;
-  const auto* status = std::find_if(std::begin(kStatuses), std::end(kStatuses),
-                                    [&](const auto& s) { return m.status == s.second; });
+  const auto* status =
+      std::find_if(std::begin(kStatuses), std::end(kStatuses), [&](const auto& s) { return m.status == s.second; });
   if (status == std::end(kStatuses)) throw WireError("reply status '" + m.status + "' is not one this build knows");
   r.status = status->first;
   r.error = m.error;
@@ -208,9 +208,8 @@ ArrivedRequest arrived_from(const plan_request_t& m) {
 }  // namespace
 
 void on_request(LcmBus& bus, std::function<void(const ArrivedRequest&)> handler) {
-  bus.subscribe<plan_request_t>(kRequestChannel, [handler = std::move(handler)](const plan_request_t& m) {
-    handler(arrived_from(m));
-  });
+  bus.subscribe<plan_request_t>(kRequestChannel,
+                                [handler = std::move(handler)](const plan_request_t& m) { handler(arrived_from(m)); });
 }
 
 void on_reply(LcmBus& bus, std::function<void(const PlanReply&)> handler) {

@@ -35,15 +35,15 @@ inline constexpr const char* kUnknownScene = "unknown scene";
 struct PlanRequest {
   WireHeader header;  // plan_id: the request id
   std::string client_id;
-  std::string scene_hash;             // the scene's content hash (SceneBundle::hash)
-  std::optional<SceneBundle> scene;   // the scene itself, or nullopt for one already sent
+  std::string scene_hash;            // the scene's content hash (SceneBundle::hash)
+  std::optional<SceneBundle> scene;  // the scene itself, or nullopt for one already sent
   // The perception: each named object's pose; the rest are gone. Empty: the scene file's poses.
   std::vector<std::pair<std::string, Pose>> perceived;
-  bool settle = true;       // let the perceived poses come to rest first
-  std::string policy;       // as --policy; "": sda
-  double time_limit = 0;    // [s]; 0: the service's
-  double gap = -1;          // < 0: the service's
-  std::string engine;       // "": the service's --engine, else the scene's settled_with
+  bool settle = true;     // let the perceived poses come to rest first
+  std::string policy;     // as --policy; "": sda
+  double time_limit = 0;  // [s]; 0: the service's
+  double gap = -1;        // < 0: the service's
+  std::string engine;     // "": the service's --engine, else the scene's settled_with
 };
 
 struct PlanReply {
@@ -65,8 +65,8 @@ struct PlanReply {
   Status status = Status::error;
   std::string error;  // with Status::error
   std::string scene_hash, engine, policy;
-  std::vector<Choice> choices;  // the next removal first
-  std::vector<Step> order;      // the whole order it would follow without perceiving again
+  std::vector<Choice> choices;            // the next removal first
+  std::vector<Step> order;                // the whole order it would follow without perceiving again
   std::optional<PlanStatus> plan_status;  // sda's search
   double lower_bound = NAN;               // sda: infinity when no order is finite; NaN: not known
   double gap = NAN;                       // sda: infinity while no whole order is known

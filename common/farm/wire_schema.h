@@ -20,8 +20,8 @@ struct Layout;
 struct Field {
   const char* name;
   Kind kind;
-  const Layout* nested = nullptr;  // for Kind::nested
-  int fixed_count = 0;             // > 0: an array of this many
+  const Layout* nested = nullptr;     // for Kind::nested
+  int fixed_count = 0;                // > 0: an array of this many
   const char* count_field = nullptr;  // an array as long as this earlier integer field
 };
 

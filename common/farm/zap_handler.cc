@@ -34,10 +34,12 @@ ZapHandler::ZapHandler(ZmqContext& context, std::string client_public_z85)
                         request[6].size() == 32 && std::memcmp(request[6].data(), impl_->client.data(), 32) == 0;
         ++(ok ? accepted_ : refused_);
         const std::string id = request.size() > 1 ? request[1].to_string() : "";
-        const std::array<zmq::const_buffer, 6> reply{zmq::str_buffer("1.0"), zmq::buffer(id),
+        const std::array<zmq::const_buffer, 6> reply{zmq::str_buffer("1.0"),
+                                                     zmq::buffer(id),
                                                      zmq::buffer(std::string_view(ok ? "200" : "400")),
                                                      zmq::buffer(std::string_view(ok ? "OK" : "not this farm's key")),
-                                                     zmq::str_buffer(""), zmq::str_buffer("")};
+                                                     zmq::str_buffer(""),
+                                                     zmq::str_buffer("")};
         zmq::send_multipart(impl_->socket, reply);
       } catch (const zmq::error_t&) {
         // the context is going away

@@ -46,8 +46,7 @@ TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale) {
   } else {
     scene = importer.ReadFile(file.string(), steps);
   }
-  if (scene == nullptr)
-    throw refused(file, std::string("could not be read: ") + importer.GetErrorString());
+  if (scene == nullptr) throw refused(file, std::string("could not be read: ") + importer.GetErrorString());
 
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

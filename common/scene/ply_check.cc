@@ -29,10 +29,10 @@ struct Element {
 // Bytes and integer-ness of a PLY scalar type; size 0 for an unknown name.
 std::pair<int, bool> scalar(const std::string& type) {
   static const std::map<std::string, std::pair<int, bool>> types{
-      {"char", {1, true}},    {"int8", {1, true}},     {"uchar", {1, true}},   {"uint8", {1, true}},
-      {"short", {2, true}},   {"int16", {2, true}},    {"ushort", {2, true}},  {"uint16", {2, true}},
-      {"int", {4, true}},     {"int32", {4, true}},    {"uint", {4, true}},    {"uint32", {4, true}},
-      {"float", {4, false}},  {"float32", {4, false}}, {"double", {8, false}}, {"float64", {8, false}}};
+      {"char", {1, true}},   {"int8", {1, true}},     {"uchar", {1, true}},   {"uint8", {1, true}},
+      {"short", {2, true}},  {"int16", {2, true}},    {"ushort", {2, true}},  {"uint16", {2, true}},
+      {"int", {4, true}},    {"int32", {4, true}},    {"uint", {4, true}},    {"uint32", {4, true}},
+      {"float", {4, false}}, {"float32", {4, false}}, {"double", {8, false}}, {"float64", {8, false}}};
   const auto it = types.find(type);
   return it == types.end() ? std::pair<int, bool>{0, false} : it->second;
 }
@@ -115,8 +115,8 @@ std::string ply_problem(const std::string& bytes) {
       e.count = std::stoull(count);
       const std::uint64_t cap = e.name == "vertex" ? kMaxMeshVertices : kMaxMeshTriangles;
       if (e.count > cap || e.count > bytes.size())
-        return "claims " + count + " " + e.name + " elements in " + std::to_string(bytes.size()) +
-               " bytes (at most " + std::to_string(cap) + ")";
+        return "claims " + count + " " + e.name + " elements in " + std::to_string(bytes.size()) + " bytes (at most " +
+               std::to_string(cap) + ")";
       elements.push_back(e);
     } else if (keyword == "property") {
       if (elements.empty()) return "has a PLY property before any element";
@@ -128,7 +128,8 @@ std::string ply_problem(const std::string& bytes) {
         words >> count_type >> item_type;
         const auto [count_size, count_integer] = scalar(count_type);
         const auto [item_size, item_integer] = scalar(item_type);
-        if (!count_size || !item_size || !count_integer) return "has a PLY list of '" + count_type + " " + item_type + "'";
+        if (!count_size || !item_size || !count_integer)
+          return "has a PLY list of '" + count_type + " " + item_type + "'";
         p.count_size = count_size;
         p.count_integer = count_integer;
         p.size = item_size;
@@ -186,8 +187,8 @@ std::string ply_problem(const std::string& bytes) {
           double item = 0;
           if (!values.next(p.size, p.integer, item)) return "ends, or is not a number, in " + where;
           if (face && (item < 0 || item >= static_cast<double>(vertices)))
-            return "has a face " + std::to_string(i) + " naming vertex " + std::to_string(static_cast<long long>(item)) +
-                   " of " + std::to_string(vertices);
+            return "has a face " + std::to_string(i) + " naming vertex " +
+                   std::to_string(static_cast<long long>(item)) + " of " + std::to_string(vertices);
         }
       }
     }

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
-#include <variant>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "common/costs/cost_kind.h"

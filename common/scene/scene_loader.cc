@@ -311,8 +311,9 @@ class SceneParser {
     }
     for (const auto& entry : node) {
       const std::string name = entry.first.Scalar();
-      const bool word = !name.empty() && name.size() <= 64 &&
-                        std::all_of(name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+      const bool word = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+      });
       if (!word) {
         in_.problem(entry.first, "settled_settings", "'" + name + "' is not a setting name (a_word_like_this)");
         continue;

@@ -55,8 +55,8 @@ void print_scene_summary(const Scene& scene, std::ostream& out) {
   for (const auto& part : scene.environment) out << "  " << part.name << ": " << describe_part(part) << "\n";
   out << "workspace: " << vec(scene.workspace.min) << " .. " << vec(scene.workspace.max) << "\n";
   out << "access: from " << vec(scene.access.direction) << "\n";
-  std::snprintf(line, sizeof line, "gripper: %s, %.2f m/s, stops at %g N\n",
-                describe(Shape{scene.gripper.box}).c_str(), scene.gripper.speed, scene.gripper.force_limit);
+  std::snprintf(line, sizeof line, "gripper: %s, %.2f m/s, stops at %g N\n", describe(Shape{scene.gripper.box}).c_str(),
+                scene.gripper.speed, scene.gripper.force_limit);
   out << line;
   const auto& w = scene.planner.weights;
   std::snprintf(line, sizeof line, "planner defaults: %s, weights [%g %g %g %g %g %g], threshold %g\n",

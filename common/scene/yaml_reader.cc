@@ -1,6 +1,5 @@
 #include "common/scene/yaml_reader.h"
 
-
 #include <cmath>
 
 namespace sda {

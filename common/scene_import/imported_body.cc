@@ -169,8 +169,8 @@ ImportedScene SceneAssembly::assemble(const std::string& name, const std::vector
   if (scene.drops.floor)
     notes_.push_back("drops fall to the ground plane at z = " + short_number(*scene.drops.floor) + " m");
   if (without_friction_ > 0)
-    notes_.push_back(std::to_string(without_friction_) + " collision(s) give no friction coefficient: " +
-                     short_number(kDefaultFriction) + " used");
+    notes_.push_back(std::to_string(without_friction_) +
+                     " collision(s) give no friction coefficient: " + short_number(kDefaultFriction) + " used");
   notes_.push_back("workspace: the box around every object and environment box or mesh, " +
                    short_number(settings_.workspace_margin) + " m wider on every side; access from " +
                    "the direction given (-x by default): neither is in the file");

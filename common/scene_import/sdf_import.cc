@@ -21,7 +21,6 @@ Pose pose_of(const ignition::math::Pose3d& p) {
   return out;
 }
 
-
 // A console line without its ANSI colour codes.
 std::string without_colours(const std::string& line) {
   std::string out;
@@ -83,8 +82,7 @@ class SdfReader {
     return errors.empty();
   }
 
-  void link(const sdf::Link& l, const Pose& model_world, bool fixed, const std::string& model,
-            uint64_t links) {
+  void link(const sdf::Link& l, const Pose& model_world, bool fixed, const std::string& model, uint64_t links) {
     ignition::math::Pose3d in_model;
     if (!resolved(l.SemanticPose(), "__model__", in_model, l.Element())) return;
     ImportedBody body;
@@ -125,11 +123,20 @@ class SdfReader {
         out.geometry = ImportedPlane{Eigen::Vector3d(n.X(), n.Y(), n.Z())};
         return true;
       }
-      case sdf::GeometryType::MESH: return mesh(*g.MeshShape(), out);
-      case sdf::GeometryType::SPHERE: out.geometry = UnmappedGeometry{"sphere"}; return true;
-      case sdf::GeometryType::CAPSULE: out.geometry = UnmappedGeometry{"capsule"}; return true;
-      case sdf::GeometryType::ELLIPSOID: out.geometry = UnmappedGeometry{"ellipsoid"}; return true;
-      default: out.geometry = UnmappedGeometry{"geometry of this kind"}; return true;
+      case sdf::GeometryType::MESH:
+        return mesh(*g.MeshShape(), out);
+      case sdf::GeometryType::SPHERE:
+        out.geometry = UnmappedGeometry{"sphere"};
+        return true;
+      case sdf::GeometryType::CAPSULE:
+        out.geometry = UnmappedGeometry{"capsule"};
+        return true;
+      case sdf::GeometryType::ELLIPSOID:
+        out.geometry = UnmappedGeometry{"ellipsoid"};
+        return true;
+      default:
+        out.geometry = UnmappedGeometry{"geometry of this kind"};
+        return true;
     }
   }
 
@@ -147,13 +154,14 @@ class SdfReader {
     std::string uri = m.Uri();
     if (uri.rfind("file://", 0) == 0) uri = uri.substr(7);
     if (uri.find("://") != std::string::npos) {
-      assembly_.problem(out.at, "mesh URI '" + m.Uri() +
-                                    "' is not a file path: give it relative to the SDF file, or absolute");
+      assembly_.problem(out.at,
+                        "mesh URI '" + m.Uri() + "' is not a file path: give it relative to the SDF file, or absolute");
       return false;
     }
     std::filesystem::path file(uri);
     // Relative to the file that holds the element (an included model's own file).
-    if (file.is_relative()) file = std::filesystem::path(m.FilePath().empty() ? source_ : m.FilePath()).parent_path() / file;
+    if (file.is_relative())
+      file = std::filesystem::path(m.FilePath().empty() ? source_ : m.FilePath()).parent_path() / file;
     out.geometry = ImportedMesh{file, s.X()};
     return true;
   }
@@ -182,8 +190,8 @@ ImportedScene import_sdf(const std::filesystem::path& file, const ImportSettings
       if (const std::string text = without_colours(line); text.find("Error") != std::string::npos)
         problems.push_back({file.string(), 0, "", text});
     for (const auto& e : errors)
-      problems.push_back({e.FilePath().value_or(file.string()), e.LineNumber().value_or(0), e.XmlPath().value_or(""),
-                          e.Message()});
+      problems.push_back(
+          {e.FilePath().value_or(file.string()), e.LineNumber().value_or(0), e.XmlPath().value_or(""), e.Message()});
     throw SceneError(problems);
   }
   SdfReader reader(file.string(), assembly);
@@ -191,7 +199,9 @@ ImportedScene import_sdf(const std::filesystem::path& file, const ImportSettings
   if (root.WorldCount() > 0) {
     const sdf::World& world = *root.WorldByIndex(0);
     name = world.Name();
-    if (root.WorldCount() > 1) assembly.note("the file has " + std::to_string(root.WorldCount()) + " worlds: the first, '" + name + "', imported");
+    if (root.WorldCount() > 1)
+      assembly.note("the file has " + std::to_string(root.WorldCount()) + " worlds: the first, '" + name +
+                    "', imported");
     const auto g = world.Gravity();
     if ((Eigen::Vector3d(g.X(), g.Y(), g.Z()) - Eigen::Vector3d(0, 0, -kGravity)).norm() > 1e-3)
       assembly.problem(where(written(world.Element(), {"gravity"}), file.string()),

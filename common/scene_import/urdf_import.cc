@@ -62,15 +62,16 @@ class UrdfReader {
       const std::string joint_at = "joint[@name='" + j->name + "']";
       if (j->type == urdf::Joint::FIXED) {
         if (on_object) {
-          assembly_.problem(at(joint_at), "fixes link '" + child->name + "' to object '" + l.name +
-                                              "': an object is one rigid body");
+          assembly_.problem(at(joint_at),
+                            "fixes link '" + child->name + "' to object '" + l.name + "': an object is one rigid body");
           continue;
         }
         link(*child, child_world, fixed, false);
       } else if (j->type == urdf::Joint::FLOATING && fixed) {
         link(*child, child_world, false, true);
       } else {
-        assembly_.problem(at(joint_at), "is a " + kind(j->type) + " joint: sdafarm's objects are free rigid bodies "
+        assembly_.problem(at(joint_at), "is a " + kind(j->type) +
+                                            " joint: sdafarm's objects are free rigid bodies "
                                             "(floating joints from the environment) and its environment is fixed");
       }
     }
@@ -99,12 +100,18 @@ class UrdfReader {
 
   static std::string kind(int type) {
     switch (type) {
-      case urdf::Joint::REVOLUTE: return "revolute";
-      case urdf::Joint::CONTINUOUS: return "continuous";
-      case urdf::Joint::PRISMATIC: return "prismatic";
-      case urdf::Joint::PLANAR: return "planar";
-      case urdf::Joint::FLOATING: return "floating (under an object)";
-      default: return "unknown";
+      case urdf::Joint::REVOLUTE:
+        return "revolute";
+      case urdf::Joint::CONTINUOUS:
+        return "continuous";
+      case urdf::Joint::PRISMATIC:
+        return "prismatic";
+      case urdf::Joint::PLANAR:
+        return "planar";
+      case urdf::Joint::FLOATING:
+        return "floating (under an object)";
+      default:
+        return "unknown";
     }
   }
 
@@ -120,17 +127,22 @@ class UrdfReader {
         out.geometry = CylinderShape{c.radius, c.length};
         return true;
       }
-      case urdf::Geometry::MESH: return mesh(static_cast<const urdf::Mesh&>(g), out);
-      case urdf::Geometry::SPHERE: out.geometry = UnmappedGeometry{"sphere"}; return true;
-      default: out.geometry = UnmappedGeometry{"geometry of this kind"}; return true;
+      case urdf::Geometry::MESH:
+        return mesh(static_cast<const urdf::Mesh&>(g), out);
+      case urdf::Geometry::SPHERE:
+        out.geometry = UnmappedGeometry{"sphere"};
+        return true;
+      default:
+        out.geometry = UnmappedGeometry{"geometry of this kind"};
+        return true;
     }
   }
 
   bool mesh(const urdf::Mesh& m, ImportedCollision& out) {
     const auto& s = m.scale;
     if (std::abs(s.x - s.y) > 1e-9 || std::abs(s.x - s.z) > 1e-9) {
-      assembly_.problem(out.at, "mesh scale " + short_number(s.x) + " " + short_number(s.y) + " " +
-                                    short_number(s.z) + " is not uniform: a scene scales a mesh by one factor");
+      assembly_.problem(out.at, "mesh scale " + short_number(s.x) + " " + short_number(s.y) + " " + short_number(s.z) +
+                                    " is not uniform: a scene scales a mesh by one factor");
       return false;
     }
     std::string name = m.filename;

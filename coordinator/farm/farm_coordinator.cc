@@ -16,9 +16,9 @@
 #include <thread>
 
 #include "common/farm/control_plane.h"
-#include "common/util/periodic_thread.h"
 #include "common/farm/lcm_bus.h"
 #include "common/farm/wire.h"
+#include "common/util/periodic_thread.h"
 #include "coordinator/farm/log_events.h"
 
 namespace sda {
@@ -114,7 +114,6 @@ void FarmCoordinator::heartbeat(std::int64_t seq, int in_flight) {
   m.engine = std::string(to_string(settings_.work.engine));
   publish(bus_, m);
 }
-
 
 WireHeader FarmCoordinator::next_header() {
   return {settings_.work.farm_id, settings_.work.plan_id, seq_++, now_utime()};

@@ -152,8 +152,9 @@ std::string runs_csv(const std::vector<ExperimentRun>& runs) {
         << csv_number(r.first_per_node, 6) << ',' << csv_field(sequence_label(r.second)) << ','
         << csv_number(r.second_cost, 6) << ',' << csv_number(r.second_per_node, 6) << ',' << s.full_tree << ','
         << s.simulated << ',' << s.pruned() << ',' << s.known_subtree << ',' << s.bound << ',' << s.active_moved << ','
-        << s.out_of_workspace << ',' << s.planning_failure << ',' << s.gripper_blocked << ',' << s.other_failure << ',' << s.significant << ','
-        << s.simulations_run << ',' << csv_number(r.wall_time, 3) << ',' << csv_field(r.message) << '\n';
+        << s.out_of_workspace << ',' << s.planning_failure << ',' << s.gripper_blocked << ',' << s.other_failure << ','
+        << s.significant << ',' << s.simulations_run << ',' << csv_number(r.wall_time, 3) << ',' << csv_field(r.message)
+        << '\n';
   }
   return out.str();
 }
@@ -185,7 +186,8 @@ namespace sda {
 
 std::string versions_line() {
   return std::string("sdafarm ") + build_info::kVersion + " (git " + build_info::kGitRevision + "), Simbody " +
-         build_info::kSimbodyVersion + ", MuJoCo " + build_info::kMujocoVersion + ", " + build_info::kCompiler + " " + build_info::kBuildType;
+         build_info::kSimbodyVersion + ", MuJoCo " + build_info::kMujocoVersion + ", " + build_info::kCompiler + " " +
+         build_info::kBuildType;
 }
 
 std::string experiment_json(const std::string& command,
@@ -217,8 +219,8 @@ std::string experiment_json(const std::string& command,
                          {"wall_time_s", r.wall_time}});
   }
   const json report = {{"sdafarm", versions_json()}, {"command", command},    {"settings", settings_json},
-                       {"scenes", scenes},           {"modal_share", shares},
-                       {"first_action_agreement", first_actions}, {"runs", runs_json}};
+                       {"scenes", scenes},           {"modal_share", shares}, {"first_action_agreement", first_actions},
+                       {"runs", runs_json}};
   return report.dump(2) + "\n";
 }
 

@@ -154,7 +154,8 @@ class Search {
       if (cut(node.cost + lower_bound(k))) {
         // Everything left of this node is cut: each remaining child and its subtree.
         for (std::size_t j = i; j < order.size(); ++j) {
-          reached(node, order[j]->active, "bound", order[j]->have ? step_cost(node.configuration, order[j]->outcome) : kInfinity);
+          reached(node, order[j]->active, "bound",
+                  order[j]->have ? step_cost(node.configuration, order[j]->outcome) : kInfinity);
           if (order[j]->have && !order[j]->from_cache)
             ++stats_.simulated, record_.pruned(node.under_reused, full_tree_size(k - 1) - 1, "bound");
           else
@@ -276,8 +277,9 @@ class Search {
       for (std::size_t j = deepest ? frame.current : frame.current + 1; j < frame.order->size(); ++j) {
         const SearchChild& c = *(*frame.order)[j];
         if (c.have && has_infinite_cost(c.outcome.status)) continue;
-        const double value = c.have ? frame.node->cost + step_cost(frame.node->configuration, c.outcome) + lower_bound_below(c.outcome)
-                                    : frame.node->cost + lower_bound(frame.k);
+        const double value =
+            c.have ? frame.node->cost + step_cost(frame.node->configuration, c.outcome) + lower_bound_below(c.outcome)
+                   : frame.node->cost + lower_bound(frame.k);
         bound = std::min(bound, value);
       }
     }
@@ -472,7 +474,8 @@ class Search {
     const Outcome* hit = cache_.find(node.configuration, c.active);
     if (!hit) return false;
     // A simulation stopped early only proves a lower bound: good enough only if it still cuts.
-    if (hit->status == OutcomeStatus::exceeds_budget && !cut(node.cost + step_cost(node.configuration, *hit) + lower_bound_below(*hit)))
+    if (hit->status == OutcomeStatus::exceeds_budget &&
+        !cut(node.cost + step_cost(node.configuration, *hit) + lower_bound_below(*hit)))
       return false;
     c.outcome = *hit;
     c.have = c.from_cache = true;
@@ -502,7 +505,8 @@ class Search {
       // now would be asked again without a budget (below) and give this very outcome: keep it.
       Outcome stopped = c.outcome;
       stopped.status = OutcomeStatus::exceeds_budget;
-      if (cut(node.cost + step_cost(node.configuration, stopped) + lower_bound_below(stopped))) c.outcome = std::move(stopped);
+      if (cut(node.cost + step_cost(node.configuration, stopped) + lower_bound_below(stopped)))
+        c.outcome = std::move(stopped);
     }
     if (c.outcome.status == OutcomeStatus::exceeds_budget &&
         !cut(node.cost + step_cost(node.configuration, c.outcome) + lower_bound_below(c.outcome))) {

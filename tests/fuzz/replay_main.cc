@@ -50,8 +50,8 @@ std::vector<std::uint8_t> mutated(std::vector<std::uint8_t> bytes, Random& rando
         bytes.resize(random.below(bytes.size() + 1));
         break;
       case 4:  // bytes inserted
-        bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(random.below(bytes.size() + 1)),
-                     1 + random.below(8), static_cast<std::uint8_t>(random.next()));
+        bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(random.below(bytes.size() + 1)), 1 + random.below(8),
+                     static_cast<std::uint8_t>(random.next()));
         break;
     }
   }

@@ -11,8 +11,8 @@
 
 #include "common/scene/scene.h"
 #include "common/search/engine_kind.h"
-#include "worker/simulation/simulation_settings.h"
 #include "worker/generator/products.h"
+#include "worker/simulation/simulation_settings.h"
 
 namespace sda {
 

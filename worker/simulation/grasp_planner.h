@@ -42,7 +42,7 @@ struct GraspPlan {
   GripperPath path{Eigen::Vector3d::Zero()};
   double grasp_time = 0;    // end of T1 [s]
   double release_time = 0;  // end of T2 [s]
-  double clearance = 0;      // [m] least distance of the paddle on its approach to anything (< 0: into it)
+  double clearance = 0;     // [m] least distance of the paddle on its approach to anything (< 0: into it)
   bool feasible = false;
   std::string rejection;  // why not, when not feasible
 };

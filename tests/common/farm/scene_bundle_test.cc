@@ -65,9 +65,11 @@ class SceneBundles : public ::testing::Test {
 };
 
 TEST_F(SceneBundles, AMeshSceneCrossesWithItsMeshes) {
-  const SceneBundle sent = made_up(kHeader + "  - {name: m, mesh: {file: meshes/cube.obj, scale: 0.2}, mass: 1, pose: "
-                                             "{xyz: [0, 0, 0.5]}}\n",
-                                   {{"meshes/cube.obj", read_text_file(fs::path(SDA_TEST_DATA_DIR) / "unit_cube.obj")}});
+  const SceneBundle sent =
+      made_up(kHeader +
+                  "  - {name: m, mesh: {file: meshes/cube.obj, scale: 0.2}, mass: 1, pose: "
+                  "{xyz: [0, 0, 0.5]}}\n",
+              {{"meshes/cube.obj", read_text_file(fs::path(SDA_TEST_DATA_DIR) / "unit_cube.obj")}});
   const Scene scene = unpack_scene(sent, dir_);
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_NEAR(volume(scene.objects[0].shape), 0.008, 1e-12);  // (0.2 m)³
@@ -78,16 +80,16 @@ TEST_F(SceneBundles, AMeshOutsideTheBundleIsRefusedWithoutBeingOpened) {
   // The file exists on this machine: loading it would tell the sender so (a file oracle), and
   // hand a local file of their choosing to assimp.
   const std::string absolute = (fs::path(SDA_TEST_DATA_DIR) / "unit_cube.obj").string();
-  EXPECT_THAT(error_of(made_up(kHeader + "  - {name: m, mesh: {file: " + absolute +
-                               "}, mass: 1, pose: {xyz: [0, 0, 0.5]}}\n")),
-              HasSubstr("is outside the scene's folder"));
+  EXPECT_THAT(
+      error_of(made_up(kHeader + "  - {name: m, mesh: {file: " + absolute + "}, mass: 1, pose: {xyz: [0, 0, 0.5]}}\n")),
+      HasSubstr("is outside the scene's folder"));
   EXPECT_THAT(error_of(made_up(kHeader + "  - {name: m, mesh: {file: ../../../etc/hosts.obj}, mass: 1, pose: "
                                          "{xyz: [0, 0, 0.5]}}\n")),
               HasSubstr("is outside the scene's folder"));
   // The user's own scene may still name a mesh anywhere.
-  EXPECT_NO_THROW(parse_scene(kHeader + "  - {name: m, mesh: {file: " + absolute +
-                                  ", scale: 0.2}, mass: 1, pose: {xyz: [0, 0, 0.5]}}\n",
-                              "own.yaml", dir_));
+  EXPECT_NO_THROW(parse_scene(
+      kHeader + "  - {name: m, mesh: {file: " + absolute + ", scale: 0.2}, mass: 1, pose: {xyz: [0, 0, 0.5]}}\n",
+      "own.yaml", dir_));
 }
 
 TEST_F(SceneBundles, AFilePathLeavingTheFolderIsRefusedAndNothingStaysBehind) {

@@ -79,10 +79,12 @@ TEST(ServicePlane, ARequestThatDoesNotValidateArrivesAsAnErrorNamingTheField) {
        },
        "poses[0] is not finite or not a rotation"},
       {"a position that is not finite", [](plan_request_t& m) { m.poses[1].position[0] = NAN; }, "poses[1]"},
-      {"files without the scene", [](plan_request_t& m) {
+      {"files without the scene",
+       [](plan_request_t& m) {
          m.num_files = 1;
          m.files.resize(1);
-       }, "files come with scene_yaml"},
+       },
+       "files come with scene_yaml"},
       {"no scene hash", [](plan_request_t& m) { m.scene_hash = ""; }, "scene_hash"},
       {"a negative time limit", [](plan_request_t& m) { m.time_limit = -1; }, "time_limit"},
       {"settle neither 0 nor 1", [](plan_request_t& m) { m.settle = 5; }, "settle must be 0 or 1"},

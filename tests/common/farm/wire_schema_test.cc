@@ -38,15 +38,24 @@ std::int64_t hash_string(std::int64_t v, const std::string& s) {
 }
 const char* lcm_type_name(Kind kind) {
   switch (kind) {
-    case Kind::int8: return "int8_t";
-    case Kind::int16: return "int16_t";
-    case Kind::int32: return "int32_t";
-    case Kind::int64: return "int64_t";
-    case Kind::float64: return "double";
-    case Kind::boolean: return "boolean";
-    case Kind::byte: return "byte";
-    case Kind::string: return "string";
-    case Kind::nested: return nullptr;
+    case Kind::int8:
+      return "int8_t";
+    case Kind::int16:
+      return "int16_t";
+    case Kind::int32:
+      return "int32_t";
+    case Kind::int64:
+      return "int64_t";
+    case Kind::float64:
+      return "double";
+    case Kind::boolean:
+      return "boolean";
+    case Kind::byte:
+      return "byte";
+    case Kind::string:
+      return "string";
+    case Kind::nested:
+      return nullptr;
   }
   return nullptr;
 }

@@ -48,8 +48,9 @@ class SceneLimits : public ::testing::Test {
   }
   void write(const std::string& name, const std::string& content) { std::ofstream(dir_ / name) << content; }
   std::string mesh_scene(const std::string& file) {
-    return scene(kFloor, kWorkspace, kAccess,
-                 "objects:\n  - {name: m, mesh: {file: " + file + ", scale: 0.1}, mass: 1, pose: {xyz: [0, 0, 0.5]}}\n");
+    return scene(
+        kFloor, kWorkspace, kAccess,
+        "objects:\n  - {name: m, mesh: {file: " + file + ", scale: 0.1}, mass: 1, pose: {xyz: [0, 0, 0.5]}}\n");
   }
 
   std::filesystem::path dir_;
@@ -57,9 +58,10 @@ class SceneLimits : public ::testing::Test {
 
 TEST_F(SceneLimits, AHundredMetreBoxIsRefusedNotAnOverflowInTheHull) {
   // It aborted scene check: the exact convex hull refuses spans over 64 m by throwing.
-  EXPECT_THAT(error_of(scene(kFloor, kWorkspace, kAccess,
-                             "objects:\n  - {name: a, box: {size: [100, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1]}}\n")),
-              HasSubstr("objects[0].box.size[0]: must be in [0.001, 10] m (got 100)"));
+  EXPECT_THAT(
+      error_of(scene(kFloor, kWorkspace, kAccess,
+                     "objects:\n  - {name: a, box: {size: [100, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1]}}\n")),
+      HasSubstr("objects[0].box.size[0]: must be in [0.001, 10] m (got 100)"));
 }
 
 TEST_F(SceneLimits, AGripperEdgeOf1e300IsRefused) {
@@ -86,11 +88,10 @@ TEST_F(SceneLimits, HugeDirectionsAreNormalisedWithoutOverflow) {
   // |(-1e300, -1e300, 0)| overflows to inf, and the direction became (0, 0, 0): the removal
   // never left the workspace. Scaled first, it is (-1, -1, 0)/√2, as meant; the same for a
   // plane's normal and a quaternion.
-  const Scene s =
-      parse(scene("environment:\n  - {name: floor, plane: {normal: [0, 0, 1e300], offset: 0}}\n", kWorkspace,
-                  "access: {direction: [-1e300, -1e300, 0]}\n",
-                  "objects:\n  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1], "
-                  "quat_wxyz: [1e300, 0, 0, 0]}}\n"));
+  const Scene s = parse(scene("environment:\n  - {name: floor, plane: {normal: [0, 0, 1e300], offset: 0}}\n",
+                              kWorkspace, "access: {direction: [-1e300, -1e300, 0]}\n",
+                              "objects:\n  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.1], "
+                              "quat_wxyz: [1e300, 0, 0, 0]}}\n"));
   EXPECT_TRUE(s.access.direction.isApprox(Eigen::Vector3d(-1, -1, 0) / std::sqrt(2.0), 1e-15))
       << s.access.direction.transpose();
   EXPECT_TRUE(std::get<PlaneShape>(s.environment[0].geometry).normal.isApprox(Eigen::Vector3d::UnitZ(), 1e-15));
@@ -127,7 +128,9 @@ TEST_F(SceneLimits, ATruncatedPlyOrAFaceOfTwoVerticesIsRefusedBeforeAssimpAborts
   write("far.ply", header + vertices + "3 0 2 1\n3 0 1 9\n3 0 3 2\n3 1 2 3\n");
   EXPECT_THAT(error_of(mesh_scene("far.ply")), HasSubstr("has a face 1 naming vertex 9 of 4"));
   // No elements at all, and bytes after the header: assimp never returned (libFuzzer's timeout).
-  write("none.ply", "ply\nformat ascii 1.0\nend_header\n\xff\xfe" "5 -0.5\n3 0 2 3\n");
+  write("none.ply",
+        "ply\nformat ascii 1.0\nend_header\n\xff\xfe"
+        "5 -0.5\n3 0 2 3\n");
   EXPECT_THAT(error_of(mesh_scene("none.ply")), HasSubstr("declares no vertices or no faces"));
   // Faces whose list property is misspelt, so that they have none: the same hang.
   std::string misspelt = header;
@@ -161,8 +164,8 @@ TEST_F(SceneLimits, OtherValuesOutOfTheirRange) {
                              "objects:\n  - {name: a, box: {size: [0.2, 0.2, 0.2]}, mass: 1, friction: 1e9, pose: "
                              "{xyz: [0, 0, 0.1]}}\n")),
               HasSubstr("objects[0].friction: must be in [0, 10]"));
-  EXPECT_THAT(error_of(scene("environment:\n  - {name: floor, plane: {normal: [0, 0, 1], offset: 1e300}}\n",
-                             kWorkspace, kAccess, kBox)),
+  EXPECT_THAT(error_of(scene("environment:\n  - {name: floor, plane: {normal: [0, 0, 1], offset: 1e300}}\n", kWorkspace,
+                             kAccess, kBox)),
               HasSubstr("environment[0].plane.offset: must be in [-100, 100] m"));
   // A mesh scaled past the largest object is refused by its extent: 1 m × 1e4 = 10 km.
   EXPECT_THAT(error_of(scene(kFloor, kWorkspace, kAccess,

@@ -38,7 +38,9 @@ const EnvironmentPart& part(const Scene& scene, const std::string& name) {
   return scene.environment.front();
 }
 
-Eigen::Quaterniond about_z(double radians) { return Eigen::Quaterniond(Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond about_z(double radians) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitZ()));
+}
 
 std::string problems_of(const std::string& file) {
   try {

@@ -39,7 +39,7 @@ TEST(Events, NothingMovedIsNoEvent) {
 TEST(Events, AFallIsMoreThanFiveCentimetresDownAndATipMoreThanThirtyDegrees) {
   const Configuration before = pile();
   Outcome o = left_as_it_was(before);
-  o.child.poses[0].position.z() -= 0.049;            // not a fall
+  o.child.poses[0].position.z() -= 0.049;             // not a fall
   o.child.poses[1].orientation = turned_about_x(29);  // not a tip
   o.child.poses[2].position.z() += 0.2;               // lifted, not fallen
   EXPECT_EQ(count_events(before, o), 0);

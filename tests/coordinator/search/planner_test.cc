@@ -41,7 +41,8 @@ int falls(const Configuration& before, const Outcome& o) {
   int n = static_cast<int>(o.dropped.size());
   for (std::size_t i = 0; i < o.child.objects.size(); ++i)
     for (std::size_t j = 0; j < before.objects.size(); ++j)
-      if (before.objects[j] == o.child.objects[i] && before.poses[j].position.z() - o.child.poses[i].position.z() > 0.05)
+      if (before.objects[j] == o.child.objects[i] &&
+          before.poses[j].position.z() - o.child.poses[i].position.z() > 0.05)
         ++n;
   return n;
 }
@@ -271,8 +272,7 @@ TEST(Planner, WithAnEventCostBothModesFindTheExhaustiveTopThree) {
         expect_exhaustive_ranking(plan, expected);
         expect_adds_up(plan.statistics, n);
         for (const auto& sequence : plan.ranked)
-          for (const auto& step : sequence.steps)
-            priced += step.simulated && step.cost > step.outcome.cost(kind);
+          for (const auto& step : sequence.steps) priced += step.simulated && step.cost > step.outcome.cost(kind);
       }
   }
   // The instances exercise what they test: steps carry the price, and it changes the best order.

@@ -84,13 +84,12 @@ TEST_P(PaperScenes, TheBestSequenceTakesWhatRestsOnOrBlocksAnObjectFirst) {
     EXPECT_LT(position(first), position(then)) << first << " should go before " << then << "; plan: " << sequence;
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, PaperScenes, ::testing::ValuesIn(kScenes),
-                         [](const auto& param) {
-                           // The file's stem: scene1 … scene4, lying_can, bottle_behind_cans.
-                           const std::string& file = param.param.file;
-                           const auto slash = file.rfind('/') + 1;
-                           return file.substr(slash, file.rfind('.') - slash);
-                         });
+INSTANTIATE_TEST_SUITE_P(Paper, PaperScenes, ::testing::ValuesIn(kScenes), [](const auto& param) {
+  // The file's stem: scene1 … scene4, lying_can, bottle_behind_cans.
+  const std::string& file = param.param.file;
+  const auto slash = file.rfind('/') + 1;
+  return file.substr(slash, file.rfind('.') - slash);
+});
 
 }  // namespace
 }  // namespace sda

@@ -110,9 +110,9 @@ objects:
     const double y = -0.6 + 0.4 * slot + (unit(random) - 0.5) * 0.05;
     const double d = depth(random), w = width(random), h = height(random);
     auto carton = [&](double dd, double ww, double hh, double z) {
-      yaml += "  - {name: c" + std::to_string(n++) + ", box: {size: [" + std::to_string(dd) + ", " + std::to_string(ww) +
-              ", " + std::to_string(hh) + "]}, mass: 2, pose: {xyz: [" + std::to_string(0.845 - dd / 2) + ", " +
-              std::to_string(y) + ", " + std::to_string(z) + "]}}\n";
+      yaml += "  - {name: c" + std::to_string(n++) + ", box: {size: [" + std::to_string(dd) + ", " +
+              std::to_string(ww) + ", " + std::to_string(hh) + "]}, mass: 2, pose: {xyz: [" +
+              std::to_string(0.845 - dd / 2) + ", " + std::to_string(y) + ", " + std::to_string(z) + "]}}\n";
     };
     carton(d, w, h, h / 2);
     if (unit(random) < 0.5) {
