@@ -25,6 +25,12 @@ sda_add_test(point_contact_test
   LIBS sda::worker_simbody sda::worker_engines SimTKsimbody SimTKmath SimTKcommon
   LABELS worker)
 
+# The Simbody world's integrator: error-controlled, or a fixed step (SimulationSettings::fixed_step).
+sda_add_test(simbody_integrator_test
+  SOURCES simbody/simbody_integrator_test.cc
+  LIBS sda::worker_engines
+  LABELS worker fast)
+
 # The paper's scenes, planned: needs the planner as well as Simbody.
 sda_add_test(paper_scenes_test
   SOURCES simbody/paper_scenes_test.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/scene/mass_properties.h"
@@ -65,7 +66,16 @@ SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuratio
 }
 
 void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
-  integrator_ = std::make_unique<SemiExplicitEuler2Integrator>(system_);
+  // A step too small for the step-rate cap could only stall: settling has no cap of its own.
+  if (settings.fixed_step > 0 && settings.fixed_step * settings.max_step_rate < 1)
+    throw std::invalid_argument((std::ostringstream() << "fixed_step_s " << settings.fixed_step
+                                                      << " takes more steps a second than max_step_rate_per_s "
+                                                      << settings.max_step_rate << " allows")
+                                    .str());
+  if (settings.fixed_step > 0)
+    integrator_ = std::make_unique<SemiExplicitEulerIntegrator>(system_, settings.fixed_step);
+  else
+    integrator_ = std::make_unique<SemiExplicitEuler2Integrator>(system_);
   integrator_->setAccuracy(settings.accuracy);
   // Land exactly on every recording and event time, so that samples are integrated states
   // and the grasp switches on one. Letting it step freely and interpolate saved 3.5 % of the steps

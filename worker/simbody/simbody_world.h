@@ -55,7 +55,7 @@ class SimbodyWorld final : public PhysicsWorld {
   SimTK::MobilizedBodyIndex active_body_;           // the grasped object's body, when there is a gripper
   std::unique_ptr<SimTK::Motion::Custom> carried_;  // the active object's motion while grasped
   Eigen::Vector3d gripper_start_ = Eigen::Vector3d::Zero();
-  std::unique_ptr<SimTK::SemiExplicitEuler2Integrator> integrator_;
+  std::unique_ptr<SimTK::Integrator> integrator_;
   std::int64_t steps_before_ = 0;  // taken before the integrator's last initialize
 };
 

@@ -31,6 +31,7 @@ const std::vector<Field>& fields() {
                                          {"mujoco_contacts_per_body", mujoco, &S::mujoco_contacts_per_body},
                                          {"accuracy", simbody, &S::accuracy},
                                          {"max_step_s", simbody, &S::max_step},
+                                         {"fixed_step_s", simbody, &S::fixed_step},
                                          {"record_interval_s", simbody, &S::record_interval},
                                          {"foundation_stiffness_pa", simbody, &S::foundation_stiffness},
                                          {"foundation_thickness_m", simbody, &S::foundation_thickness},

@@ -17,7 +17,10 @@ struct SimulationSettings {
   // Left free, the error control grew steps past what the stiff contacts allow and had 28 % of
   // them rejected, shrinking by up to 4× (6-object container: 4,640 attempts for 3,317 steps).
   // Capped at 2.5 ms every step passed the same error test, and 4 steps fill a recording interval.
-  double max_step = 2.5e-3;       // [s]
+  double max_step = 2.5e-3;  // [s]
+  // > 0: semi-explicit Euler at this fixed step instead, with no error control (MuJoCo's kind of
+  // integrator): the stiff point contact is stable at steps its error control refuses.
+  double fixed_step = 0;          // [s]
   double record_interval = 0.01;  // [s]: 100 Hz pose recording
   // Contact.
   double foundation_stiffness = 3e5;          // elastic foundation [Pa], meshes
