@@ -34,9 +34,10 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
                         "workspace fails there; finite: the fall is priced and the object leaves the pile "
                         "(docs/costs.md#drops)")
           .c_str())("event-cost", po::value(&flags.event_cost)->default_value(0),
-                     "add this to a step's planning cost for each object it drops, lets fall more than 5 cm or "
-                     "turns more than 30°, so that orders are chosen for fewer such events (docs/costs.md#events); "
-                     "0: displacement alone")("no-cache", "simulate every node, even when a similar configuration was simulated before")(
+                    "add this to a step's planning cost for each object it drops, lets fall more than 5 cm or "
+                    "turns more than 30°, so that orders are chosen for fewer such events (docs/costs.md#events); "
+                    "0: displacement alone")(
+      "no-cache", "simulate every node, even when a similar configuration was simulated before")(
       "record-trajectories", "keep every step's pose trajectories in the outcomes")(
       "local", "simulate each removal with only the objects it can reach, certified (docs/simulation.md)")(
       "samples", po::value(&flags.samples)->default_value(1),
@@ -75,21 +76,26 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
                           "plan independent piles apart and merge the plans, certified (docs/search.md)");
 }
 
+SamplingSettings sampling_flags(int samples, const std::string& pose_noise, std::uint64_t seed) {
+  SamplingSettings sampling;
+  if (samples < 1 || samples > 1000) throw UsageError("--samples must be in 1..1000");
+  sampling.samples = samples;
+  try {
+    sampling.noise = parse_pose_noise(pose_noise);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--pose-noise: ") + e.what());
+  }
+  if (samples > 1 && !sampling.noise.any())
+    throw UsageError("--samples " + std::to_string(samples) + " needs a --pose-noise above 0,0");
+  sampling.seed = seed;
+  return sampling;
+}
+
 namespace {
 
 // Robust planning: --samples, --pose-noise, --seed and --statistic.
 SamplingSettings sampling_settings(const PlannerFlags& flags) {
-  SamplingSettings sampling;
-  if (flags.samples < 1 || flags.samples > 1000) throw UsageError("--samples must be in 1..1000");
-  sampling.samples = flags.samples;
-  try {
-    sampling.noise = parse_pose_noise(flags.pose_noise);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--pose-noise: ") + e.what());
-  }
-  if (flags.samples > 1 && !sampling.noise.any())
-    throw UsageError("--samples " + std::to_string(flags.samples) + " needs a --pose-noise above 0,0");
-  sampling.seed = flags.seed;
+  SamplingSettings sampling = sampling_flags(flags.samples, flags.pose_noise, flags.seed);
   if (flags.statistic == "mean") {
     sampling.statistic = SampleStatistic::mean;
   } else {

@@ -54,6 +54,10 @@ std::optional<VirtualFarmSettings> virtual_farm_settings(const PlannerFlags& fla
 // Throws UsageError when the flags ask for a virtual farm: `command` does not plan on one yet.
 void refuse_virtual_farm(const PlannerFlags& flags, const std::string& command);
 
+// --samples K, --pose-noise POS,ROT and --seed S as robust planning's samples, their statistic
+// the mean (sda plan, sda predict). Throws UsageError.
+SamplingSettings sampling_flags(int samples, const std::string& pose_noise, std::uint64_t seed);
+
 // `independent_piles`: offer --piles (sda benchmark has a --piles of its own).
 void add_planner_flags(boost::program_options::options_description& options, PlannerFlags& flags,
                        bool independent_piles = true);

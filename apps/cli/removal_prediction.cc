@@ -3,6 +3,8 @@
 #include "apps/cli/engine_flag.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/usage_error.h"
+#include "common/search/events.h"
+#include "common/search/pose_sampling.h"
 #include "worker/engines/simulator_stack.h"
 
 namespace sda::cli {
@@ -32,6 +34,19 @@ Prediction predict_removal(const Scene& scene, const PredictionRequest& request)
   job.local = request.local;
   p.out = simulator.simulate(job);
   p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
+  p.events = count_events(job.configuration, p.out);
+  job.record_trajectories = false;
+  for (int i = 1; i < request.sampling.samples; ++i) {
+    const Outcome settled = simulator.settle(perturbed_sample(p.settled.child, index, request.sampling, i));
+    if (settled.status != OutcomeStatus::ok) {  // a perception that cannot be: robust planning leaves it out
+      p.left_out.push_back({i, settled, 0});
+      continue;
+    }
+    job.configuration = settled.child;
+    PredictionSample sample{i, simulator.simulate(job), 0};
+    sample.events = count_events(job.configuration, sample.out);
+    p.samples.push_back(std::move(sample));
+  }
   return p;
 }
 

@@ -1,5 +1,7 @@
 // One removal simulated and judged (paper §V), shared by `sda predict` and sdafarm.predict:
 // the scene's perceived poses settled, the named object removed, its cost held to the threshold.
+// With samples, the same removal from noisy copies of that perception as well, each settled: how
+// far its outcome spreads under the noise (the copies robust planning would simulate).
 #pragma once
 
 #include <optional>
@@ -8,6 +10,7 @@
 
 #include "common/scene/scene.h"
 #include "common/search/job.h"
+#include "common/search/sampling_settings.h"
 
 namespace sda::cli {
 
@@ -19,6 +22,14 @@ struct PredictionRequest {
   bool local = false;                // simulate only what the removal can reach
   bool record_trajectories = false;  // for --trajectory
   std::vector<std::string> set;      // --set NAME=VALUE, over the scene's settled_settings
+  SamplingSettings sampling;         // samples > 1: also from samples − 1 perturbed copies
+};
+
+// The removal from one noisy copy of the perception.
+struct PredictionSample {
+  int index = 0;  // as robust planning numbers them: 1.. (0 is the perception itself)
+  Outcome out;
+  int events = 0;  // passive objects it dropped, fell or tipped (common/search/events.h)
 };
 
 struct Prediction {
@@ -26,6 +37,9 @@ struct Prediction {
   CostKind cost = CostKind::weighted_swept_volume;
   double threshold = 0;
   bool accepted = false;
+  int events = 0;                          // of `out`
+  std::vector<PredictionSample> samples;   // the noisy copies that came to rest
+  std::vector<PredictionSample> left_out;  // the others, not removed from: `out` is their settling
 };
 
 // Throws UsageError for an object the scene lacks, a cost or engine there is not, or a scene

@@ -1,4 +1,5 @@
 // sda predict SCENE --active NAME: simulate one removal and judge it (paper §V).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -6,6 +7,7 @@
 
 #include "apps/cli/command.h"
 #include "apps/cli/engine_flag.h"
+#include "apps/cli/planner_flags.h"
 #include "apps/cli/removal_prediction.h"
 #include "apps/cli/usage_error.h"
 #include "apps/sda/commands.h"
@@ -48,6 +50,9 @@ struct PredictFlags {
   double threshold = 0;
   bool threshold_given = false, local = false, json = false;
   std::vector<std::string> set;  // --set NAME=VALUE
+  int samples = 1;               // with --pose-noise: the removal from noisy copies too
+  std::string pose_noise = "0,0";
+  std::uint64_t seed = 0;
 };
 
 // The removal the flags name, simulated and judged.
@@ -60,6 +65,7 @@ Prediction predict(const Scene& scene, const PredictFlags& f) {
   request.local = f.local;
   request.record_trajectories = !f.trajectory.empty();
   request.set = f.set;
+  request.sampling = sampling_flags(f.samples, f.pose_noise, f.seed);
   return predict_removal(scene, request);
 }
 
@@ -92,17 +98,68 @@ void print_prediction(const Scene& scene, const PredictFlags& f, const Predictio
                 p.settled.child.objects.size(), out.stats.local_runs, out.stats.local_runs == 1 ? "" : "s");
 }
 
+// Each noisy copy's outcome, then the spread over them and the perception itself.
+void print_samples(const PredictFlags& f, const Prediction& p) {
+  const SamplingSettings noise = sampling_flags(f.samples, f.pose_noise, f.seed);
+  std::printf(
+      "  noisy copies      %zu of %d came to rest (pose noise %g mm, %g°, seed %llu), each then removed from:\n",
+      p.samples.size(), f.samples - 1, noise.noise.position * 1000, noise.noise.rotation * 180 / M_PI,
+      static_cast<unsigned long long>(f.seed));
+  for (const PredictionSample& s : p.left_out)
+    std::printf("    copy %-4d did not come to rest: %s%s%s\n", s.index, std::string(to_string(s.out.status)).c_str(),
+                s.out.message.empty() ? "" : ", ", s.out.message.c_str());
+  std::vector<double> costs{p.out.cost(p.cost)};
+  int ok = p.out.status == OutcomeStatus::ok ? 1 : 0, with_event = p.events > 0 ? 1 : 0;
+  for (const PredictionSample& s : p.samples) {
+    const double value = s.out.cost(p.cost);
+    std::printf("    copy %-4d %-17s %-10s %d event%s%s%s\n", s.index, std::string(to_string(s.out.status)).c_str(),
+                six_digits(value).c_str(), s.events, s.events == 1 ? "" : "s", s.out.grasp.empty() ? "" : ", ",
+                s.out.grasp.c_str());
+    costs.push_back(value);
+    ok += s.out.status == OutcomeStatus::ok ? 1 : 0;
+    with_event += s.events > 0 ? 1 : 0;
+  }
+  std::sort(costs.begin(), costs.end());  // infinite (failed) last
+  const std::size_t n = costs.size();
+  std::printf("  spread            ok in %d of %zu; %s min %s, median %s, max %s; an event in %d of %zu\n", ok, n,
+              std::string(to_string(p.cost)).c_str(), six_digits(costs.front()).c_str(),
+              six_digits(costs[(n - 1) / 2]).c_str(), six_digits(costs.back()).c_str(), with_event, n);
+}
+
+nlohmann::ordered_json samples_json(const Prediction& p) {
+  nlohmann::ordered_json samples = nlohmann::ordered_json::array();
+  for (const PredictionSample& s : p.samples) {
+    const double value = s.out.cost(p.cost);
+    samples.push_back({{"index", s.index},
+                       {"status", to_string(s.out.status)},
+                       {"value", std::isfinite(value) ? nlohmann::ordered_json(value) : nullptr},
+                       {"events", s.events},
+                       {"grasp", s.out.grasp},
+                       {"message", s.out.message}});
+  }
+  return samples;
+}
+
 int run_predict(const std::string& file, const PredictFlags& f) {
   const Scene scene = load_scene(file);
   const Prediction p = predict(scene, f);
   if (!f.trajectory.empty()) write_trajectory_csv(scene, p.out, f.trajectory);
-  if (f.json)
-    std::cout << judged_removal_json(
-                     {scene.name, f.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time})
-                     .dump(1)
-              << "\n";
-  else
+  if (f.json) {
+    auto json =
+        judged_removal_json({scene.name, f.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time});
+    json["events"] = p.events;
+    if (f.samples > 1) {
+      json["samples"] = samples_json(p);
+      nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
+      for (const PredictionSample& s : p.left_out)
+        left_out.push_back({{"index", s.index}, {"status", to_string(s.out.status)}, {"message", s.out.message}});
+      json["left_out"] = left_out;
+    }
+    std::cout << json.dump(1) << "\n";
+  } else {
     print_prediction(scene, f, p);
+    if (f.samples > 1) print_samples(f, p);
+  }
   return p.accepted ? kExitOk : kExitNo;
 }
 
@@ -122,7 +179,13 @@ int predict_command(const std::vector<std::string>& args) {
         "local", po::bool_switch(&f->local),
         "simulate with only the objects the removal can reach, certified (docs/simulation.md)")(
         "json", po::bool_switch(&f->json), "print the result as JSON")(
-        "set", po::value(&f->set)->composing(), "NAME=VALUE: a simulation setting (default: the scene's settled_settings)");
+        "set", po::value(&f->set)->composing(),
+        "NAME=VALUE: a simulation setting (default: the scene's settled_settings)")(
+        "samples", po::value(&f->samples)->default_value(1),
+        "K > 1: also remove it from K - 1 noisy copies of the perception, each settled, and print the spread")(
+        "pose-noise", po::value(&f->pose_noise)->default_value("0,0"),
+        "POS,ROT: the copies' noise, σ in metres and degrees (e.g. 0.003,1)")(
+        "seed", po::value(&f->seed)->default_value(0), "seeds the copies, as sda plan --samples does");
   };
   command.run = [f](const CommandLine& line) {
     if (f->active.empty()) throw UsageError("expected `sda predict SCENE --active NAME`");

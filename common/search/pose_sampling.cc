@@ -40,6 +40,13 @@ Configuration perturbed(const Configuration& configuration, const PoseNoise& noi
   return out;
 }
 
+Configuration perturbed_sample(const Configuration& configuration, int active, const SamplingSettings& sampling,
+                               int i) {
+  const std::uint64_t base = mix_seed(configuration_seed(sampling.seed, configuration), active);
+  SeededRandom random(mix_seed(base, static_cast<std::uint64_t>(i)));
+  return perturbed(configuration, sampling.noise, random);
+}
+
 PoseNoise parse_pose_noise(const std::string& text) {
   std::istringstream in(text);
   PoseNoise noise;

@@ -18,6 +18,10 @@ std::uint64_t configuration_seed(std::uint64_t seed, const Configuration& config
 // Every pose moved by N(0, σ) per axis and turned by N(0, σ_rot) about a uniformly random axis.
 Configuration perturbed(const Configuration& configuration, const PoseNoise& noise, SeededRandom& random);
 
+// Sample i ≥ 1 of a removal of object `active` from `configuration` under robust planning,
+// before it is settled: what SamplingSimulator simulates and `sda predict --samples` shows.
+Configuration perturbed_sample(const Configuration& configuration, int active, const SamplingSettings& sampling, int i);
+
 // "0.005,2" → {0.005 m, 2°}; throws std::invalid_argument naming the problem.
 PoseNoise parse_pose_noise(const std::string& text);
 

@@ -43,7 +43,6 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
   Job sample = job;
   sample.sampling.samples = 1;
   sample.budget = sample_budget;
-  const std::uint64_t base = mix_seed(configuration_seed(s.seed, job.configuration), job.active);
   std::vector<Outcome> samples;
   int left_out = 0;    // perturbed copies that would not rest
   double running = 0;  // Σ of the samples' job.cost, for the mean's early stop
@@ -51,13 +50,12 @@ Outcome SamplingSimulator::simulate(const Job& job) const {
   for (int i = 0; i < planned; ++i) {
     if (job.abandon && job.abandon->load()) break;  // the worker is stopping: what is left is not run
     if (i > 0) {
-      SeededRandom random(mix_seed(base, static_cast<std::uint64_t>(i)));
       // A perturbed pose is a guess, not a physical state (boxes tilted into the floor): the
       // sample starts from where it comes to rest, so that settling is not counted as damage.
       // Noise can also make a perception that cannot be (a carton tilted off its support, a can
       // rolling): it says nothing of the action, so it is left out of the statistic, not
       // counted as a failed step.
-      const Outcome settled = inner_->settle(perturbed(job.configuration, s.noise, random));
+      const Outcome settled = inner_->settle(perturbed_sample(job.configuration, job.active, s, i));
       if (settled.status != OutcomeStatus::ok) {
         ++left_out;
         continue;
