@@ -88,6 +88,7 @@ std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settle
   r.predicted_attempts = e.predicted_attempts;
   r.prediction_error = e.prediction_error;
   r.prediction_bias = e.prediction_bias;
+  for (const ExecutedStep& step : e.steps) r.perceived_truth += step.perceived_truth ? 1 : 0;
   return r;
 }
 
@@ -152,6 +153,7 @@ struct BenchmarkFlags {
   int workers = 1, piles = 50;
   std::string objects = "6-10", kind = "container", mix, policies = "sda,greedy,top-first,front-first,random";
   std::string noise = "0.003,1", replan = "always", out_dir = "benchmark";
+  int perception_draws = ExecutionSettings{}.perception_draws;
   bool no_reuse = false, summarise = false, resume = false;
   PlannerFlags planner;
 };
@@ -169,6 +171,7 @@ struct Benchmark {
 Benchmark checked(const BenchmarkFlags& f, const CommandLine& line) {
   if (f.piles < 1 || f.piles > 10000) throw UsageError("--piles must be in 1..10000");
   check_workers(f.workers);
+  check_perception_draws(f.perception_draws);
   Benchmark b{f, line, 0, 0, split(f.policies), f.out_dir, command_line(line.name, line.args)};
   std::tie(b.fewest, b.most) = object_range(f.objects);
   if (b.names.empty()) throw UsageError("--policies names none");
@@ -205,9 +208,8 @@ MadePile make_pile(const Benchmark& b, int i) {
       // --set: the piles settle under it too. A carton that slid out of the container's mouth
       // can end reaching out of the workspace: the loader refuses such a pile, unwritten, and
       // it is drawn again.
-      write_generated_pile(
-          pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine, b.f.planner.set), file.string(),
-          {}, {});
+      write_generated_pile(pile_request(b.f.kind, m.objects, b.f.mix, pile_seed, b.f.planner.engine, b.f.planner.set),
+                           file.string(), {}, {});
       m.run = std::make_unique<PlanRun>(file.string(), b.line.vm, b.f.planner);
       m.settled = m.run->settle_root();  // a shelf product balanced on an edge may not rest
       m.error.clear();
@@ -267,7 +269,8 @@ void run_pile(const Benchmark& b, int i, const std::set<std::pair<int, std::stri
     if (stop_on_signals()) return;
     BenchmarkRun r;
     if (m.error.empty()) {
-      const ExecutionSettings settings = execution_settings(*m.run, b.f.noise, b.f.replan, m.seed);
+      const ExecutionSettings settings =
+          execution_settings(*m.run, b.f.noise, b.f.replan, m.seed, b.f.perception_draws);
       std::optional<BenchmarkRun> whole =
           run_policy(*m.run, m.settled, policy, b.f.workers, settings, m.seed, !b.f.no_reuse);
       if (!whole) return;  // a signal: this run is not kept, and --resume runs it again
@@ -307,6 +310,7 @@ int finished(const Benchmark& b, std::vector<BenchmarkRun> runs) {
       {"mix", f.mix.empty() ? "default" : f.mix},
       {"policies", f.policies},
       {"perception_noise", f.noise},
+      {"perception_draws", std::to_string(f.perception_draws)},
       {"replan", f.replan},
       {"seed", std::to_string(f.planner.seed)},
       {"engine", f.planner.engine},
@@ -354,6 +358,7 @@ void add_benchmark_flags(po::options_description& o, BenchmarkFlags& f) {
       "mix", po::value(&f.mix), "kinds of object, e.g. cartons,cans,boxes (sda scene generate)")(
       "policies", po::value(&f.policies)->default_value(f.policies), "the policies to run, comma-separated")(
       "perception-noise", po::value(&f.noise)->default_value(f.noise), "POS,ROT at every perception (sda execute)")(
+      "perception-draws", po::value(&f.perception_draws)->default_value(f.perception_draws), kPerceptionDrawsHelp)(
       "replan", po::value(&f.replan)->default_value(f.replan), "always or never (sda execute)")(
       "no-reuse", po::bool_switch(&f.no_reuse), "sda: no warm start from earlier decisions' outcomes");
   add_workers_flag(o, f.workers, "simulator threads for each policy");

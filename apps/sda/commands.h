@@ -45,7 +45,13 @@ int execute_command(const std::vector<std::string>& args);
 int benchmark_command(const std::vector<std::string>& args);
 // The closed-loop settings the execute flags (shared with sda benchmark) ask for. Throws UsageError.
 ExecutionSettings execution_settings(const PlanRun& run, const std::string& noise, const std::string& replan,
-                                     std::uint64_t seed);
+                                     std::uint64_t seed, int perception_draws);
+// --perception-draws N in 1..1000, for sda execute and sda benchmark. Throws UsageError.
+void check_perception_draws(int draws);
+// --perception-draws's help.
+inline constexpr const char* kPerceptionDrawsHelp =
+    "noisy perceptions drawn at a step until one comes to rest; if none does, the step is decided on the true "
+    "poses (counted in the report)";
 // sda serve: 0 stopped, 2 error.
 int serve_command(const std::vector<std::string>& args);
 // sda request SCENE: 0 planned, 1 nothing removable, 2 error.

@@ -24,9 +24,16 @@ namespace po = boost::program_options;
 
 namespace sda::cli {
 
+void check_perception_draws(int draws) {
+  if (draws < 1 || draws > 1000)
+    throw UsageError("--perception-draws must be in 1..1000, not " + std::to_string(draws));
+}
+
 ExecutionSettings execution_settings(const PlanRun& run, const std::string& noise, const std::string& replan,
-                                     std::uint64_t seed) {
+                                     std::uint64_t seed, int perception_draws) {
   ExecutionSettings e;
+  check_perception_draws(perception_draws);
+  e.perception_draws = perception_draws;
   try {
     e.perception_noise = parse_pose_noise(noise);
   } catch (const std::invalid_argument& error) {
@@ -45,6 +52,7 @@ namespace {
 struct ExecuteFlags {
   int workers = 1;
   std::string policy = "sda", noise = "0.003,1", replan = "always", report;
+  int perception_draws = ExecutionSettings{}.perception_draws;
   bool no_reuse = false;
   PlannerFlags planner;
   // --service: the policy is a running sda serve's, asked over the bus.
@@ -75,6 +83,7 @@ void write_execution_report(const PlanRun& run, const Execution& done, const Exe
       {"command", command_line(line.name, line.args)},
       {"policy", f.policy},
       {"perception_noise", f.noise},
+      {"perception_draws", std::to_string(f.perception_draws)},
       {"replan", f.replan},
       {"seed", std::to_string(f.planner.seed)},
       {"engine", run.engine_name()},
@@ -94,7 +103,7 @@ int run_execute(const ExecuteFlags& f, const CommandLine& line) {
   PlanRun run(line.vm["scene"].as<std::string>(), line.vm, f.planner);
   if (f.planner.independent_piles) throw UsageError("--piles runs in sda plan and sda-coordinator only");
   const PolicyChoice choice = policy_from_flag(f.policy);
-  const ExecutionSettings settings = execution_settings(run, f.noise, f.replan, f.planner.seed);
+  const ExecutionSettings settings = execution_settings(run, f.noise, f.replan, f.planner.seed, f.perception_draws);
   const Outcome settled = run.settle_root();
   PlannerSettings planner_settings = with_policy_depth(run.settings, choice);
   const std::unique_ptr<JobDispatcher> dispatcher = simulator_farm(run.stack, f.workers, f.planner, planner_settings);
@@ -102,8 +111,8 @@ int run_execute(const ExecuteFlags& f, const CommandLine& line) {
   std::unique_ptr<ServiceClient> client;
   const auto chosen = chosen_policy(f, run, choice, context, line, client);
   std::cerr << "executing " << run.scene.name << ": " << run.scene.objects.size() << " objects, policy " << f.policy
-            << (f.service ? " of the service on " + lcm_url(f.url) : std::string()) << ", perception noise "
-            << f.noise << ", replan " << f.replan << ", " << run.engine_name() << "\n";
+            << (f.service ? " of the service on " + lcm_url(f.url) : std::string()) << ", perception noise " << f.noise
+            << ", replan " << f.replan << ", " << run.engine_name() << "\n";
   int step = 0;
   const Execution done =
       execute(run.scene, settled.child, run.stack.reference(), *chosen, settings, [&](const ExecutedStep& s) {
@@ -128,6 +137,7 @@ int execute_command(const std::vector<std::string>& args) {
     o.add_options()("policy", po::value(&f->policy)->default_value(f->policy), kPolicyHelp)(
         "perception-noise", po::value(&f->noise)->default_value(f->noise),
         "POS,ROT: standard deviations added to the true poses at every perception, metres per axis and degrees")(
+        "perception-draws", po::value(&f->perception_draws)->default_value(f->perception_draws), kPerceptionDrawsHelp)(
         "replan", po::value(&f->replan)->default_value(f->replan),
         "always: decide again from every new perception; never: follow the first decision's whole order")(
         "no-reuse", po::bool_switch(&f->no_reuse),

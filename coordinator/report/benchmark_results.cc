@@ -42,8 +42,9 @@ std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, c
     s.piles = static_cast<int>(mine.size());
     std::vector<double> excess;
     double events = 0, drops = 0, clean = 0, emptied = 0, planning = 0, steps = 0;
-    double predicted = 0, error = 0, bias = 0;
+    double predicted = 0, error = 0, bias = 0, on_truth = 0;
     for (const auto* r : mine) {
+      on_truth += r->perceived_truth;
       excess.push_back(r->excess);
       events += r->events;
       drops += r->drops;
@@ -66,6 +67,7 @@ std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, c
     s.emptied = emptied / n;
     s.planning_per_pile = planning / n;
     s.planning_per_step = steps > 0 ? planning / steps : 0;
+    s.perceived_truth = steps > 0 ? on_truth / steps : 0;
     if (predicted > 0) s.prediction_error = error / predicted, s.prediction_bias = bias / predicted;
     out.push_back(s);
   }
@@ -77,8 +79,8 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
   std::ostringstream md;
   md << "| policy | piles | excess damage, mean | median [IQR] | drop and tip events per pile | drops per pile "
         "| emptied without a drop | emptied | planning per step | planning per pile | step cost realised − predicted, "
-        "mean |x| (mean) |\n"
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "mean |x| (mean) | steps decided on the true poses |\n"
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const auto& s : summary)
     md << "| " << s.policy << " | " << s.piles << " | " << fixed(s.excess_mean, 3) << " | " << fixed(s.excess_median, 3)
        << " [" << fixed(s.excess_q25, 3) << ", " << fixed(s.excess_q75, 3) << "] | " << fixed(s.events_per_pile, 2)
@@ -87,7 +89,7 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
        << fixed(s.planning_per_pile, 1, " s") << " | "
        << (std::isfinite(s.prediction_error) ? fixed(s.prediction_error, 3) + " (" + fixed(s.prediction_bias, 3) + ")"
                                              : std::string("–"))
-       << " |\n";
+       << " | " << fixed(100 * s.perceived_truth, 0, " %") << " |\n";
   // The aims: each sda variant against the best rule of thumb, and against greedy; pile by pile too.
   const PolicySummary* greedy = nullptr;
   const PolicySummary* best_heuristic = nullptr;
@@ -139,26 +141,28 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
 std::string benchmark_summary_csv(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs) {
   std::ostringstream csv;
   csv << "policy,piles,excess_mean,excess_median,excess_q25,excess_q75,events_per_pile,drops_per_pile,"
-         "emptied_without_drop,emptied,planning_per_step_s,planning_per_pile_s\n";
+         "emptied_without_drop,emptied,planning_per_step_s,planning_per_pile_s,perceived_truth\n";
   for (const auto& s : summarise(policies, runs))
     csv << csv_field(s.policy) << "," << s.piles << "," << csv_number(s.excess_mean, 4) << ","
         << csv_number(s.excess_median, 4) << "," << csv_number(s.excess_q25, 4) << "," << csv_number(s.excess_q75, 4)
         << "," << csv_number(s.events_per_pile, 3) << "," << csv_number(s.drops_per_pile, 3) << ","
         << csv_number(s.emptied_without_drop, 3) << "," << csv_number(s.emptied, 3) << ","
-        << csv_number(s.planning_per_step, 3) << "," << csv_number(s.planning_per_pile, 2) << "\n";
+        << csv_number(s.planning_per_step, 3) << "," << csv_number(s.planning_per_pile, 2) << ","
+        << csv_number(s.perceived_truth, 3) << "\n";
   return csv.str();
 }
 
 std::string benchmark_runs_csv(const std::vector<BenchmarkRun>& runs) {
   std::ostringstream csv;
   csv << "pile,scene_file,objects,policy,excess,events,drops,emptied,left,steps,planning_s,simulations,reused,"
-         "wall_s,error,predicted_attempts,prediction_error,prediction_bias\n";
+         "wall_s,error,predicted_attempts,prediction_error,prediction_bias,perceived_truth\n";
   for (const auto& r : runs)
     csv << r.pile << "," << csv_field(r.scene_file) << "," << r.objects << "," << csv_field(r.policy) << ","
         << csv_number(r.excess, 4) << "," << r.events << "," << r.drops << "," << (r.emptied ? 1 : 0) << "," << r.left
         << "," << r.decisions << "," << csv_number(r.planning_time, 3) << "," << r.simulations << "," << r.reused << ","
         << csv_number(r.wall_time, 2) << "," << csv_field(r.error) << "," << r.predicted_attempts << ","
-        << csv_number(r.prediction_error, 4) << "," << csv_number(r.prediction_bias, 4) << "\n";
+        << csv_number(r.prediction_error, 4) << "," << csv_number(r.prediction_bias, 4) << "," << r.perceived_truth
+        << "\n";
   return csv.str();
 }
 
@@ -190,12 +194,13 @@ std::vector<BenchmarkRun> benchmark_runs_from_csv(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   std::vector<BenchmarkRun> runs;
-  // 18 fields; 15 in files written before the predictions were recorded.
-  constexpr std::size_t kFields = 18, kFieldsBefore = 15;
+  // 19 fields; 18 in files written before the perceptions on the truth were recorded, 15
+  // before the predictions were.
+  constexpr std::size_t kFields = 19, kFieldsBeforeTruth = 18, kFieldsBefore = 15;
   for (int n = 1; std::getline(in, line); ++n) {
     if (n == 1 || line.empty()) continue;  // the header
     const auto f = csv_fields(line);
-    if (f.size() != kFields && f.size() != kFieldsBefore)
+    if (f.size() != kFields && f.size() != kFieldsBeforeTruth && f.size() != kFieldsBefore)
       throw std::invalid_argument("runs.csv:" + std::to_string(n) + ": " + std::to_string(f.size()) + " fields, not " +
                                   std::to_string(kFields));
     try {
@@ -215,11 +220,12 @@ std::vector<BenchmarkRun> benchmark_runs_from_csv(const std::string& text) {
       r.reused = std::stoll(f[12]);
       r.wall_time = f[13].empty() ? 0 : std::stod(f[13]);
       r.error = f[14];
-      if (f.size() == kFields) {
+      if (f.size() >= kFieldsBeforeTruth) {
         r.predicted_attempts = std::stoi(f[15]);
         r.prediction_error = f[16].empty() ? 0 : std::stod(f[16]);
         r.prediction_bias = f[17].empty() ? 0 : std::stod(f[17]);
       }
+      if (f.size() == kFields) r.perceived_truth = std::stoi(f[18]);
       runs.push_back(r);
     } catch (const std::logic_error&) {  // stoi and stod: not a number, or out of range
       throw std::invalid_argument("runs.csv:" + std::to_string(n) + ": a field is not a number");
@@ -306,7 +312,8 @@ std::string benchmark_json(const std::string& command, const std::vector<std::pa
          {"emptied", p.emptied},
          {"planning_per_step_s", p.planning_per_step},
          {"prediction_error", std::isfinite(p.prediction_error) ? json(p.prediction_error) : json(nullptr)},
-         {"prediction_bias", std::isfinite(p.prediction_bias) ? json(p.prediction_bias) : json(nullptr)}});
+         {"prediction_bias", std::isfinite(p.prediction_bias) ? json(p.prediction_bias) : json(nullptr)},
+         {"perceived_truth", p.perceived_truth}});
   json all = json::array();
   for (const auto& r : runs)
     all.push_back({{"pile", r.pile},
@@ -323,7 +330,8 @@ std::string benchmark_json(const std::string& command, const std::vector<std::pa
                    {"simulations", r.simulations},
                    {"reused", r.reused},
                    {"wall_s", r.wall_time},
-                   {"error", r.error}});
+                   {"error", r.error},
+                   {"perceived_truth", r.perceived_truth}});
   const json report = {
       {"sdafarm", versions_json()}, {"command", command}, {"settings", s}, {"summary", summary}, {"runs", all}};
   return report.dump(2);

@@ -31,6 +31,9 @@ struct BenchmarkRun {
   // Σ (realised − predicted). runs.csv written before these were recorded reads 0.
   int predicted_attempts = 0;
   double prediction_error = 0, prediction_bias = 0;
+  // Steps decided on the true poses, no noisy perception having come to rest
+  // (ExecutedStep::perceived_truth). runs.csv written before it was recorded reads 0.
+  int perceived_truth = 0;
 };
 
 // Per policy, in `policies` order.
@@ -46,6 +49,7 @@ struct PolicySummary {
   // predicted); NaN when none had one.
   double prediction_error = NAN, prediction_bias = NAN;
   double planning_per_pile = 0;  // [s]
+  double perceived_truth = 0;    // share of its steps decided on the true poses
 };
 
 std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs);

@@ -44,6 +44,12 @@ expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predic
 expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
 expect predict-mujoco 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine mujoco
 expect predict-bad-engine 2 "--engine must be simbody or mujoco, not 'bullet'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine bullet
+# With samples: the same removal from noisy copies, each settled (three cartons on a floor rest
+# whatever 2 mm and 1° do to them, and the top one's removal disturbs neither of the others).
+expect predict-samples 0 "spread +ok in 4 of 4; weighted_swept_volume min 1, median 1, max 1; an event in 0 of 4" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine mujoco --samples 4 --pose-noise 0.002,1 --seed 3
+expect predict-samples-json 0 '"samples": \[' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine mujoco --samples 2 --pose-noise 0.002,1 --json
+expect predict-samples-no-noise 2 "--samples 3 needs a --pose-noise above 0,0" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --samples 3
+expect predict-fixed-step-too-small 2 "fixed_step_s 1e-07 takes more steps a second than max_step_rate_per_s 10000 allows" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --set fixed_step_s=1e-7
 expect compare-engines 0 "agree on 6 of 6 removals" -- "$sda" compare-engines "$root/scenes/benchmark/container6.yaml"
 expect compare-engines-needs-scene 2 "expected one or more SCENE files" -- "$sda" compare-engines
 keydir="$(mktemp -d)"

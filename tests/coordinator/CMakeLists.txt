@@ -30,5 +30,5 @@ sda_add_test(policy_test
 # Closed-loop execution in a real MuJoCo world, and the harder scenes planned there.
 sda_add_test(closed_loop_test
   SOURCES execute/closed_loop_test.cc execute/harder_scenes_test.cc
-  LIBS sda::coordinator_execute sda::worker_engines
+  LIBS sda::coordinator_execute sda::coordinator_report sda::worker_engines
   LABELS coordinator)

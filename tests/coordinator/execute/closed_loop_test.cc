@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "common/scene/scene_loader.h"
 #include "common/search/job.h"
 #include "common/search/perceived_configuration.h"
 #include "common/search/thread_pool_dispatcher.h"
+#include "coordinator/report/execution_report.h"
 #include "worker/engines/engines.h"
 
 namespace sda {
@@ -93,6 +95,35 @@ TEST_F(Stack, NoisyRunsRepeatForTheirSeed) {
   ASSERT_EQ(one.steps.size(), two.steps.size());
   EXPECT_EQ(one.excess, two.excess);  // to the bit
   EXPECT_EQ(a.decisions, 2);          // a new perception and decision every step but the last, which has no choice
+}
+
+TEST_F(Stack, APerceptionThatCannotRestIsDrawnAgainThenTheStepIsDecidedOnTheTruthAndSaysSo) {
+  FixedOrder top_down({2, 1, 0});
+  // Half a millimetre and a tenth of a degree: the stack rests as perceived, first time.
+  settings.perception_noise = {0.0005, 0.00175};
+  const Execution calm = execute(scene, truth, *world, top_down, settings);
+  ASSERT_EQ(calm.steps.size(), 3u);
+  for (const ExecutedStep& s : calm.steps) {
+    EXPECT_FALSE(s.perceived_truth);
+    EXPECT_EQ(s.perception_redraws, 0);
+  }
+  // 20 cm per axis on 30 cm cartons: each one is left in the air or driven into another, and
+  // falls or is pushed out by more than the 5 cm a settling may move it. Every draw fails, and
+  // the robot decides on the true poses.
+  settings.perception_noise = {0.2, 0};
+  settings.perception_draws = 3;
+  const Execution wild = execute(scene, truth, *world, top_down, settings);
+  ASSERT_TRUE(wild.emptied) << wild.message;
+  for (std::size_t i = 0; i + 1 < wild.steps.size(); ++i) {  // the last step has one object and nothing to perceive
+    EXPECT_TRUE(wild.steps[i].perceived_truth) << "step " << i + 1;
+    EXPECT_EQ(wild.steps[i].perception_redraws, 3) << "step " << i + 1;
+  }
+  EXPECT_EQ(wild.excess, calm.excess);  // the same world and the same order: the same damage, to the bit
+  std::ostringstream printed;
+  print_execution(scene, wild, printed);
+  EXPECT_NE(printed.str().find(std::to_string(wild.steps.size() - 1) + " of 3 steps decided on the true poses"),
+            std::string::npos)
+      << printed.str();
 }
 
 TEST_F(Stack, OpenLoopDecidesOnce) {

@@ -1,5 +1,5 @@
-// Tests coordinator/report/benchmark_results.h: runs.csv read back, also as written before the
-// predictions were recorded, and the table's comparisons of every sda variant.
+// Tests coordinator/report/benchmark_results.h: runs.csv read back, also as written by earlier versions,
+// the share of steps decided on the truth, and the table's comparisons of every sda variant.
 #include "coordinator/report/benchmark_results.h"
 
 #include <gmock/gmock.h>
@@ -37,16 +37,33 @@ TEST(BenchmarkResults, RunsReadBackAsWrittenWithTheirPredictions) {
   EXPECT_EQ(back[1].events, 1);
 }
 
-TEST(BenchmarkResults, RunsWrittenBeforeThePredictionsStillRead) {
-  const std::string before =
+TEST(BenchmarkResults, StepsDecidedOnTheTruthReadBackAndShowAsAShareOfEveryStep) {
+  std::vector<BenchmarkRun> runs = {run(1, "sda", 2, 3, 0.75, -0.25), run(2, "sda", 1, 3, 0.5, 0.5)};
+  runs[0].perceived_truth = 3;  // of its 4 steps
+  runs[1].perceived_truth = 0;
+  const auto back = benchmark_runs_from_csv(benchmark_runs_csv(runs));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].perceived_truth, 3);
+  EXPECT_THAT(benchmark_markdown({"sda"}, back), HasSubstr("| 38 % |"));  // 3 of 8 steps
+}
+
+TEST(BenchmarkResults, RunsWrittenByEarlierVersionsStillRead) {
+  const std::string header =
       "pile,scene_file,objects,policy,excess,events,drops,emptied,left,steps,planning_s,simulations,reused,wall_s,"
-      "error\n"
-      "1,piles/pile_001.yaml,12,sda,9.9544,5,1,0,2,10,66.339,79,30,210.53,\n";
-  const auto back = benchmark_runs_from_csv(before);
-  ASSERT_EQ(back.size(), 1u);
-  EXPECT_EQ(back[0].events, 5);
-  EXPECT_EQ(back[0].predicted_attempts, 0);
-  EXPECT_THROW(benchmark_runs_from_csv(before.substr(0, before.size() - 1) + ",1\n"),
+      "error";
+  // Before the predictions were recorded (15 fields), and before the steps on the truth (18).
+  const std::string oldest = header + "\n1,piles/pile_001.yaml,12,sda,9.9544,5,1,0,2,10,66.339,79,30,210.53,\n";
+  const std::string older = header + ",predicted_attempts,prediction_error,prediction_bias\n" +
+                            "1,piles/pile_001.yaml,12,sda,6.8608,5,1,0,4,8,34.376,212,27,115.39,,8,7.8072,-7.8072\n";
+  for (const std::string& text : {oldest, older}) {
+    const auto back = benchmark_runs_from_csv(text);
+    ASSERT_EQ(back.size(), 1u);
+    EXPECT_EQ(back[0].events, 5);
+    EXPECT_EQ(back[0].perceived_truth, 0);
+  }
+  EXPECT_EQ(benchmark_runs_from_csv(oldest)[0].predicted_attempts, 0);
+  EXPECT_EQ(benchmark_runs_from_csv(older)[0].predicted_attempts, 8);
+  EXPECT_THROW(benchmark_runs_from_csv(oldest.substr(0, oldest.size() - 1) + ",1\n"),
                std::invalid_argument);  // 16 fields
 }
 
