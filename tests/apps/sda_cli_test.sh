@@ -223,6 +223,10 @@ expect execute-bad-replan 2 "--replan must be always or never, not 'sometimes'" 
 expect benchmark 0 "\| greedy \| 2 \|" -- "$sda" benchmark --piles 2 --objects 3-4 --policies greedy,top-first --out "$gen/bench"
 # On a virtual farm, with sda's lookahead: the benchmark's own --piles (a count) is not sda plan's.
 expect benchmark-virtual-farm 0 "\| sda-depth2 \| 1 \|" -- "$sda" benchmark --piles 1 --objects 3 --policies sda-depth2,greedy --virtual-workers 4 --time-limit 2 --out "$gen/bench-virtual"
+# Perceptions 20 cm off never rest: every step with a choice (2 of the 3) is decided on the true
+# poses, and the table says so.
+expect benchmark-perceived-truth 0 "\| top-first \| 1 \|.*\| 67 % \|$" -- "$sda" benchmark --piles 1 --objects 3 --policies top-first --perception-noise 0.2,0 --perception-draws 2 --out "$gen/bench-truth"
+expect benchmark-perception-draws-bad 2 "--perception-draws must be in 1..1000, not 0" -- "$sda" benchmark --piles 1 --perception-draws 0 --out "$gen/bench-draws"
 expect benchmark-files 0 "" -- test -s "$gen/bench/damage.svg" -a -s "$gen/bench/summary.csv" -a -s "$gen/bench/runs.csv" -a -s "$gen/bench/piles/pile_002.yaml"
 # A benchmark stopped after its third run continues with the fourth, keeping the three.
 head -n 4 "$gen/bench/runs.csv" > "$gen/bench/runs.kept" && mv "$gen/bench/runs.kept" "$gen/bench/runs.csv"
