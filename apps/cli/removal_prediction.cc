@@ -1,10 +1,15 @@
 #include "apps/cli/removal_prediction.h"
 
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
 #include "apps/cli/engine_flag.h"
 #include "apps/cli/plan_run.h"
 #include "apps/cli/usage_error.h"
 #include "common/search/events.h"
 #include "common/search/pose_sampling.h"
+#include "coordinator/report/report_json.h"
 #include "worker/engines/simulator_stack.h"
 
 namespace sda::cli {
@@ -48,6 +53,30 @@ Prediction predict_removal(const Scene& scene, const PredictionRequest& request)
     p.samples.push_back(std::move(sample));
   }
   return p;
+}
+
+std::string prediction_json(const Scene& scene, const PredictionRequest& request, const Prediction& p) {
+  using json = nlohmann::ordered_json;
+  json doc = judged_removal_json(
+      {scene.name, request.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time});
+  doc["events"] = p.events;
+  if (request.sampling.samples > 1) {
+    json samples = json::array(), left_out = json::array();
+    for (const PredictionSample& s : p.samples) {
+      const double value = s.out.cost(p.cost);
+      samples.push_back({{"index", s.index},
+                         {"status", to_string(s.out.status)},
+                         {"value", std::isfinite(value) ? json(value) : json(nullptr)},
+                         {"events", s.events},
+                         {"grasp", s.out.grasp},
+                         {"message", s.out.message}});
+    }
+    for (const PredictionSample& s : p.left_out)
+      left_out.push_back({{"index", s.index}, {"status", to_string(s.out.status)}, {"message", s.out.message}});
+    doc["samples"] = samples;
+    doc["left_out"] = left_out;
+  }
+  return doc.dump(1);
 }
 
 }  // namespace sda::cli

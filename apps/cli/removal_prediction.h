@@ -46,4 +46,8 @@ struct Prediction {
 // that does not come to rest.
 Prediction predict_removal(const Scene& scene, const PredictionRequest& request);
 
+// `sda predict --json`'s document (sdafarm.predict's too): the removal judged, its events, and
+// with samples each copy's outcome and the copies left out.
+std::string prediction_json(const Scene& scene, const PredictionRequest& request, const Prediction& p);
+
 }  // namespace sda::cli

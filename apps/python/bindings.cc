@@ -58,16 +58,17 @@ std::pair<std::string, int> plan(const std::string& scene_file, const std::strin
   return {plan_report_json(run.scene, run.settings, plan, context), cli::plan_exit_code(plan)};
 }
 
-// `sda predict --json`'s document for removing `active`.
-std::string predict(const std::string& scene_file, const std::string& active, const std::string& engine) {
+// `sda predict --json`'s document for removing `active`; with samples > 1 also from noisy
+// copies (`sda predict --samples --pose-noise "POS,ROT" --seed`).
+std::string predict(const std::string& scene_file, const std::string& active, const std::string& engine, int samples,
+                    const std::string& pose_noise, std::uint64_t seed) {
   const Scene scene = load_scene(scene_file);
   cli::PredictionRequest request;
   request.active = active;
   request.engine = engine;
+  request.sampling = cli::sampling_flags(samples, pose_noise, seed);
   const py::gil_scoped_release unlocked;
-  const cli::Prediction p = cli::predict_removal(scene, request);
-  return judged_removal_json({scene.name, active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time})
-      .dump();
+  return cli::prediction_json(scene, request, cli::predict_removal(scene, request));
 }
 
 // `sda scene generate`'s pile, written to `output` only when it loads: (its name, the deepest
@@ -172,7 +173,8 @@ PYBIND11_MODULE(_sdafarm, m) {
       .def("ask", &sda::ServiceConnection::ask, py::arg("scene_file"), py::arg("perceived"), py::arg("settle"),
            py::arg("policy"), py::arg("time_limit"), py::arg("gap"), py::arg("engine"), py::arg("timeout"));
   m.def("plan", &sda::plan, py::arg("scene_file"), py::arg("policy"), py::arg("workers"), py::arg("flags"));
-  m.def("predict", &sda::predict, py::arg("scene_file"), py::arg("active"), py::arg("engine"));
+  m.def("predict", &sda::predict, py::arg("scene_file"), py::arg("active"), py::arg("engine"), py::arg("samples"),
+        py::arg("pose_noise"), py::arg("seed"));
   m.def("generate", &sda::generate, py::arg("output"), py::arg("kind"), py::arg("objects"), py::arg("seed"),
         py::arg("engine"));
 }

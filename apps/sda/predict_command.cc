@@ -55,8 +55,8 @@ struct PredictFlags {
   std::uint64_t seed = 0;
 };
 
-// The removal the flags name, simulated and judged.
-Prediction predict(const Scene& scene, const PredictFlags& f) {
+// The removal the flags name.
+PredictionRequest request_of(const PredictFlags& f) {
   PredictionRequest request;
   request.active = f.active;
   request.cost_name = f.cost_name;
@@ -66,7 +66,7 @@ Prediction predict(const Scene& scene, const PredictFlags& f) {
   request.record_trajectories = !f.trajectory.empty();
   request.set = f.set;
   request.sampling = sampling_flags(f.samples, f.pose_noise, f.seed);
-  return predict_removal(scene, request);
+  return request;
 }
 
 void print_prediction(const Scene& scene, const PredictFlags& f, const Prediction& p) {
@@ -126,36 +126,13 @@ void print_samples(const PredictFlags& f, const Prediction& p) {
               six_digits(costs[(n - 1) / 2]).c_str(), six_digits(costs.back()).c_str(), with_event, n);
 }
 
-nlohmann::ordered_json samples_json(const Prediction& p) {
-  nlohmann::ordered_json samples = nlohmann::ordered_json::array();
-  for (const PredictionSample& s : p.samples) {
-    const double value = s.out.cost(p.cost);
-    samples.push_back({{"index", s.index},
-                       {"status", to_string(s.out.status)},
-                       {"value", std::isfinite(value) ? nlohmann::ordered_json(value) : nullptr},
-                       {"events", s.events},
-                       {"grasp", s.out.grasp},
-                       {"message", s.out.message}});
-  }
-  return samples;
-}
-
 int run_predict(const std::string& file, const PredictFlags& f) {
   const Scene scene = load_scene(file);
-  const Prediction p = predict(scene, f);
+  const PredictionRequest request = request_of(f);
+  const Prediction p = predict_removal(scene, request);
   if (!f.trajectory.empty()) write_trajectory_csv(scene, p.out, f.trajectory);
   if (f.json) {
-    auto json =
-        judged_removal_json({scene.name, f.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time});
-    json["events"] = p.events;
-    if (f.samples > 1) {
-      json["samples"] = samples_json(p);
-      nlohmann::ordered_json left_out = nlohmann::ordered_json::array();
-      for (const PredictionSample& s : p.left_out)
-        left_out.push_back({{"index", s.index}, {"status", to_string(s.out.status)}, {"message", s.out.message}});
-      json["left_out"] = left_out;
-    }
-    std::cout << json.dump(1) << "\n";
+    std::cout << prediction_json(scene, request, p) << "\n";
   } else {
     print_prediction(scene, f, p);
     if (f.samples > 1) print_samples(f, p);

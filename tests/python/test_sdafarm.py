@@ -63,6 +63,20 @@ def test_predict_judges_one_removal():
         sdafarm.predict(THREE, "lid", engine="mujoco")
 
 
+def test_predict_with_samples_removes_it_from_noisy_copies_too():
+    # The three cartons on a floor rest whatever 2 mm and 1° do to them, and the top one lifts off
+    # the others in every copy as it does in the scene: no event, a ratio of 1 within 5 %.
+    p = sdafarm.predict(THREE, "top", engine="mujoco", samples=4, pose_noise=(0.002, 1.0), seed=3)
+    assert p.events == 0
+    assert len(p.samples) + len(p.document["left_out"]) == 3
+    assert p.samples, "some copy rests"
+    for copy in p.samples:
+        assert copy["status"] == "ok" and copy["events"] == 0
+        assert 1.0 <= copy["value"] < 1.05
+    with pytest.raises(ValueError, match="needs a --pose-noise above 0,0"):
+        sdafarm.predict(THREE, "top", engine="mujoco", samples=3)
+
+
 def test_generate_writes_a_scene_that_loads(tmp_path):
     out = tmp_path / "pile.yaml"
     name = sdafarm.generate(str(out), kind="container", objects=3, seed=4)

@@ -134,13 +134,21 @@ class Prediction:
     costs: Dict[str, float]
     message: str
     document: Dict[str, Any]
+    events: int = 0  # passive objects it dropped, fell or tipped
+    samples: List[Dict[str, Any]] = field(default_factory=list)  # each noisy copy's: status, value, events
 
 
-def predict(scene_file: str, active: str, engine: str = "") -> Prediction:
+def predict(scene_file: str, active: str, engine: str = "", samples: int = 1,
+            pose_noise: Tuple[float, float] = (0.0, 0.0), seed: int = 0) -> Prediction:
     """Simulates removing ``active`` from the settled scene (``sda predict --active``); the
-    engine is the scene's own unless given."""
-    doc = json.loads(_sdafarm.predict(str(scene_file), active, engine))
-    return Prediction(doc["status"], doc["accepted"], doc["value"], doc.get("costs", {}), doc.get("message", ""), doc)
+    engine is the scene's own unless given. With ``samples`` K > 1 and ``pose_noise`` (σ in
+    metres, σ in degrees), also from K − 1 noisy copies of it, each settled first
+    (``sda predict --samples``): ``Prediction.samples`` holds each copy's outcome and
+    ``document["left_out"]`` the copies that did not come to rest."""
+    noise = f"{float(pose_noise[0])!r},{float(pose_noise[1])!r}"
+    doc = json.loads(_sdafarm.predict(str(scene_file), active, engine, int(samples), noise, int(seed)))
+    return Prediction(doc["status"], doc["accepted"], doc["value"], doc.get("costs", {}), doc.get("message", ""), doc,
+                      doc["events"], doc.get("samples", []))
 
 
 def generate(output: str, kind: str = "container", objects: int = 6, seed: int = 0, engine: str = "mujoco") -> str:
