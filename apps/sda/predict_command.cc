@@ -99,12 +99,11 @@ void print_prediction(const Scene& scene, const PredictFlags& f, const Predictio
 }
 
 // Each noisy copy's outcome, then the spread over them and the perception itself.
-void print_samples(const PredictFlags& f, const Prediction& p) {
-  const SamplingSettings noise = sampling_flags(f.samples, f.pose_noise, f.seed);
+void print_samples(const SamplingSettings& sampling, const Prediction& p) {
   std::printf(
       "  noisy copies      %zu of %d came to rest (pose noise %g mm, %g°, seed %llu), each then removed from:\n",
-      p.samples.size(), f.samples - 1, noise.noise.position * 1000, noise.noise.rotation * 180 / M_PI,
-      static_cast<unsigned long long>(f.seed));
+      p.samples.size(), sampling.samples - 1, sampling.noise.position * 1000, sampling.noise.rotation * 180 / M_PI,
+      static_cast<unsigned long long>(sampling.seed));
   for (const PredictionSample& s : p.left_out)
     std::printf("    copy %-4d did not come to rest: %s%s%s\n", s.index, std::string(to_string(s.out.status)).c_str(),
                 s.out.message.empty() ? "" : ", ", s.out.message.c_str());
@@ -135,7 +134,7 @@ int run_predict(const std::string& file, const PredictFlags& f) {
     std::cout << prediction_json(scene, request, p) << "\n";
   } else {
     print_prediction(scene, f, p);
-    if (f.samples > 1) print_samples(f, p);
+    if (request.sampling.samples > 1) print_samples(request.sampling, p);
   }
   return p.accepted ? kExitOk : kExitNo;
 }
