@@ -88,7 +88,7 @@ std::optional<BenchmarkRun> run_policy(const PlanRun& run, const Outcome& settle
   r.predicted_attempts = e.predicted_attempts;
   r.prediction_error = e.prediction_error;
   r.prediction_bias = e.prediction_bias;
-  for (const ExecutedStep& step : e.steps) r.perceived_truth += step.perceived_truth ? 1 : 0;
+  r.perceived_truth = e.perceived_truth;
   return r;
 }
 

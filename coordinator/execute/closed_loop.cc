@@ -215,6 +215,7 @@ Execution execute(const Scene& scene, const Configuration& truth, const Simulato
     run.excess += step.excess;
     run.events += step.events;
     run.drops += static_cast<int>(step.dropped.size());
+    run.perceived_truth += step.perceived_truth ? 1 : 0;
     run.planning_time += step.planning_time;
     run.simulations += step.simulations;
     run.reused += step.reused;

@@ -64,6 +64,7 @@ struct Execution {
   bool interrupted = false;   // stopped by ExecutionSettings::interrupt: not a whole run
   double excess = 0;          // Σ step excess: the realised excess damage
   int events = 0, drops = 0;  // Σ over steps; drops: objects lost
+  int perceived_truth = 0;    // steps decided on the true poses (ExecutedStep::perceived_truth)
   double planning_time = 0;   // [s]
   std::int64_t simulations = 0, reused = 0;
   double wall_time = 0;  // [s]

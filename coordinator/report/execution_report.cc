@@ -1,6 +1,5 @@
 #include "coordinator/report/execution_report.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -39,10 +38,8 @@ void print_execution(const Scene& scene, const Execution& run, std::ostream& out
                 run.emptied ? "emptied" : "not emptied", run.excess, run.events, run.drops, run.planning_time,
                 static_cast<long long>(run.simulations), static_cast<long long>(run.reused));
   out << line;
-  const auto on_truth =
-      std::count_if(run.steps.begin(), run.steps.end(), [](const ExecutedStep& s) { return s.perceived_truth; });
-  if (on_truth > 0)
-    out << on_truth << " of " << run.steps.size()
+  if (run.perceived_truth > 0)
+    out << run.perceived_truth << " of " << run.steps.size()
         << " steps decided on the true poses: no noisy perception of the pile came to rest\n";
   if (!run.message.empty()) out << run.message << "; left: " << object_names(scene, run.left) << "\n";
 }

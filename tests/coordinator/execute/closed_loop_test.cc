@@ -118,6 +118,8 @@ TEST_F(Stack, APerceptionThatCannotRestIsDrawnAgainThenTheStepIsDecidedOnTheTrut
     EXPECT_TRUE(wild.steps[i].perceived_truth) << "step " << i + 1;
     EXPECT_EQ(wild.steps[i].perception_redraws, 3) << "step " << i + 1;
   }
+  EXPECT_EQ(calm.perceived_truth, 0);
+  EXPECT_EQ(wild.perceived_truth, static_cast<int>(wild.steps.size()) - 1);
   EXPECT_EQ(wild.excess, calm.excess);  // the same world and the same order: the same damage, to the bit
   std::ostringstream printed;
   print_execution(scene, wild, printed);
