@@ -15,7 +15,7 @@ void add_planner_flags(po::options_description& options, PlannerFlags& flags, bo
                         "of the two, and the report flags where they disagree); default: the engine the scene was "
                         "settled with (its settled_with), else simbody")(
       "set", po::value(&flags.set)->composing(),
-      "NAME=VALUE: a simulation setting by its report name, e.g. point_contact=1 (repeatable; "
+      "NAME=VALUE: a simulation setting by its report name, e.g. point_contact=0 (repeatable; "
       "docs/simulation.md); default: the scene's settled_settings")(
       "search", po::value(&flags.search)->default_value("best"),
       "best: admissible bound, cheapest child first; paper: the paper's branch-and-bound")(

@@ -112,9 +112,9 @@ int scene_generate_command(const std::vector<std::string>& args) {
         "seed", po::value(&f->seed)->default_value(0), "the same seed gives the same file")(
         "engine", po::value(&f->engine)->default_value(f->engine), kEngineHelp)(
         "set", po::value(&f->set)->composing(),
-        "NAME=VALUE, repeatable: a simulation setting by its report name, e.g. point_contact=1 for Simbody's "
-        "point contact (docs/physics-validation.md#mending-simbodys-contact)")("output,o", po::value(&f->output),
-                                                                               "the scene file to write");
+        "NAME=VALUE, repeatable: a simulation setting by its report name, e.g. point_contact=0 for Simbody's "
+        "own contact (docs/physics-validation.md#mending-simbodys-contact)")("output,o", po::value(&f->output),
+                                                                             "the scene file to write");
   };
   command.run = [f](const CommandLine&) { return generate(*f); };
   return run_command(command, args);

@@ -35,7 +35,7 @@ check "the Simbody worker got no job" "grep -q 'stopped after 0 jobs' '$out/simb
 check "the coordinator turned the Simbody worker away" "grep -Eq '[1-9][0-9]* work requests from workers of another engine' '$out/farm.txt'"
 
 "$build/apps/sda/sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$out/points.yaml" --engine simbody \
-  --set point_contact=1 > /dev/null 2>&1
+  --set point_contact=0 > /dev/null 2>&1
 "$build/apps/sda/sda" plan "$out/points.yaml" --workers 1 --quiet --report "$out/points-embedded.json" > /dev/null 2>&1
 "${netns[@]}" "$build/apps/sda-worker/sda-worker" --lcm-url "$url" --coordinator "$endpoint" --threads 1 \
   --engine simbody --worker-id points > "$out/points-worker.txt" 2>&1 &
@@ -43,6 +43,6 @@ pids+=($!)
 "${netns[@]}" "$build/apps/sda-coordinator/sda-coordinator" "$out/points.yaml" --lcm-url "$url" --bind "$endpoint" \
   --report "$out/points-farm.json" > "$out/points-farm.txt" 2> "$out/points-coordinator.txt"
 check "settled_settings: the coordinator's exit 0" "[ $? -eq 0 ]"
-check "settled_settings: the worker's plan is the embedded one's, under point contact" \
-  "grep -q '\"point_contact\": 1' '$out/points-embedded.json' && same_plan '$out/points-farm.json' '$out/points-embedded.json'"
+check "settled_settings: the worker's plan is the embedded one's, under Simbody's own contact" \
+  "grep -q '\"point_contact\": 0' '$out/points-embedded.json' && same_plan '$out/points-farm.json' '$out/points-embedded.json'"
 finish "$out"

@@ -22,10 +22,10 @@ pids+=($!)
 "${netns[@]}" "$build/apps/sda-coordinator/sda-coordinator" "$scene" "${flags[@]}" --lcm-url "$url" \
   --bind "$endpoint" --report "$out/farm.json" > "$out/farm.txt" 2> "$out/coordinator.txt"
 code=$?
-# Pulling the box drags the panel within reach of the cube, a pile of its own by the geometry:
+# Pulling the box lets the panel fall onto the cube, a pile of its own by the geometry:
 # the certificate, checked on the outcomes coming back from the worker, fails, and the scene is
 # planned whole, as sda plan --piles does.
-joined="$root/tests/data/panel_past_cube.yaml"
+joined="$root/tests/data/panel_onto_cube.yaml"
 "$build/apps/sda/sda" plan "$joined" --piles --drops infinite --workers 2 --quiet --report "$out/joined-embedded.json" > /dev/null 2>&1
 "${netns[@]}" "$build/apps/sda-coordinator/sda-coordinator" "$joined" --piles --drops infinite --lcm-url "$url" \
   --bind "$endpoint" --report "$out/joined.json" > "$out/joined.txt" 2> "$out/joined-coordinator.txt"

@@ -122,12 +122,13 @@ expect generate 0 "container-4-seed3, 4 objects, [0-9]+ leaning, [0-9]+ tipped, 
 expect generate-repeats 0 "" -- cmp "$gen/a.yaml" "$gen/b.yaml"
 expect generate-loads 0 "^OK$" -- "$sda" scene check "$gen/a.yaml"
 # A scene remembers the engine it was settled with, and every command defaults to it and says
-# so: a newcomer's sequence, as typed. Seed 11's pile, at rest in MuJoCo, was measured still
-# moving after 3 s in Simbody: asked for Simbody, the message names both engines.
+# so: a newcomer's sequence, as typed.
 expect generate-says-engine 0 "^settled_with: mujoco$" -- cat "$gen/a.yaml"
 expect generate-deepest-overlap 0 "^  deepest overlap 0\.[0-9]+ mm: '" -- "$sda" scene generate --objects 4 --seed 3 -o "$gen/a2.yaml"
-# Simbody's point contact settles a pile without edges sinking into each other (docs/benchmark.md).
-expect generate-simbody-points 0 "^  deepest overlap [01]\.[0-9]+ mm" -- "$sda" scene generate --objects 4 --seed 3 --engine simbody --set point_contact=1 -o "$gen/p.yaml"
+# Simbody's point contact settles a pile with edges a millimetre or less into each other, where
+# its own contact sank tens of millimetres; not every pile (docs/physics-validation.md: 3 of 8 of
+# 8 cartons are refused, a carton over 2 mm deep): seed 1's of 4 is written, seed 3's is not.
+expect generate-simbody-points 0 "^  deepest overlap [01]\.[0-9]+ mm" -- "$sda" scene generate --objects 4 --seed 1 --engine simbody -o "$gen/p.yaml"
 expect generate-bad-set 2 "--set point_contct=1: no simulation setting is named 'point_contct'" -- "$sda" scene generate --objects 4 --set point_contct=1 -o "$gen/x.yaml"
 # A mesh scene settled into another folder names its mesh from there.
 mkdir -p "$gen/meshed" "$gen/settled"
@@ -144,17 +145,33 @@ YAML
 expect settle-mesh-elsewhere 0 "1 objects at rest" -- "$sda" scene settle "$gen/meshed/cube.yaml" -o "$gen/settled/cube.yaml"
 expect settle-mesh-elsewhere-loads 0 "^objects: 1$" -- "$sda" scene check "$gen/settled/cube.yaml"
 # A scene settled under a setting says so, and every command then simulates it under that setting.
-expect settle-set 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/tc.yaml" --engine simbody --set point_contact=1
-expect settle-set-recorded 0 "^settled_settings: \{point_contact: 1\}" -- cat "$gen/tc.yaml"
-expect plan-scene-settings 0 "^simulation: point_contact=1, the settings .*tc.yaml was settled with" -- "$sda" plan "$gen/tc.yaml" --policy top-first --report "$gen/tc.json"
-expect plan-scene-settings-reported 0 '"point_contact": 1' -- cat "$gen/tc.json"
+expect settle-set 0 "3 objects at rest" -- "$sda" scene settle "$root/scenes/examples/three_cartons.yaml" -o "$gen/tc.yaml" --engine simbody --set point_contact=0
+expect settle-set-recorded 0 "^settled_settings: \{point_contact: 0\}" -- cat "$gen/tc.yaml"
+expect plan-scene-settings 0 "^simulation: point_contact=0, the settings .*tc.yaml was settled with" -- "$sda" plan "$gen/tc.yaml" --policy top-first --report "$gen/tc.json"
+expect plan-scene-settings-reported 0 '"point_contact": 0' -- cat "$gen/tc.json"
 expect plan-set-unknown 2 "--set point_contct=1: no simulation setting is named 'point_contct'" -- "$sda" plan "$root/scenes/examples/three_cartons.yaml" --set point_contct=1
-sed 's/point_contact: 1/point_contct: 1/' "$gen/tc.yaml" > "$gen/tc-typo.yaml"
+sed 's/point_contact: 0/point_contct: 0/' "$gen/tc.yaml" > "$gen/tc-typo.yaml"
 expect scene-setting-unknown 2 "tc-typo.yaml: settled_settings.point_contct: no simulation setting is named" -- "$sda" plan "$gen/tc-typo.yaml"
 expect coordinator-set-refused 2 "--set runs in one process only" -- "$(dirname "$sda")/../sda-coordinator/sda-coordinator" "$root/scenes/examples/three_cartons.yaml" --set point_contact=1 --lcm-url memq://
 "$sda" scene generate --kind container --objects 6 --seed 11 -o "$gen/g.yaml" >/dev/null 2>&1
 expect newcomer-execute 0 "^engine: mujoco, the one .*g.yaml was settled with" -- "$sda" execute "$gen/g.yaml" --policy top-first
-expect newcomer-plan-other-engine 2 "g.yaml was settled with mujoco and does not come to rest in simbody: .*--engine mujoco" -- "$sda" plan "$gen/g.yaml" --engine simbody
+# Since point contact, Simbody holds the MuJoCo pile where it lies (it used to creep): asked for
+# Simbody, the plan checks that it rests there first, and goes on.
+expect newcomer-plan-other-engine 0 "^top-first sequence " -- "$sda" plan "$gen/g.yaml" --engine simbody --policy top-first
+# One that does not rest in the engine asked for gets both engines named: a box in the air,
+# whose file says it was settled in MuJoCo.
+cat > "$gen/floating.yaml" <<'YAML'
+name: floating
+settled_with: mujoco
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 2]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: box, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0, 0, 0.5]}}
+  - {name: other, box: {size: [0.2, 0.2, 0.2]}, mass: 1, pose: {xyz: [0.5, 0, 0.1]}}
+YAML
+expect newcomer-plan-does-not-rest 2 "floating.yaml was settled with mujoco and does not come to rest in simbody: .*--engine mujoco" -- "$sda" plan "$gen/floating.yaml" --engine simbody
 # A pile that no order empties when a fall is infinite (measured: cartons 3–5 blocked past 250 N,
 # or one falls out, whatever comes first): the plan says how much can be taken out, and why each
 # object left cannot be.

@@ -65,6 +65,8 @@ SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuratio
   start_integrator(settings);
 }
 
+constexpr int kImplicitStepsPerCall = 5000;
+
 void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
   // A step too small for the step-rate cap could only stall: settling has no cap of its own.
   if (settings.fixed_step > 0 && settings.fixed_step * settings.max_step_rate < 1)
@@ -74,7 +76,13 @@ void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
                                     .str());
   if (settings.fixed_step > 0)
     integrator_ = std::make_unique<SemiExplicitEulerIntegrator>(system_, settings.fixed_step);
-  else
+  else if (settings.implicit_integrator) {
+    integrator_ = std::make_unique<CPodesIntegrator>(system_, CPodes::BDF, CPodes::Newton);
+    // CPodes' own cap, 500 steps a call, was reached (and printed to stderr) in a stack held on
+    // an incline, whose 10 ms between two recordings took over 500 steps once; the step-rate cap
+    // of the simulation judges a stall instead.
+    integrator_->setInternalStepLimit(kImplicitStepsPerCall);
+  } else
     integrator_ = std::make_unique<SemiExplicitEuler2Integrator>(system_);
   integrator_->setAccuracy(settings.accuracy);
   // Land exactly on every recording and event time, so that samples are integrated states
@@ -87,10 +95,12 @@ void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
 
 // stepTo returns once without advancing after initialize (StartOfContinuousInterval, i.e. after
 // every grasp and release), and may return early at an internal step limit: it is called until
-// the time is reached.
+// the time is reached, to within a rounding error: CPodes may stop that short of it, and asked
+// again it refuses ("tout too close to t0", printed to stderr).
 void SimbodyWorld::step_to(double t) {
   constexpr int kMaxCalls = 8;
-  for (int call = 0; integrator_->getTime() < t; ++call) {
+  const double reached = t - 1e-12 * std::max(1.0, std::abs(t));
+  for (int call = 0; integrator_->getTime() < reached; ++call) {
     if (call == kMaxCalls)
       throw std::runtime_error("the integrator did not reach t = " + std::to_string(t) + " s in " +
                                std::to_string(kMaxCalls) + " calls");

@@ -368,7 +368,9 @@ Outcome EngineSimulator::settle(const Configuration& configuration) const {
   std::deque<std::vector<Pose>> window;
   std::vector<Pose> last = configuration.poses;
   try {
-    const std::unique_ptr<PhysicsWorld> world = engine_->world(*scene_, configuration, settings_, nullptr, -1);
+    SimulationSettings settling = settings_;  // overlaps pushed apart gently (the setting's comment)
+    settling.point_damping_ratio = settings_.point_settle_damping_ratio;
+    const std::unique_ptr<PhysicsWorld> world = engine_->world(*scene_, configuration, settling, nullptr, -1);
     for (std::int64_t k = 1;; ++k) {
       const double t = k * dt;
       world->step_to(t);

@@ -12,7 +12,7 @@
 namespace sda {
 
 struct SimulationSettings {
-  // Simbody (worker/simbody): integration (SemiExplicitEuler2, error-controlled).
+  // Simbody (worker/simbody): integration (CPodes' implicit BDF, error-controlled).
   double accuracy = 1e-3;
   // Left free, the error control grew steps past what the stiff contacts allow and had 28 % of
   // them rejected, shrinking by up to 4× (6-object container: 4,640 attempts for 3,317 steps).
@@ -20,7 +20,10 @@ struct SimulationSettings {
   double max_step = 2.5e-3;  // [s]
   // > 0: semi-explicit Euler at this fixed step instead, with no error control (MuJoCo's kind of
   // integrator): the stiff point contact is stable at steps its error control refuses.
-  double fixed_step = 0;          // [s]
+  double fixed_step = 0;  // [s]
+  // CPodes' implicit BDF with Newton iterations: stable at steps the stiff point contact makes
+  // explicit integrators refuse (7x faster on a 6-object container). false: SemiExplicitEuler2.
+  bool implicit_integrator = true;
   double record_interval = 0.01;  // [s]: 100 Hz pose recording
   // Contact.
   double foundation_stiffness = 3e5;          // elastic foundation [Pa], meshes
@@ -36,11 +39,16 @@ struct SimulationSettings {
   double environment_face_size = 0.05;        // [m]: environment boxes are meshed this finely
   // Simbody: points of our own instead of Simbody's contact between boxes, cans, planes and
   // environment boxes (worker/simbody/point_contact.h); meshes and the gripper keep Simbody's.
-  bool point_contact = false;
-  double point_spacing = 0.025;         // [m] along box edges and can sides
-  int can_rim_points = 24;              // on each rim, and as many lines along the side
-  double point_rest_depth = 1e-5;       // [m] springs reach this far out: an object rests there
-  double point_damping_ratio = 1.0;     // of the critical damping of an object's bounce
+  // Simbody's own (false) tips cans 12° early, topples boxes early off edges and creeps.
+  bool point_contact = true;
+  double point_spacing = 0.025;      // [m] along box edges and can sides
+  int can_rim_points = 24;           // on each rim, and as many lines along the side
+  double point_rest_depth = 1e-5;    // [m] springs reach this far out: an object rests there
+  double point_damping_ratio = 1.0;  // of the critical damping of an object's bounce
+  // While a perception settles: its noise leaves objects millimetres inside each other, which
+  // springs that rest at 10 µm throw apart at critical damping (scene 1 at 3 mm / 1°: 2 of 4
+  // copies moved 89-259 mm); ten times over-damped, they part gently (4 of 4 rested).
+  double point_settle_damping_ratio = 10.0;
   double point_tangential_ratio = 1.0;  // a point's friction spring, as a fraction of its normal one
   // MuJoCo (worker/mujoco): a fixed step and the constraint solver (docs/simulation.md#the-two-engines).
   // Chosen on 24 resting piles (8 scenes, 3 starting poses each, 3 s without a gripper): these

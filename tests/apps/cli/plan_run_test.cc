@@ -15,10 +15,10 @@ using ::testing::AnyOf;
 using ::testing::HasSubstr;
 
 TEST(PlanRoot, PilesThatASimulationJoinsArePlannedWholeAndTheNoteSaysWhy) {
-  // The cube is a pile of its own by the influence sets, but pulling the box drags the panel
-  // within reach of it (IndependentPiles.ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate):
+  // The cube is a pile of its own by the influence sets, but pulling the box lets the panel fall
+  // onto it (IndependentPiles.ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate):
   // the pile plans are thrown away, and the plan is the whole scene's.
-  const std::string file = std::string(SDA_TEST_DATA_DIR) + "/panel_past_cube.yaml";
+  const std::string file = std::string(SDA_TEST_DATA_DIR) + "/panel_onto_cube.yaml";
   boost::program_options::options_description options;
   PlannerFlags flags;
   add_planner_flags(options, flags);

@@ -42,15 +42,15 @@ TEST(EngineAgreement, ABudgetStoppedRunIsOnlyABoundAndIsNotFlagged) {
 }
 
 TEST(BothEngines, ANodeCostsTheWorseOfTheTwoEngines) {
-  // Removing the top carton costs c_w about 1 on each engine, but not the same to the bit
-  // (they model contact differently): the combined cost is the larger,
-  // and both engines' wall time is counted.
-  const Scene scene = scene_file("scenes/examples/three_cartons.yaml");
+  // Pulling the front carton from under the leaning one pushes that one on each engine (c_w about
+  // 3.9), but not by the same to the bit (they model contact differently): the combined cost is
+  // the larger, and both engines' steps are counted.
+  const Scene scene = scene_file("scenes/logistics/leaning_stack.yaml");
   const BothEnginesSimulator both(scene, SimulationSettings{}, 2.0);
   const Outcome settled = both.settle(perceived_configuration(scene));
   Job job;
   job.configuration = settled.child;
-  job.active = scene.object_index("top");
+  job.active = scene.object_index("front");
   const Outcome s = make_simulator(EngineKind::simbody, scene)->simulate(job);
   job.engine = EngineKind::mujoco;
   const Outcome m = make_simulator(EngineKind::mujoco, scene)->simulate(job);
@@ -61,7 +61,7 @@ TEST(BothEngines, ANodeCostsTheWorseOfTheTwoEngines) {
   const Outcome worse = both.simulate(job);
   EXPECT_EQ(worse.costs.weighted_swept_volume, std::max(s.costs.weighted_swept_volume, m.costs.weighted_swept_volume));
   EXPECT_EQ(worse.stats.steps, s.stats.steps + m.stats.steps);
-  EXPECT_EQ(worse.engine_disagreement, "");  // both are far below the threshold
+  EXPECT_EQ(worse.engine_disagreement, "");  // both are well above the threshold (2)
   EXPECT_EQ(both.simulations(), 1);
   EXPECT_EQ(both.disagreements(), 0);
 }

@@ -503,12 +503,12 @@ TEST_P(Physics, AGripperShovingIntoAJammedPileIsBlocked) {
   EXPECT_GT(blocked.stats.peak_gripper_force, 250);
   EXPECT_LT(blocked.stats.simulated_time, blocked.grasp_time) << "a blocked approach ends before the grasp";
   EXPECT_TRUE(std::isinf(blocked.cost(CostKind::weighted_swept_volume)));
-  // It is the limit that stops it: a gripper ten times as strong shoves on, past 250 N, until
-  // the box behind the block is pushed before the grasp.
-  // MuJoCo's contacts are near-rigid constraints (a 2 ms time constant), not 3e5 Pa
-  // foundations: jammed, the force passes 30 kN within a sample (measured 32 kN at the 250 N
-  // limit, 274 kN at a 250 kN one). Its stronger gripper holds 1 MN (the scene's largest).
-  const Outcome shoved = shove_into_jammed_pile(engine(), engine() == EngineKind::simbody ? "2500" : "1000000");
+  // It is the limit that stops it: a far stronger gripper shoves on, past 250 N, until the box
+  // behind the block is pushed before the grasp. Jammed, the contacts are near-rigid on both
+  // engines (MuJoCo's constraints have a 2 ms time constant; Simbody's point contact rests at
+  // 10 µm), so the force leaps by kilonewtons within a sample (measured 32 kN at the 250 N limit
+  // on MuJoCo, 2.9 kN past a 2,500 N one on Simbody). The stronger gripper holds 1 MN.
+  const Outcome shoved = shove_into_jammed_pile(engine(), "1000000");
   EXPECT_NE(shoved.status, OutcomeStatus::gripper_blocked) << shoved.message;
   EXPECT_GT(shoved.stats.peak_gripper_force, 250);
   EXPECT_GT(shoved.stats.simulated_time, blocked.stats.simulated_time);

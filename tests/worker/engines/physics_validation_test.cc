@@ -31,8 +31,7 @@ TEST_P(Mechanics, ABoxSlidesDownAnInclineFromAtanMu) {
   // from atan 0.6 = 30.96°. The block is 0.2 × 0.2 × 0.1 m, so it would tip only at
   // atan(0.2 / 0.1) = 63°. "Slides": more than 5 cm down the slope in 1 s. Sliding at 1.5° past
   // the onset accelerates at g (sin θ − μ cos θ) ≥ 0.2 m/s² (10 cm in 1 s), faster where the
-  // dynamic friction is lower; Simbody's regularised friction creeps below the onset at under its
-  // transition velocity (1 cm/s), well short of 5 cm.
+  // dynamic friction is lower.
   const double onset = sliding_onset(GetParam(), {});
   EXPECT_NEAR(onset / kDeg, std::atan(0.6) / kDeg, 1.5);
   measured("sliding onset [deg]", onset / kDeg);
@@ -51,19 +50,7 @@ TEST_P(Mechanics, AStandingCanTipsAtAtanDiameterOverHeight) {
   // at atan(0.08 / 0.12) = 33.69°.
   const double angle = can_tipping_angle(GetParam(), {}) / kDeg;
   measured("can tipping angle [deg]", angle);
-  if (GetParam() == EngineKind::simbody) {
-    // Simbody meets the can as an 18-gon prism on a compliant elastic foundation: the can must
-    // tilt on its soft rim faces before their load can balance the slope, and it is released
-    // onto the incline with an undamped rocking of that foundation, so it tips early
-    // (docs/physics-validation.md#simbody-tips-cans-early).
-    // Until that is mended (the issue "Simbody, as faithful as MuJoCo"), the defect itself is
-    // pinned: simulations are deterministic, and 21.22° is what this model gives, so a change to
-    // Simbody's contact shows here, for better or worse, instead of passing inside a wide band.
-    EXPECT_NEAR(angle, 21.22, 1.0) << "Simbody's can tipping moved: if it is now within 2° of 33.69°, make "
-                                      "this test engine-neutral; if not, find out why it moved";
-  } else {
-    EXPECT_NEAR(angle, std::atan(0.08 / 0.12) / kDeg, 2.0);
-  }
+  EXPECT_NEAR(angle, std::atan(0.08 / 0.12) / kDeg, 2.0);
 }
 
 TEST_P(Mechanics, ABoxOverhangingAnEdgeTopplesPastHalfItsLength) {
@@ -72,16 +59,7 @@ TEST_P(Mechanics, ABoxOverhangingAnEdgeTopplesPastHalfItsLength) {
   // its axis turns more than 10° within 2 s.
   const double fraction = overhang_at_toppling(GetParam(), {});
   measured("overhang fraction at toppling", fraction);
-  if (GetParam() == EngineKind::simbody) {
-    // The board is a mesh of 5 cm faces (environment_face_size) under an elastic foundation:
-    // the edge face's load fades towards the edge, so the box topples early
-    // (docs/physics-validation.md#simbody-topples-early-off-meshed-edges).
-    // Pinned as the can above: 0.4422 is what this model gives, deterministically.
-    EXPECT_NEAR(fraction, 0.4422, 0.01) << "Simbody's toppling moved: within 0.02 of 0.5, make this "
-                                           "test engine-neutral; otherwise find out why";
-  } else {
-    EXPECT_NEAR(fraction, 0.5, 0.02);
-  }
+  EXPECT_NEAR(fraction, 0.5, 0.02);
 }
 
 TEST_P(Mechanics, ADroppedBoxLandsAfterSqrtTwoHOverG) {
@@ -98,17 +76,9 @@ TEST_P(Mechanics, AStackOnAnInclineIsHeldByFriction) {
   // centre of mass (0.3 m up) is over its base while tan 15° < 0.15 / 0.3 (tips at 26.6°). Over
   // 2 s no box may move against the one below it by more than 1 mm, nor the stack slide.
   const StackSlip slip = stack_slip_on_incline(GetParam(), {});
-  // Simbody's friction is regularised: a sticking contact slips at v = v_t · (friction needed /
-  // friction available) = 1 cm/s · tan 15° / 0.6 = 4.5 mm/s, so each contact creeps 8.9 mm in
-  // 2 s (docs/physics-validation.md#simbody-creeps). The test holds it to that, ± 3 mm.
-  const bool creeps = GetParam() == EngineKind::simbody;
-  const double creep = SimulationSettings{}.transition_velocity * std::tan(15 * kDeg) / 0.6 * 2.0;
   const auto check = [&](const std::string& what, double moved) {
     measured(what + " [mm]", moved * 1000);
-    if (creeps)
-      EXPECT_NEAR(moved, creep, 3e-3) << what;
-    else
-      EXPECT_LT(moved, 1e-3) << what;
+    EXPECT_LT(moved, 1e-3) << what;
   };
   check("box 1 on the one below", slip.middle_on_bottom);
   check("box 2 on the one below", slip.top_on_middle);
@@ -116,6 +86,28 @@ TEST_P(Mechanics, AStackOnAnInclineIsHeldByFriction) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Mechanics, testing::ValuesIn(kAllEngineKinds), engine_name);
+
+// Simbody's own contact (elastic foundations on meshes, regularised friction), the default
+// before point contact and what the paper's experiment was measured with, misses three aims,
+// each for a reason of the model (docs/physics-validation.md#simbodys-own-contact). The defects
+// are pinned, deterministic as they are, so that the setting that keeps the old model
+// (point_contact=0, implicit_integrator=0) goes on giving what it gave.
+TEST(SimbodysOwnContact, TipsCansEarlyTopplesEarlyAndCreepsAsMeasured) {
+  SimulationSettings own;
+  own.point_contact = false;
+  own.implicit_integrator = false;
+  // The can is an 18-gon prism on soft rim faces, released with an undamped rocking: 21.22°.
+  EXPECT_NEAR(can_tipping_angle(EngineKind::simbody, own) / kDeg, 21.22, 1.0);
+  // The board's 5 cm edge face is loaded at its centre, 2.5 cm in: the box topples at 0.4422.
+  EXPECT_NEAR(overhang_at_toppling(EngineKind::simbody, own), 0.4422, 0.01);
+  // A sticking contact slips at v = v_t · (friction needed / available) = 1 cm/s · tan 15° / 0.6
+  // = 4.5 mm/s: 8.9 mm in 2 s at each contact of the stack, ± 3 mm.
+  const double creep = own.transition_velocity * std::tan(15 * kDeg) / 0.6 * 2.0;
+  const StackSlip slip = stack_slip_on_incline(EngineKind::simbody, own);
+  EXPECT_NEAR(slip.middle_on_bottom, creep, 3e-3);
+  EXPECT_NEAR(slip.top_on_middle, creep, 3e-3);
+  EXPECT_NEAR(slip.bottom, creep, 3e-3);
+}
 
 }  // namespace
 }  // namespace sda

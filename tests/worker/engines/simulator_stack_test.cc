@@ -60,7 +60,15 @@ TEST(SimulatorStack, BothEnginesSimulateEveryJobTwiceAndSettleAsSimbody) {
   const Outcome settled_here = stack.settle(perceived_configuration(scene));
   const Outcome settled_by_simbody = make_simulator(EngineKind::simbody, scene)->settle(perceived_configuration(scene));
   EXPECT_EQ(settled_here.child.poses[0].position, settled_by_simbody.child.poses[0].position);
-  EXPECT_EQ(stack.simulate(job).status, OutcomeStatus::ok);
+  // Both engines run it, and the stack's outcome is the worse: from Simbody's rest, MuJoCo finds
+  // a_top pushed before the grasp (active_moved, measured), where Simbody takes it out.
+  Job mujoco_job = job;
+  mujoco_job.engine = EngineKind::mujoco;
+  const Outcome on_simbody = make_simulator(EngineKind::simbody, scene)->simulate(job);
+  const Outcome on_mujoco = make_simulator(EngineKind::mujoco, scene)->simulate(mujoco_job);
+  const Outcome both = stack.simulate(job);
+  EXPECT_EQ(both.status, on_simbody.status == OutcomeStatus::ok ? on_mujoco.status : on_simbody.status);
+  EXPECT_EQ(both.stats.steps, on_simbody.stats.steps + on_mujoco.stats.steps);
   EXPECT_EQ(stack.both()->simulations(), 1);
 }
 

@@ -1,6 +1,6 @@
 // Tests worker/simbody/point_contact.h: where the points lie, that an object placed touching
-// is held where it is, and that Simbody with point contact meets every textbook aim of
-// docs/physics-validation.md (the same cases, through worker/engines/physics_validation.h).
+// is held where it is, and that a perception with an object inside another settles gently
+// (its textbook aims are Engines/Mechanics.*, in physics_validation_test.cc).
 #include "worker/simbody/point_contact.h"
 
 #include <gtest/gtest.h>
@@ -11,12 +11,9 @@
 #include "common/scene/scene_loader.h"
 #include "common/search/perceived_configuration.h"
 #include "worker/engines/engines.h"
-#include "worker/engines/physics_validation.h"
 
 namespace sda {
 namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 TEST(PointContact, BoxEdgePointsHaveEachCornerOnceAndNoGapWiderThanTheSpacing) {
   const SimTK::Vec3 half(0.2, 0.15, 0.05);
@@ -67,19 +64,27 @@ objects:
   EXPECT_NEAR(world->object_poses()[0].position.z(), 0.05, 1e-6);
 }
 
-// The textbook cases, worked out in tests/worker/engines/physics_validation_test.cc, held to the
-// aims MuJoCo meets: tipping ±2°, sliding ±1.5°, toppling overhang ±0.02, no slip over 1 mm.
-TEST(PointContact, SimbodyWithPointContactMeetsEveryTextbookAim) {
-  const SimulationSettings s = point_contact();
-  EXPECT_NEAR(sliding_onset(EngineKind::simbody, s) / kDeg, std::atan(0.6) / kDeg, 1.5);
-  EXPECT_NEAR(box_tipping_angle(EngineKind::simbody, s) / kDeg, std::atan(1.0 / 3) / kDeg, 2.0);
-  EXPECT_NEAR(can_tipping_angle(EngineKind::simbody, s) / kDeg, std::atan(0.08 / 0.12) / kDeg, 2.0);
-  EXPECT_NEAR(overhang_at_toppling(EngineKind::simbody, s), 0.5, 0.02);
-  EXPECT_NEAR(landing_time(EngineKind::simbody, s), std::sqrt(2 * 0.5 / 9.81), 0.005);
-  const StackSlip slip = stack_slip_on_incline(EngineKind::simbody, s);
-  EXPECT_LT(slip.middle_on_bottom, 1e-3);
-  EXPECT_LT(slip.top_on_middle, 1e-3);
-  EXPECT_LT(slip.bottom, 1e-3);
+TEST(PointContact, APerceptionWithABoxSunkIntoAnotherIsPushedOutOntoIt) {
+  // Perceived 5 mm inside the box below (a scene file may not say so, a perception may), the top
+  // box's bottom edge points lie inside the lower box's top face: each pushes up along that
+  // face's normal, the nearest, until the box rests on it, its centre at 0.2 + 0.1 m, as placed
+  // touching would. (Whether a real noisy perception is thrown apart instead, and so the settle's
+  // over-damping, is tested on the paper's scene 1 by sda_experiment.)
+  const Scene scene = parse_scene(R"(name: sunk
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+workspace: {min: [-1, -1, -1], max: [1, 1, 2]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: bottom, box: {size: [0.4, 0.3, 0.2]}, mass: 4, pose: {xyz: [0, 0, 0.1]}}
+  - {name: top, box: {size: [0.3, 0.2, 0.2]}, mass: 2, pose: {xyz: [0, 0, 0.3]}}
+)",
+                                  "sunk.yaml", ".");
+  Configuration perceived = perceived_configuration(scene);
+  perceived.poses[1].position.z() -= 0.005;
+  const Outcome settled = make_simulator(EngineKind::simbody, scene)->settle(perceived);
+  ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
+  EXPECT_NEAR(settled.child.poses[1].position.z(), 0.3, 1e-4);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Tests the Simbody world's integrator choice (SimulationSettings::fixed_step): error-controlled
-// semi-explicit Euler by default, or semi-explicit Euler at a fixed step. A box in free fall tells them apart: after n
+// Tests the Simbody world's integrator choice (SimulationSettings::implicit_integrator, fixed_step):
+// CPodes' implicit BDF by default, error-controlled semi-explicit Euler without it, or
+// semi-explicit Euler at a fixed step. A box in free fall tells them apart: after n
 // steps of h from rest, semi-explicit Euler (velocity first, then position with the new velocity) has fallen g h² n (n
 // + 1) / 2, which is g h t / 2 more than the exact g t² / 2.
 #include <gtest/gtest.h>
@@ -31,12 +32,25 @@ objects:
   return world->object_poses()[0].position.z();
 }
 
-TEST(SimbodyIntegrator, ByDefaultEachStepIsTwoHalfStepsOfSemiExplicitEulerAtUpToTheStepCap) {
+TEST(SimbodyIntegrator, ByDefaultItIsImplicitAndFallsWithinItsAccuracy) {
+  // CPodes' BDF starts at order 1 and raises it; from order 2 on it is exact on a fall's
+  // quadratic, so z ends within the accuracy (1e-3) of the 4.9 cm fallen, 0.05 mm, of the exact
+  // 1 − g t² / 2 (measured 0.007 mm), where semi-explicit Euler is 0.61 mm low. It too keeps to
+  // the 2.5 ms cap: at least 40 steps (measured 43).
+  std::int64_t steps = 0;
+  const double z = height_after_a_tenth({}, &steps);
+  EXPECT_GE(steps, 40);
+  EXPECT_NEAR(z, 1 - kG * 0.1 * 0.1 / 2, 1e-3 * kG * 0.1 * 0.1 / 2);
+}
+
+TEST(SimbodyIntegrator, TheExplicitOnesEachStepIsTwoHalfStepsOfSemiExplicitEulerAtUpToTheStepCap) {
   // Nothing in free fall limits the error control, so it steps at the 2.5 ms cap: 40 steps, each
   // judged against one full step and carried out as two of 1.25 ms, so z falls as 80 steps of
   // semi-explicit Euler do (below), 0.61 mm lower than the exact 1 − g t² / 2.
+  SimulationSettings s;
+  s.implicit_integrator = false;
   std::int64_t steps = 0;
-  const double z = height_after_a_tenth({}, &steps);
+  const double z = height_after_a_tenth(s, &steps);
   EXPECT_EQ(steps, 40);
   EXPECT_NEAR(z, 1 - kG * 1.25e-3 * 1.25e-3 * 80 * 81 / 2, 1e-9);
 }

@@ -94,11 +94,10 @@ TEST(IndependentPiles, PlanningPileByPileGivesTheWholeScenesPlan) {
 }
 
 TEST(IndependentPiles, ADisturbanceThatTravelsToAnotherPileBreaksTheCertificate) {
-  // The scene of Locality.ADisturbanceThatTravelsWidensTheSet, the cube 3 cm further out
-  // (y 0.28-0.38), beyond the 2 cm margin of the paddle's band (y 0.095-0.255) on its way to the
-  // panel: no influence set reaches it, and it is its own pile. The panel leaning on the box is
-  // still dragged out with it, past the cube: the box's removal must be caught reaching it.
-  const Scene scene = panel_dragged_past_a_cube(0.33);
+  // The scene of Locality.ADisturbanceThatTravelsWidensTheSet: the cube, 14 cm beside the box,
+  // is reached by no influence set, and is its own pile. Pulling the box out lets the panel fall
+  // flat onto it: the box's removal must be caught reaching the cube.
+  const Scene scene = panel_falls_onto_a_cube(-0.34);
 
   const SimbodySimulator simulator(scene);
   const Configuration root = simulator.settle(perceived_configuration(scene)).child;

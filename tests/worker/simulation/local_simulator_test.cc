@@ -173,12 +173,11 @@ TEST(Locality, TwoSeparatedPilesGetThePlanOfTheWholeScene) {
 }
 
 TEST(Locality, ADisturbanceThatTravelsWidensTheSet) {
-  // A 0.5 m panel leans on the box's top edge (as in simbody_simulator_test.cc); a cube stands
-  // 0.3 m in front of the panel, beside the gripper's corridor and 0.3 m from everything. Friction
-  // at the box's edge drags the panel along as the box is pulled out (measured: it leaves the
-  // workspace with it), through the cube's place: the certificate must see the panel travel
-  // there and widen the set to the cube, and the outcome must then be the whole scene's.
-  const Scene scene = panel_dragged_past_a_cube(0.3);
+  // A 0.5 m panel leans on the box's top edge; a cube stands beside the box on its far side,
+  // 14 cm from it. Pulled out, the box leaves the panel to fall flat across its place, onto the
+  // cube: the certificate must see the panel travel there and widen the set to the cube, and
+  // the outcome must then be the whole scene's.
+  const Scene scene = panel_falls_onto_a_cube(-0.34);
 
   const SimbodySimulator whole(scene);
   const LocalSimulator local(scene, whole, whole.settings());

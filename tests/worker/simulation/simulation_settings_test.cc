@@ -52,14 +52,14 @@ TEST(SimulationSettings, AnUnknownNameOrAValueItsTypeCannotHoldIsRefusedAndChang
 TEST(SimulationSettings, AScenesSettledSettingsComeFirstThenEachSetAndOnlyChangesAreRecorded) {
   Scene scene;
   scene.source = "pile.yaml";
-  scene.settled_settings = {{"point_contact", 1}, {"point_spacing_m", 0.0125}};
+  scene.settled_settings = {{"point_contact", 0}, {"point_spacing_m", 0.0125}};
   const SimulationSettings s = settings_for(scene, {"point_spacing_m=0.02"});
-  EXPECT_TRUE(s.point_contact);
+  EXPECT_FALSE(s.point_contact);
   EXPECT_EQ(s.point_spacing, 0.02);  // --set over the scene's
   // What a scene settled under them records: the two changed, nothing else.
   const auto changed = changed_settings(s);
   ASSERT_EQ(changed.size(), 2u);
-  EXPECT_EQ(value_of(changed, "point_contact"), 1);
+  EXPECT_EQ(value_of(changed, "point_contact"), 0);
   EXPECT_EQ(value_of(changed, "point_spacing_m"), 0.02);
   EXPECT_TRUE(changed_settings(SimulationSettings{}).empty());
 

@@ -1,8 +1,9 @@
 # Two piles that a removal joins (tests/apps/cli/plan_run_test.cc): a 0.5 m panel leaning at
-# 15° on a box's top edge, and a 10 cm cube 3 cm beyond the gripper's corridor to the box, so
-# that it is a pile of its own. Pulling the box out drags the panel along, past the cube: the
-# piles were not independent after all, and `--piles` must plan the scene whole.
-name: panel-past-cube
+# 15° on a box's top edge, and a 10 cm cube 14 cm beside the box on its far side from the panel,
+# so that it is a pile of its own. Pulled out, the box leaves the panel to fall flat across its
+# place, onto the cube: the piles were not independent after all, and `--piles` must plan the
+# scene whole.
+name: panel-onto-cube
 environment:
   - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
   - {name: back_wall, plane: {normal: [-1, 0, 0], offset: -1.0}}
@@ -11,4 +12,4 @@ access: {direction: [-1, 0, 0]}
 objects:
   - {name: box, box: {size: [0.4, 0.3, 0.3]}, mass: 4, pose: {xyz: [0.6, 0, 0.15]}}
   - {name: panel, box: {size: [0.3, 0.02, 0.5]}, mass: 1, pose: {xyz: [0.6, 0.1754, 0.2441], rpy_deg: [15, 0, 0]}}
-  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.1, 0.33, 0.05]}}
+  - {name: cube, box: {size: [0.1, 0.1, 0.1]}, mass: 0.5, pose: {xyz: [0.6, -0.34, 0.05]}}
