@@ -65,8 +65,6 @@ SimbodyWorld::SimbodyWorld(const Scene& scene, const Configuration& configuratio
   start_integrator(settings);
 }
 
-constexpr int kImplicitStepsPerCall = 5000;
-
 void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
   // A step too small for the step-rate cap could only stall: settling has no cap of its own.
   if (settings.fixed_step > 0 && settings.fixed_step * settings.max_step_rate < 1)
@@ -81,6 +79,7 @@ void SimbodyWorld::start_integrator(const SimulationSettings& settings) {
     // CPodes' own cap, 500 steps a call, was reached (and printed to stderr) in a stack held on
     // an incline, whose 10 ms between two recordings took over 500 steps once; the step-rate cap
     // of the simulation judges a stall instead.
+    constexpr int kImplicitStepsPerCall = 5000;
     integrator_->setInternalStepLimit(kImplicitStepsPerCall);
   } else
     integrator_ = std::make_unique<SemiExplicitEuler2Integrator>(system_);

@@ -39,12 +39,6 @@ TEST(PointContact, CanPointsLieOnBothRimsAndTheSide) {
   EXPECT_EQ(std::count_if(points.begin(), points.end(), [](const SimTK::Vec3& p) { return p[2] == 0.06; }), 24);
 }
 
-SimulationSettings point_contact() {
-  SimulationSettings s;
-  s.point_contact = true;
-  return s;
-}
-
 TEST(PointContact, ABoxPlacedOnTheFloorIsHeldWhereItIs) {
   // Each of the n points around its largest face carries m g / n at one rest depth of squeeze,
   // and the springs start one rest depth out: touching is equilibrium, so it neither sinks nor
@@ -58,8 +52,8 @@ objects:
   - {name: box, box: {size: [0.4, 0.3, 0.1]}, mass: 3, pose: {xyz: [0, 0, 0.05]}}
 )",
                                   "rest.yaml", ".");
-  const auto world =
-      make_engine(EngineKind::simbody)->world(scene, perceived_configuration(scene), point_contact(), nullptr, -1);
+  const auto world = make_engine(EngineKind::simbody)
+                         ->world(scene, perceived_configuration(scene), {}, nullptr, -1);  // point contact by default
   world->step_to(1.0);
   EXPECT_NEAR(world->object_poses()[0].position.z(), 0.05, 1e-6);
 }
