@@ -48,8 +48,10 @@ class DirectionSet {
   std::unordered_set<Cell, CellHash> seen_;
 };
 
-// Overlap of the two projections on `axis`; negative when there is a gap.
-double overlap_along(const ConvexPolytope& a, const ConvexPolytope& b, const Eigen::Vector3d& axis) {
+// Overlap of the two projections on `axis`; negative when there is a gap. `b_side`, when given,
+// is set to +1 when b separates sooner moving along +axis, else −1.
+double overlap_along(const ConvexPolytope& a, const ConvexPolytope& b, const Eigen::Vector3d& axis,
+                     double* b_side = nullptr) {
   double a_min = std::numeric_limits<double>::infinity(), a_max = -a_min, b_min = a_min, b_max = -a_min;
   for (const auto& v : a.vertices) {
     const double s = v.dot(axis);
@@ -61,6 +63,7 @@ double overlap_along(const ConvexPolytope& a, const ConvexPolytope& b, const Eig
     b_min = std::min(b_min, s);
     b_max = std::max(b_max, s);
   }
+  if (b_side) *b_side = a_max - b_min <= b_max - a_min ? 1.0 : -1.0;
   return std::min(a_max - b_min, b_max - a_min);
 }
 
@@ -136,39 +139,43 @@ std::vector<Eigen::Vector3d> probes(const ConvexPolytope& p) {
   return out;
 }
 
-// The least overlap over the separating-axis candidates; with `stop_when_separated`, the first
-// non-positive one found. The polytope with fewer faces goes first, so that its few axes give
-// a small overlap early; after that, an axis whose overlap the probes already bound from below
-// by the least so far cannot lower it and is skipped. A hull of 100k faces against a box it
-// touches took over 100 s when every axis projected every vertex.
-double least_overlap(const ConvexPolytope& a, const ConvexPolytope& b, bool stop_when_separated) {
-  if (a.vertices.empty() || b.vertices.empty()) return -std::numeric_limits<double>::infinity();
+// The least overlap over the separating-axis candidates, with its axis turned the way b leaves;
+// with `stop_when_separated`, the first non-positive one found. The polytope with fewer faces
+// goes first, so that its few axes give a small overlap early; after that, an axis whose overlap
+// the probes already bound from below by the least so far cannot lower it and is skipped. A hull
+// of 100k faces against a box it touches took over 100 s when every axis projected every vertex.
+Penetration least_overlap(const ConvexPolytope& a, const ConvexPolytope& b, bool stop_when_separated) {
+  if (a.vertices.empty() || b.vertices.empty()) return {-std::numeric_limits<double>::infinity(), {}};
   const std::vector<Eigen::Vector3d> probes_a = probes(a), probes_b = probes(b);
   const ConvexPolytope probe_a{probes_a, {}, {}, {}}, probe_b{probes_b, {}, {}, {}};
-  double depth = std::numeric_limits<double>::infinity();
+  Penetration least{std::numeric_limits<double>::infinity(), Eigen::Vector3d::Zero()};
   auto consider = [&](const Eigen::Vector3d& axis) {
-    if (std::isfinite(depth) && overlap_along(probe_a, probe_b, axis) >= depth) return false;
-    depth = std::min(depth, overlap_along(a, b, axis));
-    return stop_when_separated && depth <= 0;
+    if (std::isfinite(least.depth) && overlap_along(probe_a, probe_b, axis) >= least.depth) return false;
+    double side = 1;
+    const double overlap = overlap_along(a, b, axis, &side);
+    if (overlap < least.depth) least = {overlap, side * axis};
+    return stop_when_separated && least.depth <= 0;
   };
   const bool a_first = a.face_normals.size() <= b.face_normals.size();
   for (const auto& n : (a_first ? a : b).face_normals)
-    if (consider(n)) return depth;
+    if (consider(n)) return least;
   for (const auto& n : (a_first ? b : a).face_normals)
-    if (consider(n)) return depth;
+    if (consider(n)) return least;
   for (const auto& ea : a.edge_directions)
     for (const auto& eb : b.edge_directions) {
       const Eigen::Vector3d axis = ea.cross(eb);
       const double length = axis.norm();
-      if (length > 1e-9 && consider(axis / length)) return depth;
+      if (length > 1e-9 && consider(axis / length)) return least;
     }
-  return depth;
+  return least;
 }
 
 }  // namespace
 
-double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b) { return least_overlap(a, b, true); }
+double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b) { return least_overlap(a, b, true).depth; }
 
-double separation(const ConvexPolytope& a, const ConvexPolytope& b) { return -least_overlap(a, b, false); }
+Penetration penetration(const ConvexPolytope& a, const ConvexPolytope& b) { return least_overlap(a, b, true); }
+
+double separation(const ConvexPolytope& a, const ConvexPolytope& b) { return -least_overlap(a, b, false).depth; }
 
 }  // namespace sda

@@ -34,6 +34,13 @@ ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d
 // cross products is the minimum over all directions.
 double penetration_depth(const ConvexPolytope& a, const ConvexPolytope& b);
 
+// The same depth with its direction: moving b by depth·axis (a unit vector) separates them.
+struct Penetration {
+  double depth = 0;  // [m]; ≤ 0 when they do not overlap
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+};
+Penetration penetration(const ConvexPolytope& a, const ConvexPolytope& b);
+
 // The widest gap between them over the same axes: a lower bound on their distance, exact for two
 // boxes side by side; minus the penetration depth when they overlap. Dearer: it tests every axis.
 double separation(const ConvexPolytope& a, const ConvexPolytope& b);

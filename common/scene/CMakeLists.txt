@@ -1,5 +1,6 @@
 # The scene model, its YAML and mesh loading, and its geometric checks.
 add_library(sda_common_scene
+  depenetration.cc
   drop_cost.cc
   environment_overlap.cc
   mass_properties.cc

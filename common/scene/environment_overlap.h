@@ -24,10 +24,16 @@ class EnvironmentOverlap {
   double clearance(const ConvexPolytope& body) const;
   // Depth into one part.
   double depth(const ConvexPolytope& body, std::size_t part) const;
+  // The translation that leaves `body` in no part deeper than `kept` [m]: out of a plane along
+  // its normal, out of a box the shortest way, out of a mesh along its faces' outward normals
+  // (a triangle's shortest way out may be sideways, into the next triangle). Parts are taken in
+  // turn, each after the last's push, so that a corner pushes out of both walls.
+  Eigen::Vector3d push_out(ConvexPolytope body, double kept) const;
 
  private:
-  const std::vector<EnvironmentPart>* parts_;        // borrowed
-  std::vector<std::vector<ConvexPolytope>> pieces_;  // per part: its box, or its mesh's triangles, in world
+  const std::vector<EnvironmentPart>* parts_;          // borrowed
+  std::vector<std::vector<ConvexPolytope>> pieces_;    // per part: its box, or its mesh's triangles, in world
+  std::vector<std::vector<Eigen::Vector3d>> outward_;  // per mesh part: each triangle's outward unit normal
 };
 
 }  // namespace sda

@@ -4,6 +4,7 @@ sda_add_test(common_test
     costs/swept_volume_test.cc
     geometry/convex_overlap_test.cc
     geometry/pose_test.cc
+    scene/depenetration_test.cc
     scene/drop_cost_test.cc
     scene/mass_properties_test.cc
     scene/scene_checks_test.cc

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/costs/cost_tracker.h"
+#include "common/scene/depenetration.h"
 #include "common/scene/drop_cost.h"
 #include "worker/simulation/grasp_planner.h"
 
@@ -370,7 +371,11 @@ Outcome EngineSimulator::settle(const Configuration& configuration) const {
   try {
     SimulationSettings settling = settings_;  // overlaps pushed apart gently (the setting's comment)
     settling.point_damping_ratio = settings_.point_settle_damping_ratio;
-    const std::unique_ptr<PhysicsWorld> world = engine_->world(*scene_, configuration, settling, nullptr, -1);
+    Configuration start = configuration;
+    if (settings_.settle_kept_overlap >= 0)
+      start.poses =
+          depenetrated(*scene_, configuration.objects, configuration.poses, settings_.settle_kept_overlap).poses;
+    const std::unique_ptr<PhysicsWorld> world = engine_->world(*scene_, start, settling, nullptr, -1);
     for (std::int64_t k = 1;; ++k) {
       const double t = k * dt;
       world->step_to(t);

@@ -70,6 +70,7 @@ const std::vector<Field>& fields() {
                                          {"rest_distance_m", std::nullopt, &S::rest_distance},
                                          {"rest_angle_rad", std::nullopt, &S::rest_angle},
                                          {"max_settle_time_s", std::nullopt, &S::max_settle_time},
+                                         {"settle_kept_overlap_m", std::nullopt, &S::settle_kept_overlap},
                                          {"budget_check_interval_s", std::nullopt, &S::budget_check_interval},
                                          {"unstable_distance_m", std::nullopt, &S::unstable_distance},
                                          {"max_step_rate_per_s", std::nullopt, &S::max_step_rate},

@@ -85,12 +85,16 @@ struct SimulationSettings {
   double blocked_time = 0.02;     // [s]
   double path_clearance = 0.002;  // [m] gripper/carried object may touch the environment by this
   // Stopping.
-  double rest_window = 0.2;            // [s] at rest: no body moved more than below over this window
-  double rest_distance = 1e-3;         // [m]
-  double rest_angle = 0.01;            // [rad]
-  double max_settle_time = 3.0;        // [s] after the release (or for settling)
-  double budget_check_interval = 0.1;  // [s] how often the running cost is compared with the budget
-  double unstable_distance = 0.05;     // [m] settling that moves an object more than this: unstable_start
+  double rest_window = 0.2;      // [s] at rest: no body moved more than below over this window
+  double rest_distance = 1e-3;   // [m]
+  double rest_angle = 0.01;      // [rad]
+  double max_settle_time = 3.0;  // [s] after the release (or for settling)
+  // Before settling, overlaps deeper than this are pushed apart to it (depenetration.h): noisy
+  // perceptions leave neighbours millimetres inside each other, and contact throws them apart.
+  // Negative: settle the poses as given.
+  double settle_kept_overlap = 0.0005;  // [m]
+  double budget_check_interval = 0.1;   // [s] how often the running cost is compared with the budget
+  double unstable_distance = 0.05;      // [m] settling that moves an object more than this: unstable_start
   // Calm actions take 250–500 steps per simulated second; an object squeezed between the
   // prescribed gripper and a wall drove it to 120,000 (8 µs steps, 140 s of wall time for 3 s).
   double max_step_rate = 10000;  // [steps/s] more: simulation_failed (stalled integrator)

@@ -33,6 +33,19 @@ TEST(ConvexOverlap, CubesOverlappingAlongXByAQuarter) {
   EXPECT_NEAR(penetration_depth(cube_at({0, 0, 0}), cube_at({0.75, 0.1, -0.05})), 0.25, 1e-12);
 }
 
+TEST(ConvexOverlap, ThePenetrationsAxisIsTheWayTheSecondLeaves) {
+  // The same quarter along x: b, on a's +x side, leaves along +x; on its −x side, along −x.
+  const Penetration right = penetration(cube_at({0, 0, 0}), cube_at({0.75, 0.1, -0.05}));
+  EXPECT_NEAR(right.depth, 0.25, 1e-12);
+  EXPECT_NEAR((right.axis - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
+  const Penetration left = penetration(cube_at({0, 0, 0}), cube_at({-0.75, 0.1, -0.05}));
+  EXPECT_NEAR((left.axis + Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
+  // Moved by depth·axis, b touches a.
+  EXPECT_NEAR(
+      penetration_depth(cube_at({0, 0, 0}), cube_at(Eigen::Vector3d(0.75, 0.1, -0.05) + right.depth * right.axis)), 0,
+      1e-12);
+}
+
 TEST(ConvexOverlap, RotatedCubesCornerDepth) {
   // A cube turned 45° about z reaches √2/2 from its centre along x. Centred at 0.5 + √2/2 − 0.05,
   // its corner edge enters the other cube's +x face by 0.05.

@@ -380,6 +380,27 @@ TEST_P(Physics, PyramidBridgeStaysWhenTakenFirstAndDropsWhenABaseGoes) {
   EXPECT_GT(base_first.costs.weighted_swept_volume, 2);
 }
 
+// A perception 4 mm too close: two 0.3 m cartons side by side on the floor, sharing 4 mm along
+// x, the left one also 3 mm into the floor. Pushed apart by geometry first (depenetration.h),
+// each moves (4 − 0.25) / 2 mm along x, and the left one up 2.75 mm, and they rest there: at
+// 0.25 mm of overlap the contact pushes gently, and friction holds each where it is. (Settled as
+// perceived, MuJoCo's contact threw them 46 mm apart; Simbody's over-damped settle, 1.6 mm.)
+TEST_P(Physics, APerceptionWithNeighboursInsideEachOtherIsPushedApartNotThrown) {
+  const Scene scene = scene_text(kFloorScene + R"(
+  - {name: left, box: {size: [0.3, 0.3, 0.3]}, mass: 5, pose: {xyz: [0.5, 0, 0.15]}}
+  - {name: right, box: {size: [0.3, 0.3, 0.3]}, mass: 5, pose: {xyz: [0.8, 0, 0.15]}}
+)");
+  Configuration perceived = perceived_configuration(scene);
+  perceived.poses[0].position += Eigen::Vector3d(0.002, 0, -0.003);
+  perceived.poses[1].position.x() -= 0.002;
+  const Outcome settled = make(scene)->settle(perceived);
+  ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
+  const double apart = (0.004 - 0.00025) / 2;
+  EXPECT_NEAR(settled.child.poses[0].position.x(), 0.502 - apart, 5e-4);
+  EXPECT_NEAR(settled.child.poses[1].position.x(), 0.798 + apart, 5e-4);
+  for (const Pose& p : settled.child.poses) EXPECT_NEAR(p.position.z(), 0.15, 5e-4);
+}
+
 const std::string kShelf = R"(name: shelf
 environment:
   - {name: board, box: {size: [0.5, 1.0, 0.04]}, pose: {xyz: [0.45, 0, 0.98]}}

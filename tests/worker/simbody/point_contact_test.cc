@@ -62,8 +62,9 @@ TEST(PointContact, APerceptionWithABoxSunkIntoAnotherIsPushedOutOntoIt) {
   // Perceived 5 mm inside the box below (a scene file may not say so, a perception may), the top
   // box's bottom edge points lie inside the lower box's top face: each pushes up along that
   // face's normal, the nearest, until the box rests on it, its centre at 0.2 + 0.1 m, as placed
-  // touching would. (Whether a real noisy perception is thrown apart instead, and so the settle's
-  // over-damping, is tested on the paper's scene 1 by sda_experiment.)
+  // touching would. The overlap is left to the contact: not pushed apart by geometry first.
+  // (Whether a real noisy perception is thrown apart instead, and so the settle's over-damping,
+  // is tested on the paper's scene 1 by sda_experiment.)
   const Scene scene = parse_scene(R"(name: sunk
 environment:
   - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
@@ -76,7 +77,9 @@ objects:
                                   "sunk.yaml", ".");
   Configuration perceived = perceived_configuration(scene);
   perceived.poses[1].position.z() -= 0.005;
-  const Outcome settled = make_simulator(EngineKind::simbody, scene)->settle(perceived);
+  SimulationSettings to_the_contact;
+  to_the_contact.settle_kept_overlap = -1;
+  const Outcome settled = make_simulator(EngineKind::simbody, scene, to_the_contact)->settle(perceived);
   ASSERT_EQ(settled.status, OutcomeStatus::ok) << settled.message;
   EXPECT_NEAR(settled.child.poses[1].position.z(), 0.3, 1e-4);
 }

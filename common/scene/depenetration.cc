@@ -1,0 +1,59 @@
+#include "common/scene/depenetration.h"
+
+#include <algorithm>
+
+#include "common/geometry/convex_overlap.h"
+#include "common/scene/environment_overlap.h"
+
+namespace sda {
+namespace {
+
+void translate(ConvexPolytope& p, const Eigen::Vector3d& t) {
+  for (auto& v : p.vertices) v += t;
+  p.bounds.translate(t);
+}
+
+}  // namespace
+
+Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses,
+                           double kept, int max_rounds) {
+  const EnvironmentOverlap environment(scene.environment);
+  std::vector<ConvexPolytope> hulls;
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    hulls.push_back(placed(convex_polytope(hull_points(scene.objects[objects[i]].shape)), poses[i]));
+
+  // Pushed to half of kept: pushed to kept itself, a stack on a floor approaches it only in the
+  // limit (each pair parted pushes the lower one back into what is below).
+  const double target = 0.5 * kept;
+  Depenetration out;
+  auto move = [&](std::size_t i, const Eigen::Vector3d& t) {
+    translate(hulls[i], t);
+    poses[i].position += t;
+  };
+  for (int round = 0; round <= max_rounds; ++round) {
+    // The deepest overlap this pass met, before its pushes: the pass that meets none past
+    // `kept` has moved nothing, and ends the loop.
+    double deepest = 0;
+    for (std::size_t i = 0; i < hulls.size(); ++i) {
+      for (std::size_t j = i + 1; j < hulls.size(); ++j) {
+        if (!hulls[i].bounds.intersects(hulls[j].bounds)) continue;
+        const Penetration p = penetration(hulls[i], hulls[j]);
+        deepest = std::max(deepest, p.depth);
+        if (p.depth <= kept || round == max_rounds) continue;
+        const Eigen::Vector3d half = 0.5 * (p.depth - target) * p.axis;
+        move(i, -half);
+        move(j, half);
+      }
+      deepest = std::max(deepest, environment.deepest(hulls[i]).depth);
+      if (round < max_rounds && environment.deepest(hulls[i]).depth > kept) move(i, environment.push_out(hulls[i], target));
+    }
+    if (round == 0) out.deepest_before = deepest;
+    out.deepest_after = deepest;
+    out.rounds = round;
+    if (deepest <= kept) break;
+  }
+  out.poses = std::move(poses);
+  return out;
+}
+
+}  // namespace sda
