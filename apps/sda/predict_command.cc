@@ -89,9 +89,17 @@ void print_prediction(const Scene& scene, const PredictFlags& f, const Predictio
   std::printf("  simulated         %.2f s in %.2f s wall (%.1fx real time), %lld steps; settling %.2f s wall\n",
               out.stats.simulated_time, out.stats.wall_time, out.stats.simulated_time / out.stats.wall_time,
               static_cast<long long>(out.stats.steps), p.settled.stats.wall_time);
-  if (out.release_time > 0)  // the gripper's timeline: what of the simulated time is its path, what settling
+  // The gripper's timeline: what of the simulated time is its path, what settling. A run stopped
+  // on the way (a blocked gripper, a budget) ends before its planned release.
+  if (out.release_time > 0 && out.stats.simulated_time >= out.release_time)
     std::printf("  timeline          grasped at %.2f s, released at %.2f s, at rest %.2f s later\n", out.grasp_time,
                 out.release_time, out.stats.simulated_time - out.release_time);
+  else if (out.release_time > 0 && out.stats.simulated_time >= out.grasp_time)
+    std::printf("  timeline          grasped at %.2f s, stopped at %.2f s, before the release planned at %.2f s\n",
+                out.grasp_time, out.stats.simulated_time, out.release_time);
+  else if (out.release_time > 0)
+    std::printf("  timeline          stopped at %.2f s, before the grasp planned at %.2f s\n", out.stats.simulated_time,
+                out.grasp_time);
   std::printf("  gripper force     %.1f N at most\n", out.stats.peak_gripper_force);
   if (f.local)
     std::printf("  locality          %d of %zu objects simulated, %d run%s\n", out.stats.objects_simulated,

@@ -15,8 +15,8 @@ void translate(ConvexPolytope& p, const Eigen::Vector3d& t) {
 
 }  // namespace
 
-Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses,
-                           double kept, int max_rounds) {
+Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses, double kept,
+                           int max_rounds) {
   const EnvironmentOverlap environment(scene.environment);
   std::vector<ConvexPolytope> hulls;
   for (std::size_t i = 0; i < objects.size(); ++i)
@@ -45,7 +45,8 @@ Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, 
         move(j, half);
       }
       deepest = std::max(deepest, environment.deepest(hulls[i]).depth);
-      if (round < max_rounds && environment.deepest(hulls[i]).depth > kept) move(i, environment.push_out(hulls[i], target));
+      if (round < max_rounds && environment.deepest(hulls[i]).depth > kept)
+        move(i, environment.push_out(hulls[i], target));
     }
     if (round == 0) out.deepest_before = deepest;
     out.deepest_after = deepest;

@@ -12,7 +12,7 @@
 namespace sda {
 
 struct Depenetration {
-  std::vector<Pose> poses;  // the objects' poses, translated; orientations are kept
+  std::vector<Pose> poses;    // the objects' poses, translated; orientations are kept
   double deepest_before = 0;  // [m] the deepest overlap as perceived
   double deepest_after = 0;   // [m] what is left: ≤ kept unless the rounds ran out
   int rounds = 0;             // passes over every pair made
@@ -22,7 +22,7 @@ struct Depenetration {
 // reduced to half of it by translations along its shortest way out: two objects each move half
 // of that, an object in the environment moves all of it. Pushing one pair apart can push another
 // together, so passes repeat until none is deeper than kept, at most `max_rounds` of them.
-Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses,
-                           double kept, int max_rounds = 100);
+Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses, double kept,
+                           int max_rounds = 100);
 
 }  // namespace sda

@@ -42,6 +42,8 @@ expect predict-json-escaped 0 "three \"quoted\" cartons \\\\ here" -- bash -c "'
 rm -rf "$quoted"
 expect predict-unknown-object 2 "the scene has no object 'lid'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active lid
 expect predict-bad-cost 2 "unknown cost 'volume'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --cost volume
+# The back row reached through the front: the paddle is blocked on its way in, before the grasp.
+expect predict-stopped-timeline 1 "^  timeline +stopped at 0\.[0-9]+ s, before the grasp planned at 3\.[0-9]+ s$" -- "$sda" predict "$root/scenes/benchmark/block12.yaml" --active back1_bottom --engine mujoco
 expect predict-mujoco 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine mujoco
 expect predict-bad-engine 2 "--engine must be simbody or mujoco, not 'bullet'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top --engine bullet
 # With samples: the same removal from noisy copies, each settled (three cartons on a floor rest

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 namespace sda {
 
@@ -13,8 +12,11 @@ using namespace SimTK;
 namespace {
 
 // Where each sticking contact's tangential spring is tied: the point's position in the frame of
-// the body it presses into, by (owner, point, shape).
-using Anchors = std::unordered_map<std::uint64_t, Vec3>;
+// the body it presses into, by (owner, point, shape) key, in ascending keys. The contacts are
+// visited in that order, so the last call's anchors are read with a cursor and this call's
+// appended, with no allocation once the vector has grown (a hash map's nodes cost a tenth of a
+// 24-carton container's time in malloc and free).
+using Anchors = std::vector<std::pair<std::uint64_t, Vec3>>;
 
 std::uint64_t anchor_key(int owner, int point, int shape) {
   return (static_cast<std::uint64_t>(owner) << 48) | (static_cast<std::uint64_t>(shape) << 32) |
@@ -112,17 +114,62 @@ PointContact::PointContact(const GeneralForceSubsystem& forces, const SimbodyMat
       bodies_(std::move(bodies)),
       rest_depth_(rest_depth),
       damping_ratio_(damping_ratio),
-      tangential_ratio_(tangential_ratio) {}
+      tangential_ratio_(tangential_ratio) {
+  // Runs of 8: an edge of a carton holds 5-25 points, so most runs lie along one edge, and the
+  // few pairs of bodies that touch test the points near the contact only (a 24-carton container
+  // spent 60 % of its time testing every point of every nearby pair).
+  constexpr int kRun = 8;
+  const auto run_of = [](const std::vector<Vec3>& points, int first, int count) {
+    Vec3 low = points[first], high = points[first];
+    for (int p = first + 1; p < first + count; ++p)
+      for (int axis = 0; axis < 3; ++axis) {
+        low[axis] = std::min(low[axis], points[p][axis]);
+        high[axis] = std::max(high[axis], points[p][axis]);
+      }
+    return PointRun{first, count, (low + high) / 2, (high - low) / 2};
+  };
+  for (const PointContactBody& b : bodies_) {
+    std::vector<PointRun> runs;
+    const int n = static_cast<int>(b.points.size());
+    for (int first = 0; first < n; first += kRun) runs.push_back(run_of(b.points, first, std::min(kRun, n - first)));
+    if (n > 0) runs.push_back(run_of(b.points, 0, n));
+    runs_.push_back(std::move(runs));
+  }
+}
+
+namespace {
+
+// Whether a box (centre, half extents) in a body's frame, placed in a shape's frame by `placed`,
+// may hold a point that the shape's springs reach (`reach` beyond its surface): false only when
+// every point in it is out of reach along one of the shape's axes. A box's or a can's face is
+// chosen among ties (kTie), so a point up to kTie outside one face may still press on another.
+bool may_reach(const PointContactShape& s, const Transform& placed, const Vec3& centre, const Vec3& half,
+               double reach) {
+  const Vec3 c = placed * centre;
+  const Mat33& r = placed.R().asMat33();
+  Vec3 e;
+  for (int i = 0; i < 3; ++i)
+    e[i] = std::abs(r(i, 0)) * half[0] + std::abs(r(i, 1)) * half[1] + std::abs(r(i, 2)) * half[2];
+  if (s.kind == PointContactShape::Kind::half_space) return c[2] - e[2] < reach;
+  // A cylinder's points in reach lie within the box about it (ρ ≥ |x|, |y|).
+  const Vec3 box = s.kind == PointContactShape::Kind::box ? s.half : Vec3(s.half[0], s.half[0], s.half[2]);
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(c[i]) - e[i] >= box[i] + reach + kTie) return false;
+  return true;
+}
+
+}  // namespace
 
 void PointContact::realizeTopology(State& state) const {
   anchors_ = forces_.allocateAutoUpdateDiscreteVariable(state, Stage::Dynamics, new Value<Anchors>(), Stage::Velocity);
 }
 
-void PointContact::for_each_contact(const State& state,
-                                    const std::function<void(int, int, const Vec3&, const Vec3&)>& apply) const {
+template <typename Apply>
+void PointContact::for_each_contact(const State& state, const Apply& apply) const {
   const Anchors& before = Value<Anchors>::downcast(forces_.getDiscreteVariable(state, anchors_));
   Anchors& after = Value<Anchors>::updDowncast(forces_.updDiscreteVarUpdateValue(state, anchors_));
   after.clear();
+  std::size_t cursor = 0;  // into `before`: the first anchor whose key is not below the last asked
   const int n = static_cast<int>(bodies_.size());
   // Each body's frame and velocity once per call: looking them up per point cost a third of the time.
   std::vector<Transform> frame(n), shape_frame(n);
@@ -161,34 +208,41 @@ void PointContact::for_each_contact(const State& state,
       const double mu = 2 * o.friction * s.friction / (o.friction + s.friction);
       const Vec3 toward = ~shape_frame[shape].R() * (shape_frame[owner].p() - shape_frame[shape].p());
       const Transform owner_in_shape = ~shape_frame[shape] * frame[owner];  // one transform per point
-      for (int p = 0; p < static_cast<int>(o.points.size()); ++p) {
-        const Penetration pen = penetration(s.shape, owner_in_shape * o.points[p], toward);
-        const double squeeze = pen.depth + rest_depth_;  // the spring starts a rest depth out
-        if (squeeze <= 0) continue;
-        const Vec3 world = frame[owner] * o.points[p];
-        const Vec3 normal = shape_frame[shape].R() * pen.normal;
-        const Vec3 on_shape = ~frame[shape] * world;  // the station of the shape's body under the point
-        const Vec3 v = point_velocity(owner, world) - point_velocity(shape, world);
-        const double vn = dot(v, normal);
-        const double fn = k * squeeze - c * vn;
-        if (fn <= 0) continue;  // separating faster than the spring pushes: no pull
-        const Vec3 vt = v - vn * normal;
-        const std::uint64_t key = anchor_key(owner, p, shape);
-        const auto was = before.find(key);
-        const Vec3 anchor = was == before.end() ? on_shape : was->second;
-        Vec3 stretch = frame[shape].R() * (on_shape - anchor);
-        stretch -= dot(stretch, normal) * normal;
-        Vec3 ft = -kt * stretch - c * vt;
-        const double limit = mu * fn, magnitude = ft.norm();
-        Vec3 tie = anchor;
-        if (magnitude > limit) {
-          // Sliding: friction at the cone, and the anchor moved so that the spring holds just that.
-          ft *= limit / magnitude;
-          const Vec3 held_stretch = -(ft + c * vt) / kt;
-          tie = on_shape - ~frame[shape].R() * held_stretch;
+      const std::vector<PointRun>& runs = runs_[owner];
+      if (!may_reach(s.shape, owner_in_shape, runs.back().centre, runs.back().half, rest_depth_)) continue;
+      for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+        const PointRun& run = runs[r];
+        if (!may_reach(s.shape, owner_in_shape, run.centre, run.half, rest_depth_)) continue;
+        for (int p = run.first; p < run.first + run.count; ++p) {
+          const Penetration pen = penetration(s.shape, owner_in_shape * o.points[p], toward);
+          const double squeeze = pen.depth + rest_depth_;  // the spring starts a rest depth out
+          if (squeeze <= 0) continue;
+          const Vec3 world = frame[owner] * o.points[p];
+          const Vec3 normal = shape_frame[shape].R() * pen.normal;
+          const Vec3 on_shape = ~frame[shape] * world;  // the station of the shape's body under the point
+          const Vec3 v = point_velocity(owner, world) - point_velocity(shape, world);
+          const double vn = dot(v, normal);
+          const double fn = k * squeeze - c * vn;
+          if (fn <= 0) continue;  // separating faster than the spring pushes: no pull
+          const Vec3 vt = v - vn * normal;
+          const std::uint64_t key = anchor_key(owner, p, shape);
+          while (cursor < before.size() && before[cursor].first < key) ++cursor;
+          const bool held = cursor < before.size() && before[cursor].first == key;
+          const Vec3 anchor = held ? before[cursor].second : on_shape;
+          Vec3 stretch = frame[shape].R() * (on_shape - anchor);
+          stretch -= dot(stretch, normal) * normal;
+          Vec3 ft = -kt * stretch - c * vt;
+          const double limit = mu * fn, magnitude = ft.norm();
+          Vec3 tie = anchor;
+          if (magnitude > limit) {
+            // Sliding: friction at the cone, and the anchor moved so that the spring holds just that.
+            ft *= limit / magnitude;
+            const Vec3 held_stretch = -(ft + c * vt) / kt;
+            tie = on_shape - ~frame[shape].R() * held_stretch;
+          }
+          after.emplace_back(key, tie);
+          apply(owner, shape, world, fn * normal + ft);
         }
-        after[key] = tie;
-        apply(owner, shape, world, fn * normal + ft);
       }
     }
   }

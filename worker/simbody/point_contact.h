@@ -60,13 +60,21 @@ class PointContact : public SimTK::Force::Custom::Implementation {
 
  private:
   // Calls `apply(owner, shape, point in Ground, force on the owner there)` for every point in
-  // contact, and records the anchors the contacts leave.
-  void for_each_contact(const SimTK::State& state,
-                        const std::function<void(int, int, const SimTK::Vec3&, const SimTK::Vec3&)>& apply) const;
+  // contact, and records the anchors the contacts leave. A template, called in point_contact.cc
+  // only: through std::function the calls cost a twentieth of a 24-carton container's time.
+  template <typename Apply>
+  void for_each_contact(const SimTK::State& state, const Apply& apply) const;
 
+  // A run of consecutive points (along one edge, mostly) and the box about them in the body's
+  // frame: a run whose box does not reach a shape has no point that does, so is skipped whole.
+  struct PointRun {
+    int first = 0, count = 0;
+    SimTK::Vec3 centre{0}, half{0};
+  };
   const SimTK::GeneralForceSubsystem& forces_;
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<PointContactBody> bodies_;
+  std::vector<std::vector<PointRun>> runs_;  // per body: its points in runs, then the whole as one last
   double rest_depth_;
   double damping_ratio_;
   double tangential_ratio_;

@@ -74,8 +74,8 @@ TEST(Depenetration, ABoxInACornerLeavesTheFloorAndTheWall) {
 // A stack of three sunk 3 mm into each other and into the floor: pushing a pair apart pushes
 // the lowest back into the floor, so it takes rounds, and every overlap ends at most kept.
 TEST(Depenetration, ASunkStackRisesUntilNoOverlapIsDeeperThanKept) {
-  const Scene s = with({box("low", {0, 0, 0.097}), box("mid", {0, 0, 0.294}), box("top", {0, 0, 0.491})},
-                       {floor_plane()});
+  const Scene s =
+      with({box("low", {0, 0, 0.097}), box("mid", {0, 0, 0.294}), box("top", {0, 0, 0.491})}, {floor_plane()});
   const Depenetration d = run(s);
   EXPECT_GT(d.rounds, 1);
   EXPECT_LT(d.rounds, 100);
@@ -89,8 +89,8 @@ TEST(Depenetration, ASunkStackRisesUntilNoOverlapIsDeeperThanKept) {
 
 // Poses that overlap by less than kept, or touch nothing, are returned to the bit.
 TEST(Depenetration, WhatOverlapsByNoMoreThanKeptIsNotMoved) {
-  const Scene s = with({box("a", {0, 0, 0.0998}), box("b", {0.1997, 0, 0.0998}), box("c", {1, 1, 0.5})},
-                       {floor_plane()});
+  const Scene s =
+      with({box("a", {0, 0, 0.0998}), box("b", {0.1997, 0, 0.0998}), box("c", {1, 1, 0.5})}, {floor_plane()});
   const Depenetration d = run(s);
   for (std::size_t i = 0; i < s.objects.size(); ++i)
     EXPECT_EQ(d.poses[i].position, s.objects[i].pose.position) << s.objects[i].name;
