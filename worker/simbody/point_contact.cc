@@ -18,6 +18,9 @@ namespace {
 // 24-carton container's time in malloc and free).
 using Anchors = std::vector<std::pair<std::uint64_t, Vec3>>;
 
+// The anchor of two boxes' crossing edges: a point index past every real one.
+constexpr int kEdgeCrossingPoint = -1;
+
 std::uint64_t anchor_key(int owner, int point, int shape) {
   return (static_cast<std::uint64_t>(owner) << 48) | (static_cast<std::uint64_t>(shape) << 32) |
          static_cast<std::uint32_t>(point);
@@ -158,6 +161,70 @@ bool may_reach(const PointContactShape& s, const Transform& placed, const Vec3& 
   return true;
 }
 
+// Two boxes whose edges cross inside each other, where no point of either lies in the other:
+// points sit 2.5 cm apart along an edge, so one edge could sink that far into another before a
+// point met it (generated piles on Simbody had cartons 5-9 mm into each other so). Box b is
+// centred in its frame, half extents `hb`; box a is at `a_in_b`, half extents `ha`. Found when
+// the shallowest separating axis of the two is the cross product of an edge of each, shallower
+// than any face's by kFaceFirst, and the edges' nearest points lie within both edges.
+struct EdgeCrossing {
+  bool found = false;
+  double depth = 0;  // [m] overlap along the axis
+  Vec3 at{0};        // midway between the edges' nearest points, in b's frame
+  Vec3 normal{0};    // the axis, out of b towards a, in b's frame
+};
+
+// A face contact is the points' (an edge's points lie on the face): a crossing counts only where
+// it is shallower than every face's overlap by this [m].
+constexpr double kFaceFirst = 1e-4;
+
+EdgeCrossing edge_crossing(const Vec3& hb, const Transform& a_in_b, const Vec3& ha) {
+  const Mat33& r = a_in_b.R().asMat33();
+  const Vec3& t = a_in_b.p();
+  const auto reach = [](const Vec3& half, const Vec3& axis_in_its_frame) {
+    return half[0] * std::abs(axis_in_its_frame[0]) + half[1] * std::abs(axis_in_its_frame[1]) +
+           half[2] * std::abs(axis_in_its_frame[2]);
+  };
+  double faces = Infinity;
+  for (int k = 0; k < 3; ++k) faces = std::min(faces, hb[k] + reach(ha, ~r.row(k)) - std::abs(t[k]));
+  for (int i = 0; i < 3; ++i) faces = std::min(faces, ha[i] + reach(hb, r.col(i)) - std::abs(dot(t, r.col(i))));
+  EdgeCrossing best;
+  best.depth = faces - kFaceFirst;
+  int edge_b = -1, edge_a = -1;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) {
+      Vec3 axis = cross(Vec3(k == 0, k == 1, k == 2), r.col(i));
+      const double length = axis.norm();
+      if (length < 1e-6) continue;  // parallel edges: a face's axis separates as well
+      axis /= length;
+      const double overlap = reach(hb, axis) + reach(ha, ~r * axis) - std::abs(dot(t, axis));
+      if (overlap < best.depth) {
+        best.depth = overlap;
+        best.normal = dot(t, axis) >= 0 ? axis : Vec3(-axis);
+        edge_b = k;
+        edge_a = i;
+      }
+    }
+  if (edge_b < 0) return {};
+  // b's edge along axis edge_b, at its corner furthest along the normal; a's along its axis
+  // edge_a, at its corner furthest against it.
+  Vec3 on_b(0);
+  for (int m = 0; m < 3; ++m)
+    if (m != edge_b) on_b[m] = best.normal[m] >= 0 ? hb[m] : -hb[m];
+  Vec3 on_a = t;
+  for (int j = 0; j < 3; ++j)
+    if (j != edge_a) on_a -= (dot(best.normal, r.col(j)) >= 0 ? ha[j] : -ha[j]) * r.col(j);
+  const Vec3 along_b(edge_b == 0, edge_b == 1, edge_b == 2), along_a = r.col(edge_a);
+  const double cosine = dot(along_b, along_a), sine2 = 1 - cosine * cosine;
+  const Vec3 w = on_b - on_a;
+  const double s = (cosine * dot(along_a, w) - dot(along_b, w)) / sine2;  // along b's edge from on_b
+  const double u = (dot(along_a, w) - cosine * dot(along_b, w)) / sine2;  // along a's edge from on_a
+  if (std::abs(s) > hb[edge_b] || std::abs(u) > ha[edge_a]) return {};    // past a corner: the points' case
+  best.found = true;
+  best.at = (on_b + s * along_b + on_a + u * along_a) / 2;
+  return best;
+}
+
 }  // namespace
 
 void PointContact::realizeTopology(State& state) const {
@@ -210,39 +277,50 @@ void PointContact::for_each_contact(const State& state, const Apply& apply) cons
       const Transform owner_in_shape = ~shape_frame[shape] * frame[owner];  // one transform per point
       const std::vector<PointRun>& runs = runs_[owner];
       if (!may_reach(s.shape, owner_in_shape, runs.back().centre, runs.back().half, rest_depth_)) continue;
+      // One spring at `world` along `normal` (out of the shape), squeezed by `squeeze`, its
+      // friction anchored under `key`: keys come in ascending order (Anchors).
+      const auto press = [&](const Vec3& world, const Vec3& normal, double squeeze, std::uint64_t key) {
+        const Vec3 on_shape = ~frame[shape] * world;  // the station of the shape's body under the point
+        const Vec3 v = point_velocity(owner, world) - point_velocity(shape, world);
+        const double vn = dot(v, normal);
+        const double fn = k * squeeze - c * vn;
+        if (fn <= 0) return;  // separating faster than the spring pushes: no pull
+        const Vec3 vt = v - vn * normal;
+        while (cursor < before.size() && before[cursor].first < key) ++cursor;
+        const bool held = cursor < before.size() && before[cursor].first == key;
+        const Vec3 anchor = held ? before[cursor].second : on_shape;
+        Vec3 stretch = frame[shape].R() * (on_shape - anchor);
+        stretch -= dot(stretch, normal) * normal;
+        Vec3 ft = -kt * stretch - c * vt;
+        const double limit = mu * fn, magnitude = ft.norm();
+        Vec3 tie = anchor;
+        if (magnitude > limit) {
+          // Sliding: friction at the cone, and the anchor moved so that the spring holds just that.
+          ft *= limit / magnitude;
+          const Vec3 held_stretch = -(ft + c * vt) / kt;
+          tie = on_shape - ~frame[shape].R() * held_stretch;
+        }
+        after.emplace_back(key, tie);
+        apply(owner, shape, world, fn * normal + ft);
+      };
       for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
         const PointRun& run = runs[r];
         if (!may_reach(s.shape, owner_in_shape, run.centre, run.half, rest_depth_)) continue;
         for (int p = run.first; p < run.first + run.count; ++p) {
           const Penetration pen = penetration(s.shape, owner_in_shape * o.points[p], toward);
           const double squeeze = pen.depth + rest_depth_;  // the spring starts a rest depth out
-          if (squeeze <= 0) continue;
-          const Vec3 world = frame[owner] * o.points[p];
-          const Vec3 normal = shape_frame[shape].R() * pen.normal;
-          const Vec3 on_shape = ~frame[shape] * world;  // the station of the shape's body under the point
-          const Vec3 v = point_velocity(owner, world) - point_velocity(shape, world);
-          const double vn = dot(v, normal);
-          const double fn = k * squeeze - c * vn;
-          if (fn <= 0) continue;  // separating faster than the spring pushes: no pull
-          const Vec3 vt = v - vn * normal;
-          const std::uint64_t key = anchor_key(owner, p, shape);
-          while (cursor < before.size() && before[cursor].first < key) ++cursor;
-          const bool held = cursor < before.size() && before[cursor].first == key;
-          const Vec3 anchor = held ? before[cursor].second : on_shape;
-          Vec3 stretch = frame[shape].R() * (on_shape - anchor);
-          stretch -= dot(stretch, normal) * normal;
-          Vec3 ft = -kt * stretch - c * vt;
-          const double limit = mu * fn, magnitude = ft.norm();
-          Vec3 tie = anchor;
-          if (magnitude > limit) {
-            // Sliding: friction at the cone, and the anchor moved so that the spring holds just that.
-            ft *= limit / magnitude;
-            const Vec3 held_stretch = -(ft + c * vt) / kt;
-            tie = on_shape - ~frame[shape].R() * held_stretch;
-          }
-          after.emplace_back(key, tie);
-          apply(owner, shape, world, fn * normal + ft);
+          if (squeeze > 0)
+            press(frame[owner] * o.points[p], shape_frame[shape].R() * pen.normal, squeeze,
+                  anchor_key(owner, p, shape));
         }
+      }
+      // Two boxes' crossing edges, once per pair: after the owner's points, under the last key.
+      if (owner < shape && o.shape.kind == PointContactShape::Kind::box &&
+          s.shape.kind == PointContactShape::Kind::box) {
+        const EdgeCrossing x = edge_crossing(s.shape.half, ~shape_frame[shape] * shape_frame[owner], o.shape.half);
+        if (x.found && x.depth + rest_depth_ > 0)
+          press(shape_frame[shape] * x.at, shape_frame[shape].R() * x.normal, x.depth + rest_depth_,
+                anchor_key(owner, kEdgeCrossingPoint, shape));
       }
     }
   }

@@ -84,5 +84,30 @@ objects:
   EXPECT_NEAR(settled.child.poses[1].position.z(), 0.3, 1e-4);
 }
 
+TEST(PointContact, TwoEdgesCrossingBetweenTheirPointsHoldEachOther) {
+  // A bar turned 45° about x rests its lowest edge (along x) across a fixed ridge (a box turned
+  // 45° about y, its top edge along y), the two edges crossing at their midpoints. Each edge
+  // is 0.3125 m long, 13 segments between its points, so the crossing lies 12 mm from the
+  // nearest point of either, and each surface falls away at 45° from its edge: no point meets
+  // the other body until the bar has sunk 12 mm, which free fall covers in 0.05 s. The edges'
+  // own spring carries the bar at the crossing, its whole weight on one spring sized to carry a
+  // share of it: the 34 points around its largest face (2 × 14 along x, 2 × 3 between them)
+  // each carry m g / 34 at the rest depth, so one carries m g at 34 rest depths, 0.34 mm down.
+  // Balanced over the crossing, it has no torque to tip it in 0.1 s.
+  const Scene scene = parse_scene(R"(name: crossing
+environment:
+  - {name: floor, plane: {normal: [0, 0, 1], offset: 0}}
+  - {name: ridge, box: {size: [0.2, 0.3125, 0.2]}, pose: {xyz: [0, 0, 0.3], rpy_deg: [0, 45, 0]}}
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 1.5]}
+access: {direction: [-1, 0, 0]}
+objects:
+  - {name: bar, box: {size: [0.3125, 0.1, 0.1]}, mass: 1, pose: {xyz: [0, 0, 0.512132], rpy_deg: [45, 0, 0]}}
+)",
+                                  "crossing.yaml", ".");
+  const auto world = make_engine(EngineKind::simbody)->world(scene, perceived_configuration(scene), {}, nullptr, -1);
+  world->step_to(0.1);
+  EXPECT_NEAR(world->object_poses()[0].position.z(), 0.512132 - 34 * 1e-5, 5e-5);
+}
+
 }  // namespace
 }  // namespace sda
