@@ -2,9 +2,6 @@
 
 #include <algorithm>
 
-#include "common/geometry/convex_overlap.h"
-#include "common/scene/environment_overlap.h"
-
 namespace sda {
 namespace {
 
@@ -15,12 +12,16 @@ void translate(ConvexPolytope& p, const Eigen::Vector3d& t) {
 
 }  // namespace
 
-Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses, double kept,
-                           int max_rounds) {
-  const EnvironmentOverlap environment(scene.environment);
+Depenetrator::Depenetrator(const Scene& scene) : environment_(scene.environment) {
+  for (const SceneObject& o : scene.objects) hulls_.push_back(convex_polytope(hull_points(o.shape)));
+}
+
+Depenetration Depenetrator::operator()(const std::vector<int>& objects, std::vector<Pose> poses, double kept,
+                                       int max_rounds) const {
+  const EnvironmentOverlap& environment = environment_;
   std::vector<ConvexPolytope> hulls;
   for (std::size_t i = 0; i < objects.size(); ++i)
-    hulls.push_back(placed(convex_polytope(hull_points(scene.objects[objects[i]].shape)), poses[i]));
+    hulls.push_back(placed(hulls_.at(static_cast<std::size_t>(objects[i])), poses[i]));
 
   // Pushed to half of kept: pushed to kept itself, a stack on a floor approaches it only in the
   // limit (each pair parted pushes the lower one back into what is below).

@@ -6,7 +6,9 @@
 
 #include <vector>
 
+#include "common/geometry/convex_overlap.h"
 #include "common/geometry/pose.h"
+#include "common/scene/environment_overlap.h"
 #include "common/scene/scene.h"
 
 namespace sda {
@@ -18,11 +20,23 @@ struct Depenetration {
   int rounds = 0;             // passes over every pair made
 };
 
-// `poses[i]` is the pose of scene.objects[objects[i]]. Every overlap deeper than `kept` [m] is
-// reduced to half of it by translations along its shortest way out: two objects each move half
-// of that, an object in the environment moves all of it. Pushing one pair apart can push another
-// together, so passes repeat until none is deeper than kept, at most `max_rounds` of them.
-Depenetration depenetrated(const Scene& scene, const std::vector<int>& objects, std::vector<Pose> poses, double kept,
-                           int max_rounds = 100);
+// Every overlap deeper than `kept` [m] is reduced to half of it by translations along its
+// shortest way out: two objects each move half of that, an object in the environment moves all
+// of it. Pushing one pair apart can push another together, so passes repeat until none is deeper
+// than kept, at most `max_rounds` of them. The environment and each object's hull are prepared
+// once (a meshed shelf has thousands of triangles), so one instance serves every settle of a
+// scene, from any thread.
+class Depenetrator {
+ public:
+  explicit Depenetrator(const Scene& scene);  // its environment is borrowed: the scene must outlive this
+
+  // `poses[i]` is the pose of scene.objects[objects[i]].
+  Depenetration operator()(const std::vector<int>& objects, std::vector<Pose> poses, double kept,
+                           int max_rounds = 100) const;
+
+ private:
+  EnvironmentOverlap environment_;
+  std::vector<ConvexPolytope> hulls_;  // per scene object, in its own frame
+};
 
 }  // namespace sda

@@ -372,9 +372,10 @@ Outcome EngineSimulator::settle(const Configuration& configuration) const {
     SimulationSettings settling = settings_;  // overlaps pushed apart gently (the setting's comment)
     settling.point_damping_ratio = settings_.point_settle_damping_ratio;
     Configuration start = configuration;
-    if (settings_.settle_kept_overlap >= 0)
-      start.poses =
-          depenetrated(*scene_, configuration.objects, configuration.poses, settings_.settle_kept_overlap).poses;
+    if (settings_.settle_kept_overlap >= 0) {
+      std::call_once(depenetrator_made_, [&] { depenetrator_ = std::make_unique<Depenetrator>(*scene_); });
+      start.poses = (*depenetrator_)(configuration.objects, configuration.poses, settings_.settle_kept_overlap).poses;
+    }
     const std::unique_ptr<PhysicsWorld> world = engine_->world(*scene_, start, settling, nullptr, -1);
     for (std::int64_t k = 1;; ++k) {
       const double t = k * dt;

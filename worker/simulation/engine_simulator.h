@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 
 #include "common/scene/scene.h"
 #include "common/search/simulator.h"
@@ -12,6 +13,8 @@
 #include "worker/simulation/simulation_settings.h"
 
 namespace sda {
+
+class Depenetrator;
 
 class EngineSimulator : public Simulator {
  public:
@@ -34,6 +37,10 @@ class EngineSimulator : public Simulator {
   SimulationSettings settings_;
   std::unique_ptr<PhysicsEngine> engine_;
   std::unique_ptr<Generators> generators_;  // one swept-volume generator per scene object
+  // Pushes a perception's overlaps apart before it settles; made at the first settle (a meshed
+  // environment's triangles take a while), once, whichever thread gets there first.
+  mutable std::once_flag depenetrator_made_;
+  mutable std::unique_ptr<Depenetrator> depenetrator_;
 };
 
 }  // namespace sda

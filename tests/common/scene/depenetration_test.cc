@@ -37,7 +37,7 @@ Depenetration run(const Scene& s, int max_rounds = 100) {
     objects.push_back(static_cast<int>(i));
     poses.push_back(s.objects[i].pose);
   }
-  return depenetrated(s, objects, poses, kKept, max_rounds);
+  return Depenetrator(s)(objects, poses, kKept, max_rounds);
 }
 
 // The scene with the poses put back, for the overlap check to measure what is left.
