@@ -18,7 +18,6 @@ Depenetrator::Depenetrator(const Scene& scene) : environment_(scene.environment)
 
 Depenetration Depenetrator::operator()(const std::vector<int>& objects, std::vector<Pose> poses, double kept,
                                        int max_rounds) const {
-  const EnvironmentOverlap& environment = environment_;
   std::vector<ConvexPolytope> hulls;
   for (std::size_t i = 0; i < objects.size(); ++i)
     hulls.push_back(placed(hulls_.at(static_cast<std::size_t>(objects[i])), poses[i]));
@@ -45,9 +44,9 @@ Depenetration Depenetrator::operator()(const std::vector<int>& objects, std::vec
         move(i, -half);
         move(j, half);
       }
-      deepest = std::max(deepest, environment.deepest(hulls[i]).depth);
-      if (round < max_rounds && environment.deepest(hulls[i]).depth > kept)
-        move(i, environment.push_out(hulls[i], target));
+      const double into_environment = environment_.deepest(hulls[i]).depth;
+      deepest = std::max(deepest, into_environment);
+      if (round < max_rounds && into_environment > kept) move(i, environment_.push_out(hulls[i], target));
     }
     if (round == 0) out.deepest_before = deepest;
     out.deepest_after = deepest;
