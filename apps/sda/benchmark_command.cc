@@ -297,7 +297,7 @@ int stopped(const Benchmark& b, std::vector<BenchmarkRun> runs) {
   write_outputs(b.dir, b.command, {{"interrupted", "yes"}, {"piles_finished", std::to_string(finished.size())}},
                 b.names, runs);
   std::cerr << "sda benchmark: interrupted after " << finished.size() << " of " << b.f.piles
-            << " piles (the table is theirs); go on with:\n  " << b.command << " --resume\n";
+            << " piles (the table is theirs); go on with:\n  " << b.command << (b.f.resume ? "" : " --resume") << "\n";
   return kExitUnproven;
 }
 
