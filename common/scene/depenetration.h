@@ -1,7 +1,7 @@
 // Perceived poses made physical before they settle: objects pushed out of each other and out of
 // the environment. Perception noise leaves neighbours millimetres inside each other; a contact
 // model turns that overlap into a spring force that throws them apart, so the settled copy says
-// more about the noise than about the pile (docs/benchmark.md#how-far-one-removal-spreads-under-noise).
+// more about the noise than about the pile (docs/benchmark.md#pushed-apart-noisy-copies-rest).
 #pragma once
 
 #include <vector>
