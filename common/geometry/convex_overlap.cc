@@ -100,6 +100,11 @@ ConvexPolytope placed(const ConvexPolytope& p, const Pose& pose) {
   return out;
 }
 
+void translate(ConvexPolytope& p, const Eigen::Vector3d& t) {
+  for (auto& v : p.vertices) v += t;
+  p.bounds.translate(t);
+}
+
 ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   ConvexPolytope p;
   p.vertices = {a, b, c};

@@ -26,6 +26,8 @@ inline double bounds_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d
 
 // `p`, given in a body's frame, placed at `pose`: no hull is computed again.
 ConvexPolytope placed(const ConvexPolytope& p, const Pose& pose);
+// `p` moved by `t` in place: its vertices and bounds (directions do not change).
+void translate(ConvexPolytope& p, const Eigen::Vector3d& t);
 // A single triangle (a face of an environment mesh).
 ConvexPolytope triangle_polytope(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 

@@ -3,14 +3,6 @@
 #include <algorithm>
 
 namespace sda {
-namespace {
-
-void translate(ConvexPolytope& p, const Eigen::Vector3d& t) {
-  for (auto& v : p.vertices) v += t;
-  p.bounds.translate(t);
-}
-
-}  // namespace
 
 Depenetrator::Depenetrator(const Scene& scene) : environment_(scene.environment) {
   for (const SceneObject& o : scene.objects) hulls_.push_back(convex_polytope(hull_points(o.shape)));

@@ -53,8 +53,7 @@ double EnvironmentOverlap::clearance(const ConvexPolytope& body) const {
 Eigen::Vector3d EnvironmentOverlap::push_out(ConvexPolytope body, double kept) const {
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   auto move = [&](const Eigen::Vector3d& t) {
-    for (auto& v : body.vertices) v += t;
-    body.bounds.translate(t);
+    translate(body, t);
     total += t;
   };
   auto lowest_along = [&](const Eigen::Vector3d& n) {
