@@ -25,6 +25,7 @@
 #include "common/search/seeded_random.h"
 #include "common/search/thread_pool_dispatcher.h"
 #include "common/util/text_file.h"
+#include "coordinator/report/benchmark_merge.h"
 #include "coordinator/report/benchmark_results.h"
 #include "coordinator/report/experiment_results.h"
 #include "worker/generator/pile_generator.h"
@@ -149,12 +150,54 @@ int summarise_runs(const std::filesystem::path& dir, const std::vector<std::stri
   return kExitOk;
 }
 
+// --compare: the runs of several benchmarks of the same piles in one table, each later folder's
+// search runs named by the flags it was started with beyond the first's.
+int compare_runs(const std::vector<std::string>& dirs, const std::filesystem::path& out, const std::string& command) {
+  if (dirs.size() < 2) throw UsageError("--compare needs two benchmark folders at least");
+  std::vector<BenchmarkFolder> folders;
+  for (const auto& d : dirs) {
+    const std::filesystem::path csv = std::filesystem::path(d) / "runs.csv", by = std::filesystem::path(d) / kStartedBy;
+    if (!std::filesystem::is_regular_file(csv) || !std::filesystem::is_regular_file(by))
+      throw UsageError("--compare: " + d + " holds no runs.csv and " + kStartedBy + " of a benchmark");
+    BenchmarkFolder f;
+    f.name = std::filesystem::path(d).lexically_normal().filename().string();
+    if (f.name.empty()) f.name = std::filesystem::path(d).lexically_normal().parent_path().filename().string();
+    std::istringstream lines(read_text_file(by));
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty()) f.started_by.push_back(line);
+    try {
+      f.runs = benchmark_runs_from_csv(read_text_file(csv));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--compare: " + csv.string() + ": " + e.what());
+    }
+    folders.push_back(std::move(f));
+  }
+  MergedBenchmarks merged;
+  try {
+    merged = merge_benchmarks(folders);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--compare: ") + e.what());
+  }
+  for (const auto& note : merged.notes) std::cerr << "note: " << note << "; the first is kept\n";
+  const std::vector<BenchmarkRun> runs = complete_piles(merged.policies, merged.runs);
+  std::set<int> piles;
+  for (const auto& r : runs) piles.insert(r.pile);
+  std::cerr << "comparing " << merged.policies.size() << " policies over the " << piles.size()
+            << " piles every one of them finished\n";
+  std::filesystem::create_directories(out);
+  std::string compared;
+  for (const auto& d : dirs) compared += (compared.empty() ? "" : ",") + d;
+  write_outputs(out, command, {{"compared", compared}, {"piles", std::to_string(piles.size())}}, merged.policies, runs);
+  return kExitOk;
+}
+
 struct BenchmarkFlags {
   int workers = 1, piles = 50;
   std::string objects = "6-10", kind = "container", mix, policies = "sda,greedy,top-first,front-first,random";
   std::string noise = "0.003,1", replan = "always", out_dir = "benchmark";
   int perception_draws = ExecutionSettings{}.perception_draws;
   bool no_reuse = false, summarise = false, resume = false;
+  std::vector<std::string> compare;  // benchmark folders
   PlannerFlags planner;
 };
 
@@ -336,6 +379,7 @@ int finished(const Benchmark& b, std::vector<BenchmarkRun> runs) {
 }
 
 int run_benchmark(const BenchmarkFlags& f, const CommandLine& line) {
+  if (!f.compare.empty()) return compare_runs(f.compare, f.out_dir, command_line(line.name, line.args));
   const Benchmark b = checked(f, line);
   if (f.summarise) return summarise_runs(b.dir, b.names, b.command);
   std::filesystem::create_directories(b.dir / "piles");
@@ -369,7 +413,11 @@ void add_benchmark_flags(po::options_description& o, BenchmarkFlags& f) {
       "the piles every one of --policies finished")(
       "resume", po::bool_switch(&f.resume),
       "continue a benchmark stopped early: keep OUT/runs.csv's runs and run only the (pile, policy) pairs "
-      "it lacks; the other flags must be the ones it was started with");
+      "it lacks; the other flags must be the ones it was started with")(
+      "compare", po::value(&f.compare),
+      "DIR (repeatable): one table of several benchmarks of the same piles, into --out; a later DIR's sda "
+      "runs are named by the flags it was started with beyond the first DIR's, and paired with the first "
+      "DIR's baselines (docs/benchmark.md#variants-side-by-side)");
   add_planner_flags(o, f.planner, false);
 }
 

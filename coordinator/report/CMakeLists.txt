@@ -1,5 +1,5 @@
 # What a plan leaves behind: the JSON report, the plan page, experiment tables and plots.
-add_library(sda_coordinator_report benchmark_results.cc bootstrap.cc execution_report.cc experiment_results.cc plan_page.cc
+add_library(sda_coordinator_report benchmark_merge.cc benchmark_results.cc bootstrap.cc execution_report.cc experiment_results.cc plan_page.cc
             plan_report.cc report_json.cc text_format.cc)
 add_library(sda::coordinator_report ALIAS sda_coordinator_report)
 target_link_libraries(sda_coordinator_report PUBLIC sda::coordinator_search sda::coordinator_execute

@@ -247,6 +247,12 @@ expect benchmark-virtual-farm 0 "\| sda-depth2 \| 1 \|" -- "$sda" benchmark --pi
 expect benchmark-perceived-truth 0 "\| top-first \| 1 \|.*\| 67 % \|$" -- "$sda" benchmark --piles 1 --objects 3 --policies top-first --perception-noise 0.2,0 --perception-draws 2 --out "$gen/bench-truth"
 expect benchmark-perception-draws-bad 2 "--perception-draws must be in 1..1000, not 0" -- "$sda" benchmark --piles 1 --perception-draws 0 --out "$gen/bench-draws"
 expect benchmark-files 0 "" -- test -s "$gen/bench/damage.svg" -a -s "$gen/bench/summary.csv" -a -s "$gen/bench/runs.csv" -a -s "$gen/bench/piles/pile_002.yaml"
+# A variant of the search run on its own is paired with another run's greedy on the same pile.
+expect benchmark-variant 0 "\| sda-depth2 \| 1 \|" -- "$sda" benchmark --piles 1 --objects 3 --policies sda-depth2 --virtual-workers 4 --time-limit 2 --no-cache --out "$gen/bench-variant"
+expect benchmark-compare 0 "^- sda-depth2 --no-cache against greedy: " -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/bench-variant" --out "$gen/bench-compared"
+expect benchmark-compare-other-piles 2 "bench was started with --objects 3-4, bench-virtual with 3: not the same piles" -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/bench" --out "$gen/bench-compared"
+expect benchmark-compare-nothing 2 "--compare: .*no-bench holds no runs.csv" -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/no-bench" --out "$gen/bench-compared"
+expect benchmark-compare-one 2 "--compare needs two benchmark folders at least" -- "$sda" benchmark --compare "$gen/bench-virtual" --out "$gen/bench-compared"
 # A benchmark stopped after its third run continues with the fourth, keeping the three.
 head -n 4 "$gen/bench/runs.csv" > "$gen/bench/runs.kept" && mv "$gen/bench/runs.kept" "$gen/bench/runs.csv"
 # --summarise writes the table of the piles every policy finished, and keeps every run for --resume.

@@ -17,7 +17,7 @@ sda_add_test(farm_test
 
 # The statistics of sda benchmark's tables, and the text and JSON pieces every report shares.
 sda_add_test(report_test
-  SOURCES report/bootstrap_test.cc report/benchmark_results_test.cc report/text_format_test.cc report/report_json_test.cc
+  SOURCES report/bootstrap_test.cc report/benchmark_merge_test.cc report/benchmark_results_test.cc report/text_format_test.cc report/report_json_test.cc
   LIBS sda::coordinator_report
   LABELS coordinator fast)
 
