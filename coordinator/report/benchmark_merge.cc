@@ -29,7 +29,7 @@ bool is_bookkeeping(const std::string& flag) {
 }
 
 // What makes the piles and what the world does to them: equal in every folder compared.
-const std::set<std::string> kSamePiles = {"--objects", "--kind",    "--mix",    "--seed",  "--perception-noise",
+const std::set<std::string> kSamePiles = {"--objects",          "--kind",   "--mix",    "--seed", "--perception-noise",
                                           "--perception-draws", "--replan", "--engine", "--set"};
 
 std::string text_of(const Flags& flags, const std::string& flag) {
@@ -95,8 +95,8 @@ MergedBenchmarks merge_benchmarks(const std::vector<BenchmarkFolder>& folders) {
         continue;
       }
       std::string name = r.policy;
-      if (&folder != &first) {  // a label another folder took, or none, names the folder instead
-        name = r.policy + " " + (label.empty() ? folder.name : label);
+      if (&folder != &first) {  // where that name is another folder's, the folder names it
+        if (!label.empty()) name += " " + label;
         if (!mine.count(name) && names.count(name)) name = r.policy + " " + folder.name;
       }
       mine.insert(name);

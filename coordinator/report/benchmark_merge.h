@@ -30,7 +30,7 @@ struct MergedBenchmarks {
 std::string variant_label(const std::vector<std::string>& first, const std::vector<std::string>& folder);
 
 // Every folder's search runs (sda, sda-depthN), a later folder's named "POLICY LABEL" by
-// variant_label against the first (its folder's name where that label is taken or empty); each
+// variant_label against the first ("POLICY FOLDER" where another folder has that name); each
 // baseline's run of a pile from the first folder that has one. Throws std::invalid_argument
 // when the folders did not run the same piles (the flags that make the piles and the
 // perceptions differ, or a pile's object count does) or there are fewer than two.

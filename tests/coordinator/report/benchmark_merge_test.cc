@@ -34,9 +34,11 @@ std::vector<std::string> with(std::vector<std::string> flags, const std::vector<
 }
 
 TEST(BenchmarkMerge, AVariantIsNamedByItsFlagsAndPairedWithTheFirstFoldersGreedy) {
-  const BenchmarkFolder a{"plain", with(kStudy, {"--policies", "sda,greedy", "--out", "plain"}),
+  const BenchmarkFolder a{"plain",
+                          with(kStudy, {"--policies", "sda,greedy", "--out", "plain"}),
                           {run(1, "sda", 2), run(1, "greedy", 2), run(2, "sda", 1), run(2, "greedy", 3)}};
-  const BenchmarkFolder b{"exact", with(kStudy, {"--policies", "sda", "--no-cache", "--out", "exact"}),
+  const BenchmarkFolder b{"exact",
+                          with(kStudy, {"--policies", "sda", "--no-cache", "--out", "exact"}),
                           {run(1, "sda", 1), run(2, "sda", 1)}};
   const MergedBenchmarks m = merge_benchmarks({a, b});
   EXPECT_THAT(m.policies, ElementsAre("sda", "greedy", "sda --no-cache"));
@@ -56,13 +58,14 @@ TEST(BenchmarkMerge, OnlyTheFlagsThatChangeWhatIsDecidedNameAVariant) {
   EXPECT_EQ(variant_label(kStudy, with(kStudy, {"--policies", "sda-depth2"})), "");
 }
 
-TEST(BenchmarkMerge, AVariantWithoutADifferenceOrWithALabelTakenIsNamedByItsFolder) {
+TEST(BenchmarkMerge, AVariantWhoseNameAnotherFolderHasIsNamedByItsFolder) {
   const BenchmarkFolder a{"first", kStudy, {run(1, "sda", 1), run(1, "greedy", 1)}};
   const BenchmarkFolder again{"again", kStudy, {run(1, "sda", 2)}};
   const BenchmarkFolder b{"b", with(kStudy, {"--no-cache"}), {run(1, "sda", 0)}};
   const BenchmarkFolder c{"c", with(kStudy, {"--no-cache"}), {run(1, "sda", 3)}};
-  EXPECT_THAT(merge_benchmarks({a, again, b, c}).policies,
-              ElementsAre("sda", "greedy", "sda again", "sda --no-cache", "sda c"));
+  const BenchmarkFolder deeper{"deeper", with(kStudy, {"--policies", "sda-depth2"}), {run(1, "sda-depth2", 1)}};
+  EXPECT_THAT(merge_benchmarks({a, again, b, c, deeper}).policies,
+              ElementsAre("sda", "greedy", "sda again", "sda --no-cache", "sda c", "sda-depth2"));
 }
 
 TEST(BenchmarkMerge, FoldersOfOtherPilesOrPerceptionsAreRefusedByName) {
