@@ -37,6 +37,7 @@ Prediction predict_removal(const Scene& scene, const PredictionRequest& request)
   job.record_trajectories = request.record_trajectories;
   job.engine = engine;
   job.local = request.local;
+  job.drops = request.drops;
   p.out = simulator.simulate(job);
   p.accepted = p.out.status == OutcomeStatus::ok && p.out.cost(p.cost) <= p.threshold;
   p.events = count_events(job.configuration, p.out);
@@ -60,6 +61,13 @@ std::string prediction_json(const Scene& scene, const PredictionRequest& request
   json doc = judged_removal_json(
       {scene.name, request.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time});
   doc["events"] = p.events;
+  doc["drops"] = std::string(to_string(request.drops));
+  json dropped = json::array();
+  for (const Drop& d : p.out.dropped)
+    dropped.push_back({{"object", scene.objects[static_cast<std::size_t>(d.object)].name},
+                       {"fall_height", d.fall_height},
+                       {"cost", d.cost}});
+  doc["dropped"] = dropped;
   if (request.sampling.samples > 1) {
     json samples = json::array(), left_out = json::array();
     for (const PredictionSample& s : p.samples) {

@@ -15,14 +15,15 @@
 namespace sda::cli {
 
 struct PredictionRequest {
-  std::string active;                // the object to remove
-  std::string cost_name;             // "": the scene's cost
-  std::optional<double> threshold;   // none: the scene's
-  std::string engine;                // "": the scene's own (settled_with), else simbody
-  bool local = false;                // simulate only what the removal can reach
-  bool record_trajectories = false;  // for --trajectory
-  std::vector<std::string> set;      // --set NAME=VALUE, over the scene's settled_settings
-  SamplingSettings sampling;         // samples > 1: also from samples − 1 perturbed copies
+  std::string active;                     // the object to remove
+  std::string cost_name;                  // "": the scene's cost
+  std::optional<double> threshold;        // none: the scene's
+  std::string engine;                     // "": the scene's own (settled_with), else simbody
+  bool local = false;                     // simulate only what the removal can reach
+  bool record_trajectories = false;       // for --trajectory
+  std::vector<std::string> set;           // --set NAME=VALUE, over the scene's settled_settings
+  SamplingSettings sampling;              // samples > 1: also from samples − 1 perturbed copies
+  DropPolicy drops = DropPolicy::finite;  // as sda plan's: a fall out of the workspace is priced
 };
 
 // The removal from one noisy copy of the perception.

@@ -53,6 +53,7 @@ struct PredictFlags {
   int samples = 1;               // with --pose-noise: the removal from noisy copies too
   std::string pose_noise = "0,0";
   std::uint64_t seed = 0;
+  std::string drops = "finite";
 };
 
 // The removal the flags name.
@@ -66,6 +67,9 @@ PredictionRequest request_of(const PredictFlags& f) {
   request.record_trajectories = !f.trajectory.empty();
   request.set = f.set;
   request.sampling = sampling_flags(f.samples, f.pose_noise, f.seed);
+  const auto drops = parse_drop_policy(f.drops);
+  if (!drops) throw UsageError("--drops must be finite or infinite, not '" + f.drops + "'");
+  request.drops = *drops;
   return request;
 }
 
@@ -83,6 +87,11 @@ void print_prediction(const Scene& scene, const PredictFlags& f, const Predictio
       "  pose_shift        %.4f m\n  path_length       %.4f m\n  swept_volume      %.4f\n"
       "  weighted_swept    %.4f\n",
       c.pose_shift, c.path_length, c.swept_volume, c.weighted_swept_volume);
+  // With finite drops a fallen object leaves the pile: its fall is the step's cost, not its shift.
+  for (const Drop& d : out.dropped)
+    std::printf("  dropped           '%s', a fall of %.2f m out of the workspace: costs %s\n",
+                scene.objects[static_cast<std::size_t>(d.object)].name.c_str(), d.fall_height,
+                six_digits(d.cost).c_str());
   std::printf("  verdict           %s (%s %s threshold %g)\n", p.accepted ? "accepted" : "rejected",
               std::string(to_string(p.cost)).c_str(),
               std::isfinite(value) ? six_digits(value).c_str() : "infinite, the step failed,", p.threshold);
@@ -169,7 +178,10 @@ int predict_command(const std::vector<std::string>& args) {
         "K > 1: also remove it from K - 1 noisy copies of the perception, each settled, and print the spread")(
         "pose-noise", po::value(&f->pose_noise)->default_value("0,0"),
         "POS,ROT: the copies' noise, σ in metres and degrees (e.g. 0.003,1)")(
-        "seed", po::value(&f->seed)->default_value(0), "seeds the copies, as sda plan --samples does");
+        "seed", po::value(&f->seed)->default_value(0), "seeds the copies, as sda plan --samples does")(
+        "drops", po::value(&f->drops)->default_value(f->drops),
+        "finite (sda plan's default): an object that falls out of the workspace costs its fall and the removal "
+        "goes on; infinite (the paper's): the removal fails there, out_of_workspace (docs/costs.md#drops)");
   };
   command.run = [f](const CommandLine& line) {
     if (f->active.empty()) throw UsageError("expected `sda predict SCENE --active NAME`");

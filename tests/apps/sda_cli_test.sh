@@ -34,7 +34,12 @@ expect unknown-command 2 "unknown command 'fly'" -- "$sda" fly
 expect unknown-flag 2 "unrecognised option|unrecognized option" -- "$sda" scene check --frobnicate x.yaml
 expect help 0 "validate scene files" -- "$sda" scene --help
 expect predict-top-accepted 0 "verdict +accepted" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active top
-expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
+# Taking the bottom carton drops the two on it: priced as sda plan prices a fall (finite drops,
+# the removal goes on), or the paper's failure with --drops infinite.
+expect predict-json 1 '"status": "out_of_workspace"' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --drops infinite --json
+expect predict-finite-drops 1 "^  dropped +'top', a fall of 0\.6[0-9] m out of the workspace: costs " -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom
+expect predict-finite-drops-json 1 '"object": "middle",' -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --json
+expect predict-bad-drops 2 "--drops must be finite or infinite, not 'some'" -- "$sda" predict "$root/scenes/examples/three_cartons.yaml" --active bottom --drops some
 # The JSON is valid whatever the scene's name holds (a quote, a backslash).
 quoted="$(mktemp -d)"
 sed 's/^name: three-cartons$/name: "three \\"quoted\\" cartons \\\\ here"/' "$root/scenes/examples/three_cartons.yaml" > "$quoted/q.yaml"
