@@ -23,9 +23,9 @@ Flags flags_of(const std::vector<std::string>& args) {
   return out;
 }
 
-// Where the runs went, not what they did.
+// How many runs and where they went, not what they did.
 bool is_bookkeeping(const std::string& flag) {
-  return flag == "--out" || flag == "--policies" || flag == "--resume" || flag == "--summarise";
+  return flag == "--piles" || flag == "--out" || flag == "--policies" || flag == "--resume" || flag == "--summarise";
 }
 
 // What makes the piles and what the world does to them: equal in every folder compared.

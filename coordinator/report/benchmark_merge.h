@@ -25,8 +25,8 @@ struct MergedBenchmarks {
 };
 
 // The flags `folder` was started with that `first` was not, as one text ("--no-cache
-// --samples 4"); a flag only `first` has reads "not --flag value". Where the output goes
-// (--out, --policies, --resume, --summarise) is no difference.
+// --samples 4"); a flag only `first` has reads "not --flag value". How many piles and where
+// the output goes (--piles, --out, --policies, --resume, --summarise) are no difference.
 std::string variant_label(const std::vector<std::string>& first, const std::vector<std::string>& folder);
 
 // Every folder's search runs (sda, sda-depthN), a later folder's named "POLICY LABEL" by

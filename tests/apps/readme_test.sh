@@ -20,7 +20,7 @@ cd "$out" || exit 1
 awk -v dir="$out" '/^```sh/ { n++; f = sprintf("%s/block_%d.sh", dir, n); inside = 1; next }
   /^```/ { inside = 0; next } inside { print > f }' "$root/README.md"
 # A command made small keeps its flags but runs for seconds: the same code paths.
-small() { sed -e 's/--piles 50/--piles 1/' -e 's/--objects 6-10/--objects 4/' -e 's/--threads 8/--threads 1/'; }
+small() { sed -e 's/--piles [45]0/--piles 1/' -e 's/--objects 6-10/--objects 4/' -e 's/--objects 5-6/--objects 3/' -e 's/--threads 8/--threads 1/'; }
 
 # A farm block: every line as typed, inside the namespace with LCM's own default URL (and,
 # given a third argument, scripts/ on PATH, as docs/farm.md says to). The workers and the

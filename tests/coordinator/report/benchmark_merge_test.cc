@@ -55,7 +55,7 @@ TEST(BenchmarkMerge, OnlyTheFlagsThatChangeWhatIsDecidedNameAVariant) {
                           with(kStudy, {"--event-cost", "10", "--set", "x=1", "--out", "b", "--resume"})),
             "--event-cost 10 --set x=1 not --event-cost 2");
   EXPECT_EQ(variant_label(with(kStudy, {"--no-cache"}), kStudy), "not --no-cache");
-  EXPECT_EQ(variant_label(kStudy, with(kStudy, {"--policies", "sda-depth2"})), "");
+  EXPECT_EQ(variant_label(kStudy, with(kStudy, {"--policies", "sda-depth2", "--piles", "15"})), "");
 }
 
 TEST(BenchmarkMerge, AVariantWhoseNameAnotherFolderHasIsNamedByItsFolder) {
