@@ -156,6 +156,9 @@ int compare_runs(const std::vector<std::string>& dirs, const std::filesystem::pa
   if (dirs.size() < 2) throw UsageError("--compare needs two benchmark folders at least");
   std::vector<BenchmarkFolder> folders;
   for (const auto& d : dirs) {
+    // The table goes to --out: into a compared folder it would overwrite that benchmark's runs.
+    if (std::filesystem::weakly_canonical(d) == std::filesystem::weakly_canonical(out))
+      throw UsageError("--compare: --out " + out.string() + " is one of the folders compared; give another --out");
     const std::filesystem::path csv = std::filesystem::path(d) / "runs.csv", by = std::filesystem::path(d) / kStartedBy;
     if (!std::filesystem::is_regular_file(csv) || !std::filesystem::is_regular_file(by))
       throw UsageError("--compare: " + d + " holds no runs.csv and " + kStartedBy + " of a benchmark");
