@@ -257,7 +257,7 @@ expect benchmark-variant 0 "\| sda-depth2 \| 1 \|" -- "$sda" benchmark --piles 1
 expect benchmark-compare 0 "^- sda-depth2 --no-cache against greedy: " -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/bench-variant" --out "$gen/bench-compared"
 expect benchmark-compare-other-piles 2 "bench was started with --objects 3-4, bench-virtual with 3: not the same piles" -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/bench" --out "$gen/bench-compared"
 expect benchmark-compare-nothing 2 "--compare: .*no-bench holds no runs.csv" -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/no-bench" --out "$gen/bench-compared"
-expect benchmark-compare-into-itself 2 "--out .*bench-variant is one of the folders compared" -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/bench-variant" --out "$gen/bench-variant/"
+expect benchmark-compare-into-itself 2 "--out .*bench-variant/ is one of the folders compared" -- "$sda" benchmark --compare "$gen/bench-virtual" --compare "$gen/bench-variant" --out "$gen/bench-variant/"
 expect benchmark-compare-one 2 "--compare needs two benchmark folders at least" -- "$sda" benchmark --compare "$gen/bench-virtual" --out "$gen/bench-compared"
 # A benchmark stopped after its third run continues with the fourth, keeping the three.
 head -n 4 "$gen/bench/runs.csv" > "$gen/bench/runs.kept" && mv "$gen/bench/runs.kept" "$gen/bench/runs.csv"
