@@ -62,12 +62,7 @@ std::string prediction_json(const Scene& scene, const PredictionRequest& request
       {scene.name, request.active, p.out, p.cost, p.threshold, p.accepted, p.settled.stats.wall_time});
   doc["events"] = p.events;
   doc["drops"] = std::string(to_string(request.drops));
-  json dropped = json::array();
-  for (const Drop& d : p.out.dropped)
-    dropped.push_back({{"object", scene.objects[static_cast<std::size_t>(d.object)].name},
-                       {"fall_height", d.fall_height},
-                       {"cost", d.cost}});
-  doc["dropped"] = dropped;
+  doc["dropped"] = dropped_json(scene, p.out);
   if (request.sampling.samples > 1) {
     json samples = json::array(), left_out = json::array();
     for (const PredictionSample& s : p.samples) {

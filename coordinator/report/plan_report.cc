@@ -100,13 +100,7 @@ json step_json(const Scene& scene, const PlanStep& step) {
   j["status"] = std::string(to_string(o.status));
   j["grasp"] = o.grasp;
   if (!o.attempts.empty()) j["attempts"] = attempts_json(o);
-  if (!o.dropped.empty()) {
-    json dropped = json::array();
-    for (const Drop& d : o.dropped)
-      dropped.push_back(
-          {{"object", scene.objects[d.object].name}, {"fall_height", number(d.fall_height)}, {"cost", number(d.cost)}});
-    j["dropped"] = dropped;
-  }
+  if (!o.dropped.empty()) j["dropped"] = dropped_json(scene, o);
   if (!o.message.empty()) j["message"] = o.message;
   if (!o.engine_disagreement.empty()) j["engines_disagree"] = o.engine_disagreement;
   j["costs"] = costs_json(o.costs);

@@ -1,8 +1,16 @@
 #include "coordinator/report/report_json.h"
 
+#include <cmath>
+
 #include "build_info.h"
 
 namespace sda {
+namespace {
+
+// Infinities and NaN are null in JSON.
+nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+
+}  // namespace
 
 nlohmann::ordered_json versions_json() {
   return {{"version", build_info::kVersion},        {"git_revision", build_info::kGitRevision},
@@ -47,8 +55,16 @@ nlohmann::ordered_json attempts_json(const Outcome& o) {
   return list;
 }
 
+nlohmann::ordered_json dropped_json(const Scene& scene, const Outcome& o) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Drop& d : o.dropped)
+    list.push_back({{"object", scene.objects[static_cast<std::size_t>(d.object)].name},
+                    {"fall_height", number(d.fall_height)},
+                    {"cost", number(d.cost)}});
+  return list;
+}
+
 nlohmann::ordered_json judged_removal_json(const JudgedRemoval& r) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; };
   const Outcome& out = r.outcome;
   const Costs& c = out.costs;
   return {{"scene", r.scene},

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/scene/scene.h"
 #include "common/search/job.h"
 #include "coordinator/search/search_statistics.h"
 
@@ -15,6 +16,8 @@ nlohmann::ordered_json versions_json();
 nlohmann::ordered_json statistics_json(const SearchStatistics& s);
 // The grasp candidates an outcome gave up before its own: grasp, status, message, wall_time.
 nlohmann::ordered_json attempts_json(const Outcome& o);
+// The objects an outcome let fall out of the workspace (finite drops): object, fall_height, cost.
+nlohmann::ordered_json dropped_json(const Scene& scene, const Outcome& o);
 
 // One removal judged (sda predict --json): what was removed from which scene, the outcome, the
 // cost judged by and its threshold. Strings are escaped by the library; infinities are null.
