@@ -39,8 +39,6 @@ std::string text_of(const Flags& flags, const std::string& flag) {
   return text.empty() ? "(not given)" : text;
 }
 
-bool is_search(const std::string& policy) { return policy.rfind("sda", 0) == 0; }
-
 }  // namespace
 
 std::string variant_label(const std::vector<std::string>& first, const std::vector<std::string>& folder) {
@@ -82,7 +80,7 @@ MergedBenchmarks merge_benchmarks(const std::vector<BenchmarkFolder>& folders) {
     }
     std::set<std::string> mine;  // this folder's search variants, as named here
     for (const auto& r : folder.runs) {
-      if (!is_search(r.policy)) {
+      if (!is_search_policy(r.policy)) {
         const auto [it, fresh] = baseline.emplace(std::make_pair(r.pile, r.policy), &r);
         if (fresh) {
           out.runs.push_back(r);

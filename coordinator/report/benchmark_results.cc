@@ -27,11 +27,11 @@ const BenchmarkRun* on_pile(const std::vector<const BenchmarkRun*>& runs, int pi
   return nullptr;
 }
 
-// sda and its variants (sda-depthN): the search, compared with the baselines.
-bool is_search(const std::string& policy) { return policy.rfind("sda", 0) == 0; }
-bool is_heuristic(const std::string& policy) { return !is_search(policy) && policy != "greedy"; }
+bool is_heuristic(const std::string& policy) { return !is_search_policy(policy) && policy != "greedy"; }
 
 }  // namespace
+
+bool is_search_policy(const std::string& policy) { return policy.rfind("sda", 0) == 0; }
 
 std::vector<PolicySummary> summarise(const std::vector<std::string>& policies, const std::vector<BenchmarkRun>& runs) {
   std::vector<PolicySummary> out;
@@ -100,7 +100,7 @@ std::string benchmark_markdown(const std::vector<std::string>& policies, const s
   }
   bool first = true;
   for (const auto& search : summary) {
-    if (!is_search(search.policy)) continue;
+    if (!is_search_policy(search.policy)) continue;
     const PolicySummary* sda = &search;
     if (first) md << "\n";
     first = false;

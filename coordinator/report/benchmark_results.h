@@ -36,6 +36,10 @@ struct BenchmarkRun {
   int perceived_truth = 0;
 };
 
+// sda and its variants (sda-depthN, and --compare's "sda --flag …"): the search, which the table
+// compares with the baselines.
+bool is_search_policy(const std::string& policy);
+
 // Per policy, in `policies` order.
 struct PolicySummary {
   std::string policy;
